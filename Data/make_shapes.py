@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+"""Writes the small analytic test surfaces of Data/ (unit cube, cylinder, sphere) as OFF."""
+import math, os
+
+here = os.path.dirname(os.path.abspath(__file__))
+
+def write_off(name, points, triangles):
+    with open(os.path.join(here, name), "w") as f:
+        f.write("OFF\n%d %d 0\n" % (len(points), len(triangles)))
+        for p in points:
+            f.write("%.17g %.17g %.17g\n" % p)
+        for t in triangles:
+            f.write("3 %d %d %d\n" % t)
+
+class Builder:
+    def __init__(self):
+        self.points, self.index, self.triangles = [], {}, []
+    def point(self, p):
+        key = tuple(round(c, 12) for c in p)
+        if key not in self.index:
+            self.index[key] = len(self.points)
+            self.points.append(p)
+        return self.index[key]
+    def quad(self, a, b, c, d):  # counter-clockwise seen from outside
+        a, b, c, d = (self.point(p) for p in (a, b, c, d))
+        self.triangles += [(a, b, c), (a, c, d)]
+
+def cube(n=8):
+    b = Builder()
+    for axis in range(3):
+        for side in (-0.5, 0.5):
+            u, v = (axis + 1) % 3, (axis + 2) % 3
+            def at(i, j):
+                p = [0.0] * 3
+                p[axis], p[u], p[v] = side, -0.5 + i / n, -0.5 + j / n
+                return tuple(p)
+            for i in range(n):
+                for j in range(n):
+                    q = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)]
+                    b.quad(*(q if side > 0 else q[::-1]))
+    write_off("cube.off", b.points, b.triangles)
+
+def cylinder(segments=48, layers=12, rings=6, r=0.5, h=1.0):
+    b = Builder()
+    def ring_point(k, radius, z):
+        a = 2 * math.pi * k / segments
+        return (radius * math.cos(a), radius * math.sin(a), z)
+    for l in range(layers):
+        z0, z1 = -h / 2 + h * l / layers, -h / 2 + h * (l + 1) / layers
+        for k in range(segments):
+            b.quad(ring_point(k, r, z0), ring_point(k + 1, r, z0), ring_point(k + 1, r, z1), ring_point(k, r, z1))
+    for z, up in ((h / 2, True), (-h / 2, False)):
+        centre = b.point((0.0, 0.0, z))
+        for ring in range(rings):
+            r0, r1 = r * ring / rings, r * (ring + 1) / rings
+            for k in range(segments):
+                if ring == 0:
+                    t = (centre, b.point(ring_point(k, r1, z)), b.point(ring_point(k + 1, r1, z)))
+                    b.triangles.append(t if up else t[::-1])
+                else:
+                    q = [ring_point(k, r0, z), ring_point(k, r1, z), ring_point(k + 1, r1, z), ring_point(k + 1, r0, z)]
+                    b.quad(*(q if up else q[::-1]))
+    write_off("cylinder.off", b.points, b.triangles)
+
+def sphere(subdivisions=3, r=0.5):
+    t = (1 + 5 ** 0.5) / 2
+    pts = [(-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t), (0, -1, -t), (0, 1, -t),
+           (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1)]
+    faces = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4), (11, 10, 2), (10, 7, 6),
+             (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10),
+             (8, 6, 7), (9, 8, 1)]
+    pts = [tuple(c / math.sqrt(sum(x * x for x in p)) for c in p) for p in pts]
+    for _ in range(subdivisions):
+        cache, new = {}, []
+        def mid(a, b):
+            key = (min(a, b), max(a, b))
+            if key not in cache:
+                m = [(pts[a][k] + pts[b][k]) / 2 for k in range(3)]
+                n = math.sqrt(sum(x * x for x in m))
+                pts.append(tuple(x / n for x in m))
+                cache[key] = len(pts) - 1
+            return cache[key]
+        for a, b, c in faces:
+            ab, bc, ca = mid(a, b), mid(b, c), mid(c, a)
+            new += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        faces = new
+    write_off("sphere.off", [tuple(r * x for x in p) for p in pts], faces)
+
+cube(); cylinder(); sphere()

@@ -1,0 +1,30 @@
+# Plain C++ algorithms (no VTK): unit-tested on their own, adapted by Filters/VTK.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
+find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
+
+add_library(DualSheetCore STATIC
+  dsm/ConfigurationCheck.cxx
+  dsm/Domain.cxx
+  dsm/FeatureGraph.cxx
+  dsm/HermiteRBF.cxx
+  dsm/HexLayout.cxx
+  dsm/HexMeshTopology.cxx
+  dsm/HexMeshValidator.cxx
+  dsm/OrientationField.cxx
+  dsm/Parallel.cxx
+  dsm/SheetConfiguration.cxx
+  dsm/SheetFunctions.cxx
+  dsm/SurfaceCheck.cxx
+  dsm/SurfaceIO.cxx
+  dsm/Tetrahedralize.cxx
+  dsm/TopologyExtraction.cxx)
+add_library(DualSheet::Core ALIAS DualSheetCore)
+set_target_properties(DualSheetCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_features(DualSheetCore PUBLIC cxx_std_17)
+target_include_directories(DualSheetCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" PRIVATE "${TETGEN_INCLUDE_DIR}")
+target_link_libraries(DualSheetCore
+  PUBLIC Eigen3::Eigen
+  PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json "${TETGEN_LIBRARY}")

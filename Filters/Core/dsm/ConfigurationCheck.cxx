@@ -1,0 +1,386 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "dsm/ConfigurationCheck.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+namespace dsm
+{
+const char* ToString(DiagnosticType type)
+{
+  switch (type)
+  {
+    case DiagnosticType::C1: return "C1";
+    case DiagnosticType::C2: return "C2";
+    case DiagnosticType::C3: return "C3";
+    case DiagnosticType::C4: return "C4";
+    case DiagnosticType::D1: return "D1";
+    case DiagnosticType::D2: return "D2";
+    case DiagnosticType::D3: return "D3";
+    case DiagnosticType::D4: return "D4";
+    case DiagnosticType::SheetOutsideVolume: return "SheetOutsideVolume";
+  }
+  return "?";
+}
+
+namespace
+{
+std::string FormatPoint(const Vec3& p)
+{
+  std::ostringstream s;
+  s.precision(4);
+  s << "(" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+  return s.str();
+}
+
+std::string FormatIds(const char* what, const std::vector<int>& ids)
+{
+  std::ostringstream s;
+  s << what << (ids.size() == 1 ? " " : "s ");
+  for (size_t i = 0; i < ids.size(); ++i)
+    s << (i ? ", " : "") << ids[i];
+  return s.str();
+}
+
+class Checker
+{
+public:
+  Checker(const TetMesh& mesh, const SheetValues& values, const std::vector<int>& ids, const DualStructure& dual,
+    const FeatureGraph& features, const ConfigurationThresholds& thresholds)
+    : Mesh(mesh), Values(values), Ids(ids), Dual(dual), Features(features), Thresholds(thresholds)
+  {
+  }
+
+  std::vector<Diagnostic> Run()
+  {
+    CheckSheetsCutVolume();
+    CheckAngles();
+    CheckCrowdedIntersections();
+    CheckRegionsHaveVertices();
+    CheckRepeatedTriplets();
+    if (!Features.Nodes.empty() || !Features.Arcs.empty())
+      CheckFeatures();
+    return std::move(Result);
+  }
+
+private:
+  const TetMesh& Mesh;
+  const SheetValues& Values;
+  const std::vector<int>& Ids;
+  const DualStructure& Dual;
+  const FeatureGraph& Features;
+  const ConfigurationThresholds& Thresholds;
+  std::vector<Diagnostic> Result;
+
+  std::vector<int> SheetIds(std::vector<int> indices) const
+  {
+    std::sort(indices.begin(), indices.end());
+    indices.erase(std::unique(indices.begin(), indices.end()), indices.end());
+    for (int& i : indices)
+      i = Ids[i];
+    return indices;
+  }
+
+  void Add(DiagnosticType type, const Vec3& location, std::vector<int> sheetIndices, std::vector<int> arcs,
+    std::vector<int> nodes, const std::string& what)
+  {
+    Diagnostic d{ type, location, SheetIds(std::move(sheetIndices)), std::move(arcs), std::move(nodes), {} };
+    std::ostringstream s;
+    s << ToString(type) << ": " << what;
+    if (!d.Sheets.empty()) s << "; " << FormatIds("sheet", d.Sheets);
+    if (!d.Arcs.empty()) s << "; " << FormatIds("feature arc", d.Arcs);
+    if (!d.Nodes.empty()) s << "; " << FormatIds("feature node", d.Nodes);
+    s << "; at " << FormatPoint(location);
+    d.Message = s.str();
+    Result.push_back(std::move(d));
+  }
+
+  void CheckSheetsCutVolume()
+  {
+    for (size_t s = 0; s < Values.size(); ++s)
+    {
+      if (Dual.SheetCutsVolume[s])
+        continue;
+      const auto& v = Values[s];
+      const size_t closest = std::min_element(v.begin(), v.end(), [](double a, double b) {
+        return std::abs(a) < std::abs(b);
+      }) - v.begin();
+      Add(DiagnosticType::SheetOutsideVolume, v.empty() ? Vec3::Zero() : Mesh.Points[closest], { int(s) }, {}, {},
+        std::string("the sheet does not cut the volume (its function is ") +
+          (v.empty() || v[closest] >= 0 ? "positive" : "negative") +
+          " everywhere inside; the location is its closest approach)");
+    }
+  }
+
+  // C1: the smallest angle along each pair's intersection curve.
+  void CheckAngles()
+  {
+    std::map<std::array<int, 2>, const CurveSegment*> worst;
+    for (const CurveSegment& c : Dual.Curves)
+    {
+      auto& w = worst[c.Sheets];
+      if (!w || c.AngleDegrees < w->AngleDegrees)
+        w = &c;
+    }
+    for (const auto& [pair, segment] : worst)
+    {
+      if (segment->AngleDegrees < Thresholds.MinimumAngleDegrees)
+      {
+        std::ostringstream what;
+        what.precision(3);
+        what << "two sheets intersect at " << segment->AngleDegrees << " degrees, below the "
+             << Thresholds.MinimumAngleDegrees << "-degree minimum";
+        Add(DiagnosticType::C1, 0.5 * (segment->Ends[0] + segment->Ends[1]), { pair[0], pair[1] }, {}, {}, what.str());
+      }
+    }
+  }
+
+  // C2: dual vertices of different triplets closer than the threshold, clustered.
+  void CheckCrowdedIntersections()
+  {
+    const double limit = Thresholds.C2Distance > 0 ? Thresholds.C2Distance : Dual.MeanEdgeLength;
+    const auto& t = Dual.TriplePoints;
+    std::vector<int> parent(t.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    std::function<int(int)> root = [&](int i) { return parent[i] == i ? i : parent[i] = root(parent[i]); };
+    std::vector<char> crowded(t.size(), 0);
+    for (size_t i = 0; i < t.size(); ++i)
+      for (size_t j = i + 1; j < t.size(); ++j)
+        if (t[i].Sheets != t[j].Sheets && (t[i].Position - t[j].Position).norm() < limit)
+        {
+          parent[root(int(i))] = root(int(j));
+          crowded[i] = crowded[j] = 1;
+        }
+    std::map<int, std::vector<int>> clusters;
+    for (size_t i = 0; i < t.size(); ++i)
+      if (crowded[i])
+        clusters[root(int(i))].push_back(int(i));
+    for (const auto& [r, members] : clusters)
+    {
+      std::set<int> sheets;
+      Vec3 center = Vec3::Zero();
+      for (int i : members)
+      {
+        sheets.insert(t[i].Sheets.begin(), t[i].Sheets.end());
+        center += t[i].Position / double(members.size());
+      }
+      if (sheets.size() < 4)
+        continue;
+      std::ostringstream what;
+      what << sheets.size() << " sheets intersect at almost the same location (" << members.size()
+           << " dual vertices within " << limit << ")";
+      Add(DiagnosticType::C2, center, { sheets.begin(), sheets.end() }, {}, {}, what.str());
+    }
+  }
+
+  // C3: every region of one vertex code must be a corner of some dual vertex, and the only
+  // region of its code.
+  void CheckRegionsHaveVertices()
+  {
+    std::set<ElementCode> corners;
+    for (const TriplePoint& t : Dual.TriplePoints)
+      for (int corner = 0; corner < 8; ++corner)
+      {
+        ElementCode code = t.CellCode;
+        for (int k = 0; k < 3; ++k)
+          code[t.Sheets[k]] = (corner >> k) & 1 ? '+' : '-';
+        corners.insert(code);
+      }
+    std::map<ElementCode, std::vector<int>> regionsOfCode;
+    for (size_t r = 0; r < Dual.Regions.size(); ++r)
+      regionsOfCode[Dual.Regions[r].VertexCode].push_back(int(r));
+    for (const auto& [code, regions] : regionsOfCode)
+    {
+      const int largest = *std::max_element(regions.begin(), regions.end(),
+        [&](int a, int b) { return Dual.Regions[a].Points < Dual.Regions[b].Points; });
+      for (int r : regions)
+      {
+        const CodeRegion& region = Dual.Regions[r];
+        if (!corners.count(code))
+          Add(DiagnosticType::C3, region.Centroid, region.BoundingSheets, {}, {},
+            "a region bounded by sheets (code " + code + ") is the corner of no layout hex");
+        else if (r != largest)
+          Add(DiagnosticType::C3, region.Centroid, region.BoundingSheets, {}, {},
+            "a region bounded by sheets (code " + code + ") shares its layout vertex with " +
+              std::to_string(regions.size() - 1) + " other region(s)");
+      }
+    }
+  }
+
+  // C4: one cell code, more than one dual vertex.
+  void CheckRepeatedTriplets()
+  {
+    std::map<ElementCode, std::vector<const TriplePoint*>> byCode;
+    for (const TriplePoint& t : Dual.TriplePoints)
+      byCode[t.CellCode].push_back(&t);
+    for (const auto& [code, points] : byCode)
+    {
+      if (points.size() < 2)
+        continue;
+      std::string where;
+      for (const TriplePoint* t : points)
+        where += (where.empty() ? "" : ", ") + FormatPoint(t->Position);
+      Add(DiagnosticType::C4, points[0]->Position, { points[0]->Sheets.begin(), points[0]->Sheets.end() }, {}, {},
+        "the same three sheets intersect at " + std::to_string(points.size()) +
+          " locations with no other sheet between them (" + where + ")");
+    }
+  }
+
+  struct Crossing
+  {
+    size_t Edge; // arc edge (Arc[Edge], Arc[Edge + 1])
+    double T;
+    int Sheet;
+    Vec3 Position;
+    ElementCode EdgeCode;  // of the boundary dual edge crossed
+    ElementCode CodeAfter; // vertex code of the boundary dual face entered
+  };
+
+  struct ArcPiece
+  {
+    ElementCode Code;
+    bool Through; // between two crossings of the arc
+    Vec3 Location;
+  };
+
+  std::vector<Crossing> Crossings(const std::vector<int>& arc) const
+  {
+    std::vector<Crossing> result;
+    for (size_t i = 0; i + 1 < arc.size(); ++i)
+    {
+      const int a = arc[i], b = arc[i + 1];
+      std::vector<Crossing> here;
+      for (size_t s = 0; s < Values.size(); ++s)
+      {
+        const double fa = Values[s][a], fb = Values[s][b];
+        if (SignOf(fa) == SignOf(fb))
+          continue;
+        Crossing c{ i, fa / (fa - fb), int(s), {}, ElementCode(Values.size(), '?'), {} };
+        c.Position = Mesh.Points[a] + c.T * (Mesh.Points[b] - Mesh.Points[a]);
+        for (size_t k = 0; k < Values.size(); ++k)
+          c.EdgeCode[k] = SignOf(Values[k][a] + c.T * (Values[k][b] - Values[k][a]));
+        c.CodeAfter = c.EdgeCode;
+        c.EdgeCode[s] = '0';
+        c.CodeAfter[s] = SignOf(fb);
+        here.push_back(c);
+      }
+      std::sort(here.begin(), here.end(), [](const Crossing& x, const Crossing& y) { return x.T < y.T; });
+      // Crossings on one tet edge are seen in order along it; later ones inherit earlier signs.
+      for (size_t k = 1; k < here.size(); ++k)
+        for (size_t j = 0; j < k; ++j)
+        {
+          here[k].EdgeCode[here[j].Sheet] = here[j].CodeAfter[here[j].Sheet];
+          here[k].CodeAfter[here[j].Sheet] = here[j].CodeAfter[here[j].Sheet];
+        }
+      result.insert(result.end(), here.begin(), here.end());
+    }
+    return result;
+  }
+
+  std::vector<ArcPiece> Pieces(const std::vector<int>& arc, const std::vector<Crossing>& crossings, bool closed) const
+  {
+    auto middleVertex = [&](size_t firstVertex, size_t lastVertex, const Vec3& fallback) {
+      return firstVertex <= lastVertex ? Mesh.Points[arc[(firstVertex + lastVertex) / 2]] : fallback;
+    };
+    std::vector<ArcPiece> pieces;
+    if (crossings.empty())
+    {
+      pieces.push_back({ Dual.PointCodes[arc[0]], false, Mesh.Points[arc[arc.size() / 2]] });
+      return pieces;
+    }
+    if (!closed)
+      pieces.push_back({ Dual.PointCodes[arc[0]], false, middleVertex(0, crossings[0].Edge, crossings[0].Position) });
+    for (size_t k = 0; k + 1 < crossings.size(); ++k)
+      pieces.push_back({ crossings[k].CodeAfter, true,
+        middleVertex(crossings[k].Edge + 1, crossings[k + 1].Edge, 0.5 * (crossings[k].Position + crossings[k + 1].Position)) });
+    const Crossing& last = crossings.back();
+    pieces.push_back({ last.CodeAfter, closed && crossings.size() >= 2,
+      middleVertex(last.Edge + 1, arc.size() - 1, last.Position) });
+    return pieces;
+  }
+
+  void CheckFeatures()
+  {
+    const auto& arcs = Features.Arcs;
+    std::map<ElementCode, std::vector<int>> nodesOfFace;
+    for (size_t n = 0; n < Features.Nodes.size(); ++n)
+      nodesOfFace[Dual.PointCodes[Features.Nodes[n]]].push_back(int(n));
+
+    // D1
+    for (const auto& [code, nodes] : nodesOfFace)
+      if (nodes.size() > 1)
+        Add(DiagnosticType::D1, Mesh.Points[Features.Nodes[nodes[0]]], {}, {}, nodes,
+          "a boundary dual face (code " + code + ") encloses " + std::to_string(nodes.size()) + " feature nodes");
+
+    std::vector<std::vector<ArcPiece>> pieces(arcs.size());
+    std::map<ElementCode, std::map<int, Vec3>> arcsOfEdge;
+    for (size_t a = 0; a < arcs.size(); ++a)
+    {
+      const auto crossings = Crossings(arcs[a]);
+      for (const Crossing& c : crossings)
+        arcsOfEdge[c.EdgeCode].emplace(int(a), c.Position);
+      pieces[a] = Pieces(arcs[a], crossings, Features.IsClosedLoop(a));
+      // D4
+      if (crossings.empty())
+        Add(DiagnosticType::D4, pieces[a][0].Location, {}, { int(a) }, {},
+          "a feature arc is crossed by no sheet, so no layout edge can follow it");
+    }
+    // D2
+    for (const auto& [code, crossing] : arcsOfEdge)
+    {
+      if (crossing.size() < 2)
+        continue;
+      std::vector<int> arcIds;
+      for (const auto& kv : crossing)
+        arcIds.push_back(kv.first);
+      const int sheet = int(code.find('0'));
+      Add(DiagnosticType::D2, crossing.begin()->second, { sheet }, arcIds, {},
+        "a boundary dual edge (code " + code + ") is crossed by " + std::to_string(arcIds.size()) + " feature arcs");
+    }
+    // D3
+    std::map<ElementCode, std::set<int>> arcsOfFace;
+    for (size_t a = 0; a < arcs.size(); ++a)
+      for (const ArcPiece& p : pieces[a])
+        arcsOfFace[p.Code].insert(int(a));
+    for (size_t a = 0; a < arcs.size(); ++a)
+      for (const ArcPiece& p : pieces[a])
+      {
+        if (!p.Through)
+          continue;
+        std::vector<int> others;
+        for (int b : arcsOfFace[p.Code])
+          if (b != int(a))
+            others.push_back(b);
+        const auto nodes = nodesOfFace.count(p.Code) ? nodesOfFace.at(p.Code) : std::vector<int>{};
+        if (others.empty() && nodes.empty())
+          continue;
+        others.insert(others.begin(), int(a));
+        Add(DiagnosticType::D3, p.Location, {}, others, nodes,
+          "feature arc " + std::to_string(a) + " runs through a boundary dual face (code " + p.Code +
+            ") that also holds other feature arcs or nodes");
+      }
+  }
+};
+}
+
+std::vector<Diagnostic> CheckConfiguration(const TetMesh& mesh, const SheetValues& values,
+  const std::vector<int>& sheetIds, const DualStructure& dual, const FeatureGraph& features,
+  const ConfigurationThresholds& thresholds)
+{
+  if (sheetIds.size() != values.size())
+    throw InputError("CheckConfiguration: one sheet ID per sheet is needed");
+  return Checker(mesh, values, sheetIds, dual, features, thresholds).Run();
+}
+
+std::string Describe(const std::vector<Diagnostic>& diagnostics)
+{
+  std::string text;
+  for (const Diagnostic& d : diagnostics)
+    text += (text.empty() ? "" : "\n") + d.Message;
+  return text;
+}
+}

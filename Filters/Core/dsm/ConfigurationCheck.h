@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The required conditions on a sheet configuration: C1-C4 (paper section 4.1.1) and, with
+// sharp features, D1-D4 (section 4.1.2). Each violation is reported with its type, a 3D
+// location and the IDs of the sheets, feature arcs and nodes involved.
+#pragma once
+
+#include "dsm/FeatureGraph.h"
+#include "dsm/SheetFunctions.h"
+#include "dsm/TopologyExtraction.h"
+
+namespace dsm
+{
+enum class DiagnosticType
+{
+  C1, // two sheets intersect at an acute angle
+  C2, // four or more sheets intersect at almost the same location
+  C3, // a region bounded by sheets has no layout vertex
+  C4, // the same three sheets intersect more than once with no sheet between
+  D1, // a boundary dual face encloses more than one feature node
+  D2, // a boundary dual edge is crossed by more than one feature arc
+  D3, // an arc runs through a boundary dual face that holds other features
+  D4, // a feature arc is crossed by no sheet
+  SheetOutsideVolume // a sheet that does not cut the volume: no dual face at all
+};
+const char* ToString(DiagnosticType type);
+
+struct Diagnostic
+{
+  DiagnosticType Type;
+  Vec3 Location = Vec3::Zero();
+  std::vector<int> Sheets; // sheet IDs
+  std::vector<int> Arcs;   // feature arc IDs
+  std::vector<int> Nodes;  // feature node IDs
+  std::string Message;     // one line, with the type, the IDs and the location
+};
+
+struct ConfigurationThresholds
+{
+  double MinimumAngleDegrees = 20; // C1
+  double C2Distance = 0;           // <= 0: the mean tet edge length
+};
+
+// `features` may be empty (no D checks then). Sheet indices in the dual structure map to
+// `sheetIds`.
+std::vector<Diagnostic> CheckConfiguration(const TetMesh& mesh, const SheetValues& values,
+  const std::vector<int>& sheetIds, const DualStructure& dual, const FeatureGraph& features,
+  const ConfigurationThresholds& thresholds = {});
+
+std::string Describe(const std::vector<Diagnostic>& diagnostics);
+}

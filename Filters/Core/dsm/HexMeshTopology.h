@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Faces and edges of a hex mesh in VTK_HEXAHEDRON order, shared by the layout and the validator.
+#pragma once
+
+#include <array>
+#include <map>
+#include <vector>
+
+namespace dsm
+{
+// Quad faces of a VTK hexahedron, outward for a positively oriented hex.
+constexpr int HexFaces[6][4] = { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 }, { 3, 0, 4, 7 } };
+constexpr int HexEdges[12][2] = { { 0, 1 }, { 1, 2 }, { 2, 3 }, { 3, 0 }, { 4, 5 }, { 5, 6 }, { 6, 7 }, { 7, 4 }, { 0, 4 }, { 1, 5 }, { 2, 6 }, { 3, 7 } };
+
+using QuadKey = std::array<int, 4>; // sorted point IDs
+using EdgeKey = std::array<int, 2>; // sorted point IDs
+
+struct HexFaceUse
+{
+  int Hex;
+  int Face;
+};
+
+std::map<QuadKey, std::vector<HexFaceUse>> CollectHexFaces(const std::vector<std::array<int, 8>>& hexes);
+std::map<EdgeKey, int> CountHexEdges(const std::vector<std::array<int, 8>>& hexes);
+}

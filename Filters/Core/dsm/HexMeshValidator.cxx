@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "dsm/HexMeshValidator.h"
+
+#include "dsm/HexMeshTopology.h"
+#include "dsm/Tetrahedralize.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+namespace dsm
+{
+double HexScaledJacobian(const std::array<Vec3, 8>& p)
+{
+  // Corner k's three edges, ordered so that a positive hex gives a positive determinant.
+  static const int corner[8][4] = { { 0, 1, 3, 4 }, { 1, 2, 0, 5 }, { 2, 3, 1, 6 }, { 3, 0, 2, 7 },
+    { 4, 7, 5, 0 }, { 5, 4, 6, 1 }, { 6, 5, 7, 2 }, { 7, 6, 4, 3 } };
+  double result = std::numeric_limits<double>::max();
+  for (const auto& c : corner)
+  {
+    Vec3 a = p[c[1]] - p[c[0]], b = p[c[2]] - p[c[0]], d = p[c[3]] - p[c[0]];
+    if (a.norm() == 0 || b.norm() == 0 || d.norm() == 0)
+      return 0;
+    result = std::min(result, a.normalized().dot(b.normalized().cross(d.normalized())));
+  }
+  // Principal axes at the center.
+  Vec3 x = (p[1] - p[0]) + (p[2] - p[3]) + (p[5] - p[4]) + (p[6] - p[7]);
+  Vec3 y = (p[3] - p[0]) + (p[2] - p[1]) + (p[7] - p[4]) + (p[6] - p[5]);
+  Vec3 z = (p[4] - p[0]) + (p[5] - p[1]) + (p[6] - p[2]) + (p[7] - p[3]);
+  if (x.norm() == 0 || y.norm() == 0 || z.norm() == 0)
+    return 0;
+  result = std::min(result, x.normalized().dot(y.normalized().cross(z.normalized())));
+  return result;
+}
+
+int HexMeshReport::SingularInteriorEdges() const
+{
+  int n = 0;
+  for (const auto& [valence, count] : InteriorEdgeValences)
+    n += valence != 4 ? count : 0;
+  return n;
+}
+
+int HexMeshReport::SingularBoundaryEdges() const
+{
+  int n = 0;
+  for (const auto& [valence, count] : BoundaryEdgeValences)
+    n += valence != 2 ? count : 0;
+  return n;
+}
+
+std::string HexMeshReport::Describe() const
+{
+  std::ostringstream s;
+  s << (Valid() ? "VALID" : "INVALID") << " hex mesh: " << Cells << " hexes, " << Points << " points\n";
+  s << "  non-hex cells " << NonHexCells << ", duplicate points " << DuplicatePoints << ", unused points "
+    << UnusedPoints << ", degenerate cells " << DegenerateCells << "\n";
+  s << "  faces shared by >2 cells " << OverSharedFaces << ", misoriented shared faces " << MisorientedFaces
+    << ", boundary faces " << BoundaryFaces << ", non-manifold boundary edges " << NonManifoldBoundaryEdges << "\n";
+  s << "  scaled Jacobian min " << MinScaledJacobian << ", mean " << MeanScaledJacobian << ", 1st percentile "
+    << Percentile1ScaledJacobian << ", inverted " << InvertedCells << "\n";
+  s << "  interior edge valences:";
+  for (const auto& [v, c] : InteriorEdgeValences)
+    s << " " << v << ":" << c;
+  s << "  boundary edge valences:";
+  for (const auto& [v, c] : BoundaryEdgeValences)
+    s << " " << v << ":" << c;
+  if (BoundaryDistance >= 0)
+    s << "\n  boundary distance / diagonal " << BoundaryDistance;
+  return s.str();
+}
+
+HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes)
+{
+  HexMeshReport r;
+  r.Cells = int(hexes.size());
+  r.Points = int(points.size());
+  std::vector<char> used(points.size(), 0);
+  std::vector<double> quality;
+  quality.reserve(hexes.size());
+  for (const auto& hex : hexes)
+  {
+    std::array<Vec3, 8> corners;
+    std::set<int> distinct;
+    for (int k = 0; k < 8; ++k)
+    {
+      if (hex[k] < 0 || hex[k] >= r.Points)
+        throw InputError("hex point index " + std::to_string(hex[k]) + " out of range");
+      corners[k] = points[hex[k]];
+      used[hex[k]] = 1;
+      distinct.insert(hex[k]);
+    }
+    r.DegenerateCells += distinct.size() != 8 ? 1 : 0;
+    quality.push_back(HexScaledJacobian(corners));
+    r.InvertedCells += quality.back() <= 0 ? 1 : 0;
+  }
+  r.UnusedPoints = int(std::count(used.begin(), used.end(), 0));
+  if (!quality.empty())
+  {
+    r.MinScaledJacobian = *std::min_element(quality.begin(), quality.end());
+    r.MeanScaledJacobian = std::accumulate(quality.begin(), quality.end(), 0.0) / quality.size();
+    std::vector<double> sorted = quality;
+    const size_t k = std::min(sorted.size() - 1, sorted.size() / 100);
+    std::nth_element(sorted.begin(), sorted.begin() + k, sorted.end());
+    r.Percentile1ScaledJacobian = sorted[k];
+  }
+  // Duplicate points: equal positions up to a tolerance relative to the mesh size.
+  {
+    const double tolerance = 1e-10 * std::max(1e-300, BoundingBoxDiagonal(points));
+    std::vector<int> order(points.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return points[a][0] < points[b][0]; });
+    for (size_t i = 0; i < order.size(); ++i)
+      for (size_t j = i + 1; j < order.size() && points[order[j]][0] - points[order[i]][0] <= tolerance; ++j)
+        if ((points[order[i]] - points[order[j]]).norm() <= tolerance)
+        {
+          ++r.DuplicatePoints;
+          break;
+        }
+  }
+  std::map<EdgeKey, int> boundaryEdgeUse;
+  for (const auto& [key, uses] : CollectHexFaces(hexes))
+  {
+    if (uses.size() > 2)
+      ++r.OverSharedFaces;
+    else if (uses.size() == 2)
+    {
+      // Two positively oriented neighbours traverse the shared quad in opposite directions.
+      auto cyclic = [&](const HexFaceUse& u) {
+        std::array<int, 4> q;
+        for (int k = 0; k < 4; ++k)
+          q[k] = hexes[u.Hex][HexFaces[u.Face][k]];
+        return q;
+      };
+      const auto a = cyclic(uses[0]), b = cyclic(uses[1]);
+      const int start = int(std::find(b.begin(), b.end(), a[0]) - b.begin());
+      if (b[(start + 1) % 4] == a[1])
+        ++r.MisorientedFaces;
+    }
+    else
+    {
+      ++r.BoundaryFaces;
+      const auto& hex = hexes[uses[0].Hex];
+      const int* f = HexFaces[uses[0].Face];
+      for (int k = 0; k < 4; ++k)
+      {
+        const int a = hex[f[k]], b = hex[f[(k + 1) % 4]];
+        ++boundaryEdgeUse[{ std::min(a, b), std::max(a, b) }];
+      }
+    }
+  }
+  for (const auto& [edge, count] : boundaryEdgeUse)
+    r.NonManifoldBoundaryEdges += count != 2 ? 1 : 0;
+  for (const auto& [edge, valence] : CountHexEdges(hexes))
+    ++(boundaryEdgeUse.count(edge) ? r.BoundaryEdgeValences : r.InteriorEdgeValences)[valence];
+  return r;
+}
+}

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Validity of an all-hex mesh for a solver: conforming, closed 2-manifold boundary, no
+// duplicate points, positively oriented cells (scaled Jacobian as Verdict computes it).
+#pragma once
+
+#include "dsm/Types.h"
+
+#include <map>
+
+namespace dsm
+{
+struct HexMeshReport
+{
+  int Cells = 0;
+  int Points = 0;
+  int NonHexCells = 0;        // set by callers that start from mixed cells
+  int DuplicatePoints = 0;    // distinct point IDs at one position
+  int UnusedPoints = 0;
+  int DegenerateCells = 0;    // a point used twice by one cell
+  int OverSharedFaces = 0;    // quads shared by more than two cells
+  int MisorientedFaces = 0;   // interior quads used in the same direction by both cells
+  int BoundaryFaces = 0;
+  int NonManifoldBoundaryEdges = 0; // boundary edges not in exactly two boundary quads
+  int InvertedCells = 0;      // scaled Jacobian <= 0
+  double MinScaledJacobian = 0, MeanScaledJacobian = 0, Percentile1ScaledJacobian = 0;
+  std::map<int, int> InteriorEdgeValences; // valence -> count
+  std::map<int, int> BoundaryEdgeValences;
+  double BoundaryDistance = -1; // max distance of hex boundary points to a reference surface / diagonal; -1: not measured
+
+  bool Conforming() const
+  {
+    return NonHexCells == 0 && DuplicatePoints == 0 && DegenerateCells == 0 && OverSharedFaces == 0 &&
+      MisorientedFaces == 0 && NonManifoldBoundaryEdges == 0 && Cells > 0;
+  }
+  bool Valid() const { return Conforming() && InvertedCells == 0 && MinScaledJacobian > 0; }
+  int SingularInteriorEdges() const;
+  int SingularBoundaryEdges() const;
+  std::string Describe() const;
+};
+
+// Verdict's hex scaled Jacobian: the minimum over the 8 corners and the center of the
+// determinant of the normalized Jacobian.
+double HexScaledJacobian(const std::array<Vec3, 8>& corners);
+
+HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes);
+}

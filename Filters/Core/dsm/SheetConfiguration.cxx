@@ -1,0 +1,332 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "dsm/SheetConfiguration.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace dsm
+{
+namespace
+{
+using Json = nlohmann::json;
+
+// Reads values out of one JSON object, naming the object in every error.
+class Reader
+{
+public:
+  Reader(const Json& object, std::string where)
+    : Object(object)
+    , Where(std::move(where))
+  {
+    if (!object.is_object())
+      Fail("must be a JSON object");
+  }
+
+  [[noreturn]] void Fail(const std::string& what) const { throw InputError(Where + ": " + what); }
+
+  bool Has(const char* key) const { return Object.contains(key); }
+
+  const Json& Required(const char* key) const
+  {
+    if (!Object.contains(key))
+      Fail(std::string("missing key '") + key + "'");
+    return Object.at(key);
+  }
+
+  double Number(const char* key) const
+  {
+    const Json& v = Required(key);
+    if (!v.is_number())
+      Fail(std::string("key '") + key + "' must be a number");
+    return v.get<double>();
+  }
+
+  double Number(const char* key, double fallback) const { return Has(key) ? Number(key) : fallback; }
+
+  std::string String(const char* key) const
+  {
+    const Json& v = Required(key);
+    if (!v.is_string())
+      Fail(std::string("key '") + key + "' must be a string");
+    return v.get<std::string>();
+  }
+
+  template <int D>
+  Eigen::Matrix<double, D, 1> Vector(const Json& v, const std::string& key) const
+  {
+    if (!v.is_array() || v.size() != D)
+      Fail("key '" + key + "' must be an array of " + std::to_string(D) + " numbers");
+    Eigen::Matrix<double, D, 1> out;
+    for (int k = 0; k < D; ++k)
+    {
+      if (!v[k].is_number())
+        Fail("key '" + key + "' must be an array of " + std::to_string(D) + " numbers");
+      out[k] = v[k].get<double>();
+    }
+    return out;
+  }
+
+  template <int D>
+  Eigen::Matrix<double, D, 1> Vector(const char* key) const
+  {
+    return Vector<D>(Required(key), key);
+  }
+
+  std::vector<int> Integers(const Json& v, const std::string& key) const
+  {
+    if (!v.is_array())
+      Fail("key '" + key + "' must be an array of integers");
+    std::vector<int> out;
+    for (const Json& x : v)
+    {
+      if (!x.is_number_integer())
+        Fail("key '" + key + "' must be an array of integers");
+      out.push_back(x.get<int>());
+    }
+    return out;
+  }
+
+  template <int D>
+  std::vector<typename HermiteRBF<D>::Constraint> Constraints() const
+  {
+    const Json& list = Required("constraints");
+    if (!list.is_array() || list.empty())
+      Fail("key 'constraints' must be a non-empty array");
+    std::vector<typename HermiteRBF<D>::Constraint> out;
+    for (size_t i = 0; i < list.size(); ++i)
+    {
+      const Reader c(list[i], Where + ", constraint " + std::to_string(i));
+      out.push_back({ c.Vector<D>("position"), c.Vector<D>("gradient") });
+    }
+    return out;
+  }
+
+  const Json& Object;
+  std::string Where;
+};
+
+SheetSpec ReadSheet(const Json& json, size_t index)
+{
+  Reader r(json, "sheet " + std::to_string(index));
+  SheetSpec s;
+  if (r.Has("id") && !json.at("id").is_number_integer())
+    r.Fail("key 'id' must be an integer");
+  s.Id = r.Has("id") ? json.at("id").get<int>() : int(index);
+  if (r.Has("name"))
+    s.Name = r.String("name");
+  r.Where = "sheet " + std::to_string(index) + " (id " + std::to_string(s.Id) + (s.Name.empty() ? "" : ", '" + s.Name + "'") + ")";
+  s.Type = r.String("type");
+  if (r.Has("subdivisions"))
+  {
+    const Json& sub = r.Object.at("subdivisions");
+    if (sub.is_number_integer())
+      s.FrontSubdivisions = s.BackSubdivisions = sub.get<int>();
+    else
+    {
+      const auto v = r.Integers(sub, "subdivisions");
+      if (v.size() != 2)
+        r.Fail("key 'subdivisions' must be an integer or [front, back]");
+      s.FrontSubdivisions = v[0];
+      s.BackSubdivisions = v[1];
+    }
+    if (s.FrontSubdivisions < 1 || s.BackSubdivisions < 1)
+      r.Fail("key 'subdivisions' must be at least 1");
+  }
+  if (s.Type == "plane")
+  {
+    s.Origin = r.Vector<3>("origin");
+    s.Normal = r.Vector<3>("normal");
+  }
+  else if (s.Type == "sphere")
+  {
+    s.Origin = r.Vector<3>("center");
+    s.Radius = r.Number("radius");
+  }
+  else if (s.Type == "cylinder")
+  {
+    s.Origin = r.Vector<3>("center");
+    s.Axis = r.Vector<3>("axis");
+    s.Radius = r.Number("radius");
+  }
+  else if (s.Type == "hrbf")
+    s.Constraints3 = r.Constraints<3>();
+  else if (s.Type == "sketch")
+  {
+    s.Origin = r.Vector<3>("origin");
+    s.Normal = r.Vector<3>("normal");
+    s.Up = r.Vector<3>("up");
+    s.Constraints2 = r.Constraints<2>();
+  }
+  else if (s.Type == "offset")
+    s.Distance = r.Number("distance");
+  else
+    r.Fail("unknown type '" + s.Type + "' (expected plane, sphere, cylinder, hrbf, sketch or offset)");
+  // Build it once so that a bad parameter is reported here, with the sheet's name.
+  if (s.Type != "offset")
+  {
+    try
+    {
+      MakeDualSheet(s, {});
+    }
+    catch (const InputError& e)
+    {
+      r.Fail(e.what());
+    }
+  }
+  else if (!(s.Distance > 0))
+    r.Fail("key 'distance' must be positive");
+  return s;
+}
+}
+
+SheetConfiguration ParseSheetConfiguration(const std::string& text, const std::string& baseDirectory,
+  const std::string& name)
+{
+  Json json;
+  try
+  {
+    json = Json::parse(text);
+  }
+  catch (const Json::parse_error& e)
+  {
+    throw InputError(name + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+  Reader r(json, name);
+  if (r.String("format") != "dual-sheets")
+    r.Fail("key 'format' must be \"dual-sheets\"");
+  const double version = r.Number("version");
+  if (version != SheetConfiguration::Version)
+    r.Fail("version " + std::to_string(int(version)) + " is not supported (this build reads version " +
+      std::to_string(SheetConfiguration::Version) + ")");
+  SheetConfiguration c;
+  const std::filesystem::path surface = r.String("surface");
+  c.SurfacePath = surface.is_absolute() ? surface.string() : (std::filesystem::path(baseDirectory) / surface).string();
+  c.FeatureAngle = r.Number("feature_angle", c.FeatureAngle);
+  c.TargetEdgeLength = r.Number("target_edge_length", c.TargetEdgeLength);
+  if (!(c.FeatureAngle >= 0 && c.FeatureAngle <= 180))
+    r.Fail("key 'feature_angle' must be in [0, 180] degrees");
+  if (r.Has("feature_edits"))
+  {
+    const Reader e(json.at("feature_edits"), name + ", feature_edits");
+    if (e.Has("arc_edges"))
+    {
+      const Json& edges = json.at("feature_edits").at("arc_edges");
+      if (!edges.is_array())
+        e.Fail("key 'arc_edges' must be an array of [u, v] pairs");
+      for (const Json& pair : edges)
+      {
+        const auto v = e.Integers(pair, "arc_edges");
+        if (v.size() != 2)
+          e.Fail("key 'arc_edges' must be an array of [u, v] pairs");
+        c.FeatureEdits.AddedArcEdges.push_back({ v[0], v[1] });
+      }
+    }
+    if (e.Has("nodes")) c.FeatureEdits.AddedNodes = e.Integers(e.Required("nodes"), "nodes");
+    if (e.Has("removed_nodes")) c.FeatureEdits.RemovedNodes = e.Integers(e.Required("removed_nodes"), "removed_nodes");
+    if (e.Has("isolated_nodes")) c.FeatureEdits.IsolatedNodes = e.Integers(e.Required("isolated_nodes"), "isolated_nodes");
+  }
+  if (r.Has("thresholds"))
+  {
+    const Reader t(json.at("thresholds"), name + ", thresholds");
+    c.Thresholds.MinimumAngleDegrees = t.Number("min_angle", c.Thresholds.MinimumAngleDegrees);
+    c.Thresholds.C2Distance = t.Number("c2_distance", c.Thresholds.C2Distance);
+  }
+  const Json& sheets = r.Required("sheets");
+  if (!sheets.is_array())
+    r.Fail("key 'sheets' must be an array");
+  std::set<int> ids;
+  for (size_t i = 0; i < sheets.size(); ++i)
+  {
+    c.Sheets.push_back(ReadSheet(sheets[i], i));
+    if (!ids.insert(c.Sheets.back().Id).second)
+      r.Fail("sheet " + std::to_string(i) + ": id " + std::to_string(c.Sheets.back().Id) + " is used twice");
+  }
+  return c;
+}
+
+SheetConfiguration ReadSheetConfiguration(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+    throw InputError(path + ": cannot open the sheet configuration");
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseSheetConfiguration(text.str(), std::filesystem::path(path).parent_path().string(), path);
+}
+
+std::string WriteSheetConfiguration(const SheetConfiguration& c, const std::string& baseDirectory)
+{
+  auto vec = [](const auto& v) {
+    Json a = Json::array();
+    for (int k = 0; k < v.size(); ++k)
+      a.push_back(v[k]);
+    return a;
+  };
+  Json json;
+  json["format"] = "dual-sheets";
+  json["version"] = SheetConfiguration::Version;
+  json["surface"] = baseDirectory.empty() ? c.SurfacePath
+                                          : std::filesystem::relative(c.SurfacePath, baseDirectory).string();
+  json["feature_angle"] = c.FeatureAngle;
+  if (c.TargetEdgeLength > 0)
+    json["target_edge_length"] = c.TargetEdgeLength;
+  const auto& e = c.FeatureEdits;
+  if (!e.AddedArcEdges.empty() || !e.AddedNodes.empty() || !e.RemovedNodes.empty() || !e.IsolatedNodes.empty())
+  {
+    Json edits;
+    edits["arc_edges"] = Json::array();
+    for (const auto& edge : e.AddedArcEdges)
+      edits["arc_edges"].push_back({ edge[0], edge[1] });
+    edits["nodes"] = e.AddedNodes;
+    edits["removed_nodes"] = e.RemovedNodes;
+    edits["isolated_nodes"] = e.IsolatedNodes;
+    json["feature_edits"] = edits;
+  }
+  json["thresholds"] = { { "min_angle", c.Thresholds.MinimumAngleDegrees }, { "c2_distance", c.Thresholds.C2Distance } };
+  json["sheets"] = Json::array();
+  for (const SheetSpec& s : c.Sheets)
+  {
+    Json j;
+    j["type"] = s.Type;
+    j["id"] = s.Id;
+    if (!s.Name.empty())
+      j["name"] = s.Name;
+    j["subdivisions"] = { s.FrontSubdivisions, s.BackSubdivisions };
+    if (s.Type == "plane") { j["origin"] = vec(s.Origin); j["normal"] = vec(s.Normal); }
+    if (s.Type == "sphere") { j["center"] = vec(s.Origin); j["radius"] = s.Radius; }
+    if (s.Type == "cylinder") { j["center"] = vec(s.Origin); j["axis"] = vec(s.Axis); j["radius"] = s.Radius; }
+    if (s.Type == "offset") j["distance"] = s.Distance;
+    if (s.Type == "sketch") { j["origin"] = vec(s.Origin); j["normal"] = vec(s.Normal); j["up"] = vec(s.Up); }
+    for (const auto& k : s.Constraints3)
+      j["constraints"].push_back({ { "position", vec(k.Position) }, { "gradient", vec(k.Gradient) } });
+    for (const auto& k : s.Constraints2)
+      j["constraints"].push_back({ { "position", vec(k.Position) }, { "gradient", vec(k.Gradient) } });
+    json["sheets"].push_back(j);
+  }
+  return json.dump(2);
+}
+
+DualSheet MakeDualSheet(const SheetSpec& s, const SurfaceMesh& boundary)
+{
+  DualSheet sheet{ s.Id, s.Name, s.FrontSubdivisions, s.BackSubdivisions, nullptr };
+  if (s.Type == "plane")
+    sheet.Function = std::make_shared<PlaneSheet>(s.Origin, s.Normal);
+  else if (s.Type == "sphere")
+    sheet.Function = std::make_shared<SphereSheet>(s.Origin, s.Radius);
+  else if (s.Type == "cylinder")
+    sheet.Function = std::make_shared<CylinderSheet>(s.Origin, s.Axis, s.Radius);
+  else if (s.Type == "hrbf")
+    sheet.Function = std::make_shared<HermiteRBFSheet>(s.Constraints3);
+  else if (s.Type == "sketch")
+    sheet.Function = std::make_shared<SketchSheet>(s.Origin, s.Normal, s.Up, s.Constraints2);
+  else if (s.Type == "offset")
+    sheet.Function = std::make_shared<BoundaryOffsetSheet>(boundary, s.Distance);
+  else
+    throw InputError("unknown sheet type '" + s.Type + "'");
+  return sheet;
+}
+}

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The sheet-configuration file: a versioned JSON description of a surface, its domain
+// parameters, feature-graph edits, diagnostic thresholds and dual sheets. Documented in
+// Data/README.md.
+#pragma once
+
+#include "dsm/ConfigurationCheck.h"
+#include "dsm/FeatureGraph.h"
+#include "dsm/SheetFunctions.h"
+
+#include <optional>
+
+namespace dsm
+{
+struct SheetSpec
+{
+  std::string Type; // plane | sphere | cylinder | hrbf | sketch | offset
+  int Id = 0;
+  std::string Name;
+  int FrontSubdivisions = 1;
+  int BackSubdivisions = 1;
+  Vec3 Origin = Vec3::Zero(), Normal = Vec3::UnitX(), Up = Vec3::UnitY(), Axis = Vec3::UnitZ();
+  double Radius = 0, Distance = 0;
+  std::vector<HermiteRBF<3>::Constraint> Constraints3;
+  std::vector<HermiteRBF<2>::Constraint> Constraints2;
+};
+
+struct SheetConfiguration
+{
+  static constexpr int Version = 1;
+  std::string SurfacePath; // absolute, or relative to the working directory
+  double FeatureAngle = 30;
+  double TargetEdgeLength = 0; // <= 0: automatic
+  FeatureGraphEdits FeatureEdits;
+  ConfigurationThresholds Thresholds;
+  std::vector<SheetSpec> Sheets;
+};
+
+// Throws InputError naming the key and the sheet (index, ID and name) at fault. The surface
+// path is resolved relative to the file.
+SheetConfiguration ReadSheetConfiguration(const std::string& path);
+SheetConfiguration ParseSheetConfiguration(const std::string& json, const std::string& baseDirectory,
+  const std::string& name);
+std::string WriteSheetConfiguration(const SheetConfiguration& configuration, const std::string& baseDirectory);
+
+// The offset sheet needs the boundary; the others do not use it.
+DualSheet MakeDualSheet(const SheetSpec& spec, const SurfaceMesh& boundary);
+}

@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "dsm/SurfaceIO.h"
+
+#include <fstream>
+#include <sstream>
+
+namespace dsm
+{
+namespace
+{
+// Next line that holds data (OFF allows '#' comments and blank lines).
+bool NextDataLine(std::istream& in, std::string& line, int& lineNumber)
+{
+  while (std::getline(in, line))
+  {
+    ++lineNumber;
+    const auto hash = line.find('#');
+    if (hash != std::string::npos)
+    {
+      line.erase(hash);
+    }
+    if (line.find_first_not_of(" \t\r") != std::string::npos)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+}
+
+SurfaceMesh ReadOFF(std::istream& in, const std::string& name)
+{
+  std::string line;
+  int lineNumber = 0;
+  auto fail = [&](const std::string& what) {
+    throw InputError(name + ":" + std::to_string(lineNumber) + ": " + what);
+  };
+  if (!NextDataLine(in, line, lineNumber))
+  {
+    fail("empty file, not an OFF mesh");
+  }
+  std::istringstream header(line);
+  std::string magic;
+  header >> magic;
+  if (magic != "OFF")
+  {
+    fail("not an OFF mesh (the first word is '" + magic.substr(0, 20) + "', expected 'OFF')");
+  }
+  long long nv = -1, nf = -1;
+  if (!(header >> nv))
+  {
+    if (!NextDataLine(in, line, lineNumber))
+    {
+      fail("missing the vertex and face counts");
+    }
+    header = std::istringstream(line);
+    header >> nv;
+  }
+  if (!(header >> nf) || nv < 0 || nf < 0)
+  {
+    fail("malformed vertex and face counts");
+  }
+  SurfaceMesh mesh;
+  mesh.Points.reserve(static_cast<size_t>(nv));
+  for (long long i = 0; i < nv; ++i)
+  {
+    if (!NextDataLine(in, line, lineNumber))
+    {
+      fail("file ends after " + std::to_string(i) + " of " + std::to_string(nv) + " vertices");
+    }
+    std::istringstream row(line);
+    Vec3 p;
+    if (!(row >> p[0] >> p[1] >> p[2]) || !p.allFinite())
+    {
+      fail("vertex " + std::to_string(i) + " is not three finite numbers");
+    }
+    mesh.Points.push_back(p);
+  }
+  for (long long f = 0; f < nf; ++f)
+  {
+    if (!NextDataLine(in, line, lineNumber))
+    {
+      fail("file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
+    }
+    std::istringstream row(line);
+    int n = 0;
+    if (!(row >> n) || n < 3)
+    {
+      fail("face " + std::to_string(f) + " does not start with a corner count of 3 or more");
+    }
+    std::vector<int> corners(static_cast<size_t>(n));
+    for (int& c : corners)
+    {
+      if (!(row >> c) || c < 0 || c >= nv)
+      {
+        fail("face " + std::to_string(f) + " has a vertex index that is missing or out of range");
+      }
+    }
+    for (int k = 1; k + 1 < n; ++k)
+    {
+      mesh.Triangles.push_back({ corners[0], corners[k], corners[k + 1] });
+    }
+  }
+  return mesh;
+}
+
+SurfaceMesh ReadOFF(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    throw InputError(path + ": cannot open the file");
+  }
+  return ReadOFF(in, path);
+}
+
+void WriteOFF(const SurfaceMesh& mesh, const std::string& path)
+{
+  std::ofstream out(path);
+  if (!out)
+  {
+    throw InputError(path + ": cannot write the file");
+  }
+  out.precision(17);
+  out << "OFF\n" << mesh.Points.size() << ' ' << mesh.Triangles.size() << " 0\n";
+  for (const Vec3& p : mesh.Points)
+  {
+    out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+  }
+  for (const auto& t : mesh.Triangles)
+  {
+    out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+  }
+}
+}

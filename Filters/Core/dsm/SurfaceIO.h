@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// OFF reading and writing. STL, OBJ, PLY and VTP are read by VTK's readers in the VTK layer.
+#pragma once
+
+#include "dsm/Types.h"
+
+#include <iosfwd>
+
+namespace dsm
+{
+// Polygons with more than three corners are fan-triangulated. Throws InputError naming the
+// line that is malformed.
+SurfaceMesh ReadOFF(const std::string& path);
+SurfaceMesh ReadOFF(std::istream& in, const std::string& name);
+void WriteOFF(const SurfaceMesh& mesh, const std::string& path);
+}

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Plain types shared by the dual-sheet-meshing algorithms (no VTK).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace dsm
+{
+using Vec3 = Eigen::Vector3d;
+using Vec2 = Eigen::Vector2d;
+
+// Reported for bad input (files, surfaces, configurations): the message names the defect and
+// where it is, so that a caller can show it as it is.
+class InputError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+// Called with a fraction in [0, 1]; may be empty.
+using ProgressCallback = std::function<void(double)>;
+
+// A closed triangle surface: the input boundary of the volume.
+struct SurfaceMesh
+{
+  std::vector<Vec3> Points;
+  std::vector<std::array<int, 3>> Triangles;
+};
+
+// A tetrahedral mesh of the volume. Points [0, NumberOfSurfacePoints) are the input surface's
+// vertices in their input order, so feature-graph vertex IDs index the tet mesh directly.
+struct TetMesh
+{
+  std::vector<Vec3> Points;
+  std::vector<std::array<int, 4>> Tets;
+  std::vector<std::array<int, 3>> BoundaryTriangles; // outward oriented
+  int NumberOfSurfacePoints = 0;
+};
+
+// Parallel loop over [begin, end). The VTK layer installs vtkSMPTools here so that the
+// algorithms follow ParaView's SMP backend; the default runs serially.
+using ParallelForFunction =
+  std::function<void(long long begin, long long end, const std::function<void(long long, long long)>&)>;
+void SetParallelFor(ParallelForFunction function);
+void ParallelFor(long long begin, long long end, const std::function<void(long long, long long)>& body);
+}

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Layout counts of the foundation issue's acceptance list (paper sections 3 and 5).
+#include "TestSupport.h"
+
+using namespace dsmtest;
+
+namespace
+{
+const std::string Plane(double x, double y, double z, double nx, double ny, double nz)
+{
+  return "{\"type\": \"plane\", \"origin\": [" + std::to_string(x) + "," + std::to_string(y) + "," +
+    std::to_string(z) + "], \"normal\": [" + std::to_string(nx) + "," + std::to_string(ny) + "," +
+    std::to_string(nz) + "]}";
+}
+
+void ExpectValidLayout(const ChainRun& r, size_t hexes, size_t vertices)
+{
+  EXPECT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  EXPECT_EQ(r.Layout.Hexes.size(), hexes);
+  EXPECT_EQ(r.Layout.Points.size(), vertices);
+  EXPECT_TRUE(r.Report.Valid()) << r.Report.Describe();
+}
+}
+
+TEST(HexLayout, CubeThreePlanesIsOneHex)
+{
+  const ChainRun r = RunConfiguration(Configuration("cube.off",
+    Plane(0, 0, 0, 1, 0, 0) + "," + Plane(0, 0, 0, 0, 1, 0) + "," + Plane(0, 0, 0, 0, 0, 1)));
+  ExpectValidLayout(r, 1, 8);
+}
+
+TEST(HexLayout, CubeTwoPlanesPerAxisIsEightHexes)
+{
+  std::string sheets;
+  for (int axis = 0; axis < 3; ++axis)
+    for (double at : { -0.2, 0.2 })
+    {
+      double o[3] = { 0, 0, 0 }, n[3] = { 0, 0, 0 };
+      o[axis] = at;
+      n[axis] = 1;
+      sheets += (sheets.empty() ? "" : ",") + Plane(o[0], o[1], o[2], n[0], n[1], n[2]);
+    }
+  const ChainRun r = RunConfiguration(Configuration("cube.off", sheets));
+  ExpectValidLayout(r, 8, 27);
+  EXPECT_EQ(r.Report.SingularInteriorEdges(), 0);
+}
+
+TEST(HexLayout, CylinderOGridIsTenHexes)
+{
+  const ChainRun r = RunConfiguration(Configuration("cylinder.off",
+    R"({"type": "cylinder", "center": [0,0,0], "axis": [0,0,1], "radius": 0.25},)" + Plane(0, 0, 0, 1, 0, 0) + "," +
+      Plane(0, 0, 0, 0, 1, 0) + "," + Plane(0, 0, -0.2, 0, 0, 1) + "," + Plane(0, 0, 0.2, 0, 0, 1)));
+  ExpectValidLayout(r, 10, 24);
+  int valence3 = 0, valence5 = 0;
+  for (const auto& e : dsm::ComputeLayoutEdges(r.Layout))
+  {
+    if (!e.OnBoundary)
+    {
+      valence3 += e.Valence == 3 ? 1 : 0;
+      valence5 += e.Valence == 5 ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(valence3, 8);
+  EXPECT_EQ(valence5, 0);
+}
+
+TEST(HexLayout, SphereWithOffsetSheetIsSevenHexes)
+{
+  const ChainRun r = RunConfiguration(Configuration("sphere.off",
+    R"({"type": "offset", "distance": 0.15},)" + Plane(0, 0, 0, 1, 0, 0) + "," + Plane(0, 0, 0, 0, 1, 0) + "," +
+      Plane(0, 0, 0, 0, 0, 1), R"("target_edge_length": 0.05,)"));
+  EXPECT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  EXPECT_EQ(r.Layout.Hexes.size(), 7u);
+  EXPECT_TRUE(r.Report.Conforming()) << r.Report.Describe();
+}
