@@ -81,6 +81,12 @@ Vec2 SketchSheet::ToCanvas(const Vec3& x) const
   return { U_.dot(d), V_.dot(d) };
 }
 
+Vec3 SketchSheet::Gradient(const Vec3& x) const
+{
+  const Vec2 g = Rbf_.Gradient(ToCanvas(x));
+  return g[0] * U_ + g[1] * V_;
+}
+
 Vec3 SketchSheet::FromCanvas(const Vec2& uv) const
 {
   return Origin_ + uv[0] * U_ + uv[1] * V_;

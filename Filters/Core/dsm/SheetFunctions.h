@@ -58,7 +58,7 @@ class HermiteRBFSheet : public SheetFunction
 public:
   explicit HermiteRBFSheet(std::vector<HermiteRBF<3>::Constraint> constraints);
   double Value(const Vec3& x) const override { return Rbf_.Value(x); }
-  const HermiteRBF<3>& Rbf() const { return Rbf_; }
+  Vec3 Gradient(const Vec3& x) const { return Rbf_.Gradient(x); }
 
 private:
   HermiteRBF<3> Rbf_;
@@ -72,6 +72,7 @@ public:
   SketchSheet(const Vec3& origin, const Vec3& normal, const Vec3& up,
     std::vector<HermiteRBF<2>::Constraint> constraints);
   double Value(const Vec3& x) const override { return Rbf_.Value(ToCanvas(x)); }
+  Vec3 Gradient(const Vec3& x) const;
   Vec2 ToCanvas(const Vec3& x) const;
   Vec3 FromCanvas(const Vec2& uv) const;
 

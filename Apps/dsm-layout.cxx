@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// dsm-layout: sheet configuration -> validated hex layout, the same filter chain the ParaView
+// plugin runs. Exit codes: 0 valid layout written, 1 bad input, 2 invalid sheet configuration.
+#include "vtkDualSheetConfigurationReader.h"
+#include "vtkDualSheetIntersect.h"
+#include "vtkHexLayoutExtract.h"
+#include "vtkHexMeshValidator.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkExecutive.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkOutputWindow.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+namespace
+{
+void Usage()
+{
+  std::cerr << "usage: dsm-layout CONFIG.json -o LAYOUT.vtu [--edge-length H] [--diagnostics DIAG.vtp]\n"
+               "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D4) and writes its hex layout.\n";
+}
+
+// Progress lines for long stages: "  reading 40%".
+void OnProgress(vtkObject* caller, unsigned long, void* clientData, void* callData)
+{
+  const double p = *static_cast<double*>(callData);
+  int& last = *static_cast<int*>(clientData);
+  const int percent = static_cast<int>(p * 100);
+  if (percent >= last + 20 || (percent == 100 && last < 100))
+  {
+    std::printf("  %s %d%%\n", caller->GetClassName(), percent);
+    last = percent;
+  }
+}
+
+// Runs one stage; false if it failed (its error has been printed).
+template <class Algorithm>
+bool Stage(const char* name, Algorithm* algorithm)
+{
+  int last = -100;
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetCallback(OnProgress);
+  progress->SetClientData(&last);
+  algorithm->AddObserver(vtkCommand::ProgressEvent, progress);
+  const auto start = std::chrono::steady_clock::now();
+  std::printf("%s...\n", name);
+  const bool ok = algorithm->GetExecutive()->Update() != 0;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%s: %.3f s%s\n", name, seconds, ok ? "" : " (failed)");
+  return ok;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  std::string config, output, diagnosticsFile;
+  double edgeLength = 0;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if ((a == "-o" || a == "--output") && i + 1 < argc)
+      output = argv[++i];
+    else if (a == "--edge-length" && i + 1 < argc)
+      edgeLength = std::stod(argv[++i]);
+    else if (a == "--diagnostics" && i + 1 < argc)
+      diagnosticsFile = argv[++i];
+    else if (a == "-h" || a == "--help")
+    {
+      Usage();
+      return 0;
+    }
+    else if (config.empty() && a[0] != '-')
+      config = a;
+    else
+    {
+      Usage();
+      return 1;
+    }
+  }
+  if (config.empty() || output.empty())
+  {
+    Usage();
+    return 1;
+  }
+  vtkOutputWindow::GetInstance()->PromptUserOff();
+
+  vtkNew<vtkDualSheetConfigurationReader> reader;
+  reader->SetFileName(config.c_str());
+  reader->SetTargetEdgeLength(edgeLength);
+  if (!Stage("domain and sheets", reader.Get()))
+    return 1;
+  auto domain = vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0));
+  std::printf("  %lld points, %lld tets\n", static_cast<long long>(domain->GetNumberOfPoints()),
+    static_cast<long long>(domain->GetNumberOfCells()));
+
+  vtkNew<vtkDualSheetIntersect> intersect;
+  intersect->SetInputConnection(0, reader->GetOutputPort(0));
+  intersect->SetInputConnection(1, reader->GetOutputPort(1));
+  const bool intersected = Stage("topology extraction", intersect.Get());
+  if (!diagnosticsFile.empty() && intersected)
+  {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetInputConnection(intersect->GetOutputPort(1));
+    writer->SetFileName(diagnosticsFile.c_str());
+    writer->SetDataModeToBinary();
+    writer->Write();
+  }
+  if (!intersected)
+    return 1;
+  if (intersect->GetNumberOfDiagnostics() > 0)
+  {
+    std::printf("INVALID sheet configuration: %d violation(s); see the messages above.\n",
+      intersect->GetNumberOfDiagnostics());
+    return 2;
+  }
+
+  vtkNew<vtkHexLayoutExtract> layout;
+  layout->SetInputConnection(intersect->GetOutputPort(0));
+  vtkNew<vtkHexMeshValidator> validator;
+  validator->SetInputConnection(layout->GetOutputPort(0));
+  if (!Stage("hex layout", layout.Get()) || !Stage("validation", validator.Get()))
+    return 1;
+  auto grid = vtkUnstructuredGrid::SafeDownCast(layout->GetOutputDataObject(0));
+  auto edges = vtkPolyData::SafeDownCast(layout->GetOutputDataObject(1));
+  std::printf("layout: %lld hexes, %lld vertices, %lld edges\n", static_cast<long long>(grid->GetNumberOfCells()),
+    static_cast<long long>(grid->GetNumberOfPoints()), static_cast<long long>(edges->GetNumberOfCells()));
+  std::printf("%s\n", validator->GetReport());
+
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writer->SetInputConnection(validator->GetOutputPort());
+  writer->SetFileName(output.c_str());
+  // Appended (zlib) mode cannot be read back by this ParaView for larger grids.
+  writer->SetDataModeToBinary();
+  if (!writer->Write())
+  {
+    std::fprintf(stderr, "cannot write %s\n", output.c_str());
+    return 1;
+  }
+  std::printf("wrote %s\n", output.c_str());
+  return 0;
+}

@@ -1,0 +1,18 @@
+set(classes
+  vtkBoundaryOffsetSheet
+  vtkDualSheet
+  vtkDualSheetConfigurationReader
+  vtkDualSheetDomain
+  vtkDualSheetIntersect
+  vtkHermiteRBFFunction
+  vtkHexLayoutExtract
+  vtkHexMeshValidator
+  vtkOFFReader
+  vtkSketchRBFFunction)
+
+vtk_module_add_module(DualSheet::Filters
+  FORCE_STATIC
+  CLASSES ${classes}
+  SOURCES DualSheetConversion.cxx
+  PRIVATE_HEADERS DualSheetConversion.h LazySheet.h)
+vtk_module_link(DualSheet::Filters PRIVATE DualSheet::Core)

@@ -1,0 +1,711 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "DualSheetConversion.h"
+
+#include "dsm/SurfaceIO.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCharArray.h>
+#include <vtkDataSetSurfaceFilter.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkOBJReader.h>
+#include <vtkPLYReader.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+#include <vtkSTLReader.h>
+#include <vtkStringArray.h>
+#include <vtkTriangleFilter.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <set>
+
+namespace dsm
+{
+namespace vtk
+{
+namespace
+{
+constexpr const char* SheetArrayPrefix = "DualSheet ";
+
+template <class ArrayT>
+vtkSmartPointer<ArrayT> NamedArray(const char* name, int components = 1)
+{
+  auto a = vtkSmartPointer<ArrayT>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  return a;
+}
+
+vtkSmartPointer<vtkPoints> ToPoints(const std::vector<Vec3>& points)
+{
+  auto p = vtkSmartPointer<vtkPoints>::New();
+  p->SetDataTypeToDouble();
+  p->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
+  for (size_t i = 0; i < points.size(); ++i)
+    p->SetPoint(static_cast<vtkIdType>(i), points[i].data());
+  return p;
+}
+
+std::vector<Vec3> FromPoints(vtkPoints* points)
+{
+  std::vector<Vec3> out(points ? points->GetNumberOfPoints() : 0);
+  for (size_t i = 0; i < out.size(); ++i)
+    points->GetPoint(static_cast<vtkIdType>(i), out[i].data());
+  return out;
+}
+
+Vec3 Point(vtkPoints* points, vtkIdType i)
+{
+  Vec3 p;
+  points->GetPoint(i, p.data());
+  return p;
+}
+
+vtkPolyData* Block(vtkMultiBlockDataSet* blocks, const char* name)
+{
+  for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
+  {
+    if (blocks->HasMetaData(b) && std::string(blocks->GetMetaData(b)->Get(vtkMultiBlockDataSet::NAME())) == name)
+      return vtkPolyData::SafeDownCast(blocks->GetBlock(b));
+  }
+  throw InputError(std::string("the dual structure has no block '") + name +
+    "' (connect the output of Dual Sheet Intersect)");
+}
+
+void AddBlock(vtkMultiBlockDataSet* blocks, const char* name, vtkDataObject* data)
+{
+  const unsigned int b = blocks->GetNumberOfBlocks();
+  blocks->SetBlock(b, data);
+  blocks->GetMetaData(b)->Set(vtkMultiBlockDataSet::NAME(), name);
+}
+
+vtkSmartPointer<vtkStringArray> CodeArray(const char* name, const std::vector<ElementCode>& codes)
+{
+  auto a = NamedArray<vtkStringArray>(name);
+  a->SetNumberOfValues(static_cast<vtkIdType>(codes.size()));
+  for (size_t i = 0; i < codes.size(); ++i)
+    a->SetValue(static_cast<vtkIdType>(i), codes[i]);
+  return a;
+}
+
+std::string JoinIds(const std::vector<int>& ids)
+{
+  std::string s;
+  for (int i : ids)
+    s += (s.empty() ? "" : " ") + std::to_string(i);
+  return s;
+}
+}
+
+void UseSMPTools()
+{
+  static const bool installed = [] {
+    SetParallelFor([](long long begin, long long end, const std::function<void(long long, long long)>& body) {
+      vtkSMPTools::For(begin, end, [&](long long b, long long e) { body(b, e); });
+    });
+    return true;
+  }();
+  (void)installed;
+}
+
+SurfaceMesh ReadSurfaceFile(const std::string& path)
+{
+  if (!std::filesystem::is_regular_file(path))
+    throw InputError(path + ": no such file");
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+  if (extension == ".off")
+    return ReadOFF(path);
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (extension == ".stl")
+  {
+    auto r = vtkSmartPointer<vtkSTLReader>::New();
+    r->SetFileName(path.c_str());
+    r->MergingOn();
+    reader = r;
+  }
+  else if (extension == ".obj")
+  {
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (extension == ".ply")
+  {
+    auto r = vtkSmartPointer<vtkPLYReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (extension == ".vtp")
+  {
+    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else
+    throw InputError(path + ": unsupported surface format '" + extension + "' (use OFF, STL, OBJ, PLY or VTP)");
+  // VTK's readers report unreadable files through the error macro and produce empty output.
+  reader->SetGlobalWarningDisplay(0);
+  reader->Update();
+  vtkPolyData* output = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!output || output->GetNumberOfPolys() == 0)
+    throw InputError(path + ": not a readable " + extension.substr(1) + " surface (no triangles read)");
+  return ToSurface(output, path);
+}
+
+SurfaceMesh ToSurface(vtkPolyData* polyData, const std::string& name)
+{
+  if (!polyData || polyData->GetNumberOfPolys() == 0)
+    throw InputError(name + ": the input has no surface polygons");
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputData(polyData);
+  triangulate->PassLinesOff();
+  triangulate->PassVertsOff();
+  triangulate->Update();
+  vtkPolyData* triangles = triangulate->GetOutput();
+  SurfaceMesh mesh;
+  mesh.Points = FromPoints(triangles->GetPoints());
+  const vtkIdType* ids = nullptr;
+  vtkIdType n = 0;
+  auto polys = triangles->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+    mesh.Triangles.push_back({ int(ids[0]), int(ids[1]), int(ids[2]) });
+  return mesh;
+}
+
+vtkSmartPointer<vtkPolyData> FromSurface(const SurfaceMesh& surface)
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(ToPoints(surface.Points));
+  vtkNew<vtkCellArray> polys;
+  for (const auto& t : surface.Triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  pd->SetPolys(polys);
+  return pd;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> FromTetMesh(const TetMesh& mesh)
+{
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->SetPoints(ToPoints(mesh.Points));
+  grid->Allocate(static_cast<vtkIdType>(mesh.Tets.size()));
+  for (const auto& t : mesh.Tets)
+  {
+    const vtkIdType ids[4] = { t[0], t[1], t[2], t[3] };
+    grid->InsertNextCell(VTK_TETRA, 4, ids);
+  }
+  auto surfacePoints = NamedArray<vtkIntArray>("SurfacePointCount");
+  surfacePoints->InsertNextValue(mesh.NumberOfSurfacePoints);
+  grid->GetFieldData()->AddArray(surfacePoints);
+  auto onSurface = NamedArray<vtkUnsignedCharArray>("SurfaceVertex");
+  onSurface->SetNumberOfValues(grid->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i)
+    onSurface->SetValue(i, i < mesh.NumberOfSurfacePoints ? 1 : 0);
+  grid->GetPointData()->AddArray(onSurface);
+  return grid;
+}
+
+SurfaceMesh BoundaryOf(const TetMesh& mesh)
+{
+  return { mesh.Points, mesh.BoundaryTriangles };
+}
+
+TetMesh ToTetMesh(vtkUnstructuredGrid* grid)
+{
+  if (!grid || grid->GetNumberOfCells() == 0)
+    throw InputError("the domain is empty (connect the output of Dual Sheet Domain)");
+  auto surfacePoints = vtkIntArray::SafeDownCast(grid->GetFieldData()->GetArray("SurfacePointCount"));
+  if (!surfacePoints)
+    throw InputError("the input is not a dual-sheet domain (no 'SurfacePointCount' field; use Dual Sheet Domain)");
+  TetMesh mesh;
+  mesh.NumberOfSurfacePoints = surfacePoints->GetValue(0);
+  mesh.Points = FromPoints(grid->GetPoints());
+  mesh.Tets.reserve(grid->GetNumberOfCells());
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    if (grid->GetCellType(c) != VTK_TETRA)
+      throw InputError("domain cell " + std::to_string(c) + " is not a tetrahedron");
+    grid->GetCellPoints(c, ids);
+    mesh.Tets.push_back({ int(ids->GetId(0)), int(ids->GetId(1)), int(ids->GetId(2)), int(ids->GetId(3)) });
+  }
+  // Boundary: tet faces used once, outward.
+  static const int faceCorners[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+  std::map<std::array<int, 3>, std::array<int, 3>> faces;
+  for (auto& tet : mesh.Tets)
+  {
+    const Vec3& p0 = mesh.Points[tet[0]];
+    if ((mesh.Points[tet[1]] - p0).cross(mesh.Points[tet[2]] - p0).dot(mesh.Points[tet[3]] - p0) < 0)
+      std::swap(tet[2], tet[3]);
+    for (const auto& fc : faceCorners)
+    {
+      std::array<int, 3> f{ tet[fc[0]], tet[fc[1]], tet[fc[2]] }, key = f;
+      std::sort(key.begin(), key.end());
+      auto [it, inserted] = faces.emplace(key, f);
+      if (!inserted)
+        faces.erase(it);
+    }
+  }
+  for (const auto& kv : faces)
+    mesh.BoundaryTriangles.push_back(kv.second);
+  return mesh;
+}
+
+void AppendSheet(vtkUnstructuredGrid* domain, const DualSheet& sheet, const std::vector<double>& values)
+{
+  vtkFieldData* fd = domain->GetFieldData();
+  auto ids = vtkIntArray::SafeDownCast(fd->GetArray("DualSheetIds"));
+  if (!ids)
+  {
+    fd->AddArray(NamedArray<vtkIntArray>("DualSheetIds"));
+    fd->AddArray(NamedArray<vtkStringArray>("DualSheetNames"));
+    fd->AddArray(NamedArray<vtkIntArray>("DualSheetSubdivisions", 2));
+    ids = vtkIntArray::SafeDownCast(fd->GetArray("DualSheetIds"));
+  }
+  else
+  {
+    // Copy-on-write: the input's field arrays are shared with upstream.
+    for (const char* name : { "DualSheetIds", "DualSheetNames", "DualSheetSubdivisions" })
+    {
+      vtkAbstractArray* a = fd->GetAbstractArray(name);
+      vtkSmartPointer<vtkAbstractArray> copy = vtkSmartPointer<vtkAbstractArray>::Take(a->NewInstance());
+      copy->DeepCopy(a);
+      fd->AddArray(copy);
+    }
+    ids = vtkIntArray::SafeDownCast(fd->GetArray("DualSheetIds"));
+    for (vtkIdType i = 0; i < ids->GetNumberOfValues(); ++i)
+      if (ids->GetValue(i) == sheet.Id)
+        throw InputError("sheet ID " + std::to_string(sheet.Id) + " is used twice; give each sheet its own ID");
+  }
+  ids->InsertNextValue(sheet.Id);
+  vtkStringArray::SafeDownCast(fd->GetAbstractArray("DualSheetNames"))->InsertNextValue(sheet.Name);
+  vtkIntArray::SafeDownCast(fd->GetArray("DualSheetSubdivisions"))
+    ->InsertNextTypedTuple(std::array<int, 2>{ sheet.FrontSubdivisions, sheet.BackSubdivisions }.data());
+  const std::string name = SheetArrayPrefix + std::to_string(sheet.Id);
+  auto array = NamedArray<vtkDoubleArray>(name.c_str());
+  array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  domain->GetPointData()->AddArray(array);
+}
+
+SheetArrays ReadSheets(vtkUnstructuredGrid* domain)
+{
+  SheetArrays sheets;
+  vtkFieldData* fd = domain->GetFieldData();
+  auto ids = vtkIntArray::SafeDownCast(fd->GetArray("DualSheetIds"));
+  auto names = vtkStringArray::SafeDownCast(fd->GetAbstractArray("DualSheetNames"));
+  auto subdivisions = vtkIntArray::SafeDownCast(fd->GetArray("DualSheetSubdivisions"));
+  if (!ids || !names || !subdivisions)
+    return sheets;
+  for (vtkIdType i = 0; i < ids->GetNumberOfValues(); ++i)
+  {
+    const int id = ids->GetValue(i);
+    const std::string name = SheetArrayPrefix + std::to_string(id);
+    auto values = vtkDoubleArray::SafeDownCast(domain->GetPointData()->GetArray(name.c_str()));
+    if (!values || values->GetNumberOfValues() != domain->GetNumberOfPoints())
+      throw InputError("sheet " + std::to_string(id) + ": the point array '" + name + "' is missing or incomplete");
+    sheets.Ids.push_back(id);
+    sheets.Names.push_back(names->GetValue(i));
+    sheets.Subdivisions.push_back({ subdivisions->GetTypedComponent(i, 0), subdivisions->GetTypedComponent(i, 1) });
+    sheets.Values.emplace_back(values->GetPointer(0), values->GetPointer(0) + values->GetNumberOfValues());
+  }
+  return sheets;
+}
+
+vtkSmartPointer<vtkPolyData> FromFeatureGraph(const FeatureGraph& graph, const std::vector<Vec3>& points)
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  auto vertexIds = NamedArray<vtkIdTypeArray>("SurfaceVertexId");
+  auto nodeIds = NamedArray<vtkIntArray>("NodeId");
+  std::map<int, vtkIdType> local;
+  auto pointOf = [&](int v) {
+    auto [it, inserted] = local.emplace(v, pts->GetNumberOfPoints());
+    if (inserted)
+    {
+      pts->InsertNextPoint(points[v].data());
+      vertexIds->InsertNextValue(v);
+      nodeIds->InsertNextValue(graph.NodeOfVertex(v));
+    }
+    return it->second;
+  };
+  vtkNew<vtkCellArray> verts, lines;
+  auto cellNode = NamedArray<vtkIntArray>("NodeId");
+  auto cellArc = NamedArray<vtkIntArray>("ArcId");
+  for (size_t n = 0; n < graph.Nodes.size(); ++n)
+  {
+    const vtkIdType id = pointOf(graph.Nodes[n]);
+    verts->InsertNextCell(1, &id);
+    cellNode->InsertNextValue(int(n));
+    cellArc->InsertNextValue(-1);
+  }
+  for (size_t a = 0; a < graph.Arcs.size(); ++a)
+  {
+    lines->InsertNextCell(static_cast<vtkIdType>(graph.Arcs[a].size()));
+    for (int v : graph.Arcs[a])
+      lines->InsertCellPoint(pointOf(v));
+    cellNode->InsertNextValue(-1);
+    cellArc->InsertNextValue(int(a));
+  }
+  pd->SetPoints(pts);
+  pd->SetVerts(verts);
+  pd->SetLines(lines);
+  pd->GetPointData()->AddArray(vertexIds);
+  pd->GetPointData()->AddArray(nodeIds);
+  pd->GetCellData()->AddArray(cellNode);
+  pd->GetCellData()->AddArray(cellArc);
+  auto counts = NamedArray<vtkIntArray>("FeatureCounts", 2);
+  counts->InsertNextTypedTuple(std::array<int, 2>{ int(graph.Nodes.size()), int(graph.Arcs.size()) }.data());
+  pd->GetFieldData()->AddArray(counts);
+  return pd;
+}
+
+FeatureGraph ToFeatureGraph(vtkPolyData* pd)
+{
+  FeatureGraph graph;
+  if (!pd || pd->GetNumberOfCells() == 0)
+    return graph;
+  auto vertexIds = vtkIdTypeArray::SafeDownCast(pd->GetPointData()->GetArray("SurfaceVertexId"));
+  if (!vertexIds)
+    throw InputError("the feature graph input has no 'SurfaceVertexId' point array (use Dual Sheet Domain's feature graph output)");
+  // Verts come first (in node order), then lines (in arc order).
+  const vtkIdType* ids = nullptr;
+  vtkIdType n = 0;
+  auto verts = pd->GetVerts();
+  for (verts->InitTraversal(); verts->GetNextCell(n, ids);)
+    graph.Nodes.push_back(int(vertexIds->GetValue(ids[0])));
+  if (!std::is_sorted(graph.Nodes.begin(), graph.Nodes.end()))
+    throw InputError("the feature graph's nodes are not in vertex order");
+  auto lines = pd->GetLines();
+  for (lines->InitTraversal(); lines->GetNextCell(n, ids);)
+  {
+    std::vector<int> arc;
+    for (vtkIdType k = 0; k < n; ++k)
+      arc.push_back(int(vertexIds->GetValue(ids[k])));
+    graph.Arcs.push_back(std::move(arc));
+  }
+  return graph;
+}
+
+vtkSmartPointer<vtkPolyData> FromOrientationField(const OrientationField& field, const SurfaceMesh& surface)
+{
+  auto pd = FromSurface(surface);
+  auto d0 = NamedArray<vtkDoubleArray>("Direction", 3);
+  auto d1 = NamedArray<vtkDoubleArray>("CrossDirection", 3);
+  auto normals = NamedArray<vtkDoubleArray>("Normals", 3);
+  for (size_t v = 0; v < field.Directions.size(); ++v)
+  {
+    d0->InsertNextTuple(field.Directions[v].data());
+    d1->InsertNextTuple(Vec3(field.Normals[v].cross(field.Directions[v])).data());
+    normals->InsertNextTuple(field.Normals[v].data());
+  }
+  pd->GetPointData()->AddArray(d0);
+  pd->GetPointData()->AddArray(d1);
+  pd->GetPointData()->SetNormals(normals);
+  pd->GetPointData()->SetActiveVectors("Direction");
+  return pd;
+}
+
+void SetDomainOutputs(const Domain& domain, vtkInformationVector* outputs)
+{
+  vtkUnstructuredGrid::GetData(outputs, 0)->ShallowCopy(FromTetMesh(domain.Tets));
+  vtkPolyData::GetData(outputs, 1)->ShallowCopy(FromFeatureGraph(domain.Features, domain.Surface.Points));
+  vtkPolyData::GetData(outputs, 2)->ShallowCopy(FromOrientationField(domain.Field, domain.Surface));
+}
+
+vtkSmartPointer<vtkMultiBlockDataSet> FromDualStructure(const DualStructure& dual, const std::vector<int>& sheetIds)
+{
+  auto blocks = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  {
+    std::vector<Vec3> positions;
+    std::vector<ElementCode> codes;
+    auto sheets = NamedArray<vtkIntArray>("SheetIds", 3);
+    auto orientation = NamedArray<vtkIntArray>("Orientation");
+    auto tets = NamedArray<vtkIdTypeArray>("Tet");
+    for (const TriplePoint& t : dual.TriplePoints)
+    {
+      positions.push_back(t.Position);
+      codes.push_back(t.CellCode);
+      sheets->InsertNextTypedTuple(std::array<int, 3>{ sheetIds[t.Sheets[0]], sheetIds[t.Sheets[1]], sheetIds[t.Sheets[2]] }.data());
+      orientation->InsertNextValue(t.Orientation);
+      tets->InsertNextValue(t.Tet);
+    }
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    pd->SetPoints(ToPoints(positions));
+    vtkNew<vtkCellArray> verts;
+    for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+      verts->InsertNextCell(1, &i);
+    pd->SetVerts(verts);
+    pd->GetPointData()->AddArray(CodeArray("CellCode", codes));
+    pd->GetPointData()->AddArray(sheets);
+    pd->GetPointData()->AddArray(orientation);
+    pd->GetPointData()->AddArray(tets);
+    AddBlock(blocks, "DualVertices", pd);
+  }
+  {
+    std::vector<Vec3> positions;
+    std::vector<ElementCode> codes;
+    auto points = NamedArray<vtkIntArray>("TetPoints");
+    auto boundaryPoints = NamedArray<vtkIntArray>("BoundaryPoints");
+    auto centroid = NamedArray<vtkDoubleArray>("Centroid", 3);
+    auto boundaryCentroid = NamedArray<vtkDoubleArray>("BoundaryCentroid", 3);
+    auto bounding = NamedArray<vtkStringArray>("BoundingSheetIds");
+    for (const CodeRegion& r : dual.Regions)
+    {
+      positions.push_back(r.BoundaryPoints > 0 ? r.BoundaryCentroid : r.Centroid);
+      codes.push_back(r.VertexCode);
+      points->InsertNextValue(r.Points);
+      boundaryPoints->InsertNextValue(r.BoundaryPoints);
+      centroid->InsertNextTuple(r.Centroid.data());
+      boundaryCentroid->InsertNextTuple(r.BoundaryCentroid.data());
+      std::vector<int> ids;
+      for (int s : r.BoundingSheets)
+        ids.push_back(sheetIds[s]);
+      bounding->InsertNextValue(JoinIds(ids));
+    }
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    pd->SetPoints(ToPoints(positions));
+    vtkNew<vtkCellArray> verts;
+    for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+      verts->InsertNextCell(1, &i);
+    pd->SetVerts(verts);
+    pd->GetPointData()->AddArray(CodeArray("VertexCode", codes));
+    for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ points, boundaryPoints, centroid, boundaryCentroid, bounding })
+      pd->GetPointData()->AddArray(a);
+    AddBlock(blocks, "DualCells", pd);
+  }
+  {
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    vtkNew<vtkPoints> pts;
+    pts->SetDataTypeToDouble();
+    vtkNew<vtkCellArray> lines;
+    auto pair = NamedArray<vtkIntArray>("SheetIds", 2);
+    auto angle = NamedArray<vtkDoubleArray>("AngleDegrees");
+    std::vector<ElementCode> codes;
+    for (const CurveSegment& c : dual.Curves)
+    {
+      const vtkIdType ids[2] = { pts->InsertNextPoint(c.Ends[0].data()), pts->InsertNextPoint(c.Ends[1].data()) };
+      lines->InsertNextCell(2, ids);
+      pair->InsertNextTypedTuple(std::array<int, 2>{ sheetIds[c.Sheets[0]], sheetIds[c.Sheets[1]] }.data());
+      angle->InsertNextValue(c.AngleDegrees);
+      codes.push_back(c.FaceCode);
+    }
+    pd->SetPoints(pts);
+    pd->SetLines(lines);
+    pd->GetCellData()->AddArray(pair);
+    pd->GetCellData()->AddArray(angle);
+    pd->GetCellData()->AddArray(CodeArray("FaceCode", codes));
+    AddBlock(blocks, "IntersectionCurves", pd);
+  }
+  {
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    vtkNew<vtkPoints> pts;
+    pts->SetDataTypeToDouble();
+    vtkNew<vtkCellArray> polys;
+    auto sheet = NamedArray<vtkIntArray>("SheetId");
+    auto dualFace = NamedArray<vtkIntArray>("DualFaceId"); // one number per edge code, for coloring
+    std::map<ElementCode, int> faceIds;
+    std::vector<ElementCode> codes;
+    for (const SheetPatch& p : dual.Patches)
+    {
+      polys->InsertNextCell(static_cast<vtkIdType>(p.Corners.size()));
+      for (const Vec3& c : p.Corners)
+        polys->InsertCellPoint(pts->InsertNextPoint(c.data()));
+      sheet->InsertNextValue(sheetIds[p.Sheet]);
+      dualFace->InsertNextValue(faceIds.emplace(p.EdgeCode, int(faceIds.size())).first->second);
+      codes.push_back(p.EdgeCode);
+    }
+    pd->SetPoints(pts);
+    pd->SetPolys(polys);
+    pd->GetCellData()->AddArray(sheet);
+    pd->GetCellData()->AddArray(dualFace);
+    pd->GetCellData()->AddArray(CodeArray("EdgeCode", codes));
+    AddBlock(blocks, "SheetPatches", pd);
+  }
+  auto ids = NamedArray<vtkIntArray>("DualSheetIds");
+  for (int id : sheetIds)
+    ids->InsertNextValue(id);
+  blocks->GetFieldData()->AddArray(ids);
+  return blocks;
+}
+
+DualStructure ToDualStructure(vtkMultiBlockDataSet* blocks)
+{
+  if (!blocks)
+    throw InputError("the input is not a dual structure (connect the output of Dual Sheet Intersect)");
+  auto ids = vtkIntArray::SafeDownCast(blocks->GetFieldData()->GetArray("DualSheetIds"));
+  if (!ids)
+    throw InputError("the dual structure has no 'DualSheetIds' field");
+  std::map<int, int> indexOfId;
+  for (vtkIdType i = 0; i < ids->GetNumberOfValues(); ++i)
+    indexOfId[ids->GetValue(i)] = int(i);
+  DualStructure dual;
+  dual.NumberOfSheets = int(ids->GetNumberOfValues());
+  vtkPolyData* vertices = Block(blocks, "DualVertices");
+  auto codes = vtkStringArray::SafeDownCast(vertices->GetPointData()->GetAbstractArray("CellCode"));
+  auto sheets = vtkIntArray::SafeDownCast(vertices->GetPointData()->GetArray("SheetIds"));
+  auto orientation = vtkIntArray::SafeDownCast(vertices->GetPointData()->GetArray("Orientation"));
+  auto tets = vtkIdTypeArray::SafeDownCast(vertices->GetPointData()->GetArray("Tet"));
+  if (!codes || !sheets || !orientation || !tets)
+    throw InputError("the DualVertices block lacks CellCode, SheetIds, Orientation or Tet");
+  for (vtkIdType i = 0; i < vertices->GetNumberOfPoints(); ++i)
+  {
+    TriplePoint t;
+    for (int k = 0; k < 3; ++k)
+      t.Sheets[k] = indexOfId.at(sheets->GetTypedComponent(i, k));
+    t.Position = Point(vertices->GetPoints(), i);
+    t.CellCode = codes->GetValue(i);
+    t.Orientation = orientation->GetValue(i);
+    t.Tet = int(tets->GetValue(i));
+    dual.TriplePoints.push_back(std::move(t));
+  }
+  vtkPolyData* cells = Block(blocks, "DualCells");
+  auto vcodes = vtkStringArray::SafeDownCast(cells->GetPointData()->GetAbstractArray("VertexCode"));
+  auto points = vtkIntArray::SafeDownCast(cells->GetPointData()->GetArray("TetPoints"));
+  auto boundaryPoints = vtkIntArray::SafeDownCast(cells->GetPointData()->GetArray("BoundaryPoints"));
+  auto centroid = vtkDoubleArray::SafeDownCast(cells->GetPointData()->GetArray("Centroid"));
+  auto boundaryCentroid = vtkDoubleArray::SafeDownCast(cells->GetPointData()->GetArray("BoundaryCentroid"));
+  if (!vcodes || !points || !boundaryPoints || !centroid || !boundaryCentroid)
+    throw InputError("the DualCells block lacks VertexCode, TetPoints, BoundaryPoints, Centroid or BoundaryCentroid");
+  for (vtkIdType i = 0; i < cells->GetNumberOfPoints(); ++i)
+  {
+    CodeRegion r;
+    r.VertexCode = vcodes->GetValue(i);
+    r.Points = points->GetValue(i);
+    r.BoundaryPoints = boundaryPoints->GetValue(i);
+    centroid->GetTuple(i, r.Centroid.data());
+    boundaryCentroid->GetTuple(i, r.BoundaryCentroid.data());
+    dual.Regions.push_back(std::move(r));
+  }
+  return dual;
+}
+
+vtkSmartPointer<vtkPolyData> FromDiagnostics(const std::vector<Diagnostic>& diagnostics)
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  std::vector<Vec3> positions;
+  auto type = NamedArray<vtkStringArray>("Type");
+  auto message = NamedArray<vtkStringArray>("Message");
+  auto sheets = NamedArray<vtkStringArray>("SheetIds");
+  auto arcs = NamedArray<vtkStringArray>("ArcIds");
+  auto nodes = NamedArray<vtkStringArray>("NodeIds");
+  auto typeId = NamedArray<vtkIntArray>("TypeId");
+  for (const Diagnostic& d : diagnostics)
+  {
+    positions.push_back(d.Location);
+    type->InsertNextValue(ToString(d.Type));
+    typeId->InsertNextValue(int(d.Type));
+    message->InsertNextValue(d.Message);
+    sheets->InsertNextValue(JoinIds(d.Sheets));
+    arcs->InsertNextValue(JoinIds(d.Arcs));
+    nodes->InsertNextValue(JoinIds(d.Nodes));
+  }
+  pd->SetPoints(ToPoints(positions));
+  vtkNew<vtkCellArray> verts;
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+    verts->InsertNextCell(1, &i);
+  pd->SetVerts(verts);
+  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ type, typeId, message, sheets, arcs, nodes })
+    pd->GetPointData()->AddArray(a);
+  return pd;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> FromHexLayout(const HexLayout& layout)
+{
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->SetPoints(ToPoints(layout.Points));
+  grid->Allocate(static_cast<vtkIdType>(layout.Hexes.size()));
+  auto cellId = NamedArray<vtkIntArray>("LayoutCellId");
+  auto quality = NamedArray<vtkDoubleArray>("ScaledJacobian");
+  for (size_t h = 0; h < layout.Hexes.size(); ++h)
+  {
+    vtkIdType ids[8];
+    std::array<Vec3, 8> corners;
+    for (int k = 0; k < 8; ++k)
+    {
+      ids[k] = layout.Hexes[h][k];
+      corners[k] = layout.Points[layout.Hexes[h][k]];
+    }
+    grid->InsertNextCell(VTK_HEXAHEDRON, 8, ids);
+    cellId->InsertNextValue(int(h));
+    quality->InsertNextValue(HexScaledJacobian(corners));
+  }
+  auto boundary = NamedArray<vtkUnsignedCharArray>("OnBoundary");
+  for (char b : layout.OnBoundary)
+    boundary->InsertNextValue(b);
+  grid->GetPointData()->AddArray(CodeArray("VertexCode", layout.VertexCodes));
+  grid->GetPointData()->AddArray(boundary);
+  grid->GetCellData()->AddArray(CodeArray("CellCode", layout.CellCodes));
+  grid->GetCellData()->AddArray(cellId);
+  grid->GetCellData()->AddArray(quality);
+  return grid;
+}
+
+vtkSmartPointer<vtkPolyData> FromLayoutEdges(const HexLayout& layout, const std::vector<LayoutEdge>& edges)
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(ToPoints(layout.Points));
+  vtkNew<vtkCellArray> lines;
+  auto valence = NamedArray<vtkIntArray>("Valence");
+  auto singular = NamedArray<vtkUnsignedCharArray>("Singular");
+  auto boundary = NamedArray<vtkUnsignedCharArray>("OnBoundary");
+  std::vector<ElementCode> codes;
+  for (const LayoutEdge& e : edges)
+  {
+    const vtkIdType ids[2] = { e.Points[0], e.Points[1] };
+    lines->InsertNextCell(2, ids);
+    valence->InsertNextValue(e.Valence);
+    singular->InsertNextValue(e.Singular());
+    boundary->InsertNextValue(e.OnBoundary);
+    codes.push_back(e.EdgeCode);
+  }
+  pd->SetLines(lines);
+  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ valence, singular, boundary })
+    pd->GetCellData()->AddArray(a);
+  pd->GetCellData()->AddArray(CodeArray("EdgeCode", codes));
+  return pd;
+}
+
+HexMeshReport ValidateGrid(vtkUnstructuredGrid* grid)
+{
+  std::vector<std::array<int, 8>> hexes;
+  int nonHex = 0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    if (grid->GetCellType(c) != VTK_HEXAHEDRON)
+    {
+      ++nonHex;
+      continue;
+    }
+    grid->GetCellPoints(c, ids);
+    std::array<int, 8> hex;
+    for (int k = 0; k < 8; ++k)
+      hex[k] = int(ids->GetId(k));
+    hexes.push_back(hex);
+  }
+  HexMeshReport report = ValidateHexMesh(FromPoints(grid->GetPoints()), hexes);
+  report.NonHexCells = nonHex;
+  report.Cells += nonHex;
+  return report;
+}
+}
+}

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Conversions between VTK data objects and the plain structures of Filters/Core, and the data
+// conventions the filters share:
+//  - a domain is a vtkUnstructuredGrid of tets; field data "SurfacePointCount" says how many of
+//    its first points are the input surface's vertices (feature-graph vertex IDs index them);
+//  - each dual sheet adds a point array "DualSheet <id>" (its discretized function) and a row
+//    of the field arrays "DualSheetIds", "DualSheetNames", "DualSheetSubdivisions" (front, back).
+#pragma once
+
+#include "dsm/ConfigurationCheck.h"
+#include "dsm/Domain.h"
+#include "dsm/HexLayout.h"
+#include "dsm/HexMeshValidator.h"
+#include "dsm/OrientationField.h"
+
+#include <vtkSmartPointer.h>
+
+class vtkDataSet;
+class vtkInformationVector;
+class vtkMultiBlockDataSet;
+class vtkPolyData;
+class vtkUnstructuredGrid;
+
+namespace dsm
+{
+namespace vtk
+{
+// Makes dsm::ParallelFor run on vtkSMPTools (ParaView's SMP backend).
+void UseSMPTools();
+
+// OFF through Filters/Core; STL, OBJ, PLY and VTP through VTK's readers.
+SurfaceMesh ReadSurfaceFile(const std::string& path);
+// Triangulates polygons; throws InputError for an empty or non-surface input.
+SurfaceMesh ToSurface(vtkPolyData* polyData, const std::string& name);
+vtkSmartPointer<vtkPolyData> FromSurface(const SurfaceMesh& surface);
+
+vtkSmartPointer<vtkUnstructuredGrid> FromTetMesh(const TetMesh& mesh);
+// Throws InputError when the grid is not a domain (no tets, other cells, missing field data).
+TetMesh ToTetMesh(vtkUnstructuredGrid* grid);
+SurfaceMesh BoundaryOf(const TetMesh& mesh);
+
+struct SheetArrays
+{
+  std::vector<int> Ids;
+  std::vector<std::string> Names;
+  std::vector<std::array<int, 2>> Subdivisions;
+  SheetValues Values;
+};
+// Adds one sheet to a domain (throws InputError if the ID is already used).
+void AppendSheet(vtkUnstructuredGrid* domain, const DualSheet& sheet, const std::vector<double>& values);
+SheetArrays ReadSheets(vtkUnstructuredGrid* domain);
+
+vtkSmartPointer<vtkPolyData> FromFeatureGraph(const FeatureGraph& graph, const std::vector<Vec3>& points);
+FeatureGraph ToFeatureGraph(vtkPolyData* polyData);
+vtkSmartPointer<vtkPolyData> FromOrientationField(const OrientationField& field, const SurfaceMesh& surface);
+
+// Ports 0, 1, 2 of a domain source: tets, feature graph, orientation field.
+void SetDomainOutputs(const Domain& domain, vtkInformationVector* outputs);
+
+// The dual structure as blocks: DualVertices, DualCells, IntersectionCurves, SheetPatches.
+vtkSmartPointer<vtkMultiBlockDataSet> FromDualStructure(const DualStructure& dual, const std::vector<int>& sheetIds);
+DualStructure ToDualStructure(vtkMultiBlockDataSet* blocks);
+vtkSmartPointer<vtkPolyData> FromDiagnostics(const std::vector<Diagnostic>& diagnostics);
+
+vtkSmartPointer<vtkUnstructuredGrid> FromHexLayout(const HexLayout& layout);
+vtkSmartPointer<vtkPolyData> FromLayoutEdges(const HexLayout& layout, const std::vector<LayoutEdge>& edges);
+
+// Hex cells of a grid (VTK_HEXAHEDRON); other cell types are counted in the report.
+HexMeshReport ValidateGrid(vtkUnstructuredGrid* grid);
+}
+}

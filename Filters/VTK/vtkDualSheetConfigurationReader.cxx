@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "vtkDualSheetConfigurationReader.h"
+
+#include "DualSheetConversion.h"
+#include "dsm/SheetConfiguration.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkUnstructuredGrid.h>
+
+vtkStandardNewMacro(vtkDualSheetConfigurationReader);
+
+vtkDualSheetConfigurationReader::vtkDualSheetConfigurationReader()
+{
+  this->SetNumberOfInputPorts(0);
+  this->SetNumberOfOutputPorts(3);
+  dsm::vtk::UseSMPTools();
+}
+
+vtkDualSheetConfigurationReader::~vtkDualSheetConfigurationReader()
+{
+  this->SetFileName(nullptr);
+}
+
+int vtkDualSheetConfigurationReader::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkPolyData");
+  return 1;
+}
+
+int vtkDualSheetConfigurationReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("No FileName given.");
+    return 0;
+  }
+  try
+  {
+    const dsm::SheetConfiguration config = dsm::ReadSheetConfiguration(this->FileName);
+    const dsm::DomainOptions options{ config.FeatureAngle,
+      this->TargetEdgeLength > 0 ? this->TargetEdgeLength : config.TargetEdgeLength, config.FeatureEdits };
+    const dsm::Domain domain = dsm::PrepareDomain(dsm::vtk::ReadSurfaceFile(config.SurfacePath), config.SurfacePath,
+      options, [this](double p) { this->UpdateProgress(0.8 * p); });
+    dsm::vtk::SetDomainOutputs(domain, outputVector);
+    vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+    for (size_t i = 0; i < config.Sheets.size(); ++i)
+    {
+      const dsm::DualSheet sheet = dsm::MakeDualSheet(config.Sheets[i], domain.Surface);
+      dsm::vtk::AppendSheet(output, sheet, dsm::EvaluateSheet(*sheet.Function, domain.Tets.Points));
+      this->UpdateProgress(0.8 + 0.2 * (i + 1) / config.Sheets.size());
+    }
+    // The file's diagnostic thresholds travel with the domain (Dual Sheet Intersect uses them
+    // unless its own are set).
+    vtkNew<vtkDoubleArray> thresholds;
+    thresholds->SetName("DualSheetThresholds");
+    thresholds->InsertNextValue(config.Thresholds.MinimumAngleDegrees);
+    thresholds->InsertNextValue(config.Thresholds.C2Distance);
+    output->GetFieldData()->AddArray(thresholds);
+  }
+  catch (const dsm::InputError& e)
+  {
+    vtkErrorMacro(<< e.what());
+    for (int port = 0; port < 3; ++port)
+      this->GetOutputDataObject(port)->Initialize();
+    return 0;
+  }
+  return 1;
+}
+
+void vtkDualSheetConfigurationReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+}

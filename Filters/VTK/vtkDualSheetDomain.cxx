@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "vtkDualSheetDomain.h"
+
+#include "DualSheetConversion.h"
+
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkDualSheetDomain);
+
+struct vtkDualSheetDomain::Edits : dsm::FeatureGraphEdits
+{
+};
+
+vtkDualSheetDomain::vtkDualSheetDomain()
+  : FeatureEdits(std::make_unique<Edits>())
+{
+  this->SetNumberOfOutputPorts(3);
+  dsm::vtk::UseSMPTools();
+}
+
+vtkDualSheetDomain::~vtkDualSheetDomain() = default;
+
+void vtkDualSheetDomain::AddArcEdge(int u, int v)
+{
+  this->FeatureEdits->AddedArcEdges.push_back({ u, v });
+  this->Modified();
+}
+
+void vtkDualSheetDomain::RemoveAllArcEdges()
+{
+  this->FeatureEdits->AddedArcEdges.clear();
+  this->Modified();
+}
+
+void vtkDualSheetDomain::AddNode(int vertex)
+{
+  this->FeatureEdits->AddedNodes.push_back(vertex);
+  this->Modified();
+}
+
+void vtkDualSheetDomain::RemoveAllNodes()
+{
+  this->FeatureEdits->AddedNodes.clear();
+  this->Modified();
+}
+
+void vtkDualSheetDomain::AddRemovedNode(int vertex)
+{
+  this->FeatureEdits->RemovedNodes.push_back(vertex);
+  this->Modified();
+}
+
+void vtkDualSheetDomain::RemoveAllRemovedNodes()
+{
+  this->FeatureEdits->RemovedNodes.clear();
+  this->Modified();
+}
+
+void vtkDualSheetDomain::AddIsolatedNode(int vertex)
+{
+  this->FeatureEdits->IsolatedNodes.push_back(vertex);
+  this->Modified();
+}
+
+void vtkDualSheetDomain::RemoveAllIsolatedNodes()
+{
+  this->FeatureEdits->IsolatedNodes.clear();
+  this->Modified();
+}
+
+int vtkDualSheetDomain::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkDualSheetDomain::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkPolyData");
+  return 1;
+}
+
+int vtkDualSheetDomain::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  try
+  {
+    dsm::SurfaceMesh surface = dsm::vtk::ToSurface(vtkPolyData::GetData(inputVector[0]), "input surface");
+    const dsm::DomainOptions options{ this->FeatureAngle, this->TargetEdgeLength, *this->FeatureEdits };
+    const dsm::Domain domain = dsm::PrepareDomain(std::move(surface), "input surface", options,
+      [this](double p) { this->UpdateProgress(p); });
+    dsm::vtk::SetDomainOutputs(domain, outputVector);
+  }
+  catch (const dsm::InputError& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  return 1;
+}
+
+void vtkDualSheetDomain::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
+}

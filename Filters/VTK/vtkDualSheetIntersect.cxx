@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "vtkDualSheetIntersect.h"
+
+#include "DualSheetConversion.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+#include <vtkUnstructuredGrid.h>
+
+vtkStandardNewMacro(vtkDualSheetIntersect);
+
+vtkDualSheetIntersect::vtkDualSheetIntersect()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
+  dsm::vtk::UseSMPTools();
+}
+
+int vtkDualSheetIntersect::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPolyData");
+  if (port == 1)
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+int vtkDualSheetIntersect::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkMultiBlockDataSet" : "vtkPolyData");
+  return 1;
+}
+
+int vtkDualSheetIntersect::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector, 0);
+  vtkPolyData* diagnosticsOutput = vtkPolyData::GetData(outputVector, 1);
+  this->NumberOfDiagnostics = 0;
+  try
+  {
+    vtkUnstructuredGrid* domain = vtkUnstructuredGrid::GetData(inputVector[0]);
+    const dsm::TetMesh mesh = dsm::vtk::ToTetMesh(domain);
+    const dsm::vtk::SheetArrays sheets = dsm::vtk::ReadSheets(domain);
+    if (sheets.Ids.size() < 3)
+      throw dsm::InputError("a hex layout needs at least three dual sheets; the input has " +
+        std::to_string(sheets.Ids.size()));
+    const dsm::FeatureGraph features = dsm::vtk::ToFeatureGraph(vtkPolyData::GetData(inputVector[1]));
+
+    dsm::ConfigurationThresholds thresholds;
+    if (auto fromFile = vtkDoubleArray::SafeDownCast(domain->GetFieldData()->GetArray("DualSheetThresholds")))
+    {
+      thresholds.MinimumAngleDegrees = fromFile->GetValue(0);
+      thresholds.C2Distance = fromFile->GetValue(1);
+    }
+    if (this->MinimumAngle >= 0)
+      thresholds.MinimumAngleDegrees = this->MinimumAngle;
+    if (this->C2Distance > 0)
+      thresholds.C2Distance = this->C2Distance;
+
+    dsm::ExtractionOptions options;
+    options.Patches = this->ComputeSheetPatches;
+    const dsm::DualStructure dual = dsm::ExtractDualStructure(mesh, sheets.Values, options,
+      [this](double p) { this->UpdateProgress(0.8 * p); });
+    const std::vector<dsm::Diagnostic> diagnostics =
+      dsm::CheckConfiguration(mesh, sheets.Values, sheets.Ids, dual, features, thresholds);
+    this->UpdateProgress(0.9);
+
+    output->ShallowCopy(dsm::vtk::FromDualStructure(dual, sheets.Ids));
+    diagnosticsOutput->ShallowCopy(dsm::vtk::FromDiagnostics(diagnostics));
+    vtkNew<vtkStringArray> messages;
+    messages->SetName("DiagnosticMessages");
+    for (const auto& d : diagnostics)
+      messages->InsertNextValue(d.Message);
+    output->GetFieldData()->AddArray(messages);
+    this->NumberOfDiagnostics = static_cast<int>(diagnostics.size());
+    if (!diagnostics.empty())
+      vtkErrorMacro("The sheet configuration is invalid (" << diagnostics.size() << " violation(s)):\n"
+                                                          << dsm::Describe(diagnostics));
+  }
+  catch (const dsm::InputError& e)
+  {
+    vtkErrorMacro(<< e.what());
+    output->Initialize();
+    diagnosticsOutput->Initialize();
+    return 0;
+  }
+  return 1;
+}
+
+void vtkDualSheetIntersect::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MinimumAngle: " << this->MinimumAngle << "\n";
+  os << indent << "C2Distance: " << this->C2Distance << "\n";
+  os << indent << "NumberOfDiagnostics: " << this->NumberOfDiagnostics << "\n";
+}

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "vtkHexMeshValidator.h"
+
+#include "DualSheetConversion.h"
+
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkStringArray.h>
+#include <vtkUnstructuredGrid.h>
+
+vtkStandardNewMacro(vtkHexMeshValidator);
+
+int vtkHexMeshValidator::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  output->ShallowCopy(input);
+  dsm::HexMeshReport report;
+  try
+  {
+    report = dsm::vtk::ValidateGrid(input);
+  }
+  catch (const dsm::InputError& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  this->Valid = report.Valid();
+  this->MinScaledJacobian = report.MinScaledJacobian;
+  this->Report = report.Describe();
+
+  vtkNew<vtkDoubleArray> quality;
+  quality->SetName("ScaledJacobian");
+  quality->SetNumberOfValues(input->GetNumberOfCells());
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    std::array<dsm::Vec3, 8> corners;
+    input->GetCellPoints(c, ids);
+    const bool hex = input->GetCellType(c) == VTK_HEXAHEDRON;
+    for (int k = 0; hex && k < 8; ++k)
+      input->GetPoint(ids->GetId(k), corners[k].data());
+    quality->SetValue(c, hex ? dsm::HexScaledJacobian(corners) : -1.0);
+  }
+  output->GetCellData()->AddArray(quality);
+
+  auto addNumber = [&](const char* name, double value) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    output->GetFieldData()->AddArray(a);
+  };
+  addNumber("Valid", report.Valid() ? 1 : 0);
+  addNumber("MinScaledJacobian", report.MinScaledJacobian);
+  addNumber("MeanScaledJacobian", report.MeanScaledJacobian);
+  addNumber("Percentile1ScaledJacobian", report.Percentile1ScaledJacobian);
+  addNumber("InvertedCells", report.InvertedCells);
+  addNumber("NonHexCells", report.NonHexCells);
+  addNumber("SingularInteriorEdges", report.SingularInteriorEdges());
+  vtkNew<vtkStringArray> text;
+  text->SetName("Report");
+  text->InsertNextValue(this->Report);
+  output->GetFieldData()->AddArray(text);
+  if (!report.Valid())
+    vtkWarningMacro(<< this->Report);
+  return 1;
+}

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Checks that a grid is a valid all-hex mesh for a solver: all cells VTK_HEXAHEDRON,
+// conforming, closed 2-manifold boundary, no duplicate points, positive scaled Jacobians
+// (Verdict's definition). Passes the input through with a ScaledJacobian cell array and the
+// report as field data (Valid, MinScaledJacobian, MeanScaledJacobian, ..., Report).
+#ifndef vtkHexMeshValidator_h
+#define vtkHexMeshValidator_h
+
+#include "DualSheetFiltersModule.h"
+#include "vtkUnstructuredGridAlgorithm.h"
+
+#include <string>
+
+class DUALSHEETFILTERS_EXPORT vtkHexMeshValidator : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkHexMeshValidator* New();
+  vtkTypeMacro(vtkHexMeshValidator, vtkUnstructuredGridAlgorithm);
+
+  // After an update.
+  vtkGetMacro(Valid, bool);
+  vtkGetMacro(MinScaledJacobian, double);
+  const char* GetReport() const { return this->Report.c_str(); }
+
+protected:
+  vtkHexMeshValidator() = default;
+  ~vtkHexMeshValidator() override = default;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  bool Valid = false;
+  double MinScaledJacobian = 0;
+  std::string Report;
+
+private:
+  vtkHexMeshValidator(const vtkHexMeshValidator&) = delete;
+  void operator=(const vtkHexMeshValidator&) = delete;
+};
+
+#endif

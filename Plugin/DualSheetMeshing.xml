@@ -1,0 +1,249 @@
+<ServerManagerConfiguration>
+  <!-- Proxies only: the algorithms live in Filters/Core, the VTK adapters in Filters/VTK. -->
+  <ProxyGroup name="implicit_functions">
+    <Proxy name="HermiteRBF" class="vtkHermiteRBFFunction" label="Freeform (Hermite RBF)">
+      <Documentation short_help="Freeform dual sheet through Hermite constraints.">
+        Hermite thin-plate RBF implicit surface [MGV11] (paper section 4.1): the sheet passes through
+        every constraint position with the constraint's gradient as its normal. Positive along the gradients.
+      </Documentation>
+      <DoubleVectorProperty name="Constraints" command="AddConstraint" clean_command="RemoveAllConstraints"
+                            repeat_command="1" number_of_elements_per_command="6" number_of_elements="6"
+                            default_values="0 0 0 1 0 0" use_index="0">
+        <Documentation>Constraints as x y z gx gy gz, one after the other.</Documentation>
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="SketchRBF" class="vtkSketchRBFFunction" label="2D Sketch (extruded Hermite RBF)">
+      <Documentation short_help="2D sketch on a canvas plane, extruded along its normal.">
+        A 2D Hermite RBF on a canvas plane (paper section 4.1, Fig. 7), extruded along the canvas normal.
+        Canvas axes: U = Up x Normal, V = Up. Positive along the constraints' gradients.
+      </Documentation>
+      <DoubleVectorProperty name="Origin" command="SetOrigin" number_of_elements="3" default_values="0 0 0">
+        <Documentation>A point of the canvas plane: canvas coordinates (0, 0).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Normal" command="SetNormal" number_of_elements="3" default_values="0 0 1">
+        <Documentation>Canvas normal: the direction of extrusion.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Up" command="SetUp" number_of_elements="3" default_values="0 1 0">
+        <Documentation>The canvas V axis (made orthogonal to the normal).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Constraints" command="AddConstraint" clean_command="RemoveAllConstraints"
+                            repeat_command="1" number_of_elements_per_command="4" number_of_elements="4"
+                            default_values="0 0 1 0" use_index="0">
+        <Documentation>Constraints as u v gu gv in canvas coordinates.</Documentation>
+      </DoubleVectorProperty>
+    </Proxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="dual_sheet_functions">
+    <Proxy group="implicit_functions" name="Plane" />
+    <Proxy group="implicit_functions" name="Sphere" />
+    <Proxy group="implicit_functions" name="Cylinder" />
+    <Proxy group="implicit_functions" name="HermiteRBF" />
+    <Proxy group="implicit_functions" name="SketchRBF" />
+  </ProxyGroup>
+
+  <ProxyGroup name="sources">
+    <SourceProxy name="OFFReader" class="vtkOFFReader" label="OFF Surface Reader">
+      <Documentation short_help="Reads an OFF triangle surface.">Reads an OFF surface; polygons are fan-triangulated.</Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
+        <FileListDomain name="files" />
+        <Documentation>The OFF file.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="off" file_description="OFF Surface" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="DualSheetConfigurationReader" class="vtkDualSheetConfigurationReader"
+                 label="Dual Sheet Configuration Reader">
+      <Documentation short_help="Reads a dual-sheet configuration (JSON).">
+        Reads a versioned dual-sheet configuration: its surface (OFF, STL, OBJ, PLY, VTP) is checked and
+        tetrahedralized, the feature graph and 4-RoSy field computed, and every sheet discretized over the tets.
+        Output 0: domain with all sheets; 1: feature graph; 2: boundary with the orientation field.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
+        <FileListDomain name="files" />
+        <Documentation>The .json sheet configuration.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TargetEdgeLength" command="SetTargetEdgeLength" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Target tet edge length; 0 uses the file's value (or the diagonal / 25).</Documentation>
+      </DoubleVectorProperty>
+      <OutputPort name="Domain" index="0" />
+      <OutputPort name="Feature Graph" index="1" />
+      <OutputPort name="Orientation Field" index="2" />
+      <Hints>
+        <ReaderFactory extensions="json" file_description="Dual Sheet Configuration" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="filters">
+    <SourceProxy name="DualSheetDomain" class="vtkDualSheetDomain" label="Dual Sheet Domain">
+      <Documentation short_help="Checks, tetrahedralizes and analyses a closed surface.">
+        Domain preparation (paper section 4): checks that the surface is closed, 2-manifold, consistently
+        oriented and free of degenerate and self-intersecting triangles; tetrahedralizes it with TetGen;
+        extracts the feature graph (section 4.1.2); computes a 4-RoSy field on the boundary.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
+        <Documentation>A closed triangle surface.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="FeatureAngle" command="SetFeatureAngle" number_of_elements="1" default_values="30">
+        <DoubleRangeDomain name="range" min="0" max="180" />
+        <Documentation>Dihedral angle (degrees) above which an edge is sharp.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TargetEdgeLength" command="SetTargetEdgeLength" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Target tet edge length; 0 uses the bounding-box diagonal / 25.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="AddedArcEdges" command="AddArcEdge" clean_command="RemoveAllArcEdges" repeat_command="1"
+                         number_of_elements_per_command="2" number_of_elements="0" panel_visibility="advanced">
+        <Documentation>Surface edges (vertex ID pairs) made into feature edges.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AddedNodes" command="AddNode" clean_command="RemoveAllNodes" repeat_command="1"
+                         number_of_elements_per_command="1" number_of_elements="0" panel_visibility="advanced">
+        <Documentation>Vertices on feature arcs made into feature nodes (splitting the arc).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RemovedNodes" command="AddRemovedNode" clean_command="RemoveAllRemovedNodes" repeat_command="1"
+                         number_of_elements_per_command="1" number_of_elements="0" panel_visibility="advanced">
+        <Documentation>Feature nodes of exactly two arcs to remove (merging the arcs).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="IsolatedNodes" command="AddIsolatedNode" clean_command="RemoveAllIsolatedNodes" repeat_command="1"
+                         number_of_elements_per_command="1" number_of_elements="0" panel_visibility="advanced">
+        <Documentation>Vertices made into feature nodes on no arc.</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Tets" index="0" />
+      <OutputPort name="Feature Graph" index="1" />
+      <OutputPort name="Orientation Field" index="2" />
+      <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
+    </SourceProxy>
+
+    <SourceProxy name="DualSheet" class="vtkDualSheet" label="Dual Sheet">
+      <Documentation short_help="Adds an implicit-function dual sheet to a domain.">
+        A dual sheet (paper section 3) as the zero set of an implicit function, discretized over the domain's tets
+        (section 5.2). Chain one after another; each adds its values. Output 1 is the sheet's surface inside the domain.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid" /></DataTypeDomain>
+        <Documentation>A domain (Dual Sheet Domain, a configuration, or another sheet).</Documentation>
+      </InputProperty>
+      <ProxyProperty name="SheetFunction" command="SetImplicitFunction" label="Sheet Type">
+        <ProxyListDomain name="proxy_list"><Group name="dual_sheet_functions" default="Plane" /></ProxyListDomain>
+        <Documentation>The sheet's implicit function; its positive side is the front.</Documentation>
+      </ProxyProperty>
+      <IntVectorProperty name="SheetId" command="SetSheetId" number_of_elements="1" default_values="-1">
+        <Documentation>The ID diagnostics name; -1 numbers sheets along the chain (0, 1, 2, ...).</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="SheetName" command="SetSheetName" number_of_elements="1" default_values="">
+        <Documentation>A name for the sheet.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="FrontSubdivisions" command="SetFrontSubdivisions" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" max="64" />
+        <Documentation>Layout-edge subdivisions on the front side (paper section 4.2).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="BackSubdivisions" command="SetBackSubdivisions" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" max="64" />
+        <Documentation>Layout-edge subdivisions on the back side (paper section 4.2).</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Domain" index="0" />
+      <OutputPort name="Sheet Surface" index="1" />
+      <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
+    </SourceProxy>
+
+    <SourceProxy name="BoundaryOffsetSheet" class="vtkBoundaryOffsetSheet" label="Boundary Offset Sheet">
+      <Documentation short_help="A dual sheet at a distance inside the boundary.">
+        The sheet parallel to the boundary at a given distance inside it (the paper's future work, section 9),
+        for boundary layers. Front: toward the boundary.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid" /></DataTypeDomain>
+        <Documentation>A domain.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Distance" command="SetDistance" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Distance from the boundary.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SheetId" command="SetSheetId" number_of_elements="1" default_values="-1">
+        <Documentation>The ID diagnostics name; -1 numbers sheets along the chain.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="SheetName" command="SetSheetName" number_of_elements="1" default_values="">
+        <Documentation>A name for the sheet.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="FrontSubdivisions" command="SetFrontSubdivisions" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" max="64" />
+        <Documentation>Layout-edge subdivisions on the front side.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="BackSubdivisions" command="SetBackSubdivisions" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" max="64" />
+        <Documentation>Layout-edge subdivisions on the back side.</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Domain" index="0" />
+      <OutputPort name="Sheet Surface" index="1" />
+      <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
+    </SourceProxy>
+
+    <SourceProxy name="DualSheetIntersect" class="vtkDualSheetIntersect" label="Dual Sheet Intersect">
+      <Documentation short_help="Topology extraction and configuration checks C1-C4, D1-D4.">
+        Intersects all sheets in every tet (paper section 5): dual vertices with cell codes, intersection curves,
+        sheet patches colored by edge code, dual cells with vertex codes; checks C1-C4 and, with a feature graph,
+        D1-D4 (sections 4.1.1, 4.1.2). Output 1 lists each violation at its location with the IDs involved.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid" /></DataTypeDomain>
+        <Documentation>A domain with its sheets.</Documentation>
+      </InputProperty>
+      <InputProperty name="FeatureGraph" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
+        <Hints><Optional /></Hints>
+        <Documentation>The domain's feature graph (output 1 of Dual Sheet Domain); enables D1-D4.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="MinimumAngle" command="SetMinimumAngle" number_of_elements="1" default_values="-1">
+        <Documentation>C1 threshold in degrees; -1 uses the configuration's value (20 by default).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="C2Distance" command="SetC2Distance" number_of_elements="1" default_values="-1">
+        <Documentation>C2 threshold distance; -1 uses the configuration's value (the mean tet edge length by default).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ComputeSheetPatches" command="SetComputeSheetPatches" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Compute the sheet patches (for viewing only).</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Dual Structure" index="0" />
+      <OutputPort name="Diagnostics" index="1" />
+      <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
+    </SourceProxy>
+
+    <SourceProxy name="HexLayoutExtract" class="vtkHexLayoutExtract" label="Hex Layout Extract">
+      <Documentation short_help="The hex layout of a valid sheet configuration.">
+        One hex per dual vertex, one vertex per dual cell (paper sections 3 and 5.2), positively oriented, with
+        element codes, edge valences and singular-edge flags. Refuses an invalid configuration.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkMultiBlockDataSet" /></DataTypeDomain>
+        <Documentation>Dual Sheet Intersect's dual structure.</Documentation>
+      </InputProperty>
+      <OutputPort name="Layout" index="0" />
+      <OutputPort name="Layout Edges" index="1" />
+      <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
+    </SourceProxy>
+
+    <SourceProxy name="HexMeshValidator" class="vtkHexMeshValidator" label="Hex Mesh Validator">
+      <Documentation short_help="Checks that a grid is a valid all-hex mesh.">
+        All cells hexahedra, conforming, closed 2-manifold boundary, no duplicate points, scaled Jacobians
+        (as Verdict computes them) positive. Adds ScaledJacobian and the report as field data.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid" /></DataTypeDomain>
+        <Documentation>A hex mesh.</Documentation>
+      </InputProperty>
+      <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
