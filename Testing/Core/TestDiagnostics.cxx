@@ -1,1 +1,204 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// One configuration per required condition (paper sections 4.1.1 and 4.1.2): the right type,
+// the right IDs, a location within one tet size of the truth.
 #include "TestSupport.h"
+
+#include <cmath>
+
+using namespace dsmtest;
+using dsm::DiagnosticType;
+using dsm::Vec3;
+
+namespace
+{
+const dsm::Diagnostic& Expect(const ChainRun& r, DiagnosticType type)
+{
+  const dsm::Diagnostic* d = r.First(type);
+  if (!d)
+  {
+    ADD_FAILURE() << "no " << dsm::ToString(type) << " reported; got:\n" << dsm::Describe(r.Diagnostics);
+    static const dsm::Diagnostic none{ type };
+    return none;
+  }
+  return *d;
+}
+
+double TetSize(const ChainRun& r)
+{
+  return dsm::MeanEdgeLength(r.Domain.Tets);
+}
+
+std::vector<int> Sorted(std::vector<int> v)
+{
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+int ArcThrough(const dsm::FeatureGraph& g, const dsm::SurfaceMesh& s, const Vec3& p)
+{
+  for (size_t a = 0; a < g.Arcs.size(); ++a)
+    for (int v : g.Arcs[a])
+      if ((s.Points[v] - p).norm() < 1e-9)
+        return int(a);
+  return -1;
+}
+
+// Surface edges of a closed loop through grid points of the cube face z = 0.5.
+std::string LoopOnTopFace(const std::vector<std::array<double, 2>>& corners)
+{
+  std::string edges;
+  for (size_t k = 0; k < corners.size(); ++k)
+  {
+    const auto& a = corners[k];
+    const auto& b = corners[(k + 1) % corners.size()];
+    const int steps = int(std::lround(std::max(std::abs(b[0] - a[0]), std::abs(b[1] - a[1])) * 8));
+    for (int i = 0; i < steps; ++i)
+    {
+      const double t0 = double(i) / steps, t1 = double(i + 1) / steps;
+      const int u = VertexAt("cube.off", Vec3(a[0] + t0 * (b[0] - a[0]), a[1] + t0 * (b[1] - a[1]), 0.5));
+      const int v = VertexAt("cube.off", Vec3(a[0] + t1 * (b[0] - a[0]), a[1] + t1 * (b[1] - a[1]), 0.5));
+      edges += (edges.empty() ? "" : ",") + std::string("[") + std::to_string(u) + "," + std::to_string(v) + "]";
+    }
+  }
+  return edges;
+}
+}
+
+TEST(Diagnostics, ValidConfigurationsReportNone)
+{
+  EXPECT_TRUE(RunConfiguration(Configuration("cube.off", CenterPlanes())).Diagnostics.empty());
+}
+
+TEST(Diagnostics, C1AcuteAngle)
+{
+  const double a = 10 * M_PI / 180;
+  const ChainRun r = RunConfiguration(Configuration("cube.off",
+    Plane(0, 0, 0, 1, 0, 0) + "," + Plane(0, 0, 0, std::cos(a), std::sin(a), 0) + "," + Plane(0, 0, 0, 0, 0, 1)));
+  const auto& d = Expect(r, DiagnosticType::C1);
+  EXPECT_EQ(d.Sheets, (std::vector<int>{ 0, 1 }));
+  // The two planes meet on the z axis.
+  EXPECT_LT(std::hypot(d.Location[0], d.Location[1]), TetSize(r));
+}
+
+TEST(Diagnostics, C1ThresholdIsAProperty)
+{
+  const double a = 10 * M_PI / 180;
+  const ChainRun r = RunConfiguration(Configuration("cube.off",
+    Plane(0, 0, 0, 1, 0, 0) + "," + Plane(0, 0, 0, std::cos(a), std::sin(a), 0) + "," + Plane(0, 0, 0, 0, 0, 1),
+    R"("thresholds": {"min_angle": 5},)"));
+  EXPECT_FALSE(r.Has(DiagnosticType::C1)) << dsm::Describe(r.Diagnostics);
+}
+
+TEST(Diagnostics, C2FourSheetsAtOnePoint)
+{
+  const ChainRun r = RunConfiguration(Configuration("cube.off", CenterPlanes() + "," + Plane(0, 0, 0, 1, 1, 0)));
+  const auto& d = Expect(r, DiagnosticType::C2);
+  EXPECT_EQ(Sorted(d.Sheets), (std::vector<int>{ 0, 1, 2, 3 }));
+  EXPECT_LT(d.Location.norm(), TetSize(r));
+}
+
+TEST(Diagnostics, C3RegionCutOffByOneSheet)
+{
+  const ChainRun r = RunConfiguration(Configuration("cube.off",
+    CenterPlanes() + R"(, {"type": "sphere", "id": 7, "center": [0.5, 0.25, 0.25], "radius": 0.15})"));
+  const auto& d = Expect(r, DiagnosticType::C3);
+  EXPECT_EQ(d.Sheets, (std::vector<int>{ 7 }));
+  EXPECT_LT((d.Location - Vec3(0.5, 0.25, 0.25)).norm(), 0.15 + TetSize(r));
+  EXPECT_EQ(r.Diagnostics.size(), 1u) << dsm::Describe(r.Diagnostics);
+}
+
+TEST(Diagnostics, C4SameTripletTwice)
+{
+  // The foundation issue's case: cylinder sheet + x = 0 + one cross plane, without y = 0.
+  const ChainRun r = RunConfiguration(Configuration("cylinder.off",
+    R"({"type": "cylinder", "center": [0,0,0], "axis": [0,0,1], "radius": 0.25},)" + Plane(0, 0, 0, 1, 0, 0) + "," +
+      Plane(0, 0, 0, 0, 0, 1)));
+  const auto& d = Expect(r, DiagnosticType::C4);
+  EXPECT_EQ(Sorted(d.Sheets), (std::vector<int>{ 0, 1, 2 }));
+  const double toTruth = std::min((d.Location - Vec3(0, 0.25, 0)).norm(), (d.Location - Vec3(0, -0.25, 0)).norm());
+  EXPECT_LT(toTruth, TetSize(r));
+  EXPECT_NE(d.Message.find("2 locations"), std::string::npos) << d.Message;
+}
+
+TEST(Diagnostics, C4FixedByTheSeparatingSheet)
+{
+  const ChainRun r = RunConfiguration(Configuration("cylinder.off",
+    R"({"type": "cylinder", "center": [0,0,0], "axis": [0,0,1], "radius": 0.25},)" + Plane(0, 0, 0, 1, 0, 0) + "," +
+      Plane(0, 0, 0, 0, 0, 1) + "," + Plane(0, 0, 0, 0, 1, 0)));
+  EXPECT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  EXPECT_TRUE(r.Report.Valid()) << r.Report.Describe();
+}
+
+TEST(Diagnostics, D1TwoNodesInOneBoundaryDualFace)
+{
+  const int extra = VertexAt("cube.off", Vec3(0.5, 0.25, 0.25));
+  const ChainRun r = RunConfiguration(Configuration("cube.off", CenterPlanes(),
+    R"("feature_edits": {"isolated_nodes": [)" + std::to_string(extra) + "]},"));
+  const auto& d = Expect(r, DiagnosticType::D1);
+  const auto& g = r.Domain.Features;
+  const int corner = g.NodeOfVertex(VertexAt("cube.off", Vec3(0.5, 0.5, 0.5)));
+  EXPECT_EQ(Sorted(d.Nodes), Sorted({ corner, g.NodeOfVertex(extra) }));
+  EXPECT_GT(d.Location.minCoeff(), -TetSize(r)); // in the (+,+,+) boundary dual face
+  EXPECT_EQ(r.Diagnostics.size(), 1u) << dsm::Describe(r.Diagnostics);
+}
+
+TEST(Diagnostics, D2TwoArcsThroughOneBoundaryDualEdge)
+{
+  // A closed feature loop on the top face that sheet x = 0 crosses where it also crosses the
+  // cube edge (y, z) = (0.5, 0.5).
+  const std::string loop = LoopOnTopFace({ { -0.125, 0.125 }, { 0.125, 0.125 }, { 0.125, 0.375 }, { -0.125, 0.375 } });
+  const ChainRun r = RunConfiguration(Configuration("cube.off", CenterPlanes(),
+    R"("feature_edits": {"arc_edges": [)" + loop + "]},"));
+  const auto& g = r.Domain.Features;
+  const int loopArc = ArcThrough(g, r.Domain.Surface, Vec3(-0.125, 0.125, 0.5));
+  const int edgeArc = ArcThrough(g, r.Domain.Surface, Vec3(0, 0.5, 0.5));
+  ASSERT_GE(loopArc, 0);
+  ASSERT_GE(edgeArc, 0);
+  ASSERT_TRUE(g.IsClosedLoop(loopArc));
+  const dsm::Diagnostic* found = nullptr;
+  for (const auto& d : r.Diagnostics)
+    if (d.Type == DiagnosticType::D2 && Sorted(d.Arcs) == Sorted({ loopArc, edgeArc }))
+      found = &d;
+  ASSERT_NE(found, nullptr) << dsm::Describe(r.Diagnostics);
+  EXPECT_EQ(found->Sheets, (std::vector<int>{ 0 }));
+  EXPECT_LT(std::abs(found->Location[0]), TetSize(r));
+  EXPECT_LT(std::abs(found->Location[2] - 0.5), TetSize(r));
+  EXPECT_GT(found->Location[1], 0.0);
+}
+
+TEST(Diagnostics, D3ArcRunsThroughAFaceWithANode)
+{
+  // x = 0 and x = 0.25 cross the cube edge (y, z) = (0.5, 0.5): it runs through the boundary
+  // dual face between them, which also holds an isolated node.
+  const int extra = VertexAt("cube.off", Vec3(0.125, 0.5, 0.25));
+  const ChainRun r = RunConfiguration(Configuration("cube.off", CenterPlanes() + "," + Plane(0.25, 0, 0, 1, 0, 0),
+    R"("feature_edits": {"isolated_nodes": [)" + std::to_string(extra) + "]},"));
+  const auto& d = Expect(r, DiagnosticType::D3);
+  const auto& g = r.Domain.Features;
+  EXPECT_EQ(d.Arcs, (std::vector<int>{ ArcThrough(g, r.Domain.Surface, Vec3(0.125, 0.5, 0.5)) }));
+  EXPECT_EQ(d.Nodes, (std::vector<int>{ g.NodeOfVertex(extra) }));
+  EXPECT_LT((d.Location - Vec3(0.125, 0.5, 0.5)).norm(), 0.125 + TetSize(r));
+  EXPECT_EQ(r.Diagnostics.size(), 1u) << dsm::Describe(r.Diagnostics);
+}
+
+TEST(Diagnostics, D4ArcCrossedByNoSheet)
+{
+  const std::string loop = LoopOnTopFace({ { 0.125, 0.125 }, { 0.375, 0.125 }, { 0.375, 0.375 }, { 0.125, 0.375 } });
+  const ChainRun r = RunConfiguration(Configuration("cube.off", CenterPlanes(),
+    R"("feature_edits": {"arc_edges": [)" + loop + "]},"));
+  const auto& d = Expect(r, DiagnosticType::D4);
+  const int loopArc = ArcThrough(r.Domain.Features, r.Domain.Surface, Vec3(0.125, 0.125, 0.5));
+  EXPECT_EQ(d.Arcs, (std::vector<int>{ loopArc }));
+  EXPECT_LT(std::abs(d.Location[2] - 0.5), 1e-9);
+  EXPECT_LT((d.Location - Vec3(0.25, 0.25, 0.5)).lpNorm<Eigen::Infinity>(), 0.125 + 1e-9);
+  EXPECT_EQ(r.Diagnostics.size(), 1u) << dsm::Describe(r.Diagnostics);
+}
+
+TEST(Diagnostics, SheetOutsideTheVolume)
+{
+  const ChainRun r = RunConfiguration(Configuration("cube.off",
+    CenterPlanes() + R"(, {"type": "plane", "id": 9, "name": "stray", "origin": [2, 0, 0], "normal": [1, 0, 0]})"));
+  const auto& d = Expect(r, DiagnosticType::SheetOutsideVolume);
+  EXPECT_EQ(d.Sheets, (std::vector<int>{ 9 }));
+  EXPECT_NEAR(d.Location[0], 0.5, 1e-9); // closest approach: the face x = 0.5
+}

@@ -1,1 +1,307 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Domain preparation (paper section 4): surface checks, TetGen, feature graph, 4-RoSy field.
 #include "TestSupport.h"
+
+#include "dsm/SurfaceCheck.h"
+
+#include <fstream>
+#include <sstream>
+
+using namespace dsmtest;
+using dsm::SurfaceDefectType;
+using dsm::Vec3;
+
+namespace
+{
+dsm::SurfaceMesh Cube()
+{
+  return dsm::ReadOFF(DataPath("cube.off"));
+}
+
+const dsm::SurfaceDefect* Find(const dsm::SurfaceCheckReport& r, SurfaceDefectType type)
+{
+  for (const auto& d : r.Defects)
+    if (d.Type == type)
+      return &d;
+  return nullptr;
+}
+
+// A surface that is a 2-manifold except where the test breaks it must fail PrepareDomain with
+// a message naming the defect.
+void ExpectRejected(dsm::SurfaceMesh mesh, const std::string& words)
+{
+  try
+  {
+    dsm::PrepareDomain(std::move(mesh), "test surface", {});
+    ADD_FAILURE() << "accepted a surface with " << words;
+  }
+  catch (const dsm::InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+  }
+}
+}
+
+TEST(SurfaceCheck, ClosedCubeIsValid)
+{
+  const auto r = dsm::CheckSurface(Cube());
+  EXPECT_TRUE(r.Ok()) << r.Describe();
+  EXPECT_EQ(r.Components, 1);
+  EXPECT_NEAR(r.SignedVolume, 1.0, 1e-12);
+}
+
+TEST(SurfaceCheck, OpenSurface)
+{
+  auto mesh = Cube();
+  const auto removed = mesh.Triangles.back();
+  mesh.Triangles.pop_back();
+  const auto r = dsm::CheckSurface(mesh);
+  const auto* d = Find(r, SurfaceDefectType::OpenBoundaryEdge);
+  ASSERT_NE(d, nullptr) << r.Describe();
+  for (int v : d->Vertices)
+    EXPECT_NE(std::find(removed.begin(), removed.end(), v), removed.end());
+  ExpectRejected(mesh, "open surface");
+  // CGAL's open cube.
+  ExpectRejected(dsm::ReadOFF(DataPath("external/cube-ouvert.off")), "open surface");
+}
+
+TEST(SurfaceCheck, NonManifoldEdge)
+{
+  auto mesh = Cube();
+  const auto t = mesh.Triangles[0];
+  mesh.Points.push_back(Vec3(0, 0, 2));
+  mesh.Triangles.push_back({ t[0], t[1], int(mesh.Points.size()) - 1 });
+  mesh.Triangles.push_back({ t[1], t[0], int(mesh.Points.size()) - 1 });
+  const auto r = dsm::CheckSurface(mesh);
+  const auto* d = Find(r, SurfaceDefectType::NonManifoldEdge);
+  ASSERT_NE(d, nullptr) << r.Describe();
+  EXPECT_EQ(d->Triangles.size(), 4u);
+  ExpectRejected(mesh, "non-manifold edge");
+}
+
+TEST(SurfaceCheck, NonManifoldVertex)
+{
+  // Two tetrahedra touching at one vertex.
+  dsm::SurfaceMesh mesh;
+  mesh.Points = { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, -1) };
+  mesh.Triangles = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 }, { 0, 4, 5 }, { 0, 6, 4 }, { 0, 5, 6 }, { 4, 6, 5 } };
+  const auto r = dsm::CheckSurface(mesh);
+  const auto* d = Find(r, SurfaceDefectType::NonManifoldVertex);
+  ASSERT_NE(d, nullptr) << r.Describe();
+  EXPECT_EQ(d->Vertices, (std::vector<int>{ 0 }));
+  ExpectRejected(mesh, "non-manifold vertex");
+}
+
+TEST(SurfaceCheck, InconsistentOrientation)
+{
+  auto mesh = Cube();
+  std::swap(mesh.Triangles[5][1], mesh.Triangles[5][2]);
+  const auto r = dsm::CheckSurface(mesh);
+  const auto* d = Find(r, SurfaceDefectType::InconsistentOrientation);
+  ASSERT_NE(d, nullptr) << r.Describe();
+  EXPECT_NE(std::find(d->Triangles.begin(), d->Triangles.end(), 5), d->Triangles.end());
+  ExpectRejected(mesh, "inconsistently oriented");
+}
+
+TEST(SurfaceCheck, InwardOrientationIsFlipped)
+{
+  auto mesh = Cube();
+  for (auto& t : mesh.Triangles)
+    std::swap(t[1], t[2]);
+  EXPECT_LT(dsm::CheckSurface(mesh).SignedVolume, 0);
+  dsm::RequireValidSurface(mesh, "inward cube");
+  EXPECT_GT(dsm::CheckSurface(mesh).SignedVolume, 0);
+}
+
+TEST(SurfaceCheck, SelfIntersection)
+{
+  auto mesh = Cube();
+  const auto second = Cube();
+  const int offset = int(mesh.Points.size());
+  for (const Vec3& p : second.Points)
+    mesh.Points.push_back(p + Vec3(0.3, 0.2, 0.1));
+  for (const auto& t : second.Triangles)
+    mesh.Triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+  const auto r = dsm::CheckSurface(mesh);
+  const auto* d = Find(r, SurfaceDefectType::SelfIntersection);
+  ASSERT_NE(d, nullptr) << r.Describe();
+  ASSERT_EQ(d->Triangles.size(), 2u);
+  EXPECT_NE(d->Triangles[0] < int(second.Triangles.size()), d->Triangles[1] < int(second.Triangles.size()));
+  ExpectRejected(mesh, "self-intersecting");
+}
+
+TEST(SurfaceCheck, TwoComponentsAreValid)
+{
+  auto mesh = Cube();
+  const auto second = Cube();
+  const int offset = int(mesh.Points.size());
+  for (const Vec3& p : second.Points)
+    mesh.Points.push_back(p + Vec3(2, 0, 0));
+  for (const auto& t : second.Triangles)
+    mesh.Triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+  const auto r = dsm::CheckSurface(mesh);
+  EXPECT_TRUE(r.Ok()) << r.Describe();
+  EXPECT_EQ(r.Components, 2);
+}
+
+TEST(SurfaceCheck, DegenerateTriangle)
+{
+  auto mesh = Cube();
+  mesh.Triangles[3][2] = mesh.Triangles[3][1];
+  const auto r = dsm::CheckSurface(mesh);
+  const auto* d = Find(r, SurfaceDefectType::DegenerateTriangle);
+  ASSERT_NE(d, nullptr) << r.Describe();
+  EXPECT_EQ(d->Triangles, (std::vector<int>{ 3 }));
+  ExpectRejected(mesh, "degenerate triangle");
+}
+
+TEST(SurfaceCheck, EmptySurface)
+{
+  std::istringstream in("OFF\n0 0 0\n");
+  ExpectRejected(dsm::ReadOFF(in, "empty.off"), "empty surface");
+}
+
+TEST(SurfaceIO, NotAMeshFile)
+{
+  std::istringstream json(R"({"format": "dual-sheets"})");
+  EXPECT_THROW(
+    {
+      try
+      {
+        dsm::ReadOFF(json, "config.json");
+      }
+      catch (const dsm::InputError& e)
+      {
+        EXPECT_NE(std::string(e.what()).find("not an OFF mesh"), std::string::npos) << e.what();
+        throw;
+      }
+    },
+    dsm::InputError);
+  std::istringstream truncated("OFF\n3 1 0\n0 0 0\n1 0 0\n");
+  try
+  {
+    dsm::ReadOFF(truncated, "truncated.off");
+    ADD_FAILURE() << "accepted a truncated file";
+  }
+  catch (const dsm::InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("truncated.off:4: file ends after 2 of 3 vertices"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(dsm::ReadOFF(DataPath("no-such-file.off")), dsm::InputError);
+}
+
+TEST(Tetrahedralize, KeepsTheSurfaceAndMeetsTheEdgeLength)
+{
+  const auto cube = Cube();
+  const dsm::TetMesh coarse = dsm::Tetrahedralize(cube, { 0.2 });
+  const dsm::TetMesh fine = dsm::Tetrahedralize(cube, { 0.05 });
+  EXPECT_GT(fine.Points.size(), 4 * coarse.Points.size());
+  EXPECT_NEAR(dsm::MeanEdgeLength(fine), 0.05, 0.03);
+  for (int i = 0; i < fine.NumberOfSurfacePoints; ++i)
+    EXPECT_EQ(fine.Points[i], cube.Points[i]);
+  double volume = 0, area = 0;
+  for (const auto& t : fine.Tets)
+  {
+    const Vec3& p = fine.Points[t[0]];
+    const double v = (fine.Points[t[1]] - p).cross(fine.Points[t[2]] - p).dot(fine.Points[t[3]] - p) / 6;
+    EXPECT_GT(v, 0);
+    volume += v;
+  }
+  for (const auto& t : fine.BoundaryTriangles)
+    area += 0.5 * (fine.Points[t[1]] - fine.Points[t[0]]).cross(fine.Points[t[2]] - fine.Points[t[0]]).norm();
+  EXPECT_NEAR(volume, 1.0, 1e-9);
+  EXPECT_NEAR(area, 6.0, 1e-9);
+}
+
+TEST(FeatureGraph, CubeHasEightNodesAndTwelveArcs)
+{
+  const auto g = dsm::ExtractFeatureGraph(Cube(), 30);
+  EXPECT_EQ(g.Nodes.size(), 8u);
+  EXPECT_EQ(g.Arcs.size(), 12u);
+  for (const auto& arc : g.Arcs)
+  {
+    EXPECT_EQ(arc.size(), 9u); // 8 edges along a cube edge
+    EXPECT_GE(g.NodeOfVertex(arc.front()), 0);
+    EXPECT_GE(g.NodeOfVertex(arc.back()), 0);
+  }
+}
+
+TEST(FeatureGraph, CylinderRimsAreClosedLoops)
+{
+  const auto g = dsm::ExtractFeatureGraph(dsm::ReadOFF(DataPath("cylinder.off")), 30);
+  EXPECT_TRUE(g.Nodes.empty());
+  ASSERT_EQ(g.Arcs.size(), 2u);
+  EXPECT_TRUE(g.IsClosedLoop(0));
+  EXPECT_TRUE(g.IsClosedLoop(1));
+  EXPECT_EQ(g.Arcs[0].size(), 49u);
+}
+
+TEST(FeatureGraph, Edits)
+{
+  const auto cube = Cube();
+  const int mid = VertexAt("cube.off", Vec3(0.5, 0.5, 0));
+  const int face = VertexAt("cube.off", Vec3(0.5, 0, 0));
+  dsm::FeatureGraphEdits split;
+  split.AddedNodes = { mid };
+  const auto g = dsm::ExtractFeatureGraph(cube, 30, split);
+  EXPECT_EQ(g.Nodes.size(), 9u);
+  EXPECT_EQ(g.Arcs.size(), 13u);
+  dsm::FeatureGraphEdits merged = split;
+  merged.RemovedNodes = { mid };
+  EXPECT_EQ(dsm::ExtractFeatureGraph(cube, 30, merged).Arcs.size(), 12u);
+  dsm::FeatureGraphEdits isolated;
+  isolated.IsolatedNodes = { face };
+  const auto h = dsm::ExtractFeatureGraph(cube, 30, isolated);
+  EXPECT_EQ(h.Nodes.size(), 9u);
+  EXPECT_EQ(h.Arcs.size(), 12u);
+  dsm::FeatureGraphEdits bad;
+  bad.RemovedNodes = { VertexAt("cube.off", Vec3(0.5, 0.5, 0.5)) }; // three arcs
+  EXPECT_THROW(dsm::ExtractFeatureGraph(cube, 30, bad), dsm::InputError);
+  bad = {};
+  bad.AddedArcEdges = { { face, VertexAt("cube.off", Vec3(-0.5, 0, 0)) } }; // not an edge
+  EXPECT_THROW(dsm::ExtractFeatureGraph(cube, 30, bad), dsm::InputError);
+  bad = {};
+  bad.AddedNodes = { face }; // on no arc
+  EXPECT_THROW(dsm::ExtractFeatureGraph(cube, 30, bad), dsm::InputError);
+}
+
+TEST(FeatureGraph, Fandisk)
+{
+  // Counts checked by looking at Testing/Baselines/FandiskFeatures.png: at the default 30
+  // degrees every crease is an arc, and the creases that fade out on smooth faces (the subtle
+  // features of the paper's Fig. 9) end in degree-1 nodes.
+  const auto fandisk = dsm::ReadOFF(DataPath("external/fandisk.off"));
+  const auto g = dsm::ExtractFeatureGraph(fandisk, 30);
+  std::cout << "fandisk: " << g.Nodes.size() << " nodes, " << g.Arcs.size() << " arcs" << std::endl;
+  EXPECT_EQ(g.Nodes.size(), 24u);
+  EXPECT_EQ(g.Arcs.size(), 34u);
+  const dsm::Domain d = dsm::PrepareDomain(fandisk, "fandisk", { 30, 0 });
+  std::cout << "fandisk tets: " << d.Tets.Points.size() << " points, " << d.Tets.Tets.size() << " tets" << std::endl;
+  EXPECT_GT(d.Tets.Tets.size(), 10000u);
+}
+
+TEST(OrientationField, FollowsArcsAndIsSmooth)
+{
+  const auto cube = Cube();
+  const auto g = dsm::ExtractFeatureGraph(cube, 30);
+  const auto field = dsm::ComputeOrientationField(cube, g);
+  // On a cube the smooth cross field aligned with the edges is the axis-aligned one.
+  // Away from the corners (the field's singularities) it is axis aligned; next to them, within
+  // a few degrees.
+  int aligned = 0, checked = 0;
+  for (size_t v = 0; v < cube.Points.size(); ++v)
+  {
+    if (g.NodeOfVertex(int(v)) >= 0)
+      continue;
+    const Vec3 d = field.Directions[v];
+    EXPECT_NEAR(std::abs(d.dot(field.Normals[v])), 0, 1e-9);
+    EXPECT_GT(d.cwiseAbs().maxCoeff(), std::cos(10 * M_PI / 180)) << "vertex " << v << " direction " << d.transpose();
+    aligned += d.cwiseAbs().maxCoeff() > 0.999 ? 1 : 0;
+    ++checked;
+  }
+  EXPECT_GT(aligned, 0.9 * checked);
+  // The closest of the four directions.
+  const int v = VertexAt("cube.off", Vec3(0, 0, 0.5));
+  EXPECT_GT(field.ClosestDirection(v, Vec3(1, 0.2, 0)).dot(Vec3(1, 0, 0)), 0.99);
+  EXPECT_GT(field.ClosestDirection(v, Vec3(-0.1, -1, 0)).dot(Vec3(0, -1, 0)), 0.99);
+}

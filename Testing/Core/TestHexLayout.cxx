@@ -6,13 +6,6 @@ using namespace dsmtest;
 
 namespace
 {
-const std::string Plane(double x, double y, double z, double nx, double ny, double nz)
-{
-  return "{\"type\": \"plane\", \"origin\": [" + std::to_string(x) + "," + std::to_string(y) + "," +
-    std::to_string(z) + "], \"normal\": [" + std::to_string(nx) + "," + std::to_string(ny) + "," +
-    std::to_string(nz) + "]}";
-}
-
 void ExpectValidLayout(const ChainRun& r, size_t hexes, size_t vertices)
 {
   EXPECT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
@@ -25,7 +18,7 @@ void ExpectValidLayout(const ChainRun& r, size_t hexes, size_t vertices)
 TEST(HexLayout, CubeThreePlanesIsOneHex)
 {
   const ChainRun r = RunConfiguration(Configuration("cube.off",
-    Plane(0, 0, 0, 1, 0, 0) + "," + Plane(0, 0, 0, 0, 1, 0) + "," + Plane(0, 0, 0, 0, 0, 1)));
+    CenterPlanes()));
   ExpectValidLayout(r, 1, 8);
 }
 

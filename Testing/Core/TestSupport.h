@@ -67,6 +67,30 @@ inline ChainRun RunConfiguration(const std::string& json)
   return r;
 }
 
+// Index of the surface vertex at p in a Data/ surface (for feature-graph edits).
+inline int VertexAt(const std::string& surface, const dsm::Vec3& p)
+{
+  const dsm::SurfaceMesh mesh = dsm::ReadOFF(DataPath(surface));
+  for (size_t i = 0; i < mesh.Points.size(); ++i)
+    if ((mesh.Points[i] - p).norm() < 1e-9)
+      return static_cast<int>(i);
+  ADD_FAILURE() << "no vertex at " << p.transpose();
+  return -1;
+}
+
+inline std::string Plane(double x, double y, double z, double nx, double ny, double nz)
+{
+  return "{\"type\": \"plane\", \"origin\": [" + std::to_string(x) + "," + std::to_string(y) + "," +
+    std::to_string(z) + "], \"normal\": [" + std::to_string(nx) + "," + std::to_string(ny) + "," +
+    std::to_string(nz) + "]}";
+}
+
+// The three planes through the center of the unit cube: one layout hex.
+inline std::string CenterPlanes()
+{
+  return Plane(0, 0, 0, 1, 0, 0) + "," + Plane(0, 0, 0, 0, 1, 0) + "," + Plane(0, 0, 0, 0, 0, 1);
+}
+
 inline std::string Configuration(const std::string& surface, const std::string& sheets, const std::string& extra = "")
 {
   return R"({"format": "dual-sheets", "version": 1, "surface": ")" + surface + "\", " + extra +

@@ -1,1 +1,89 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The hex-mesh validator on meshes with known defects.
 #include "TestSupport.h"
+
+using namespace dsmtest;
+using dsm::Vec3;
+
+namespace
+{
+// An n x 1 x 1 row of unit hexes in VTK order.
+void Row(int n, std::vector<Vec3>& points, std::vector<std::array<int, 8>>& hexes)
+{
+  for (int i = 0; i <= n; ++i)
+    for (const auto& yz : { std::array<int, 2>{ 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } })
+      points.push_back(Vec3(i, yz[0], yz[1]));
+  // Point (i, y, z) has index 4 i + k with k over (0,0), (1,0), (1,1), (0,1).
+  for (int i = 0; i < n; ++i)
+  {
+    const int a = 4 * i, b = 4 * (i + 1);
+    hexes.push_back({ a + 0, b + 0, b + 1, a + 1, a + 3, b + 3, b + 2, a + 2 });
+  }
+}
+}
+
+TEST(Validator, UnitHexes)
+{
+  std::vector<Vec3> p;
+  std::vector<std::array<int, 8>> h;
+  Row(3, p, h);
+  const auto r = dsm::ValidateHexMesh(p, h);
+  EXPECT_TRUE(r.Valid()) << r.Describe();
+  EXPECT_NEAR(r.MinScaledJacobian, 1, 1e-12);
+  EXPECT_EQ(r.BoundaryFaces, 14);
+  EXPECT_EQ(r.InteriorEdgeValences.size(), 0u);
+  EXPECT_EQ(r.BoundaryEdgeValences.at(1), 20); // 12 along the row, 8 around its ends
+  EXPECT_EQ(r.BoundaryEdgeValences.at(2), 8);
+}
+
+TEST(Validator, InvertedHex)
+{
+  std::vector<Vec3> p;
+  std::vector<std::array<int, 8>> h;
+  Row(2, p, h);
+  auto& hex = h[1];
+  std::swap(hex[0], hex[4]); // mirror: negative orientation
+  std::swap(hex[1], hex[5]);
+  std::swap(hex[2], hex[6]);
+  std::swap(hex[3], hex[7]);
+  const auto r = dsm::ValidateHexMesh(p, h);
+  EXPECT_FALSE(r.Valid());
+  EXPECT_EQ(r.InvertedCells, 1);
+  EXPECT_EQ(r.MisorientedFaces, 1);
+  EXPECT_NEAR(r.MinScaledJacobian, -1, 1e-12);
+}
+
+TEST(Validator, DuplicatePointsBreakConformity)
+{
+  std::vector<Vec3> p;
+  std::vector<std::array<int, 8>> h;
+  Row(2, p, h);
+  // The second hex uses copies 12..15 of the shared face's points 4..7: the face is not shared.
+  for (int k = 0; k < 4; ++k)
+    p.push_back(p[4 + k]);
+  for (int& i : h[1])
+    if (i >= 4 && i < 8)
+      i += 8;
+  const auto r = dsm::ValidateHexMesh(p, h);
+  EXPECT_FALSE(r.Conforming());
+  EXPECT_GT(r.DuplicatePoints, 0);
+}
+
+TEST(Validator, FaceSharedByThreeHexes)
+{
+  std::vector<Vec3> p;
+  std::vector<std::array<int, 8>> h;
+  Row(2, p, h);
+  h.push_back(h[1]);
+  const auto r = dsm::ValidateHexMesh(p, h);
+  EXPECT_FALSE(r.Conforming());
+  EXPECT_GT(r.OverSharedFaces, 0);
+}
+
+TEST(Validator, ScaledJacobianOfASkewedHex)
+{
+  // Shear the top face by one edge length: the corner angles are 45 degrees.
+  std::array<Vec3, 8> c = { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0), Vec3(1, 0, 1), Vec3(2, 0, 1),
+    Vec3(2, 1, 1), Vec3(1, 1, 1) };
+  EXPECT_NEAR(dsm::HexScaledJacobian(c), std::sqrt(0.5), 1e-12);
+}

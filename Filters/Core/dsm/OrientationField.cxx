@@ -69,8 +69,8 @@ OrientationField ComputeOrientationField(const SurfaceMesh& surface, const Featu
   for (Vec3& n : field.Normals)
     n = n.norm() > 0 ? n.normalized() : Vec3::UnitZ();
 
-  // Vertices on arcs follow the arc's tangent (averaged over the arc edges at the vertex, taking
-  // the 4-fold symmetry into account at nodes where arcs meet).
+  // Vertices inside arcs follow the arc's tangent; nodes, where arcs meet at any angle, are
+  // left to the smoothing.
   std::vector<char> fixed(nv, 0);
   field.Directions.resize(nv);
   for (size_t v = 0; v < nv; ++v)
@@ -83,20 +83,11 @@ OrientationField ComputeOrientationField(const SurfaceMesh& surface, const Featu
       for (int v : { arc[i], arc[i + 1] })
       {
         const Vec3& n = field.Normals[v];
-        Vec3 tangent = (t - n * n.dot(t));
-        if (tangent.norm() == 0)
+        const Vec3 tangent = t - n * n.dot(t);
+        if (fixed[v] || features.NodeOfVertex(v) >= 0 || tangent.norm() == 0)
           continue;
-        tangent.normalize();
-        if (!fixed[v])
-        {
-          field.Directions[v] = tangent;
-          fixed[v] = 1;
-        }
-        else
-        {
-          const auto [a, b] = Compatible(field.Directions[v], n, tangent, n);
-          field.Directions[v] = (a + b).normalized();
-        }
+        field.Directions[v] = tangent.normalized();
+        fixed[v] = 1;
       }
     }
   }
