@@ -1,7 +1,7 @@
 <ServerManagerConfiguration>
   <!-- Proxies only: the algorithms live in Filters/Core, the VTK adapters in Filters/VTK. -->
   <ProxyGroup name="implicit_functions">
-    <Proxy name="HermiteRBF" class="vtkHermiteRBFFunction" label="Freeform (Hermite RBF)">
+    <Proxy name="HermiteRBF" class="vtkHermiteRBFFunction" label="Freeform">
       <Documentation short_help="Freeform dual sheet through Hermite constraints.">
         Hermite thin-plate RBF implicit surface [MGV11] (paper section 4.1): the sheet passes through
         every constraint position with the constraint's gradient as its normal. Positive along the gradients.
@@ -12,7 +12,7 @@
         <Documentation>Constraints as x y z gx gy gz, one after the other.</Documentation>
       </DoubleVectorProperty>
     </Proxy>
-    <Proxy name="SketchRBF" class="vtkSketchRBFFunction" label="2D Sketch (extruded Hermite RBF)">
+    <Proxy name="SketchRBF" class="vtkSketchRBFFunction" label="2D Sketch">
       <Documentation short_help="2D sketch on a canvas plane, extruded along its normal.">
         A 2D Hermite RBF on a canvas plane (paper section 4.1, Fig. 7), extruded along the canvas normal.
         Canvas axes: U = Up x Normal, V = Up. Positive along the constraints' gradients.
@@ -130,7 +130,7 @@
         <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid" /></DataTypeDomain>
         <Documentation>A domain (Dual Sheet Domain, a configuration, or another sheet).</Documentation>
       </InputProperty>
-      <ProxyProperty name="SheetFunction" command="SetImplicitFunction" label="Sheet Type">
+      <ProxyProperty name="SheetFunction" command="SetImplicitFunction" label="Sheet Function">
         <ProxyListDomain name="proxy_list"><Group name="dual_sheet_functions" default="Plane" /></ProxyListDomain>
         <Documentation>The sheet's implicit function; its positive side is the front.</Documentation>
       </ProxyProperty>

@@ -22,8 +22,7 @@ set(python_tests
   CommandLine)
 foreach (name IN LISTS python_tests)
   add_test(NAME python.${name}
-    COMMAND "${PVPYTHON}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/Python/Test${name}.py"
-      --plugin "${DSM_PLUGIN}" --data "${DSM_DATA_DIR}" --baselines "${CMAKE_CURRENT_SOURCE_DIR}/Baselines"
-      --temp "${CMAKE_CURRENT_BINARY_DIR}/Temporary" --bin "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-  set_tests_properties(python.${name} PROPERTIES LABELS python TIMEOUT 600)
+    COMMAND "${PVPYTHON}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/Python/Test${name}.py")
+  set_tests_properties(python.${name} PROPERTIES LABELS python TIMEOUT 600
+    ENVIRONMENT "DSM_PLUGIN=${DSM_PLUGIN};DSM_DATA=${DSM_DATA_DIR};DSM_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/Baselines;DSM_TEMP=${CMAKE_CURRENT_BINARY_DIR}/Temporary;DSM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/Python")
 endforeach ()

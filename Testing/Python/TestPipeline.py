@@ -1,1 +1,114 @@
-print('todo')
+# SPDX-License-Identifier: AGPL-3.0-or-later
+"""The filter chain in pvpython: from a JSON configuration, and built proxy by proxy."""
+from paraview.simple import *
+import dsmtest
+from dsmtest import check, data, fetch, field, validate
+
+dsmtest.load_plugin(globals())
+
+# 1. A saved configuration: reader -> intersect (with the feature graph) -> layout.
+reader = DualSheetConfigurationReader(FileName=data("cylinder-ogrid.json"))
+intersect = DualSheetIntersect(Input=OutputPort(reader, 0), FeatureGraph=OutputPort(reader, 1))
+layout = HexLayoutExtract(Input=OutputPort(intersect, 0))
+grid = fetch(layout)
+check(grid.GetNumberOfCells() == 10, "cylinder O-grid: 10 layout hexes (got %d)" % grid.GetNumberOfCells())
+check(grid.GetNumberOfPoints() == 24, "cylinder O-grid: 24 layout vertices (got %d)" % grid.GetNumberOfPoints())
+edges = fetch(layout, 1)
+valence = edges.GetCellData().GetArray("Valence")
+boundary = edges.GetCellData().GetArray("OnBoundary")
+interior3 = sum(1 for i in range(edges.GetNumberOfCells()) if not boundary.GetValue(i) and valence.GetValue(i) == 3)
+interior5 = sum(1 for i in range(edges.GetNumberOfCells()) if not boundary.GetValue(i) and valence.GetValue(i) == 5)
+check(interior3 == 8 and interior5 == 0, "cylinder O-grid: 8 interior valence-3 edges, no valence 5 (got %d, %d)"
+      % (interior3, interior5))
+valid, min_sj, _ = validate(layout)
+check(valid and min_sj > 0, "cylinder O-grid layout is a valid hex mesh (min scaled Jacobian %.3f)" % min_sj)
+diagnostics = fetch(intersect, 1)
+check(diagnostics.GetNumberOfPoints() == 0, "a valid configuration reports no diagnostics")
+blocks = fetch(intersect, 0)
+check(blocks.GetNumberOfBlocks() == 4, "the dual structure has its 4 blocks")
+names = [blocks.GetMetaData(i).Get(blocks.NAME()) for i in range(blocks.GetNumberOfBlocks())]
+check(names == ["DualVertices", "DualCells", "IntersectionCurves", "SheetPatches"], "block names %s" % names)
+check(blocks.GetBlock(0).GetNumberOfPoints() == 10, "10 dual vertices")
+codes = blocks.GetBlock(0).GetPointData().GetAbstractArray("CellCode")
+check(all(codes.GetValue(i).count("0") == 3 for i in range(codes.GetNumberOfValues())), "cell codes have three zeros")
+patches = blocks.GetBlock(3)
+check(patches.GetNumberOfCells() > 100 and patches.GetCellData().GetArray("DualFaceId") is not None,
+      "sheet patches colored by dual face (%d polygons)" % patches.GetNumberOfCells())
+
+# 2. The GUI's way: a surface reader, the domain, one Dual Sheet per implicit function.
+surface = OFFSurfaceReader(FileName=data("cube.off"))
+domain = DualSheetDomain(Input=surface, TargetEdgeLength=0.08)
+x = DualSheet(Input=OutputPort(domain, 0), SheetName="x")
+x.SheetFunction = "Plane"
+x.SheetFunction.Normal = [1, 0, 0]
+y = DualSheet(Input=OutputPort(x, 0), SheetName="y")
+y.SheetFunction = "Sphere"
+y.SheetFunction.Center = [0, -1.0, 0]
+y.SheetFunction.Radius = 1.0
+z = DualSheet(Input=OutputPort(y, 0), SheetName="z")
+z.SheetFunction = "Cylinder"
+z.SheetFunction.Center = [0, 0, -1.2]
+z.SheetFunction.Axis = [1, 0, 0]
+z.SheetFunction.Radius = 1.2
+intersect2 = DualSheetIntersect(Input=OutputPort(z, 0), FeatureGraph=OutputPort(domain, 1))
+layout2 = HexLayoutExtract(Input=OutputPort(intersect2, 0))
+grid2 = fetch(layout2)
+check(grid2.GetNumberOfCells() == 1 and grid2.GetNumberOfPoints() == 8,
+      "plane + sphere + cylinder sheets in a cube: 1 hex, 8 vertices (got %d, %d)"
+      % (grid2.GetNumberOfCells(), grid2.GetNumberOfPoints()))
+valid, _, _ = validate(layout2)
+check(valid, "that layout is valid")
+sheet_surface = fetch(x, 1)
+check(sheet_surface.GetNumberOfCells() > 0, "a sheet's zero isosurface is an output (%d cells)" % sheet_surface.GetNumberOfCells())
+xs = [sheet_surface.GetPoint(i)[0] for i in range(sheet_surface.GetNumberOfPoints())]
+check(max(abs(v) for v in xs) < 1e-9, "the plane sheet's isosurface lies on x = 0")
+
+# Moving a sheet re-executes what depends on it (the function's MTime is the filter's).
+before = fetch(intersect2).GetBlock(0).GetPoint(0)
+x.SheetFunction.Origin = [0.2, 0, 0]
+after = fetch(intersect2).GetBlock(0).GetPoint(0)
+check(abs(after[0] - 0.2) < 1e-6 and abs(before[0]) < 1e-6,
+      "moving the plane moves the dual vertex (x %.3f -> %.3f)" % (before[0], after[0]))
+
+# 3. Freeform and sketch sheets, as configuration and as proxies.
+reader3 = DualSheetConfigurationReader(FileName=data("freeform-sketch.json"))
+layout3 = HexLayoutExtract(Input=DualSheetIntersect(Input=OutputPort(reader3, 0), FeatureGraph=OutputPort(reader3, 1)))
+check(fetch(layout3).GetNumberOfCells() == 1, "Hermite-RBF + sketch + plane: 1 hex")
+check(validate(layout3)[0], "that layout is valid")
+
+free = DualSheet(Input=OutputPort(domain, 0), SheetName="freeform")
+free.SheetFunction = "Freeform"
+free.SheetFunction.Constraints = [0, 0, -0.3, 1, 0, 0.2, 0.05, 0, 0.3, 1, 0, -0.2]
+sketch = DualSheet(Input=OutputPort(free, 0), SheetName="sketch")
+sketch.SheetFunction = "2D Sketch"
+sketch.SheetFunction.Constraints = [-0.3, 0.05, 0.2, 1, 0, -0.02, 0, 1, 0.3, 0.05, -0.2, 1]
+offset = BoundaryOffsetSheet(Input=OutputPort(sketch, 0), Distance=0.15)
+# Without a sheet across z, freeform and sketch meet the offset box twice: C4.
+check(fetch(DualSheetIntersect(Input=OutputPort(offset, 0)), 1).GetNumberOfPoints() == 1,
+      "freeform + sketch + boundary offset: one diagnostic (C4)")
+across = DualSheet(Input=OutputPort(offset, 0), SheetName="z")
+across.SheetFunction = "Plane"
+across.SheetFunction.Normal = [0, 0, 1]
+layout4 = HexLayoutExtract(Input=DualSheetIntersect(Input=OutputPort(across, 0)))
+cells = fetch(layout4).GetNumberOfCells()
+# The offset box and three sheets through its middle: a center hex and one per box face.
+check(cells == 7, "freeform + sketch + boundary offset + plane proxies: 7 hexes (got %d)" % cells)
+check(validate(layout4)[0], "that layout is valid")
+
+# 4. An invalid configuration stops at the intersection: diagnostics, and no layout.
+reader5 = DualSheetConfigurationReader(FileName=data("cylinder-c4.json"))
+intersect5 = DualSheetIntersect(Input=OutputPort(reader5, 0), FeatureGraph=OutputPort(reader5, 1))
+intersect5_messages = dsmtest.watch(intersect5)
+diagnostics = fetch(intersect5, 1)
+types = diagnostics.GetPointData().GetAbstractArray("Type")
+sheets = diagnostics.GetPointData().GetAbstractArray("SheetIds")
+found = [i for i in range(diagnostics.GetNumberOfPoints()) if types.GetValue(i) == "C4"]
+check(len(found) == 1 and sheets.GetValue(found[0]) == "0 1 2", "C4 reported on sheets 0 1 2 as data")
+message = " ".join(intersect5_messages)
+check("C4" in message and "sheets 0, 1, 2" in message, "C4 reported as a readable message")
+layout5 = HexLayoutExtract(Input=OutputPort(intersect5, 0))
+layout5_messages = dsmtest.watch(layout5)
+check(fetch(layout5).GetNumberOfCells() == 0, "no layout for an invalid configuration")
+check("no hex layout: the sheet configuration is invalid" in " ".join(layout5_messages), "the layout filter says why")
+
+dsmtest.finish()

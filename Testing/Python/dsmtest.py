@@ -1,0 +1,112 @@
+# SPDX-License-Identifier: AGPL-3.0-or-later
+"""Shared set-up for the pvpython tests: arguments, plugin, error capture, validation, images."""
+import argparse
+import os
+import sys
+
+from paraview import servermanager
+from paraview.simple import LoadPlugin
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
+
+# ctest passes the locations in the environment: pvpython keeps options such as --data for itself.
+ARGS = argparse.Namespace(**{name: os.environ["DSM_" + name.upper()]
+                             for name in ("plugin", "data", "baselines", "temp", "bin")})
+os.makedirs(ARGS.temp, exist_ok=True)
+
+_failures = []
+
+
+_proxies = {}
+
+
+def load_plugin(namespace):
+    """Loads the plugin; its proxies appear in `namespace` (the test's globals)."""
+    LoadPlugin(ARGS.plugin, remote=False, ns=namespace)
+    _proxies.update(namespace)
+
+
+def data(name):
+    return os.path.join(ARGS.data, name)
+
+
+def temp(name):
+    return os.path.join(ARGS.temp, name)
+
+
+def watch(proxy):
+    """Collects the errors and warnings of a proxy's VTK object (pvpython's builtin session)."""
+    messages = []
+
+    @calldata_type(VTK_STRING)
+    def collect(caller, event, text):
+        print("%s: %s" % (event, text))
+        messages.append(text)
+
+    algorithm = proxy.GetClientSideObject()
+    algorithm.AddObserver("ErrorEvent", collect)
+    algorithm.AddObserver("WarningEvent", collect)
+    return messages
+
+
+def check(condition, what):
+    print(("ok   " if condition else "FAIL ") + what)
+    if not condition:
+        _failures.append(what)
+
+
+def fetch(proxy, port=0):
+    return servermanager.Fetch(proxy, idx=port)
+
+
+def field(data_object, name, index=0):
+    array = data_object.GetFieldData().GetAbstractArray(name)
+    return None if array is None else array.GetVariantValue(index).ToString() if array.IsA("vtkStringArray") \
+        else array.GetTuple1(index)
+
+
+def validate(proxy, port=0):
+    """Runs Hex Mesh Validator on a hex-mesh output; returns (valid, min scaled Jacobian, report)."""
+    validator = _proxies["HexMeshValidator"](Input=servermanager.OutputPort(proxy, port))
+    grid = fetch(validator)
+    report = field(grid, "Report")
+    print(report)
+    return field(grid, "Valid") == 1, field(grid, "MinScaledJacobian"), report
+
+
+def compare_image(view, baseline_name, threshold=10):
+    """Saves a screenshot and compares it with Testing/Baselines/<name>; DSM_UPDATE_BASELINES=1 rewrites it."""
+    from paraview.simple import SaveScreenshot
+    from vtkmodules.vtkImagingCore import vtkImageDifference
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    shot = temp(baseline_name)
+    SaveScreenshot(shot, view, ImageResolution=[600, 450])
+    baseline = os.path.join(ARGS.baselines, baseline_name)
+    if os.environ.get("DSM_UPDATE_BASELINES") == "1":
+        import shutil
+        shutil.copyfile(shot, baseline)
+        print("updated baseline", baseline)
+    if not os.path.exists(baseline):
+        check(False, "baseline %s exists (the new image is %s)" % (baseline, shot))
+        return
+    readers = []
+    for path in (shot, baseline):
+        reader = vtkPNGReader()
+        reader.SetFileName(path)
+        reader.Update()
+        readers.append(reader)
+    difference = vtkImageDifference()
+    difference.SetInputConnection(readers[0].GetOutputPort())
+    difference.SetImageConnection(readers[1].GetOutputPort())
+    difference.Update()
+    error = difference.GetThresholdedError()
+    check(error <= threshold, "image %s matches its baseline (thresholded error %.2f <= %g; new image %s)"
+          % (baseline_name, error, threshold, shot))
+
+
+def finish():
+    if _failures:
+        print("%d check(s) failed:\n  %s" % (len(_failures), "\n  ".join(_failures)))
+        sys.exit(1)
+    print("all checks passed")
+    sys.exit(0)
