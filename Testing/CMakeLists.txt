@@ -20,9 +20,21 @@ set(python_tests
   BadInput
   LayoutImage
   CommandLine)
+set(environment "DSM_PLUGIN=${DSM_PLUGIN};DSM_DATA=${DSM_DATA_DIR};DSM_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/Baselines;DSM_TEMP=${CMAKE_CURRENT_BINARY_DIR}/Temporary;DSM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/Python")
 foreach (name IN LISTS python_tests)
   add_test(NAME python.${name}
     COMMAND "${PVPYTHON}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/Python/Test${name}.py")
   set_tests_properties(python.${name} PROPERTIES LABELS python TIMEOUT 600
-    ENVIRONMENT "DSM_PLUGIN=${DSM_PLUGIN};DSM_DATA=${DSM_DATA_DIR};DSM_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/Baselines;DSM_TEMP=${CMAKE_CURRENT_BINARY_DIR}/Temporary;DSM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/Python")
+    ENVIRONMENT "${environment}")
 endforeach ()
+
+# The GUI: the plugin loads in paraview and the chain renders in its view.
+find_program(PARAVIEW_GUI paraview REQUIRED)
+add_test(NAME gui.LoadPluginAndRender
+  COMMAND "${PARAVIEW_GUI}" "--script=${CMAKE_CURRENT_SOURCE_DIR}/Python/TestGui.py")
+set_tests_properties(gui.LoadPluginAndRender PROPERTIES LABELS gui TIMEOUT 300
+  ENVIRONMENT "${environment}")
+
+# Benchmarks print tables (scripts/benchmark); they are not tests.
+add_executable(dsm-benchmark-topology Benchmark/BenchmarkTopology.cxx)
+target_link_libraries(dsm-benchmark-topology PRIVATE DualSheet::Filters DualSheet::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)

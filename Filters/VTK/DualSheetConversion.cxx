@@ -158,8 +158,7 @@ SurfaceMesh ReadSurfaceFile(const std::string& path)
   }
   else
     throw InputError(path + ": unsupported surface format '" + extension + "' (use OFF, STL, OBJ, PLY or VTP)");
-  // VTK's readers report unreadable files through the error macro and produce empty output.
-  reader->SetGlobalWarningDisplay(0);
+  // VTK's readers report unreadable files through their error macro and produce empty output.
   reader->Update();
   vtkPolyData* output = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!output || output->GetNumberOfPolys() == 0)

@@ -1,1 +1,57 @@
-print('todo')
+# SPDX-License-Identifier: AGPL-3.0-or-later
+"""dsm-layout and pvbatch: the main job from the command line, its exit codes and messages."""
+import os
+import subprocess
+
+from paraview.simple import *
+import dsmtest
+from dsmtest import ARGS, check, data, fetch, temp, validate
+
+dsmtest.load_plugin(globals())
+tool = os.path.join(ARGS.bin, "dsm-layout")
+
+
+def run(*arguments):
+    result = subprocess.run([tool] + list(arguments), capture_output=True, text=True)
+    print(result.stdout[-2000:], result.stderr[-2000:])
+    return result.returncode, result.stdout + result.stderr
+
+
+code, out = run(data("cylinder-ogrid.json"), "-o", temp("ogrid.vtu"), "--diagnostics", temp("ogrid-diagnostics.vtp"))
+check(code == 0, "dsm-layout on a valid configuration exits 0")
+check("layout: 10 hexes, 24 vertices" in out and "VALID hex mesh" in out, "it prints the layout summary and the report")
+check("topology extraction: " in out and " s" in out, "it prints stage timings")
+check("vtkDualSheetConfigurationReader 100%" in out, "it prints progress")
+written = XMLUnstructuredGridReader(FileName=[temp("ogrid.vtu")])
+check(fetch(written).GetNumberOfCells() == 10, "the written .vtu reads back in ParaView with 10 hexes")
+check(validate(written)[0], "and is a valid hex mesh")
+
+code, out = run(data("cylinder-c4.json"), "-o", temp("c4.vtu"), "--diagnostics", temp("c4-diagnostics.vtp"))
+check(code == 2, "an invalid configuration exits 2 (got %d)" % code)
+check("C4" in out and "sheets 0, 1, 2" in out and "INVALID sheet configuration" in out, "with the diagnostic")
+check(not os.path.exists(temp("c4.vtu")), "and writes no layout")
+diagnostics = XMLPolyDataReader(FileName=[temp("c4-diagnostics.vtp")])
+check(fetch(diagnostics).GetNumberOfPoints() == 1, "the diagnostics file holds the C4 marker")
+
+with open(temp("bad.json"), "w") as f:
+    f.write('{"format": "dual-sheets", "version": 1, "surface": "nowhere.off", "sheets": []}')
+code, out = run(temp("bad.json"), "-o", temp("bad.vtu"))
+check(code == 1 and "nowhere.off: no such file" in out, "a missing surface exits 1 and names it")
+code, out = run("-o")
+check(code == 1 and "usage:" in out, "bad arguments print the usage")
+
+# pvbatch loads the plugin and runs the chain too.
+script = temp("batch.py")
+with open(script, "w") as f:
+    f.write("from paraview.simple import *\n"
+            "LoadPlugin(%r, remote=False, ns=globals())\n"
+            "r = DualSheetConfigurationReader(FileName=%r)\n"
+            "l = HexLayoutExtract(Input=DualSheetIntersect(Input=OutputPort(r, 0)))\n"
+            "l.UpdatePipeline()\n"
+            "print('pvbatch layout cells', l.GetDataInformation().GetNumberOfCells())\n"
+            % (ARGS.plugin, data("cube-3-planes.json")))
+result = subprocess.run(["pvbatch", "--force-offscreen-rendering", script], capture_output=True, text=True)
+print(result.stdout, result.stderr)
+check(result.returncode == 0 and "pvbatch layout cells 1" in result.stdout, "pvbatch runs the chain")
+
+dsmtest.finish()

@@ -105,6 +105,10 @@ def compare_image(view, baseline_name, threshold=10):
 
 
 def finish():
+    # Views go before the interpreter does: tearing down their GL contexts at exit trips Xvfb.
+    from paraview.simple import Delete, GetViews
+    for view in GetViews():
+        Delete(view)
     if _failures:
         print("%d check(s) failed:\n  %s" % (len(_failures), "\n  ".join(_failures)))
         sys.exit(1)

@@ -1,0 +1,35 @@
+# SPDX-License-Identifier: AGPL-3.0-or-later
+"""Run by the ParaView GUI (paraview --script=...): the plugin loads in the GUI and the chain
+renders in its view. The GUI has no exit-after-script option, so this ends the process itself."""
+import os
+import sys
+import traceback
+
+# The GUI sends print() to its output window; the test log wants the terminal.
+sys.stdout = sys.stderr = sys.__stderr__
+
+try:
+    from paraview.simple import *
+    import dsmtest
+    from dsmtest import check, compare_image, data
+
+    dsmtest.load_plugin(globals())
+    reader = DualSheetConfigurationReader(FileName=data("cylinder-ogrid.json"))
+    layout = HexLayoutExtract(Input=DualSheetIntersect(Input=OutputPort(reader, 0), FeatureGraph=OutputPort(reader, 1)))
+    layout.UpdatePipeline()
+    check(layout.GetDataInformation().GetNumberOfCells() == 10, "the GUI builds the 10-hex O-grid layout")
+    view = GetActiveViewOrCreate("RenderView")
+    view.OrientationAxesVisibility = 0
+    display = Show(Shrink(Input=layout, ShrinkFactor=0.8), view)
+    ColorBy(display, ("CELLS", "LayoutCellId"))
+    view.CameraPosition = [1.6, -2.2, 1.4]
+    view.CameraFocalPoint = [0, 0, 0]
+    view.CameraViewUp = [0, 0, 1]
+    ResetCamera(view)
+    compare_image(view, "GuiCylinderOGridLayout.png")
+    failed = len(dsmtest._failures)
+except Exception:
+    traceback.print_exc()
+    failed = 1
+print("GUI test", "failed" if failed else "passed", flush=True)
+os._exit(1 if failed else 0)
