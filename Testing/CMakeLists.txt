@@ -4,6 +4,7 @@ set(DSM_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
 # Plain C++ unit tests of Filters/Core: no pipeline.
 add_executable(dsm-core-tests
   Core/TestConfiguration.cxx
+  Core/TestConformingRefinement.cxx
   Core/TestDiagnostics.cxx
   Core/TestDomain.cxx
   Core/TestHexLayout.cxx

@@ -7,6 +7,7 @@ find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
 
 add_library(DualSheetCore STATIC
   dsm/ConfigurationCheck.cxx
+  dsm/ConformingRefinement.cxx
   dsm/Domain.cxx
   dsm/FeatureGraph.cxx
   dsm/HermiteRBF.cxx

@@ -1,0 +1,456 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "dsm/ConformingRefinement.h"
+
+#include "dsm/Tetrahedralize.h"
+
+#define TETLIBRARY
+#include <tetgen.h>
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <set>
+#include <unordered_map>
+
+namespace dsm
+{
+namespace
+{
+int Sign(double f)
+{
+  return f > 0 ? 1 : f < 0 ? -1 : 0;
+}
+
+// A PLC point is named by where it comes from (paper section 7.1): a tet vertex, a tet edge x one
+// sheet, a tet face x two sheets, or a tet x three sheets. Equal keys are one point, so the
+// facets of neighbouring tets share their corners exactly.
+struct PointKey
+{
+  std::array<int, 4> Vertices{ -1, -1, -1, -1 }; // sorted mesh vertex IDs
+  std::array<int, 3> Sheets{ -1, -1, -1 };       // sorted sheet indices
+  bool operator==(const PointKey& o) const { return Vertices == o.Vertices && Sheets == o.Sheets; }
+};
+
+struct PointKeyHash
+{
+  size_t operator()(const PointKey& k) const
+  {
+    size_t h = 1469598103934665603ull;
+    for (int v : k.Vertices)
+      h = (h ^ size_t(v + 1)) * 1099511628211ull;
+    for (int s : k.Sheets)
+      h = (h ^ size_t(s + 2)) * 1099511628211ull;
+    return h;
+  }
+};
+
+// Where a polygon lies: the tet of a cross-section, or the triangle of a boundary or sheet face.
+struct Context
+{
+  std::array<int, 4> Vertices; // sorted; Vertices[3] = -1 for a triangle
+  bool IsTriangle() const { return Vertices[3] < 0; }
+};
+
+class PlcBuilder
+{
+public:
+  PlcBuilder(const TetMesh& mesh, const SheetValues& snapped)
+    : Mesh(mesh)
+    , Values(snapped)
+  {
+    Plc.Values.resize(Values.size());
+    for (size_t v = 0; v < mesh.Points.size(); ++v)
+      PointOf(VertexKey(int(v)));
+  }
+
+  static PointKey VertexKey(int v) { return { { v, -1, -1, -1 }, { -1, -1, -1 } }; }
+  static PointKey EdgeKey(int u, int v, int sheet) { return { { std::min(u, v), std::max(u, v), -1, -1 }, { sheet, -1, -1 } }; }
+
+  // The PLC point of a key, created with its position and sheet values on first use.
+  int PointOf(const PointKey& key)
+  {
+    auto [it, inserted] = Index.emplace(key, int(Plc.Points.size()));
+    if (!inserted)
+      return it->second;
+    std::vector<int> vertices, sheets;
+    for (int v : key.Vertices)
+      if (v >= 0)
+        vertices.push_back(v);
+    for (int s : key.Sheets)
+      if (s >= 0)
+        sheets.push_back(s);
+    // Barycentric weights on the simplex of `vertices` where the key's sheets vanish.
+    const int n = int(vertices.size());
+    Eigen::MatrixXd m = Eigen::MatrixXd::Ones(n, n);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+    rhs[n - 1] = 1;
+    for (int r = 0; r < int(sheets.size()); ++r)
+      for (int c = 0; c < n; ++c)
+        m(r, c) = Values[sheets[r]][vertices[c]];
+    Eigen::VectorXd w = n == 1 ? Eigen::VectorXd::Ones(1) : Eigen::VectorXd(m.fullPivLu().solve(rhs));
+    // Rounding may leave a weight barely outside [0, 1]; the point stays in its simplex.
+    w = w.cwiseMax(0.0);
+    w /= w.sum();
+    Vec3 p = Vec3::Zero();
+    for (int c = 0; c < n; ++c)
+      p += w[c] * Mesh.Points[vertices[c]];
+    Plc.Points.push_back(p);
+    Keys.push_back(key);
+    for (size_t s = 0; s < Values.size(); ++s)
+    {
+      double f = 0;
+      for (int c = 0; c < n; ++c)
+        f += w[c] * Values[s][vertices[c]];
+      Plc.Values[s].push_back(std::find(sheets.begin(), sheets.end(), int(s)) != sheets.end() ? 0.0 : f);
+    }
+    return it->second;
+  }
+
+  double Value(int sheet, int point) const { return Plc.Values[sheet][point]; }
+
+  // SPLITPOLYGON + PROCESSPOLYGON of Algorithm 1: split by each sheet of `cutters` in turn and
+  // add the pieces as facets of sheet `own` (-1: the boundary).
+  void Process(const std::vector<int>& corners, int own, const std::vector<int>& cutters, size_t next, const Context& where)
+  {
+    for (; next < cutters.size(); ++next)
+    {
+      const int j = cutters[next];
+      bool plus = false, minus = false;
+      for (int c : corners)
+      {
+        plus |= Sign(Value(j, c)) > 0;
+        minus |= Sign(Value(j, c)) < 0;
+      }
+      if (j != own && plus && minus)
+        break;
+    }
+    if (next == cutters.size())
+    {
+      AddFacet(corners, own);
+      return;
+    }
+    // Convex polygon: a corner on the cut goes to both halves, a side across it is split.
+    const int j = cutters[next];
+    std::vector<int> front, back;
+    for (size_t k = 0; k < corners.size(); ++k)
+    {
+      const int a = corners[k], b = corners[(k + 1) % corners.size()];
+      const int sa = Sign(Value(j, a)), sb = Sign(Value(j, b));
+      if (sa >= 0)
+        front.push_back(a);
+      if (sa <= 0)
+        back.push_back(a);
+      if (sa * sb < 0)
+      {
+        const int c = SplitPoint(a, b, own, j, where);
+        front.push_back(c);
+        back.push_back(c);
+      }
+    }
+    Process(front, own, cutters, next + 1, where);
+    Process(back, own, cutters, next + 1, where);
+  }
+
+  ConformingPlc Plc;
+  double Scale = 1;
+
+private:
+  // The point where the side a-b of a polygon on sheet `own` meets sheet `cut`, named by what
+  // the side lies on: another sheet, a tet face or a tet edge.
+  int SplitPoint(int a, int b, int own, int cut, const Context& where)
+  {
+    for (size_t s = 0; s < Values.size(); ++s)
+    {
+      if (int(s) == own || Value(int(s), a) != 0 || Value(int(s), b) != 0)
+        continue;
+      PointKey key;
+      if (where.IsTriangle())
+      {
+        key.Vertices = where.Vertices;
+        key.Sheets = { std::min(int(s), cut), std::max(int(s), cut), -1 };
+      }
+      else
+      {
+        key.Vertices = where.Vertices;
+        key.Sheets = { own, int(s), cut };
+        std::sort(key.Sheets.begin(), key.Sheets.end());
+      }
+      return PointOf(key);
+    }
+    std::set<int> carrier;
+    for (int p : { a, b })
+      for (int v : Keys[p].Vertices)
+        if (v >= 0)
+          carrier.insert(v);
+    if (carrier.size() == 2)
+      return PointOf(EdgeKey(*carrier.begin(), *carrier.rbegin(), cut));
+    if (carrier.size() != 3 || own < 0)
+      throw InputError("conforming refinement: a polygon side lies on no tet edge, face or sheet");
+    PointKey key;
+    std::copy(carrier.begin(), carrier.end(), key.Vertices.begin());
+    key.Sheets = { std::min(own, cut), std::max(own, cut), -1 };
+    return PointOf(key);
+  }
+
+  void AddFacet(const std::vector<int>& corners, int own)
+  {
+    if (corners.size() < 3)
+      return;
+    // Zero-area pieces (all corners on one line) are dropped.
+    const Vec3& a = Plc.Points[corners[0]];
+    Vec3 normal = Vec3::Zero();
+    for (size_t k = 1; k + 1 < corners.size(); ++k)
+      normal += (Plc.Points[corners[k]] - a).cross(Plc.Points[corners[k + 1]] - a);
+    if (normal.norm() <= 1e-12 * Scale * Scale)
+      return;
+    PlcFacet f{ corners, own, ElementCode(Values.size(), '+') };
+    for (size_t s = 0; s < Values.size(); ++s)
+    {
+      double mean = 0;
+      for (int c : corners)
+        mean += Value(int(s), c);
+      f.Code[s] = SignOf(mean);
+    }
+    if (own >= 0)
+      f.Code[own] = '0';
+    Plc.Facets.push_back(std::move(f));
+  }
+
+  const TetMesh& Mesh;
+  const SheetValues& Values;
+  std::unordered_map<PointKey, int, PointKeyHash> Index;
+  std::vector<PointKey> Keys;
+};
+
+constexpr int TetEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+constexpr int TetFaces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+
+std::vector<int> StrictlyCutting(const SheetValues& values, const int* vertices, int n)
+{
+  std::vector<int> cutting;
+  for (int s = 0; s < int(values.size()); ++s)
+  {
+    bool plus = false, minus = false;
+    for (int k = 0; k < n; ++k)
+    {
+      plus |= Sign(values[s][vertices[k]]) > 0;
+      minus |= Sign(values[s][vertices[k]]) < 0;
+    }
+    if (plus && minus)
+      cutting.push_back(s);
+  }
+  return cutting;
+}
+}
+
+ConformingPlc BuildConformingPlc(const TetMesh& mesh, const SheetValues& values, const RefinementOptions& options)
+{
+  const int nSheets = int(values.size());
+  // Snap crossings that nearly hit a vertex onto it (the vertex then lies on the sheet).
+  SheetValues snapped = values;
+  for (const auto& t : mesh.Tets)
+    for (const auto& e : TetEdges)
+      for (int s = 0; s < nSheets; ++s)
+      {
+        double& fu = snapped[s][t[e[0]]];
+        double& fv = snapped[s][t[e[1]]];
+        if (Sign(fu) * Sign(fv) >= 0)
+          continue;
+        const double x = fu / (fu - fv);
+        if (x < options.SnapFraction)
+          fu = 0;
+        else if (x > 1 - options.SnapFraction)
+          fv = 0;
+      }
+
+  PlcBuilder builder(mesh, snapped);
+  builder.Scale = MeanEdgeLength(mesh);
+  std::map<std::array<int, 3>, int> sheetFaces; // tet faces lying on a sheet, processed once
+  for (const auto& tet : mesh.Tets)
+  {
+    const std::vector<int> cutting = StrictlyCutting(snapped, tet.data(), 4);
+    for (int s = 0; s < nSheets; ++s)
+      for (const auto& f : TetFaces)
+        if (Sign(snapped[s][tet[f[0]]]) == 0 && Sign(snapped[s][tet[f[1]]]) == 0 && Sign(snapped[s][tet[f[2]]]) == 0)
+        {
+          std::array<int, 3> key{ tet[f[0]], tet[f[1]], tet[f[2]] };
+          std::sort(key.begin(), key.end());
+          sheetFaces.emplace(key, s);
+        }
+    Context where{ tet };
+    std::sort(where.Vertices.begin(), where.Vertices.end());
+    for (int own : cutting)
+    {
+      // The cross-section: vertices on the sheet and crossings of strictly cut edges.
+      std::vector<int> corners;
+      for (int v : tet)
+        if (Sign(snapped[own][v]) == 0)
+          corners.push_back(builder.PointOf(PlcBuilder::VertexKey(v)));
+      for (const auto& e : TetEdges)
+      {
+        const int u = tet[e[0]], v = tet[e[1]];
+        if (Sign(snapped[own][u]) * Sign(snapped[own][v]) < 0)
+          corners.push_back(builder.PointOf(PlcBuilder::EdgeKey(u, v, own)));
+      }
+      // Convex: order the corners around their centroid in the sheet's plane.
+      Vec3 center = Vec3::Zero();
+      for (int c : corners)
+        center += builder.Plc.Points[c] / double(corners.size());
+      Eigen::Matrix3d edges;
+      for (int k = 0; k < 3; ++k)
+        edges.row(k) = (mesh.Points[tet[k + 1]] - mesh.Points[tet[0]]).transpose();
+      const Vec3 g = edges.inverse() * Vec3(snapped[own][tet[1]] - snapped[own][tet[0]],
+                                            snapped[own][tet[2]] - snapped[own][tet[0]],
+                                            snapped[own][tet[3]] - snapped[own][tet[0]]);
+      const Vec3 u = (builder.Plc.Points[corners[0]] - center).normalized();
+      const Vec3 w = g.normalized().cross(u);
+      auto angle = [&](int c) {
+        const Vec3 d = builder.Plc.Points[c] - center;
+        return std::atan2(w.dot(d), u.dot(d));
+      };
+      std::sort(corners.begin(), corners.end(), [&](int a, int b) { return angle(a) < angle(b); });
+      builder.Process(corners, own, cutting, 0, where);
+    }
+  }
+  // Boundary triangles and tet faces on a sheet: split by every sheet crossing them.
+  auto processTriangle = [&](const std::array<int, 3>& t, int own) {
+    std::vector<int> corners;
+    for (int v : t)
+      corners.push_back(builder.PointOf(PlcBuilder::VertexKey(v)));
+    Context where{ { t[0], t[1], t[2], -1 } };
+    std::sort(where.Vertices.begin(), where.Vertices.begin() + 3);
+    builder.Process(corners, own, StrictlyCutting(snapped, t.data(), 3), 0, where);
+  };
+  for (const auto& t : mesh.BoundaryTriangles)
+    processTriangle(t, -1);
+  for (const auto& [face, sheet] : sheetFaces)
+    processTriangle(face, sheet);
+  if (builder.Plc.Facets.empty())
+    throw InputError("no PLC facets: the mesh has no boundary and no sheet cuts it");
+  return std::move(builder.Plc);
+}
+
+RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, const RefinementOptions& options,
+  const ProgressCallback& progress)
+{
+  RefinedMesh refined;
+  refined.Plc = BuildConformingPlc(mesh, values, options);
+  const ConformingPlc& plc = refined.Plc;
+  if (progress) progress(0.3);
+  const size_t nSheets = values.size();
+
+  // One seed per dual cell for TetGen's region attributes: the centroid of a tet that no sheet
+  // touches (attribute = dual cell index + 1).
+  std::map<ElementCode, int> cellOfCode;
+  std::vector<std::array<double, 4>> seeds;
+  for (const auto& tet : mesh.Tets)
+  {
+    ElementCode code(nSheets, '+');
+    bool clear = true;
+    for (size_t s = 0; s < nSheets && clear; ++s)
+    {
+      const int sign = Sign(plc.Values[s][tet[0]]);
+      for (int v : tet)
+        clear &= Sign(plc.Values[s][v]) == sign && sign != 0;
+      code[s] = sign > 0 ? '+' : '-';
+    }
+    if (!clear || cellOfCode.count(code))
+      continue;
+    cellOfCode.emplace(code, int(refined.DualCellCodes.size()));
+    refined.DualCellCodes.push_back(code);
+    const Vec3 c = (mesh.Points[tet[0]] + mesh.Points[tet[1]] + mesh.Points[tet[2]] + mesh.Points[tet[3]]) / 4;
+    seeds.push_back({ c[0], c[1], c[2], double(refined.DualCellCodes.size()) });
+  }
+
+  tetgenio in, out;
+  in.numberofpoints = int(plc.Points.size());
+  in.pointlist = new REAL[3 * plc.Points.size()];
+  for (size_t i = 0; i < plc.Points.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      in.pointlist[3 * i + k] = plc.Points[i][k];
+  in.numberoffacets = int(plc.Facets.size());
+  in.facetlist = new tetgenio::facet[plc.Facets.size()];
+  in.facetmarkerlist = new int[plc.Facets.size()];
+  for (size_t f = 0; f < plc.Facets.size(); ++f)
+  {
+    tetgenio::facet& facet = in.facetlist[f];
+    tetgenio::init(&facet);
+    facet.numberofpolygons = 1;
+    facet.polygonlist = new tetgenio::polygon[1];
+    tetgenio::init(&facet.polygonlist[0]);
+    facet.polygonlist[0].numberofvertices = int(plc.Facets[f].Points.size());
+    facet.polygonlist[0].vertexlist = new int[plc.Facets[f].Points.size()];
+    std::copy(plc.Facets[f].Points.begin(), plc.Facets[f].Points.end(), facet.polygonlist[0].vertexlist);
+    in.facetmarkerlist[f] = int(f) + 1;
+  }
+  in.numberofregions = int(seeds.size());
+  in.regionlist = new REAL[5 * seeds.size()];
+  for (size_t r = 0; r < seeds.size(); ++r)
+  {
+    for (int k = 0; k < 4; ++k)
+      in.regionlist[5 * r + k] = seeds[r][k];
+    in.regionlist[5 * r + 4] = -1; // no volume constraint
+  }
+  std::string switches = "pYAzQ";
+  if (options.RadiusEdgeRatio > 0)
+    switches += "q" + std::to_string(options.RadiusEdgeRatio);
+  try
+  {
+    tetrahedralize(switches.data(), &in, &out);
+  }
+  catch (int code)
+  {
+    throw InputError("TetGen could not tetrahedralize the sheets' PLC (error " + std::to_string(code) +
+      "); the tet mesh may be too coarse for the sheets");
+  }
+  if (progress) progress(0.9);
+
+  TetMesh& tets = refined.Tets;
+  tets.NumberOfSurfacePoints = mesh.NumberOfSurfacePoints;
+  tets.Points.resize(out.numberofpoints);
+  for (int i = 0; i < out.numberofpoints; ++i)
+    tets.Points[i] = Vec3(out.pointlist[3 * i], out.pointlist[3 * i + 1], out.pointlist[3 * i + 2]);
+  tets.Tets.resize(out.numberoftetrahedra);
+  refined.TetDualCell.resize(out.numberoftetrahedra);
+  const int nPlc = int(plc.Points.size());
+  for (int t = 0; t < out.numberoftetrahedra; ++t)
+  {
+    auto& tet = tets.Tets[t];
+    for (int k = 0; k < 4; ++k)
+      tet[k] = out.tetrahedronlist[4 * t + k];
+    const Vec3& p0 = tets.Points[tet[0]];
+    if ((tets.Points[tet[1]] - p0).cross(tets.Points[tet[2]] - p0).dot(tets.Points[tet[3]] - p0) < 0)
+      std::swap(tet[2], tet[3]);
+    int cell = out.numberoftetrahedronattributes > 0 ? int(out.tetrahedronattributelist[t]) - 1 : -1;
+    if (cell < 0)
+    {
+      // A dual cell thinner than one tet got no seed: its code from the PLC vertices' values.
+      ElementCode code(nSheets, '+');
+      for (size_t s = 0; s < nSheets; ++s)
+      {
+        double sum = 0;
+        for (int v : tet)
+          sum += v < nPlc ? plc.Values[s][v] : 0;
+        code[s] = SignOf(sum);
+      }
+      auto [it, inserted] = cellOfCode.emplace(code, int(refined.DualCellCodes.size()));
+      if (inserted)
+        refined.DualCellCodes.push_back(code);
+      cell = it->second;
+    }
+    refined.TetDualCell[t] = cell;
+  }
+  for (int f = 0; f < out.numberoftrifaces; ++f)
+  {
+    const int marker = out.trifacemarkerlist ? out.trifacemarkerlist[f] : 0;
+    if (marker <= 0)
+      continue;
+    refined.FacetTriangles.push_back({ out.trifacelist[3 * f], out.trifacelist[3 * f + 1], out.trifacelist[3 * f + 2] });
+    refined.FacetTriangleFacet.push_back(marker - 1);
+  }
+  if (progress) progress(1.0);
+  return refined;
+}
+}
