@@ -9,45 +9,50 @@ using dsm::Vec3;
 
 namespace
 {
-// Every refined tet's centroid lies in the dual cell its region attribute names, judged by the
-// sheets' own functions; every PLC point on a sheet has value 0 there.
+// Conforming: no refined tet is crossed by a sheet's piecewise-linear function (its PLC-point
+// values never have opposite signs in one tet) and those values agree with the tet's dual cell
+// (TetGen's region attribute). The refined mesh fills the same volume.
 void ExpectConforming(const ChainRun& r, const dsm::RefinedMesh& refined)
 {
-  int wrong = 0;
+  const auto& values = refined.Plc.Values;
+  const int plcPoints = int(refined.Plc.Points.size());
+  int crossed = 0, disagreeing = 0;
   for (size_t t = 0; t < refined.Tets.Tets.size(); ++t)
   {
-    Vec3 c = Vec3::Zero();
-    for (int v : refined.Tets.Tets[t])
-      c += refined.Tets.Points[v] / 4;
     const dsm::ElementCode& code = refined.DualCellCodes[refined.TetDualCell[t]];
-    for (size_t s = 0; s < r.Sheets.size(); ++s)
-      wrong += dsm::SignOf(r.Sheets[s].Function->Value(c)) != code[s] ? 1 : 0;
+    for (size_t s = 0; s < values.size(); ++s)
+    {
+      bool plus = false, minus = false;
+      for (int v : refined.Tets.Tets[t])
+      {
+        if (v >= plcPoints)
+          continue; // a TetGen Steiner point
+        plus |= values[s][v] > 0;
+        minus |= values[s][v] < 0;
+      }
+      crossed += plus && minus ? 1 : 0;
+      disagreeing += (plus && code[s] == '-') || (minus && code[s] == '+') ? 1 : 0;
+    }
   }
-  EXPECT_EQ(wrong, 0) << "of " << refined.Tets.Tets.size() << " tets";
-  double volume = 0;
-  for (const auto& t : refined.Tets.Tets)
-  {
-    const Vec3& p = refined.Tets.Points[t[0]];
-    volume += (refined.Tets.Points[t[1]] - p).cross(refined.Tets.Points[t[2]] - p).dot(refined.Tets.Points[t[3]] - p) / 6;
-  }
-  double original = 0;
-  for (const auto& t : r.Domain.Tets.Tets)
-  {
-    const auto& P = r.Domain.Tets.Points;
-    original += (P[t[1]] - P[t[0]]).cross(P[t[2]] - P[t[0]]).dot(P[t[3]] - P[t[0]]) / 6;
-  }
-  EXPECT_NEAR(volume, original, 1e-9 * original);
+  EXPECT_EQ(crossed, 0) << "of " << refined.Tets.Tets.size() << " tets";
+  EXPECT_EQ(disagreeing, 0) << "of " << refined.Tets.Tets.size() << " tets";
+  auto volume = [](const dsm::TetMesh& m) {
+    double v = 0;
+    for (const auto& t : m.Tets)
+      v += (m.Points[t[1]] - m.Points[t[0]]).cross(m.Points[t[2]] - m.Points[t[0]]).dot(m.Points[t[3]] - m.Points[t[0]]) / 6;
+    return v;
+  };
+  EXPECT_NEAR(volume(refined.Tets), volume(r.Domain.Tets), 1e-9 * volume(r.Domain.Tets));
   EXPECT_EQ(refined.DualCellCodes.size(), r.Layout.Points.size());
+  std::cout << "PLC: " << refined.Plc.Points.size() << " points, " << refined.Plc.Facets.size() << " facets; refined: "
+            << refined.Tets.Points.size() << " points, " << refined.Tets.Tets.size() << " tets" << std::endl;
 }
 }
 
 TEST(ConformingRefinement, CubeThreePlanes)
 {
   const ChainRun r = RunConfiguration(Configuration("cube.off", CenterPlanes()));
-  const dsm::RefinedMesh refined = dsm::RefineConforming(r.Domain.Tets, r.Values);
-  std::cout << "PLC: " << refined.Plc.Points.size() << " points, " << refined.Plc.Facets.size() << " facets; refined: "
-            << refined.Tets.Points.size() << " points, " << refined.Tets.Tets.size() << " tets" << std::endl;
-  ExpectConforming(r, refined);
+  ExpectConforming(r, dsm::RefineConforming(r.Domain.Tets, r.Values));
 }
 
 TEST(ConformingRefinement, CylinderOGrid)
@@ -55,21 +60,12 @@ TEST(ConformingRefinement, CylinderOGrid)
   const ChainRun r = RunConfiguration(Configuration("cylinder.off",
     R"({"type": "cylinder", "center": [0,0,0], "axis": [0,0,1], "radius": 0.25},)" + Plane(0, 0, 0, 1, 0, 0) + "," +
       Plane(0, 0, 0, 0, 1, 0) + "," + Plane(0, 0, -0.2, 0, 0, 1) + "," + Plane(0, 0, 0.2, 0, 0, 1)));
-  const dsm::RefinedMesh refined = dsm::RefineConforming(r.Domain.Tets, r.Values);
-  std::cout << "PLC: " << refined.Plc.Points.size() << " points, " << refined.Plc.Facets.size() << " facets; refined: "
-            << refined.Tets.Points.size() << " points, " << refined.Tets.Tets.size() << " tets" << std::endl;
-  // The cylinder sheet is curved: judged by its piecewise-linear discretization, centroids of
-  // refined tets near it may fall on either side of the true surface; allow none elsewhere.
-  int wrong = 0;
-  for (size_t t = 0; t < refined.Tets.Tets.size(); ++t)
-  {
-    Vec3 c = Vec3::Zero();
-    for (int v : refined.Tets.Tets[t])
-      c += refined.Tets.Points[v] / 4;
-    const dsm::ElementCode& code = refined.DualCellCodes[refined.TetDualCell[t]];
-    for (size_t s = 1; s < r.Sheets.size(); ++s) // the planes are exact
-      wrong += dsm::SignOf(r.Sheets[s].Function->Value(c)) != code[s] ? 1 : 0;
-  }
-  EXPECT_EQ(wrong, 0);
-  EXPECT_EQ(refined.DualCellCodes.size(), 24u);
+  ExpectConforming(r, dsm::RefineConforming(r.Domain.Tets, r.Values));
+}
+
+TEST(ConformingRefinement, SphereWithOffsetSheet)
+{
+  const ChainRun r = RunConfiguration(Configuration("sphere.off",
+    R"({"type": "offset", "distance": 0.15},)" + CenterPlanes(), R"("target_edge_length": 0.05,)"));
+  ExpectConforming(r, dsm::RefineConforming(r.Domain.Tets, r.Values));
 }

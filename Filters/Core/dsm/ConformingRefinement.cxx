@@ -161,24 +161,8 @@ private:
   // the side lies on: another sheet, a tet face or a tet edge.
   int SplitPoint(int a, int b, int own, int cut, const Context& where)
   {
-    for (size_t s = 0; s < Values.size(); ++s)
-    {
-      if (int(s) == own || Value(int(s), a) != 0 || Value(int(s), b) != 0)
-        continue;
-      PointKey key;
-      if (where.IsTriangle())
-      {
-        key.Vertices = where.Vertices;
-        key.Sheets = { std::min(int(s), cut), std::max(int(s), cut), -1 };
-      }
-      else
-      {
-        key.Vertices = where.Vertices;
-        key.Sheets = { own, int(s), cut };
-        std::sort(key.Sheets.begin(), key.Sheets.end());
-      }
-      return PointOf(key);
-    }
+    // The smallest mesh simplex holding both ends first: a side along a tet edge is that edge
+    // even when a sheet also runs along it.
     std::set<int> carrier;
     for (int p : { a, b })
       for (int v : Keys[p].Vertices)
@@ -186,6 +170,21 @@ private:
           carrier.insert(v);
     if (carrier.size() == 2)
       return PointOf(EdgeKey(*carrier.begin(), *carrier.rbegin(), cut));
+    for (size_t s = 0; s < Values.size(); ++s)
+    {
+      if (int(s) == own || Value(int(s), a) != 0 || Value(int(s), b) != 0)
+        continue;
+      PointKey key;
+      key.Vertices = where.Vertices;
+      if (where.IsTriangle())
+        key.Sheets = { std::min(int(s), cut), std::max(int(s), cut), -1 };
+      else
+      {
+        key.Sheets = { own, int(s), cut };
+        std::sort(key.Sheets.begin(), key.Sheets.end());
+      }
+      return PointOf(key);
+    }
     if (carrier.size() != 3 || own < 0)
       throw InputError("conforming refinement: a polygon side lies on no tet edge, face or sheet");
     PointKey key;
@@ -242,6 +241,56 @@ std::vector<int> StrictlyCutting(const SheetValues& values, const int* vertices,
       cutting.push_back(s);
   }
   return cutting;
+}
+}
+
+namespace
+{
+// Degenerate configurations (three sheets meeting exactly on a mesh edge, say) can name one
+// point by two keys; TetGen would drop the copy and shift every later index. Merge them.
+void MergeCoincidentPoints(ConformingPlc& plc)
+{
+  const size_t n = plc.Points.size();
+  std::vector<int> order(n), target(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::iota(target.begin(), target.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return std::lexicographical_compare(plc.Points[a].data(), plc.Points[a].data() + 3, plc.Points[b].data(), plc.Points[b].data() + 3);
+  });
+  bool merged = false;
+  for (size_t k = 1; k < n; ++k)
+    if (plc.Points[order[k]] == plc.Points[order[k - 1]])
+    {
+      target[order[k]] = target[order[k - 1]];
+      merged = true;
+    }
+  if (!merged)
+    return;
+  std::vector<int> index(n, -1);
+  ConformingPlc out;
+  out.Values.resize(plc.Values.size());
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (target[i] != int(i))
+      continue;
+    index[i] = int(out.Points.size());
+    out.Points.push_back(plc.Points[i]);
+    for (size_t s = 0; s < plc.Values.size(); ++s)
+      out.Values[s].push_back(plc.Values[s][i]);
+  }
+  for (PlcFacet& f : plc.Facets)
+  {
+    std::vector<int> corners;
+    for (int c : f.Points)
+    {
+      const int m = index[target[c]];
+      if (corners.empty() || (corners.back() != m && corners.front() != m))
+        corners.push_back(m);
+    }
+    if (corners.size() >= 3)
+      out.Facets.push_back({ corners, f.Sheet, f.Code });
+  }
+  plc = std::move(out);
 }
 }
 
@@ -329,6 +378,7 @@ ConformingPlc BuildConformingPlc(const TetMesh& mesh, const SheetValues& values,
     processTriangle(face, sheet);
   if (builder.Plc.Facets.empty())
     throw InputError("no PLC facets: the mesh has no boundary and no sheet cuts it");
+  MergeCoincidentPoints(builder.Plc);
   return std::move(builder.Plc);
 }
 
@@ -407,6 +457,9 @@ RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, con
   }
   if (progress) progress(0.9);
 
+  if (out.numberofpoints < int(plc.Points.size()))
+    throw InputError("TetGen dropped " + std::to_string(plc.Points.size() - out.numberofpoints) +
+      " PLC points (coincident or nearly so); the sheets pass too close to each other for this tet mesh");
   TetMesh& tets = refined.Tets;
   tets.NumberOfSurfacePoints = mesh.NumberOfSurfacePoints;
   tets.Points.resize(out.numberofpoints);
