@@ -233,6 +233,31 @@
       <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
     </SourceProxy>
 
+    <SourceProxy name="DualSheetRefine" class="vtkDualSheetRefine" label="Dual Sheet Refine">
+      <Documentation short_help="Refined tets conforming to every sheet (section 7.1).">
+        Builds the PLC of Algorithm 1 (the tets' cross-sections by the sheets, split recursively by the other sheets,
+        and the boundary split the same way) and tetrahedralizes it with TetGen, one region attribute per dual cell.
+        Output 0: refined tets with DualCellId and VertexCode; output 1: the PLC facets.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid" /></DataTypeDomain>
+        <Documentation>A domain with its sheets.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="SnapFraction" command="SetSnapFraction" number_of_elements="1" default_values="0.02"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.25" />
+        <Documentation>Crossings nearer a tet vertex than this fraction of the edge snap onto it (no slivers).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RadiusEdgeRatio" command="SetRadiusEdgeRatio" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="10" />
+        <Documentation>TetGen quality bound for the refined tets; 0 adds no quality points.</Documentation>
+      </DoubleVectorProperty>
+      <OutputPort name="Refined Tets" index="0" />
+      <OutputPort name="PLC Facets" index="1" />
+      <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
+    </SourceProxy>
+
     <SourceProxy name="HexMeshValidator" class="vtkHexMeshValidator" label="Hex Mesh Validator">
       <Documentation short_help="Checks that a grid is a valid all-hex mesh.">
         All cells hexahedra, conforming, closed 2-manifold boundary, no duplicate points, scaled Jacobians

@@ -4,6 +4,7 @@ set(classes
   vtkDualSheetConfigurationReader
   vtkDualSheetDomain
   vtkDualSheetIntersect
+  vtkDualSheetRefine
   vtkHermiteRBFFunction
   vtkHexLayoutExtract
   vtkHexMeshValidator

@@ -35,6 +35,14 @@ patches = blocks.GetBlock(3)
 check(patches.GetNumberOfCells() > 100 and patches.GetCellData().GetArray("DualFaceId") is not None,
       "sheet patches colored by dual face (%d polygons)" % patches.GetNumberOfCells())
 
+# The refined tet mesh of section 7.1: every tet in one of the 24 dual cells.
+refine = DualSheetRefine(Input=OutputPort(reader, 0))
+refined = fetch(refine)
+cells = refined.GetCellData().GetArray("DualCellId")
+check(refined.GetNumberOfCells() > fetch(reader).GetNumberOfCells(), "the refined mesh has more tets than the domain")
+check(len(set(cells.GetValue(i) for i in range(cells.GetNumberOfTuples()))) == 24, "its region attributes name 24 dual cells")
+check(fetch(refine, 1).GetNumberOfCells() > 0, "the PLC facets are an output")
+
 # 2. The GUI's way: a surface reader, the domain, one Dual Sheet per implicit function.
 surface = OFFSurfaceReader(FileName=data("cube.off"))
 domain = DualSheetDomain(Input=surface, TargetEdgeLength=0.08)

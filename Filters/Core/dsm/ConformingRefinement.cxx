@@ -443,7 +443,9 @@ RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, con
       in.regionlist[5 * r + k] = seeds[r][k];
     in.regionlist[5 * r + 4] = -1; // no volume constraint
   }
-  std::string switches = "pYAzQ";
+  // Not -Y: TetGen 1.5 crashes (flip22) on some of these PLCs when it may not split facets; the
+  // Steiner points it adds on facet edges keep the mesh conforming.
+  std::string switches = "pAzQ";
   if (options.RadiusEdgeRatio > 0)
     switches += "q" + std::to_string(options.RadiusEdgeRatio);
   try
