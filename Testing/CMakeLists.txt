@@ -8,6 +8,7 @@ add_executable(dsm-core-tests
   Core/TestDiagnostics.cxx
   Core/TestDomain.cxx
   Core/TestHexLayout.cxx
+  Core/TestIsolated.cxx
   Core/TestSheets.cxx
   Core/TestValidator.cxx)
 target_compile_definitions(dsm-core-tests PRIVATE DSM_DATA_DIR="${DSM_DATA_DIR}")

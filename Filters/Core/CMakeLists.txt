@@ -14,9 +14,11 @@ add_library(DualSheetCore STATIC
   dsm/HexLayout.cxx
   dsm/HexMeshTopology.cxx
   dsm/HexMeshValidator.cxx
+  dsm/Isolated.cxx
   dsm/OrientationField.cxx
   dsm/Parallel.cxx
   dsm/SheetConfiguration.cxx
+  dsm/TetGen.cxx
   dsm/SheetFunctions.cxx
   dsm/SurfaceCheck.cxx
   dsm/SurfaceIO.cxx

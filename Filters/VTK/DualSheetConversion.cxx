@@ -2,6 +2,7 @@
 #include "DualSheetConversion.h"
 
 #include "dsm/SurfaceIO.h"
+#include "dsm/Tetrahedralize.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -245,25 +246,7 @@ TetMesh ToTetMesh(vtkUnstructuredGrid* grid)
     grid->GetCellPoints(c, ids);
     mesh.Tets.push_back({ int(ids->GetId(0)), int(ids->GetId(1)), int(ids->GetId(2)), int(ids->GetId(3)) });
   }
-  // Boundary: tet faces used once, outward.
-  static const int faceCorners[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
-  std::map<std::array<int, 3>, std::array<int, 3>> faces;
-  for (auto& tet : mesh.Tets)
-  {
-    const Vec3& p0 = mesh.Points[tet[0]];
-    if ((mesh.Points[tet[1]] - p0).cross(mesh.Points[tet[2]] - p0).dot(mesh.Points[tet[3]] - p0) < 0)
-      std::swap(tet[2], tet[3]);
-    for (const auto& fc : faceCorners)
-    {
-      std::array<int, 3> f{ tet[fc[0]], tet[fc[1]], tet[fc[2]] }, key = f;
-      std::sort(key.begin(), key.end());
-      auto [it, inserted] = faces.emplace(key, f);
-      if (!inserted)
-        faces.erase(it);
-    }
-  }
-  for (const auto& kv : faces)
-    mesh.BoundaryTriangles.push_back(kv.second);
+  OrientAndFindBoundary(mesh);
   return mesh;
 }
 

@@ -3,8 +3,7 @@
 
 #include "dsm/Tetrahedralize.h"
 
-#define TETLIBRARY
-#include <tetgen.h>
+#include "dsm/TetGen.h"
 
 #include <Eigen/LU>
 
@@ -414,71 +413,34 @@ RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, con
     seeds.push_back({ c[0], c[1], c[2], double(refined.DualCellCodes.size()) });
   }
 
-  tetgenio in, out;
-  in.numberofpoints = int(plc.Points.size());
-  in.pointlist = new REAL[3 * plc.Points.size()];
-  for (size_t i = 0; i < plc.Points.size(); ++i)
-    for (int k = 0; k < 3; ++k)
-      in.pointlist[3 * i + k] = plc.Points[i][k];
-  in.numberoffacets = int(plc.Facets.size());
-  in.facetlist = new tetgenio::facet[plc.Facets.size()];
-  in.facetmarkerlist = new int[plc.Facets.size()];
+  TetGenInput in;
+  in.Points = plc.Points;
   for (size_t f = 0; f < plc.Facets.size(); ++f)
   {
-    tetgenio::facet& facet = in.facetlist[f];
-    tetgenio::init(&facet);
-    facet.numberofpolygons = 1;
-    facet.polygonlist = new tetgenio::polygon[1];
-    tetgenio::init(&facet.polygonlist[0]);
-    facet.polygonlist[0].numberofvertices = int(plc.Facets[f].Points.size());
-    facet.polygonlist[0].vertexlist = new int[plc.Facets[f].Points.size()];
-    std::copy(plc.Facets[f].Points.begin(), plc.Facets[f].Points.end(), facet.polygonlist[0].vertexlist);
-    in.facetmarkerlist[f] = int(f) + 1;
+    in.Facets.push_back(plc.Facets[f].Points);
+    in.FacetMarkers.push_back(int(f) + 1);
   }
-  in.numberofregions = int(seeds.size());
-  in.regionlist = new REAL[5 * seeds.size()];
-  for (size_t r = 0; r < seeds.size(); ++r)
-  {
-    for (int k = 0; k < 4; ++k)
-      in.regionlist[5 * r + k] = seeds[r][k];
-    in.regionlist[5 * r + 4] = -1; // no volume constraint
-  }
+  for (const auto& seed : seeds)
+    in.Regions.push_back({ seed[0], seed[1], seed[2], seed[3], -1 });
   // Not -Y: TetGen 1.5 crashes (flip22) on some of these PLCs when it may not split facets; the
   // Steiner points it adds on facet edges keep the mesh conforming.
   std::string switches = "pAzQ";
   if (options.RadiusEdgeRatio > 0)
     switches += "q" + std::to_string(options.RadiusEdgeRatio);
-  try
-  {
-    tetrahedralize(switches.data(), &in, &out);
-  }
-  catch (int code)
-  {
-    throw InputError("TetGen could not tetrahedralize the sheets' PLC (error " + std::to_string(code) +
-      "); the tet mesh may be too coarse for the sheets");
-  }
+  TetGenOutput out = RunTetGen(in, switches, "refining the tet mesh along the sheets");
   if (progress) progress(0.9);
 
-  if (out.numberofpoints < int(plc.Points.size()))
-    throw InputError("TetGen dropped " + std::to_string(plc.Points.size() - out.numberofpoints) +
-      " PLC points (coincident or nearly so); the sheets pass too close to each other for this tet mesh");
   TetMesh& tets = refined.Tets;
   tets.NumberOfSurfacePoints = mesh.NumberOfSurfacePoints;
-  tets.Points.resize(out.numberofpoints);
-  for (int i = 0; i < out.numberofpoints; ++i)
-    tets.Points[i] = Vec3(out.pointlist[3 * i], out.pointlist[3 * i + 1], out.pointlist[3 * i + 2]);
-  tets.Tets.resize(out.numberoftetrahedra);
-  refined.TetDualCell.resize(out.numberoftetrahedra);
+  tets.Points = std::move(out.Points);
+  tets.Tets = std::move(out.Tets);
+  OrientAndFindBoundary(tets);
+  refined.TetDualCell.resize(tets.Tets.size());
   const int nPlc = int(plc.Points.size());
-  for (int t = 0; t < out.numberoftetrahedra; ++t)
+  for (size_t t = 0; t < tets.Tets.size(); ++t)
   {
-    auto& tet = tets.Tets[t];
-    for (int k = 0; k < 4; ++k)
-      tet[k] = out.tetrahedronlist[4 * t + k];
-    const Vec3& p0 = tets.Points[tet[0]];
-    if ((tets.Points[tet[1]] - p0).cross(tets.Points[tet[2]] - p0).dot(tets.Points[tet[3]] - p0) < 0)
-      std::swap(tet[2], tet[3]);
-    int cell = out.numberoftetrahedronattributes > 0 ? int(out.tetrahedronattributelist[t]) - 1 : -1;
+    const auto& tet = tets.Tets[t];
+    int cell = out.TetAttributes.empty() ? -1 : int(out.TetAttributes[t]) - 1;
     if (cell < 0)
     {
       // A dual cell thinner than one tet got no seed: its code from the PLC vertices' values.
@@ -497,12 +459,12 @@ RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, con
     }
     refined.TetDualCell[t] = cell;
   }
-  for (int f = 0; f < out.numberoftrifaces; ++f)
+  for (size_t f = 0; f < out.Faces.size(); ++f)
   {
-    const int marker = out.trifacemarkerlist ? out.trifacemarkerlist[f] : 0;
+    const int marker = out.FaceMarkers.empty() ? 0 : out.FaceMarkers[f];
     if (marker <= 0)
       continue;
-    refined.FacetTriangles.push_back({ out.trifacelist[3 * f], out.trifacelist[3 * f + 1], out.trifacelist[3 * f + 2] });
+    refined.FacetTriangles.push_back(out.Faces[f]);
     refined.FacetTriangleFacet.push_back(marker - 1);
   }
   if (progress) progress(1.0);

@@ -17,6 +17,9 @@ struct TetrahedralizeOptions
 // surface.
 TetMesh Tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeOptions& options = {});
 
+// Makes every tet positively oriented and sets the outward boundary triangles.
+void OrientAndFindBoundary(TetMesh& mesh);
+
 double BoundingBoxDiagonal(const std::vector<Vec3>& points);
 double MeanEdgeLength(const TetMesh& mesh);
 }

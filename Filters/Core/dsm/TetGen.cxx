@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "dsm/TetGen.h"
+
+#include "dsm/Isolated.h"
+
+#define TETLIBRARY
+#include <tetgen.h>
+
+namespace dsm
+{
+namespace
+{
+std::vector<char> Tetrahedralize(const TetGenInput& input, std::string switches, const std::string& what)
+{
+  tetgenio in, out;
+  in.numberofpoints = int(input.Points.size());
+  in.pointlist = new REAL[3 * input.Points.size()];
+  for (size_t i = 0; i < input.Points.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      in.pointlist[3 * i + k] = input.Points[i][k];
+  in.numberoffacets = int(input.Facets.size());
+  in.facetlist = new tetgenio::facet[input.Facets.size()];
+  if (!input.FacetMarkers.empty())
+  {
+    in.facetmarkerlist = new int[input.Facets.size()];
+    std::copy(input.FacetMarkers.begin(), input.FacetMarkers.end(), in.facetmarkerlist);
+  }
+  for (size_t f = 0; f < input.Facets.size(); ++f)
+  {
+    tetgenio::facet& facet = in.facetlist[f];
+    tetgenio::init(&facet);
+    facet.numberofpolygons = 1;
+    facet.polygonlist = new tetgenio::polygon[1];
+    tetgenio::init(&facet.polygonlist[0]);
+    facet.polygonlist[0].numberofvertices = int(input.Facets[f].size());
+    facet.polygonlist[0].vertexlist = new int[input.Facets[f].size()];
+    std::copy(input.Facets[f].begin(), input.Facets[f].end(), facet.polygonlist[0].vertexlist);
+  }
+  in.numberofregions = int(input.Regions.size());
+  if (!input.Regions.empty())
+  {
+    in.regionlist = new REAL[5 * input.Regions.size()];
+    for (size_t r = 0; r < input.Regions.size(); ++r)
+      std::copy(input.Regions[r].begin(), input.Regions[r].end(), in.regionlist + 5 * r);
+  }
+  try
+  {
+    tetrahedralize(switches.data(), &in, &out);
+  }
+  catch (int code)
+  {
+    throw InputError(what + ": TetGen failed (error " + std::to_string(code) +
+      (code == 3 ? ", self-intersecting input" : "") + ")");
+  }
+  if (out.numberofpoints < in.numberofpoints)
+    throw InputError(what + ": TetGen dropped " + std::to_string(in.numberofpoints - out.numberofpoints) +
+      " input points (coincident or nearly so)");
+  ByteWriter w;
+  w.Put(std::vector<double>(out.pointlist, out.pointlist + 3 * out.numberofpoints));
+  w.Put(std::vector<int>(out.tetrahedronlist, out.tetrahedronlist + 4 * out.numberoftetrahedra));
+  w.Put(out.numberoftetrahedronattributes > 0
+      ? std::vector<double>(out.tetrahedronattributelist, out.tetrahedronattributelist + out.numberoftetrahedra)
+      : std::vector<double>());
+  w.Put(std::vector<int>(out.trifacelist, out.trifacelist + 3 * out.numberoftrifaces));
+  w.Put(out.trifacemarkerlist ? std::vector<int>(out.trifacemarkerlist, out.trifacemarkerlist + out.numberoftrifaces)
+                              : std::vector<int>());
+  return w.Take();
+}
+}
+
+TetGenOutput RunTetGen(const TetGenInput& input, const std::string& switches, const std::string& what)
+{
+  const std::vector<char> bytes = RunIsolated(what + " (TetGen)", [&] { return Tetrahedralize(input, switches, what); });
+  ByteReader r(bytes);
+  TetGenOutput out;
+  const auto points = r.Get<double>();
+  const auto tets = r.Get<int>();
+  out.TetAttributes = r.Get<double>();
+  const auto faces = r.Get<int>();
+  out.FaceMarkers = r.Get<int>();
+  out.Points.resize(points.size() / 3);
+  for (size_t i = 0; i < out.Points.size(); ++i)
+    out.Points[i] = Vec3(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
+  for (size_t i = 0; i < input.Points.size(); ++i)
+    if (out.Points[i] != input.Points[i])
+      throw InputError(what + ": TetGen moved input point " + std::to_string(i) + " (duplicate points in the input?)");
+  out.Tets.resize(tets.size() / 4);
+  for (size_t t = 0; t < out.Tets.size(); ++t)
+  {
+    auto& tet = out.Tets[t];
+    for (int k = 0; k < 4; ++k)
+      tet[k] = tets[4 * t + k];
+    const Vec3& p0 = out.Points[tet[0]];
+    if ((out.Points[tet[1]] - p0).cross(out.Points[tet[2]] - p0).dot(out.Points[tet[3]] - p0) < 0)
+      std::swap(tet[2], tet[3]);
+  }
+  out.Faces.resize(faces.size() / 3);
+  for (size_t f = 0; f < out.Faces.size(); ++f)
+    out.Faces[f] = { faces[3 * f], faces[3 * f + 1], faces[3 * f + 2] };
+  return out;
+}
+}

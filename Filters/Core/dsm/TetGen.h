@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// TetGen on plain arrays, run in a child process (dsm/Isolated.h): a TetGen crash or abort on a
+// hard PLC is an InputError, never a crashed ParaView.
+#pragma once
+
+#include "dsm/Types.h"
+
+namespace dsm
+{
+struct TetGenInput
+{
+  std::vector<Vec3> Points;
+  std::vector<std::vector<int>> Facets; // one polygon each
+  std::vector<int> FacetMarkers;        // empty, or one per facet
+  std::vector<std::array<double, 5>> Regions; // seed x y z, attribute, max volume (-1: none)
+};
+
+struct TetGenOutput
+{
+  std::vector<Vec3> Points; // the input points first, in order
+  std::vector<std::array<int, 4>> Tets; // positively oriented
+  std::vector<double> TetAttributes;    // one per tet with regions, else empty
+  std::vector<std::array<int, 3>> Faces; // faces on facets
+  std::vector<int> FaceMarkers;
+};
+
+// Throws InputError naming `what` when TetGen fails, crashes or drops an input point.
+TetGenOutput RunTetGen(const TetGenInput& input, const std::string& switches, const std::string& what);
+}
