@@ -7,6 +7,7 @@ add_executable(dsm-core-tests
   Core/TestConformingRefinement.cxx
   Core/TestDiagnostics.cxx
   Core/TestDomain.cxx
+  Core/TestDualFaceParameterization.cxx
   Core/TestHexLayout.cxx
   Core/TestIsolated.cxx
   Core/TestSheets.cxx

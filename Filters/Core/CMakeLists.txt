@@ -9,6 +9,7 @@ add_library(DualSheetCore STATIC
   dsm/ConfigurationCheck.cxx
   dsm/ConformingRefinement.cxx
   dsm/Domain.cxx
+  dsm/DualFaceParameterization.cxx
   dsm/FeatureGraph.cxx
   dsm/HermiteRBF.cxx
   dsm/HexLayout.cxx

@@ -1,0 +1,339 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "dsm/DualFaceParameterization.h"
+
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+namespace dsm
+{
+namespace
+{
+using EdgeKey = std::pair<int, int>;
+
+EdgeKey Undirected(int a, int b)
+{
+  return { std::min(a, b), std::max(a, b) };
+}
+
+std::array<int, 3> SortedFace(const std::array<int, 3>& t)
+{
+  std::array<int, 3> k = t;
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+struct FaceKeyHash
+{
+  size_t operator()(const std::array<int, 3>& k) const
+  {
+    return (size_t(k[0]) * 73856093u) ^ (size_t(k[1]) * 19349663u) ^ (size_t(k[2]) * 83492791u);
+  }
+};
+
+Vec2 Corner(int k, int n)
+{
+  const double a = 2 * M_PI * k / n;
+  return { std::cos(a), std::sin(a) };
+}
+
+// Cotangent of the angle at p opposite the edge (a, b).
+double Cotangent(const Vec3& p, const Vec3& a, const Vec3& b)
+{
+  const Vec3 u = a - p, v = b - p;
+  const double s = u.cross(v).norm();
+  return s > 0 ? u.dot(v) / s : 0;
+}
+
+enum class Weights
+{
+  Cotangent,
+  MeanValue
+};
+
+// Solves the Laplace equation on the face's triangles with the fixed boundary values; fills
+// face.Points and face.UV and returns the number of folded triangles.
+int SolveHarmonic(const std::vector<Vec3>& points, const std::unordered_map<int, Vec2>& fixed, DualFaceMap& face,
+  Weights weights)
+{
+  std::unordered_map<int, int> local;
+  face.Points.clear();
+  for (const auto& t : face.Triangles)
+    for (int v : t)
+      if (local.emplace(v, int(face.Points.size())).second)
+        face.Points.push_back(v);
+  std::vector<int> unknown(face.Points.size(), -1);
+  int nFree = 0;
+  for (size_t i = 0; i < face.Points.size(); ++i)
+    if (!fixed.count(face.Points[i]))
+      unknown[i] = nFree++;
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nFree, 2);
+  auto add = [&](int p, int q, double w) { // row of p, weight of its neighbour q
+    const int i = unknown[local[p]];
+    if (i < 0)
+      return;
+    entries.emplace_back(i, i, w);
+    const int j = unknown[local[q]];
+    if (j >= 0)
+      entries.emplace_back(i, j, -w);
+    else
+      rhs.row(i) += w * fixed.at(q).transpose();
+  };
+  for (const auto& t : face.Triangles)
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+      if (weights == Weights::Cotangent)
+      {
+        const double w = 0.5 * Cotangent(points[c], points[a], points[b]);
+        add(a, b, w);
+        add(b, a, w);
+      }
+      else
+      {
+        // At corner a: tan(angle / 2) / length for both edges leaving a.
+        const Vec3 u = points[b] - points[a], v = points[c] - points[a];
+        const double angle = std::atan2(u.cross(v).norm(), u.dot(v));
+        const double t2 = std::tan(angle / 2);
+        add(a, b, t2 / u.norm());
+        add(a, c, t2 / v.norm());
+      }
+    }
+  face.UV.assign(face.Points.size(), Vec2::Zero());
+  if (nFree > 0)
+  {
+    Eigen::SparseMatrix<double> laplacian(nFree, nFree);
+    laplacian.setFromTriplets(entries.begin(), entries.end());
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> solver(laplacian);
+    if (solver.info() != Eigen::Success)
+      throw InputError("dual face " + face.Code + ": the harmonic system is singular");
+    const Eigen::MatrixXd uv = solver.solve(rhs);
+    for (size_t i = 0; i < face.Points.size(); ++i)
+      if (unknown[i] >= 0)
+        face.UV[i] = uv.row(unknown[i]).transpose();
+  }
+  for (size_t i = 0; i < face.Points.size(); ++i)
+    if (unknown[i] < 0)
+      face.UV[i] = fixed.at(face.Points[i]);
+  int flipped = 0;
+  for (const auto& t : face.Triangles)
+  {
+    const Vec2 a = face.UV[local[t[0]]], b = face.UV[local[t[1]]], c = face.UV[local[t[2]]];
+    // Zero area is no fold: an ear with all three corners on one straight side.
+    flipped += (b - a)[0] * (c - a)[1] - (b - a)[1] * (c - a)[0] < -1e-14 ? 1 : 0;
+  }
+  return flipped;
+}
+}
+
+std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const ProgressCallback& progress)
+{
+  const auto& points = refined.Tets.Points;
+  const auto& triangles = refined.FacetTriangles;
+  const auto& facets = refined.Plc.Facets;
+
+  // The refined tets on each side of each facet triangle, to orient it.
+  std::unordered_map<std::array<int, 3>, std::vector<int>, FaceKeyHash> tetsOfTriangle;
+  for (const auto& t : triangles)
+    tetsOfTriangle[SortedFace(t)];
+  static const int faceCorners[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+  for (size_t t = 0; t < refined.Tets.Tets.size(); ++t)
+  {
+    const auto& tet = refined.Tets.Tets[t];
+    for (const auto& fc : faceCorners)
+    {
+      auto it = tetsOfTriangle.find(SortedFace({ tet[fc[0]], tet[fc[1]], tet[fc[2]] }));
+      if (it != tetsOfTriangle.end())
+        it->second.push_back(int(t));
+    }
+  }
+  std::map<EdgeKey, std::vector<int>> trianglesOfEdge;
+  for (size_t t = 0; t < triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      trianglesOfEdge[Undirected(triangles[t][k], triangles[t][(k + 1) % 3])].push_back(int(t));
+
+  // Group facet triangles into dual faces, oriented toward the sheet's front (a boundary dual
+  // face: outward).
+  std::map<std::pair<int, ElementCode>, DualFaceMap> faces;
+  for (size_t t = 0; t < triangles.size(); ++t)
+  {
+    const PlcFacet& facet = facets[refined.FacetTriangleFacet[t]];
+    DualFaceMap& face = faces[{ facet.Sheet, facet.Code }];
+    face.Sheet = facet.Sheet;
+    face.Code = facet.Code;
+    std::array<int, 3> tri = triangles[t];
+    const Vec3 normal = (points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]);
+    for (int tet : tetsOfTriangle.at(SortedFace(tri)))
+    {
+      const bool front = facet.Sheet < 0 || refined.DualCellCodes[refined.TetDualCell[tet]][facet.Sheet] == '+';
+      const auto& v = refined.Tets.Tets[tet];
+      Vec3 centroid = (points[v[0]] + points[v[1]] + points[v[2]] + points[v[3]]) / 4;
+      const double side = normal.dot(centroid - points[tri[0]]);
+      // The normal points into a front tet, away from a back tet or the one boundary tet.
+      const bool intoTet = facet.Sheet >= 0 && front;
+      if (intoTet ? side < 0 : side > 0)
+        std::swap(tri[1], tri[2]);
+      break;
+    }
+    face.Triangles.push_back(tri);
+  }
+
+  std::vector<DualFaceMap> result;
+  size_t done = 0;
+  for (auto& [key, face] : faces)
+  {
+    if (progress)
+      progress(double(done++) / faces.size());
+    // Boundary loop: directed edges without their reverse.
+    std::map<EdgeKey, int> directed;
+    for (const auto& t : face.Triangles)
+      for (int k = 0; k < 3; ++k)
+        ++directed[{ t[k], t[(k + 1) % 3] }];
+    std::map<int, int> next;
+    for (const auto& [e, count] : directed)
+      if (!directed.count({ e.second, e.first }))
+      {
+        if (next.count(e.first))
+          throw InputError("dual face " + face.Code + " is not a disk (its boundary touches itself)");
+        next[e.first] = e.second;
+      }
+    if (next.empty())
+      continue; // a closed sheet piece without dual edges: nothing to map
+    std::vector<int> loop{ next.begin()->first };
+    while (true)
+    {
+      const int n = next.at(loop.back());
+      if (n == loop.front())
+        break;
+      loop.push_back(n);
+      if (loop.size() > next.size())
+        throw InputError("dual face " + face.Code + " has a broken boundary");
+    }
+    if (loop.size() != next.size())
+      throw InputError("dual face " + face.Code + " is not a disk (" + std::to_string(next.size() - loop.size()) +
+        " boundary edges off its outer loop)");
+
+    // What each boundary edge lies on: another sheet, or the boundary surface.
+    const size_t m = loop.size();
+    std::vector<int> carrier(m);
+    for (size_t k = 0; k < m; ++k)
+    {
+      int sheet = -2;
+      bool boundary = false;
+      for (int t : trianglesOfEdge.at(Undirected(loop[k], loop[(k + 1) % m])))
+      {
+        const int s = facets[refined.FacetTriangleFacet[t]].Sheet;
+        if (s == face.Sheet)
+          continue;
+        if (s < 0)
+          boundary = true;
+        else if (sheet == -2 || s < sheet)
+          sheet = s;
+      }
+      carrier[k] = face.Sheet >= 0 && boundary ? -1 : sheet;
+      if (carrier[k] == -2)
+        throw InputError("dual face " + face.Code + ": a boundary edge lies on no sheet and not on the boundary");
+    }
+    // Start the loop at a change of carrier: runs are the dual edges.
+    size_t start = 0;
+    while (start < m && carrier[start] == carrier[(start + m - 1) % m])
+      ++start;
+    if (start == m)
+      continue; // one dual edge all around (a sheet loop): no polygon
+    std::rotate(loop.begin(), loop.begin() + start, loop.end());
+    std::rotate(carrier.begin(), carrier.begin() + start, carrier.end());
+    // Runs of one carrier are the dual edges: [first edge, end edge).
+    auto findRuns = [&] {
+      std::vector<std::pair<size_t, size_t>> runs;
+      for (size_t k = 0; k < m; ++k)
+        if (k == 0 || carrier[k] != carrier[k - 1])
+          runs.push_back({ k, m });
+      for (size_t r = 0; r + 1 < runs.size(); ++r)
+        runs[r].second = runs[r + 1].first;
+      return runs;
+    };
+    auto runs = findRuns();
+    int boundaryRuns = 0;
+    for (const auto& r : runs)
+      boundaryRuns += carrier[r.first] == -1 ? 1 : 0;
+    if (boundaryRuns > 1)
+      throw InputError("dual face " + face.Code + " touches the boundary " + std::to_string(boundaryRuns) +
+        " times; a sheet must cross the boundary between those places");
+    face.TouchesBoundary = boundaryRuns == 1;
+    face.Sides = int(runs.size()); // with the boundary run: N = valence + 2
+    if (face.Sides < 3)
+      throw InputError("dual face " + face.Code + " has only " + std::to_string(face.Sides) + " sides");
+    if (face.TouchesBoundary)
+    {
+      // The boundary run goes last (paper Fig. 13).
+      size_t b = 0;
+      while (carrier[runs[b].first] != -1)
+        ++b;
+      const size_t shift = runs[b].second % m;
+      std::rotate(loop.begin(), loop.begin() + shift, loop.end());
+      std::rotate(carrier.begin(), carrier.begin() + shift, carrier.end());
+      runs = findRuns();
+    }
+
+    // The polyline each run maps to. Interior faces: run r -> side P_r P_r+1. Boundary faces:
+    // the boundary run goes from mid(P_N-1 P_0) through the origin to mid(P_1 P_2); the runs
+    // next to it map to the half sides, the others to full sides.
+    const int N = face.Sides;
+    std::vector<std::vector<Vec2>> targets(runs.size());
+    for (size_t r = 0; r < runs.size(); ++r)
+    {
+      if (!face.TouchesBoundary)
+        targets[r] = { Corner(int(r), N), Corner(int(r) + 1, N) };
+      else if (r == 0) // after the boundary: mid(P_1 P_2) -> P_2
+        targets[r] = { 0.5 * (Corner(1, N) + Corner(2, N)), Corner(2, N) };
+      else if (r + 2 == runs.size()) // before the boundary: P_N-1 -> mid(P_N-1 P_0)
+        targets[r] = { Corner(N - 1, N), 0.5 * (Corner(N - 1, N) + Corner(0, N)) };
+      else if (r + 1 == runs.size()) // the boundary dual edge
+        targets[r] = { 0.5 * (Corner(N - 1, N) + Corner(0, N)), Vec2::Zero(), 0.5 * (Corner(1, N) + Corner(2, N)) };
+      else // full sides P_r+1 -> P_r+2
+        targets[r] = { Corner(int(r) + 1, N), Corner(int(r) + 2, N) };
+      face.DualEdgeSheets.push_back(carrier[runs[r].first]);
+    }
+
+    // Dirichlet values on the loop by arc length along each run's polyline.
+    std::unordered_map<int, Vec2> fixed;
+    for (size_t r = 0; r < runs.size(); ++r)
+    {
+      std::vector<double> length{ 0 };
+      for (size_t k = runs[r].first; k < runs[r].second; ++k)
+        length.push_back(length.back() + (points[loop[(k + 1) % m]] - points[loop[k]]).norm());
+      const auto& poly = targets[r];
+      std::vector<double> polyLength{ 0 };
+      for (size_t k = 1; k < poly.size(); ++k)
+        polyLength.push_back(polyLength.back() + (poly[k] - poly[k - 1]).norm());
+      for (size_t k = runs[r].first; k < runs[r].second; ++k)
+      {
+        const double s = length[k - runs[r].first] / length.back() * polyLength.back();
+        size_t seg = 1;
+        while (seg + 1 < poly.size() && polyLength[seg] < s)
+          ++seg;
+        const double t = (s - polyLength[seg - 1]) / (polyLength[seg] - polyLength[seg - 1]);
+        fixed[loop[k]] = poly[seg - 1] + t * (poly[seg] - poly[seg - 1]);
+      }
+    }
+
+    face.FlippedTriangles = SolveHarmonic(points, fixed, face, Weights::Cotangent);
+    // Cotangent weights can be negative on obtuse triangles and fold the map; mean-value
+    // weights are positive, so the map onto a convex polygon is then a bijection [Floater 2003].
+    if (face.FlippedTriangles > 0)
+    {
+      face.FlippedTriangles = SolveHarmonic(points, fixed, face, Weights::MeanValue);
+      face.MeanValueWeights = true;
+    }
+    result.push_back(std::move(face));
+  }
+  if (progress)
+    progress(1.0);
+  return result;
+}
+}

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// 2D harmonic parameterization of dual faces (paper section 6.1, Fig. 12-13): each dual face
+// of the refined mesh is mapped onto the regular N-gon centered at the origin, its dual edges
+// onto the sides by arc length, with cotangent weights. A dual face touching the boundary maps
+// onto the N-gon (N = valence + 2) missing the two regular subregions on the boundary side.
+// Boundary dual faces (on the surface) are parameterized the same way.
+#pragma once
+
+#include "dsm/ConformingRefinement.h"
+
+namespace dsm
+{
+struct DualFaceMap
+{
+  int Sheet = -1;                 // -1: a boundary dual face (on the surface)
+  ElementCode Code;               // edge code, or the vertex code of a boundary dual face
+  std::vector<std::array<int, 3>> Triangles; // refined point IDs, oriented along the sheet's front
+  std::vector<int> Points;        // refined point IDs of the face
+  std::vector<Vec2> UV;           // per entry of Points
+  int Sides = 0;                  // N of the regular polygon
+  bool TouchesBoundary = false;   // a dual face with a boundary dual edge
+  std::vector<int> DualEdgeSheets; // the sheet along each side in order (-1: the boundary)
+  int FlippedTriangles = 0;       // UV triangles with the wrong orientation
+  bool MeanValueWeights = false;  // cotangent weights folded the map; mean-value weights used
+  // Primal edge valence: the number of regular subregions.
+  int Valence() const { return TouchesBoundary ? Sides - 2 : Sides; }
+};
+
+// Throws InputError for a dual face that is not a disk or touches the boundary more than once.
+std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const ProgressCallback& progress = {});
+}
