@@ -8,6 +8,7 @@ add_executable(dsm-core-tests
   Core/TestDiagnostics.cxx
   Core/TestDomain.cxx
   Core/TestDualFaceParameterization.cxx
+  Core/TestHarmonicPrimalization.cxx
   Core/TestHexLayout.cxx
   Core/TestIsolated.cxx
   Core/TestSheets.cxx

@@ -11,6 +11,7 @@ add_library(DualSheetCore STATIC
   dsm/Domain.cxx
   dsm/DualFaceParameterization.cxx
   dsm/FeatureGraph.cxx
+  dsm/HarmonicPrimalization.cxx
   dsm/HermiteRBF.cxx
   dsm/HexLayout.cxx
   dsm/HexMeshTopology.cxx
@@ -18,6 +19,7 @@ add_library(DualSheetCore STATIC
   dsm/Isolated.cxx
   dsm/OrientationField.cxx
   dsm/Parallel.cxx
+  dsm/ReferencePolyhedron.cxx
   dsm/SheetConfiguration.cxx
   dsm/TetGen.cxx
   dsm/SheetFunctions.cxx

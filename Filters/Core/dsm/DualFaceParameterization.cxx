@@ -284,6 +284,22 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
     // the boundary run goes from mid(P_N-1 P_0) through the origin to mid(P_1 P_2); the runs
     // next to it map to the half sides, the others to full sides.
     const int N = face.Sides;
+    // Corner k's point: the start of run k (interior faces). With the boundary run last, run 0
+    // starts at the boundary dual vertex standing for P_1, the boundary run at the one for P_0,
+    // and run r (1 <= r < N - 1) at P_r+1.
+    face.CornerPoints.assign(N, -1);
+    for (size_t r = 0; r < runs.size(); ++r)
+    {
+      const int point = loop[runs[r].first];
+      if (!face.TouchesBoundary)
+        face.CornerPoints[r] = point;
+      else if (r == 0)
+        face.CornerPoints[1] = point;
+      else if (r + 1 == runs.size())
+        face.CornerPoints[0] = point;
+      else
+        face.CornerPoints[r + 1] = point;
+    }
     std::vector<std::vector<Vec2>> targets(runs.size());
     for (size_t r = 0; r < runs.size(); ++r)
     {

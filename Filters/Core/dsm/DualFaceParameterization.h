@@ -19,7 +19,11 @@ struct DualFaceMap
   std::vector<Vec2> UV;           // per entry of Points
   int Sides = 0;                  // N of the regular polygon
   bool TouchesBoundary = false;   // a dual face with a boundary dual edge
-  std::vector<int> DualEdgeSheets; // the sheet along each side in order (-1: the boundary)
+  std::vector<int> DualEdgeSheets; // the sheet along each run of the boundary loop (-1: the boundary)
+  // Per polygon corner P_k: the refined point it stands for. A dual face touching the boundary
+  // has P_0 and P_1 cut off (paper Fig. 13); they stand for the boundary dual vertices at the
+  // ends of its boundary dual edge, which map to mid(P_N-1 P_0) and mid(P_1 P_2).
+  std::vector<int> CornerPoints;
   int FlippedTriangles = 0;       // UV triangles with the wrong orientation
   bool MeanValueWeights = false;  // cotangent weights folded the map; mean-value weights used
   // Primal edge valence: the number of regular subregions.

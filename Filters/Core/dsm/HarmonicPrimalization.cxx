@@ -1,0 +1,512 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "dsm/HarmonicPrimalization.h"
+
+#include <Eigen/LU>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <set>
+#include <unordered_map>
+
+namespace dsm
+{
+namespace
+{
+Vec2 PolygonCorner(int k, int n)
+{
+  const double a = 2 * M_PI * ((k % n + n) % n) / n;
+  return { std::cos(a), std::sin(a) };
+}
+
+// Bilinear patch with Q(0,0) = o, Q(1,0) = m1, Q(0,1) = m0, Q(1,1) = p.
+template <class V>
+V Bilinear(const V& o, const V& m1, const V& m0, const V& p, double s, double t)
+{
+  return (1 - s) * (1 - t) * o + s * (1 - t) * m1 + (1 - s) * t * m0 + s * t * p;
+}
+
+// Inverse bilinear interpolation by Newton's method (paper section 6.3).
+Vec2 InverseBilinear(const Vec2& o, const Vec2& m1, const Vec2& m0, const Vec2& p, const Vec2& x)
+{
+  Vec2 st(0.5, 0.5);
+  for (int it = 0; it < 30; ++it)
+  {
+    const Vec2 r = Bilinear(o, m1, m0, p, st[0], st[1]) - x;
+    Eigen::Matrix2d j;
+    j.col(0) = (1 - st[1]) * (m1 - o) + st[1] * (p - m0);
+    j.col(1) = (1 - st[0]) * (m0 - o) + st[0] * (p - m1);
+    const Vec2 step = j.fullPivLu().solve(r);
+    st -= step;
+    if (step.norm() < 1e-14)
+      break;
+  }
+  return st.cwiseMax(0.0).cwiseMin(1.0);
+}
+
+// The regular subregion (kite) of corner k of the regular N-gon holding uv, by polar angle.
+int KiteOf(const Vec2& uv, int n)
+{
+  double a = std::atan2(uv[1], uv[0]);
+  if (a < 0)
+    a += 2 * M_PI;
+  return int(std::lround(a / (2 * M_PI / n))) % n;
+}
+
+// 3D cotangent weight of edge (i, j) in a tet: |e_kl| cot(dihedral angle at e_kl) / 6.
+double TetCotangent(const Vec3& pi, const Vec3& pj, const Vec3& pk, const Vec3& pl)
+{
+  const Vec3 e = pl - pk;
+  const Vec3 ni = (pi - pk).cross(e), nj = (pj - pk).cross(e);
+  const double s = ni.cross(nj).norm();
+  return s > 0 ? e.norm() * ni.dot(nj) / s / 6.0 : 0;
+}
+}
+
+std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const std::vector<DualFaceMap>& faces,
+  const ProgressCallback& progress)
+{
+  const auto& points = refined.Tets.Points;
+  std::map<ElementCode, int> cellOfCode;
+  for (size_t c = 0; c < refined.DualCellCodes.size(); ++c)
+    cellOfCode[refined.DualCellCodes[c]] = int(c);
+  // Faces of each cell: (face index, reversed for an outward cycle).
+  std::vector<std::vector<std::pair<int, bool>>> cellFaces(refined.DualCellCodes.size());
+  for (size_t f = 0; f < faces.size(); ++f)
+  {
+    const DualFaceMap& face = faces[f];
+    if (face.Sheet < 0)
+    {
+      auto it = cellOfCode.find(face.Code);
+      if (it != cellOfCode.end())
+        cellFaces[it->second].push_back({ int(f), false });
+      continue;
+    }
+    for (char side : { '+', '-' })
+    {
+      ElementCode code = face.Code;
+      code[face.Sheet] = side;
+      auto it = cellOfCode.find(code);
+      // The face's cycle runs counter-clockwise about the sheet's front normal: outward for the
+      // back cell, inward for the front one.
+      if (it != cellOfCode.end())
+        cellFaces[it->second].push_back({ int(f), side == '+' });
+    }
+  }
+  std::vector<int> cellOfTet = refined.TetDualCell;
+
+  std::vector<DualCellMap> cells(refined.DualCellCodes.size());
+  for (size_t c = 0; c < cells.size(); ++c)
+  {
+    if (progress)
+      progress(double(c) / cells.size());
+    DualCellMap& cell = cells[c];
+    cell.Code = refined.DualCellCodes[c];
+    std::unordered_map<int, int> cornerOf;
+    std::vector<std::vector<int>> cycles;
+    for (const auto& [f, reversed] : cellFaces[c])
+    {
+      std::vector<int> cycle;
+      for (int p : faces[f].CornerPoints)
+      {
+        auto [it, inserted] = cornerOf.emplace(p, int(cell.CornerPoints.size()));
+        if (inserted)
+          cell.CornerPoints.push_back(p);
+        cycle.push_back(it->second);
+      }
+      if (reversed)
+        std::reverse(cycle.begin(), cycle.end());
+      cycles.push_back(cycle);
+      cell.FaceSheets.push_back(faces[f].Sheet);
+    }
+    std::vector<Vec3> initial;
+    for (int p : cell.CornerPoints)
+      initial.push_back(points[p]);
+    try
+    {
+      cell.Polyhedron = RelaxReferencePolyhedron(cycles, initial);
+    }
+    catch (const InputError& e)
+    {
+      throw InputError("dual cell " + cell.Code + ": " + e.what());
+    }
+    // Corners of the boundary dual face stand for boundary dual vertices.
+    cell.CornerIsDualVertex.assign(cell.CornerPoints.size(), 1);
+    for (size_t f = 0; f < cycles.size(); ++f)
+      if (cell.FaceSheets[f] < 0)
+        for (int k : cycles[f])
+          cell.CornerIsDualVertex[k] = 0;
+    const ReferencePolyhedron& poly = cell.Polyhedron;
+    std::vector<std::set<int>> neighbors(poly.Corners.size());
+    std::map<std::pair<int, int>, int> faceOfEdge; // directed edge -> polyhedron face
+    for (size_t f = 0; f < cycles.size(); ++f)
+      for (size_t k = 0; k < cycles[f].size(); ++k)
+      {
+        const int a = cycles[f][k], b = cycles[f][(k + 1) % cycles[f].size()];
+        neighbors[a].insert(b);
+        neighbors[b].insert(a);
+        faceOfEdge[{ a, b }] = int(f);
+      }
+
+    // Boundary values (paper section 6.3): from each face's UV through its kite to the
+    // polyhedron: a sheet face onto its own bilinear patches, the boundary dual face onto the
+    // cross-section left after cutting off the boundary corners' subregions (Fig. 16).
+    std::unordered_map<int, Vec3> fixed;
+    for (size_t fi = 0; fi < cellFaces[c].size(); ++fi)
+    {
+      const DualFaceMap& face = faces[cellFaces[c][fi].first];
+      const int n = face.Sides;
+      std::vector<int> corner(n);
+      for (int k = 0; k < n; ++k)
+        corner[k] = cornerOf.at(face.CornerPoints[k]);
+      const Vec3 centroid = poly.FaceCentroids[fi];
+      for (size_t i = 0; i < face.Points.size(); ++i)
+      {
+        if (fixed.count(face.Points[i]))
+          continue;
+        const Vec2& uv = face.UV[i];
+        const int k = KiteOf(uv, n);
+        const Vec2 o = Vec2::Zero(), p2 = PolygonCorner(k, n);
+        const Vec2 m1 = 0.5 * (p2 + PolygonCorner(k + 1, n)), m0 = 0.5 * (p2 + PolygonCorner(k - 1, n));
+        const Vec2 st = InverseBilinear(o, m1, m0, p2, uv);
+        const int ck = corner[k], cNext = corner[(k + 1) % n], cPrev = corner[(k + n - 1) % n];
+        Vec3 uvw;
+        if (face.Sheet >= 0)
+          uvw = Bilinear(centroid, Vec3(0.5 * (poly.Corners[ck] + poly.Corners[cNext])),
+            Vec3(0.5 * (poly.Corners[ck] + poly.Corners[cPrev])), poly.Corners[ck], st[0], st[1]);
+        else
+        {
+          // Corner -> the middle of its inward edge; edge midpoints -> the centroids of the side
+          // faces on those edges; the face's center -> the polyhedron's center.
+          int inward = -1;
+          for (int w : neighbors[ck])
+            if (w != cNext && w != cPrev)
+              inward = w;
+          auto sideFace = [&](int a, int b) {
+            auto it = faceOfEdge.find({ a, b });
+            if (it == faceOfEdge.end() || cell.FaceSheets[it->second] < 0)
+              it = faceOfEdge.find({ b, a });
+            return poly.FaceCentroids[it->second];
+          };
+          uvw = Bilinear(Vec3(Vec3::Zero()), sideFace(ck, cNext), sideFace(cPrev, ck),
+            Vec3(0.5 * (poly.Corners[ck] + poly.Corners[inward])), st[0], st[1]);
+        }
+        fixed[face.Points[i]] = uvw;
+      }
+    }
+
+    // The cell's tets and the 3D harmonic map with cotangent weights.
+    std::unordered_map<int, int> local;
+    for (size_t t = 0; t < refined.Tets.Tets.size(); ++t)
+    {
+      if (cellOfTet[t] != int(c))
+        continue;
+      std::array<int, 4> tet;
+      for (int k = 0; k < 4; ++k)
+      {
+        const int p = refined.Tets.Tets[t][k];
+        auto [it, inserted] = local.emplace(p, int(cell.Points.size()));
+        if (inserted)
+          cell.Points.push_back(p);
+        tet[k] = it->second;
+      }
+      cell.Tets.push_back(tet);
+    }
+    std::vector<int> unknown(cell.Points.size(), -1);
+    int nFree = 0;
+    for (size_t i = 0; i < cell.Points.size(); ++i)
+      if (!fixed.count(cell.Points[i]))
+        unknown[i] = nFree++;
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nFree, 3);
+    static const int pairs[6][4] = { { 0, 1, 2, 3 }, { 0, 2, 1, 3 }, { 0, 3, 1, 2 }, { 1, 2, 0, 3 }, { 1, 3, 0, 2 }, { 2, 3, 0, 1 } };
+    for (const auto& tet : cell.Tets)
+      for (const auto& e : pairs)
+      {
+        const int i = tet[e[0]], j = tet[e[1]];
+        const double w = TetCotangent(points[cell.Points[i]], points[cell.Points[j]], points[cell.Points[tet[e[2]]]],
+          points[cell.Points[tet[e[3]]]]);
+        for (const auto& [a, b] : { std::pair<int, int>{ i, j }, { j, i } })
+        {
+          const int row = unknown[a];
+          if (row < 0)
+            continue;
+          entries.emplace_back(row, row, w);
+          if (unknown[b] >= 0)
+            entries.emplace_back(row, unknown[b], -w);
+          else
+            rhs.row(row) += w * fixed.at(cell.Points[b]).transpose();
+        }
+      }
+    cell.UVW.assign(cell.Points.size(), Vec3::Zero());
+    if (nFree > 0)
+    {
+      Eigen::SparseMatrix<double> laplacian(nFree, nFree);
+      laplacian.setFromTriplets(entries.begin(), entries.end());
+      Eigen::SparseLU<Eigen::SparseMatrix<double>> solver(laplacian);
+      if (solver.info() != Eigen::Success)
+        throw InputError("dual cell " + cell.Code + ": the 3D harmonic system is singular");
+      const Eigen::MatrixXd uvw = solver.solve(rhs);
+      for (size_t i = 0; i < cell.Points.size(); ++i)
+        if (unknown[i] >= 0)
+          cell.UVW[i] = uvw.row(unknown[i]).transpose();
+    }
+    for (size_t i = 0; i < cell.Points.size(); ++i)
+      if (unknown[i] < 0)
+        cell.UVW[i] = fixed.at(cell.Points[i]);
+    for (const auto& t : cell.Tets)
+    {
+      const Vec3& a = cell.UVW[t[0]];
+      cell.InvertedTets += (cell.UVW[t[1]] - a).cross(cell.UVW[t[2]] - a).dot(cell.UVW[t[3]] - a) <= 0 ? 1 : 0;
+    }
+  }
+  if (progress)
+    progress(1.0);
+  return cells;
+}
+
+namespace
+{
+// Finds UVW points in a cell's parameter-space image: a uniform grid of its tets.
+class ParameterLocator
+{
+public:
+  ParameterLocator(const DualCellMap& cell)
+    : Cell(cell)
+  {
+    Lo = Hi = cell.UVW[0];
+    for (const Vec3& p : cell.UVW)
+    {
+      Lo = Lo.cwiseMin(p);
+      Hi = Hi.cwiseMax(p);
+    }
+    Resolution = std::max(1, int(std::cbrt(double(cell.Tets.size()) / 4)));
+    const Vec3 pad = 1e-9 * (Hi - Lo + Vec3::Ones());
+    Lo -= pad;
+    Hi += pad;
+    Buckets.resize(size_t(Resolution) * Resolution * Resolution);
+    for (size_t t = 0; t < cell.Tets.size(); ++t)
+    {
+      Vec3 lo = cell.UVW[cell.Tets[t][0]], hi = lo;
+      for (int v : cell.Tets[t])
+      {
+        lo = lo.cwiseMin(cell.UVW[v]);
+        hi = hi.cwiseMax(cell.UVW[v]);
+      }
+      const auto a = Bucket(lo), b = Bucket(hi);
+      for (int i = a[0]; i <= b[0]; ++i)
+        for (int j = a[1]; j <= b[1]; ++j)
+          for (int k = a[2]; k <= b[2]; ++k)
+            Buckets[(size_t(i) * Resolution + j) * Resolution + k].push_back(int(t));
+    }
+  }
+
+  // Barycentric interpolation of refined XYZ at uvw in the best tet (clamped if uvw lies
+  // just outside the image, as on the cut-off cross-section).
+  Vec3 Locate(const Vec3& uvw, const std::vector<Vec3>& xyz) const
+  {
+    const auto b = Bucket(uvw);
+    double best = -1e300;
+    Eigen::Vector4d bestLambda(0.25, 0.25, 0.25, 0.25);
+    int bestTet = -1;
+    for (int radius = 0; radius <= Resolution && (bestTet < 0 || best < -1e-9); ++radius)
+    {
+      for (int i = std::max(0, b[0] - radius); i <= std::min(Resolution - 1, b[0] + radius); ++i)
+        for (int j = std::max(0, b[1] - radius); j <= std::min(Resolution - 1, b[1] + radius); ++j)
+          for (int k = std::max(0, b[2] - radius); k <= std::min(Resolution - 1, b[2] + radius); ++k)
+            for (int t : Buckets[(size_t(i) * Resolution + j) * Resolution + k])
+            {
+              const auto& tet = Cell.Tets[t];
+              Eigen::Matrix4d m;
+              for (int c = 0; c < 4; ++c)
+                m.col(c) << Cell.UVW[tet[c]], 1.0;
+              const Eigen::Vector4d lambda = m.fullPivLu().solve(Eigen::Vector4d(uvw[0], uvw[1], uvw[2], 1));
+              if (lambda.allFinite() && lambda.minCoeff() > best)
+              {
+                best = lambda.minCoeff();
+                bestLambda = lambda;
+                bestTet = t;
+              }
+            }
+      if (radius > 2 && bestTet >= 0)
+        break;
+    }
+    if (bestTet < 0)
+      throw InputError("dual cell " + Cell.Code + ": a lattice point is outside the cell's parameterization");
+    Eigen::Vector4d lambda = bestLambda.cwiseMax(0.0);
+    lambda /= lambda.sum();
+    Vec3 p = Vec3::Zero();
+    for (int c = 0; c < 4; ++c)
+      p += lambda[c] * xyz[Cell.Points[Cell.Tets[bestTet][c]]];
+    return p;
+  }
+
+private:
+  std::array<int, 3> Bucket(const Vec3& p) const
+  {
+    std::array<int, 3> b;
+    for (int k = 0; k < 3; ++k)
+      b[k] = std::clamp(int((p[k] - Lo[k]) / (Hi[k] - Lo[k]) * Resolution), 0, Resolution - 1);
+    return b;
+  }
+
+  const DualCellMap& Cell;
+  Vec3 Lo, Hi;
+  int Resolution;
+  std::vector<std::vector<int>> Buckets;
+};
+
+long long Gcd(long long a, long long b)
+{
+  while (b)
+  {
+    a %= b;
+    std::swap(a, b);
+  }
+  return a;
+}
+}
+
+HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCellMap>& cells,
+  const std::vector<std::array<int, 2>>& subdivisions, const ProgressCallback& progress)
+{
+  HexMesh mesh;
+  // A lattice point is named by the layout elements at its trilinear corners with their
+  // rational weights (paper section 7.2): equal names are one point.
+  std::unordered_map<std::string, int> handles;
+  for (size_t c = 0; c < cells.size(); ++c)
+  {
+    if (progress)
+      progress(double(c) / cells.size());
+    const DualCellMap& cell = cells[c];
+    const ReferencePolyhedron& poly = cell.Polyhedron;
+    const ParameterLocator locator(cell);
+    std::vector<std::set<int>> neighbors(poly.Corners.size());
+    std::map<std::pair<int, int>, std::vector<int>> facesOfEdge;
+    for (size_t f = 0; f < poly.Faces.size(); ++f)
+      for (size_t k = 0; k < poly.Faces[f].size(); ++k)
+      {
+        const int a = poly.Faces[f][k], b = poly.Faces[f][(k + 1) % poly.Faces[f].size()];
+        neighbors[a].insert(b);
+        neighbors[b].insert(a);
+        facesOfEdge[{ std::min(a, b), std::max(a, b) }].push_back(int(f));
+      }
+    for (size_t corner = 0; corner < poly.Corners.size(); ++corner)
+    {
+      if (!cell.CornerIsDualVertex[corner])
+        continue;
+      // The three edges from the corner, each along two sheets and away from the third.
+      std::vector<int> ends(neighbors[corner].begin(), neighbors[corner].end());
+      std::set<int> sheets;
+      for (int e : ends)
+        for (int f : facesOfEdge[{ std::min(int(corner), e), std::max(int(corner), e) }])
+          sheets.insert(cell.FaceSheets[f]);
+      if (sheets.size() != 3 || sheets.count(-1))
+        throw InputError("dual cell " + cell.Code + ": a dual vertex is not on three sheets");
+      std::array<int, 3> axisSheet, end;
+      for (int a = 0; a < 3; ++a)
+      {
+        std::set<int> on;
+        for (int f : facesOfEdge[{ std::min(int(corner), ends[a]), std::max(int(corner), ends[a]) }])
+          on.insert(cell.FaceSheets[f]);
+        for (int s : sheets)
+          if (!on.count(s))
+            axisSheet[a] = s;
+        end[a] = ends[a];
+      }
+      const Vec3 c0 = poly.Corners[corner];
+      auto mid = [&](int a) { return Vec3(0.5 * (c0 + poly.Corners[end[a]])); };
+      if ((mid(0) - c0).cross(mid(1) - c0).dot(mid(2) - c0) < 0)
+      {
+        std::swap(axisSheet[1], axisSheet[2]);
+        std::swap(end[1], end[2]);
+      }
+      // Face centroid between axes a and b: the face holding both edges.
+      auto centroid = [&](int a, int b) {
+        const auto& fa = facesOfEdge[{ std::min(int(corner), end[a]), std::max(int(corner), end[a]) }];
+        const auto& fb = facesOfEdge[{ std::min(int(corner), end[b]), std::max(int(corner), end[b]) }];
+        for (int f : fa)
+          if (std::find(fb.begin(), fb.end(), f) != fb.end())
+            return poly.FaceCentroids[f];
+        throw InputError("dual cell " + cell.Code + ": two edges at a corner share no face");
+      };
+      const Vec3 corners[8] = { c0, mid(0), centroid(0, 1), mid(1), mid(2), centroid(0, 2), Vec3::Zero(), centroid(1, 2) };
+      // Layout elements at the block's corners, by code: cell (hex), faces, edges, vertex.
+      ElementCode hexCode = cell.Code;
+      for (int s : axisSheet)
+        hexCode[s] = '0';
+      auto withSide = [&](std::initializer_list<int> axes) {
+        ElementCode code = hexCode;
+        for (int a : axes)
+          code[axisSheet[a]] = cell.Code[axisSheet[a]];
+        return code;
+      };
+      const ElementCode elements[8] = { hexCode, withSide({ 0 }), withSide({ 0, 1 }), withSide({ 1 }), withSide({ 2 }),
+        withSide({ 0, 2 }), cell.Code, withSide({ 1, 2 }) };
+      std::array<int, 3> n;
+      for (int a = 0; a < 3; ++a)
+      {
+        const auto& sub = subdivisions[axisSheet[a]];
+        n[a] = cell.Code[axisSheet[a]] == '+' ? sub[0] : sub[1];
+      }
+      // Trilinear corner order: bit pattern (s, t, u) of each of the 8 corners above.
+      static const int bits[8][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
+      std::vector<int> lattice((n[0] + 1) * (n[1] + 1) * (n[2] + 1));
+      for (int i = 0; i <= n[0]; ++i)
+        for (int j = 0; j <= n[1]; ++j)
+          for (int k = 0; k <= n[2]; ++k)
+          {
+            const int idx[3] = { i, j, k };
+            std::vector<std::pair<ElementCode, std::pair<long long, long long>>> weights;
+            Vec3 uvw = Vec3::Zero();
+            double largest = -1;
+            ElementCode origin;
+            for (int q = 0; q < 8; ++q)
+            {
+              long long num = 1, den = 1;
+              for (int a = 0; a < 3; ++a)
+              {
+                num *= bits[q][a] ? idx[a] : n[a] - idx[a];
+                den *= n[a];
+              }
+              if (num == 0)
+                continue;
+              const long long g = Gcd(num, den);
+              weights.push_back({ elements[q], { num / g, den / g } });
+              uvw += double(num) / double(den) * corners[q];
+              if (double(num) / den > largest)
+              {
+                largest = double(num) / den;
+                origin = elements[q];
+              }
+            }
+            std::sort(weights.begin(), weights.end());
+            std::string key;
+            for (const auto& [code, w] : weights)
+              key += code + ":" + std::to_string(w.first) + "/" + std::to_string(w.second) + ";";
+            auto [it, inserted] = handles.emplace(key, int(mesh.Points.size()));
+            if (inserted)
+            {
+              mesh.Points.push_back(locator.Locate(uvw, refined.Tets.Points));
+              mesh.PointLayoutElement.push_back(origin);
+            }
+            lattice[(i * (n[1] + 1) + j) * (n[2] + 1) + k] = it->second;
+          }
+      auto at = [&](int i, int j, int k) { return lattice[(i * (n[1] + 1) + j) * (n[2] + 1) + k]; };
+      for (int i = 0; i < n[0]; ++i)
+        for (int j = 0; j < n[1]; ++j)
+          for (int k = 0; k < n[2]; ++k)
+          {
+            mesh.Hexes.push_back({ at(i, j, k), at(i + 1, j, k), at(i + 1, j + 1, k), at(i, j + 1, k), at(i, j, k + 1),
+              at(i + 1, j, k + 1), at(i + 1, j + 1, k + 1), at(i, j + 1, k + 1) });
+            mesh.HexLayoutCell.push_back(hexCode);
+          }
+    }
+  }
+  if (progress)
+    progress(1.0);
+  return mesh;
+}
+}

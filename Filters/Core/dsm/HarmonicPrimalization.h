@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Primalization (paper sections 6.3, 7.2): each dual cell of the refined mesh is mapped onto its
+// reference polyhedron by a 3D harmonic map whose boundary values come from the dual faces' 2D
+// maps; a lattice over each regular subregion, mapped back to XYZ, gives the hexes, and lattice
+// points shared between subregions and cells are merged by weighted handles with rational
+// weights. The two steps are separate so that new subdivisions reuse the maps (section 4.3).
+#pragma once
+
+#include "dsm/DualFaceParameterization.h"
+#include "dsm/ReferencePolyhedron.h"
+
+namespace dsm
+{
+struct DualCellMap
+{
+  ElementCode Code;
+  ReferencePolyhedron Polyhedron;
+  std::vector<int> CornerPoints;     // per polyhedron corner: the refined point it stands for
+  std::vector<char> CornerIsDualVertex; // false: a boundary dual vertex's corner, cut off
+  std::vector<int> FaceSheets;       // per polyhedron face: its sheet, -1 for the boundary
+  std::vector<int> Points;           // refined point IDs of the cell's tets
+  std::vector<Vec3> UVW;             // per entry of Points
+  std::vector<std::array<int, 4>> Tets; // indices into Points
+  int InvertedTets = 0;              // tets whose UVW image is inverted
+};
+
+// Throws InputError for a dual cell whose faces do not close up into a polyhedron.
+std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const std::vector<DualFaceMap>& faces,
+  const ProgressCallback& progress = {});
+
+struct HexMesh
+{
+  std::vector<Vec3> Points;
+  std::vector<std::array<int, 8>> Hexes; // VTK_HEXAHEDRON order
+  std::vector<ElementCode> HexLayoutCell; // the layout hex (cell code) each hex subdivides
+  std::vector<ElementCode> PointLayoutElement; // the layout element a point came from: the
+                                               // code of the element with the largest weight
+};
+
+// Subdivisions per sheet (front, back), indexed like the sheets.
+HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCellMap>& cells,
+  const std::vector<std::array<int, 2>>& subdivisions, const ProgressCallback& progress = {});
+}
