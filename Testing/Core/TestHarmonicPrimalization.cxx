@@ -42,3 +42,44 @@ TEST(HarmonicPrimalization, CubeThreePlanesWithSubdivisions)
   EXPECT_TRUE(p.Report.Valid()) << p.Report.Describe();
   EXPECT_EQ(p.Report.Points, (5 + 1) * (3 + 1) * (4 + 1));
 }
+
+TEST(HarmonicPrimalization, CubeTwoPlanesPerAxis)
+{
+  std::string sheets;
+  for (int axis = 0; axis < 3; ++axis)
+    for (double at : { -0.2, 0.2 })
+    {
+      double o[3] = { 0, 0, 0 }, n[3] = { 0, 0, 0 };
+      o[axis] = at;
+      n[axis] = 1;
+      sheets += (sheets.empty() ? "" : ",") + Plane(o[0], o[1], o[2], n[0], n[1], n[2]);
+    }
+  const ChainRun r = RunConfiguration(Configuration("cube.off", sheets));
+  const Primalized p = Primalize(r, std::vector<std::array<int, 2>>(6, { 2, 2 }));
+  EXPECT_EQ(r.Layout.Hexes.size(), 8u);
+  EXPECT_EQ(p.Mesh.Hexes.size(), 8u * 4 * 4 * 4);
+  EXPECT_TRUE(p.Report.Valid()) << p.Report.Describe();
+}
+
+TEST(HarmonicPrimalization, CylinderOGrid)
+{
+  const ChainRun r = RunConfiguration(Configuration("cylinder.off",
+    R"({"type": "cylinder", "center": [0,0,0], "axis": [0,0,1], "radius": 0.25},)" + Plane(0, 0, 0, 1, 0, 0) + "," +
+      Plane(0, 0, 0, 0, 1, 0) + "," + Plane(0, 0, -0.2, 0, 0, 1) + "," + Plane(0, 0, 0.2, 0, 0, 1)));
+  const Primalized p = Primalize(r, std::vector<std::array<int, 2>>(5, { 2, 2 }));
+  EXPECT_EQ(p.Mesh.Hexes.size(), 10u * 64);
+  EXPECT_TRUE(p.Report.Valid()) << p.Report.Describe();
+  std::cout << "cylinder O-grid: min scaled Jacobian " << p.Report.MinScaledJacobian << ", mean "
+            << p.Report.MeanScaledJacobian << std::endl;
+}
+
+TEST(HarmonicPrimalization, SphereWithOffsetSheet)
+{
+  const ChainRun r = RunConfiguration(Configuration("sphere.off",
+    R"({"type": "offset", "distance": 0.15},)" + CenterPlanes(), R"("target_edge_length": 0.05,)"));
+  const Primalized p = Primalize(r, std::vector<std::array<int, 2>>(4, { 2, 2 }));
+  EXPECT_EQ(p.Mesh.Hexes.size(), 7u * 64);
+  EXPECT_TRUE(p.Report.Valid()) << p.Report.Describe();
+  std::cout << "sphere: min scaled Jacobian " << p.Report.MinScaledJacobian << ", mean "
+            << p.Report.MeanScaledJacobian << std::endl;
+}
