@@ -1,3 +1,5 @@
-add_executable(dsm-layout dsm-layout.cxx)
-target_link_libraries(dsm-layout PRIVATE DualSheet::Filters DualSheet::Core
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)
+foreach (tool IN ITEMS dsm-layout dsm-mesh)
+  add_executable(${tool} ${tool}.cxx)
+  target_link_libraries(${tool} PRIVATE DualSheet::Filters DualSheet::Core
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::IOExodus)
+endforeach ()

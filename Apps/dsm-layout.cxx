@@ -1,14 +1,12 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // dsm-layout: sheet configuration -> validated hex layout, the same filter chain the ParaView
 // plugin runs. Exit codes: 0 valid layout written, 1 bad input, 2 invalid sheet configuration.
+#include "CommandLine.h"
 #include "vtkDualSheetConfigurationReader.h"
 #include "vtkDualSheetIntersect.h"
 #include "vtkHexLayoutExtract.h"
 #include "vtkHexMeshValidator.h"
 
-#include <vtkCallbackCommand.h>
-#include <vtkCommand.h>
-#include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkOutputWindow.h>
@@ -19,7 +17,6 @@
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -32,35 +29,6 @@ void Usage()
                "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D4) and writes its hex layout.\n";
 }
 
-// Progress lines for long stages: "  reading 40%".
-void OnProgress(vtkObject* caller, unsigned long, void* clientData, void* callData)
-{
-  const double p = *static_cast<double*>(callData);
-  int& last = *static_cast<int*>(clientData);
-  const int percent = static_cast<int>(p * 100);
-  if (percent >= last + 20 || (percent == 100 && last < 100))
-  {
-    std::printf("  %s %d%%\n", caller->GetClassName(), percent);
-    last = percent;
-  }
-}
-
-// Runs one stage; false if it failed (its error has been printed).
-template <class Algorithm>
-bool Stage(const char* name, Algorithm* algorithm)
-{
-  int last = -100;
-  vtkNew<vtkCallbackCommand> progress;
-  progress->SetCallback(OnProgress);
-  progress->SetClientData(&last);
-  algorithm->AddObserver(vtkCommand::ProgressEvent, progress);
-  const auto start = std::chrono::steady_clock::now();
-  std::printf("%s...\n", name);
-  const bool ok = algorithm->GetExecutive()->Update() != 0;
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%s: %.3f s%s\n", name, seconds, ok ? "" : " (failed)");
-  return ok;
-}
 }
 
 int main(int argc, char* argv[])
@@ -99,7 +67,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkDualSheetConfigurationReader> reader;
   reader->SetFileName(config.c_str());
   reader->SetTargetEdgeLength(edgeLength);
-  if (!Stage("domain and sheets", reader.Get()))
+  if (!dsmcli::Stage("domain and sheets", reader))
     return 1;
   auto domain = vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0));
   std::printf("  %lld points, %lld tets\n", static_cast<long long>(domain->GetNumberOfPoints()),
@@ -108,7 +76,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkDualSheetIntersect> intersect;
   intersect->SetInputConnection(0, reader->GetOutputPort(0));
   intersect->SetInputConnection(1, reader->GetOutputPort(1));
-  const bool intersected = Stage("topology extraction", intersect.Get());
+  const bool intersected = dsmcli::Stage("topology extraction", intersect);
   if (!diagnosticsFile.empty() && intersected)
   {
     vtkNew<vtkXMLPolyDataWriter> writer;
@@ -130,7 +98,7 @@ int main(int argc, char* argv[])
   layout->SetInputConnection(intersect->GetOutputPort(0));
   vtkNew<vtkHexMeshValidator> validator;
   validator->SetInputConnection(layout->GetOutputPort(0));
-  if (!Stage("hex layout", layout.Get()) || !Stage("validation", validator.Get()))
+  if (!dsmcli::Stage("hex layout", layout) || !dsmcli::Stage("validation", validator))
     return 1;
   auto grid = vtkUnstructuredGrid::SafeDownCast(layout->GetOutputDataObject(0));
   auto edges = vtkPolyData::SafeDownCast(layout->GetOutputDataObject(1));

@@ -258,6 +258,25 @@
       <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
     </SourceProxy>
 
+    <SourceProxy name="HarmonicPrimalize" class="vtkHarmonicPrimalize" label="Harmonic Primalize">
+      <Documentation short_help="The all-hex mesh of a valid sheet configuration (sections 6, 7).">
+        Refines the tets along the sheets (section 7.1), maps every dual face onto a regular polygon (6.1) and every
+        dual cell onto its reference polyhedron (6.2, 6.3) by harmonic maps, and fills each regular subregion with a
+        lattice whose shared vertices are merged by weighted handles (7.2). Each sheet's front/back subdivisions set
+        the lattice; changing them reuses the maps. Output cells: LayoutCell, LayoutCellId, ScaledJacobian.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid" /></DataTypeDomain>
+        <Documentation>A domain with its sheets (a valid configuration).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="SubdivisionOverride" command="SetSubdivisionOverride" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="64" />
+        <Documentation>If positive, this many subdivisions on both sides of every sheet instead of the sheets' own.</Documentation>
+      </IntVectorProperty>
+      <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
+    </SourceProxy>
+
     <SourceProxy name="HexMeshValidator" class="vtkHexMeshValidator" label="Hex Mesh Validator">
       <Documentation short_help="Checks that a grid is a valid all-hex mesh.">
         All cells hexahedra, conforming, closed 2-manifold boundary, no duplicate points, scaled Jacobians

@@ -5,6 +5,7 @@ set(classes
   vtkDualSheetDomain
   vtkDualSheetIntersect
   vtkDualSheetRefine
+  vtkHarmonicPrimalize
   vtkHermiteRBFFunction
   vtkHexLayoutExtract
   vtkHexMeshValidator

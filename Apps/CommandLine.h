@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// What the command-line tools share: running a pipeline stage with progress lines and timing.
+#pragma once
+
+#include <vtkAlgorithm.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkExecutive.h>
+#include <vtkNew.h>
+
+#include <chrono>
+#include <cstdio>
+
+namespace dsmcli
+{
+// Progress lines for long stages: "  vtkDualSheetRefine 40%".
+inline void OnProgress(vtkObject* caller, unsigned long, void* clientData, void* callData)
+{
+  const double p = *static_cast<double*>(callData);
+  int& last = *static_cast<int*>(clientData);
+  const int percent = static_cast<int>(p * 100);
+  if (percent >= last + 20 || (percent == 100 && last < 100))
+  {
+    std::printf("  %s %d%%\n", caller->GetClassName(), percent);
+    std::fflush(stdout);
+    last = percent;
+  }
+}
+
+// Runs one stage; false if it failed (its error has been printed).
+inline bool Stage(const char* name, vtkAlgorithm* algorithm)
+{
+  int last = -100;
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetCallback(OnProgress);
+  progress->SetClientData(&last);
+  const unsigned long tag = algorithm->AddObserver(vtkCommand::ProgressEvent, progress);
+  const auto start = std::chrono::steady_clock::now();
+  std::printf("%s...\n", name);
+  const bool ok = algorithm->GetExecutive()->Update() != 0;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%s: %.3f s%s\n", name, seconds, ok ? "" : " (failed)");
+  algorithm->RemoveObserver(tag);
+  return ok;
+}
+}

@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// dsm-mesh: sheet configuration -> validated all-hex mesh (.vtu or Exodus II), the same filter
+// chain the ParaView plugin runs. Exit codes: 0 mesh written, 1 bad input or no valid mesh,
+// 2 invalid sheet configuration.
+#include "CommandLine.h"
+#include "vtkDualSheetConfigurationReader.h"
+#include "vtkDualSheetIntersect.h"
+#include "vtkHarmonicPrimalize.h"
+#include "vtkHexLayoutExtract.h"
+#include "vtkHexMeshValidator.h"
+
+#include <vtkExodusIIWriter.h>
+#include <vtkNew.h>
+#include <vtkOutputWindow.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+namespace
+{
+void Usage()
+{
+  std::cerr << "usage: dsm-mesh CONFIG.json -o MESH.vtu|MESH.exo [--edge-length H] [--subdivisions N]\n"
+               "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D4), primalizes it into an\n"
+               "  all-hex mesh, validates the mesh and writes it (.vtu, or Exodus II for .exo/.e).\n"
+               "  --edge-length H   tet edge length of the domain (default: the file's)\n"
+               "  --subdivisions N  N subdivisions on both sides of every sheet (default: the file's)\n";
+}
+
+bool EndsWith(const std::string& s, const std::string& suffix)
+{
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  std::string config, output;
+  double edgeLength = 0;
+  int subdivisions = 0;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if ((a == "-o" || a == "--output") && i + 1 < argc)
+      output = argv[++i];
+    else if (a == "--edge-length" && i + 1 < argc)
+      edgeLength = std::stod(argv[++i]);
+    else if (a == "--subdivisions" && i + 1 < argc)
+      subdivisions = std::stoi(argv[++i]);
+    else if (a == "-h" || a == "--help")
+    {
+      Usage();
+      return 0;
+    }
+    else if (config.empty() && !a.empty() && a[0] != '-')
+      config = a;
+    else
+    {
+      Usage();
+      return 1;
+    }
+  }
+  if (config.empty() || output.empty())
+  {
+    Usage();
+    return 1;
+  }
+  vtkOutputWindow::GetInstance()->PromptUserOff();
+
+  vtkNew<vtkDualSheetConfigurationReader> reader;
+  reader->SetFileName(config.c_str());
+  reader->SetTargetEdgeLength(edgeLength);
+  if (!dsmcli::Stage("domain and sheets", reader))
+    return 1;
+  auto domain = vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0));
+  std::printf("  %lld points, %lld tets\n", static_cast<long long>(domain->GetNumberOfPoints()),
+    static_cast<long long>(domain->GetNumberOfCells()));
+
+  vtkNew<vtkDualSheetIntersect> intersect;
+  intersect->SetInputConnection(0, reader->GetOutputPort(0));
+  intersect->SetInputConnection(1, reader->GetOutputPort(1));
+  intersect->ComputeSheetPatchesOff();
+  if (!dsmcli::Stage("topology extraction", intersect))
+    return 1;
+  if (intersect->GetNumberOfDiagnostics() > 0)
+  {
+    std::printf("INVALID sheet configuration: %d violation(s); see the messages above.\n",
+      intersect->GetNumberOfDiagnostics());
+    return 2;
+  }
+  vtkNew<vtkHexLayoutExtract> layout;
+  layout->SetInputConnection(intersect->GetOutputPort(0));
+  if (!dsmcli::Stage("hex layout", layout))
+    return 1;
+  auto layoutGrid = vtkUnstructuredGrid::SafeDownCast(layout->GetOutputDataObject(0));
+  std::printf("layout: %lld hexes, %lld vertices\n", static_cast<long long>(layoutGrid->GetNumberOfCells()),
+    static_cast<long long>(layoutGrid->GetNumberOfPoints()));
+
+  vtkNew<vtkHarmonicPrimalize> primalize;
+  primalize->SetInputConnection(reader->GetOutputPort(0));
+  primalize->SetSubdivisionOverride(subdivisions);
+  vtkNew<vtkHexMeshValidator> validator;
+  validator->SetInputConnection(primalize->GetOutputPort());
+  if (!dsmcli::Stage("primalization", primalize))
+    return 1;
+  std::printf("%s", primalize->GetTimings());
+  if (!dsmcli::Stage("validation", validator))
+    return 1;
+  std::printf("%s\n", validator->GetReport());
+  if (!validator->GetValid())
+    return 1;
+
+  bool written = false;
+  if (EndsWith(output, ".exo") || EndsWith(output, ".e"))
+  {
+    vtkNew<vtkExodusIIWriter> writer;
+    writer->SetInputConnection(validator->GetOutputPort());
+    writer->SetFileName(output.c_str());
+    writer->WriteAllTimeStepsOff();
+    written = writer->Write() != 0;
+  }
+  else
+  {
+    vtkNew<vtkXMLUnstructuredGridWriter> writer;
+    writer->SetInputConnection(validator->GetOutputPort());
+    writer->SetFileName(output.c_str());
+    // Appended (zlib) mode cannot be read back by this ParaView for larger grids.
+    writer->SetDataModeToBinary();
+    written = writer->Write() != 0;
+  }
+  if (!written)
+  {
+    std::fprintf(stderr, "cannot write %s\n", output.c_str());
+    return 1;
+  }
+  std::printf("wrote %s\n", output.c_str());
+  return 0;
+}

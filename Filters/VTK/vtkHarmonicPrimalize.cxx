@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "vtkHarmonicPrimalize.h"
+
+#include "DualSheetConversion.h"
+#include "dsm/HarmonicPrimalization.h"
+
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkStringArray.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <chrono>
+#include <map>
+#include <sstream>
+
+vtkStandardNewMacro(vtkHarmonicPrimalize);
+
+// The maps depend on the tets and the sheets' values only; subdivisions do not enter them.
+struct vtkHarmonicPrimalize::Cache
+{
+  std::vector<dsm::Vec3> Points;
+  std::vector<std::array<int, 4>> Tets;
+  dsm::SheetValues Values;
+  dsm::RefinedMesh Refined;
+  std::vector<dsm::DualFaceMap> Faces;
+  std::vector<dsm::DualCellMap> Cells;
+  bool Valid = false;
+  std::string Timings;
+};
+
+vtkHarmonicPrimalize::vtkHarmonicPrimalize()
+  : Maps(std::make_unique<Cache>())
+{
+  dsm::vtk::UseSMPTools();
+}
+
+vtkHarmonicPrimalize::~vtkHarmonicPrimalize() = default;
+
+const char* vtkHarmonicPrimalize::GetTimings() const
+{
+  return this->Maps->Timings.c_str();
+}
+
+int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  std::ostringstream timings;
+  auto clock = std::chrono::steady_clock::now();
+  auto lap = [&](const char* stage) {
+    const auto now = std::chrono::steady_clock::now();
+    timings << stage << " " << std::chrono::duration<double>(now - clock).count() << " s\n";
+    clock = now;
+  };
+  try
+  {
+    vtkUnstructuredGrid* domain = vtkUnstructuredGrid::GetData(inputVector[0]);
+    const dsm::TetMesh mesh = dsm::vtk::ToTetMesh(domain);
+    const dsm::vtk::SheetArrays sheets = dsm::vtk::ReadSheets(domain);
+    Cache& cache = *this->Maps;
+    this->ReusedMaps = cache.Valid && cache.Points == mesh.Points && cache.Tets == mesh.Tets && cache.Values == sheets.Values;
+    if (!this->ReusedMaps)
+    {
+      cache.Valid = false;
+      // Only a valid configuration is primalized (paper section 4.1.1).
+      const dsm::DualStructure dual = dsm::ExtractDualStructure(mesh, sheets.Values, { false, false });
+      const auto diagnostics = dsm::CheckConfiguration(mesh, sheets.Values, sheets.Ids, dual, {}, {});
+      if (!diagnostics.empty())
+        throw dsm::InputError("the sheet configuration is invalid:\n" + dsm::Describe(diagnostics));
+      lap("topology check");
+      cache.Refined = dsm::RefineConforming(mesh, sheets.Values, {}, [this](double p) { this->UpdateProgress(0.4 * p); });
+      lap("refinement (7.1)");
+      cache.Faces = dsm::ParameterizeDualFaces(cache.Refined, [this](double p) { this->UpdateProgress(0.4 + 0.1 * p); });
+      lap("2D parameterization (6.1)");
+      cache.Cells = dsm::ParameterizeDualCells(cache.Refined, cache.Faces, [this](double p) { this->UpdateProgress(0.5 + 0.4 * p); });
+      lap("3D parameterization (6.2, 6.3)");
+      cache.Points = mesh.Points;
+      cache.Tets = mesh.Tets;
+      cache.Values = sheets.Values;
+      cache.Valid = true;
+    }
+    std::vector<std::array<int, 2>> subdivisions = sheets.Subdivisions;
+    if (this->SubdivisionOverride > 0)
+      for (auto& s : subdivisions)
+        s = { this->SubdivisionOverride, this->SubdivisionOverride };
+    const dsm::HexMesh hexes = dsm::GenerateHexLattice(cache.Refined, cache.Cells, subdivisions,
+      [this](double p) { this->UpdateProgress(0.9 + 0.1 * p); });
+    lap("lattice (6.3, 7.2)");
+    const dsm::HexMeshReport report = dsm::ValidateHexMesh(hexes.Points, hexes.Hexes);
+    if (!report.Valid())
+      throw dsm::InputError("the hex mesh is not valid, so it is not output:\n" + report.Describe());
+
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    for (const dsm::Vec3& p : hexes.Points)
+      points->InsertNextPoint(p.data());
+    output->SetPoints(points);
+    output->Allocate(static_cast<vtkIdType>(hexes.Hexes.size()));
+    vtkNew<vtkStringArray> layoutCell;
+    layoutCell->SetName("LayoutCell");
+    vtkNew<vtkIntArray> layoutCellId;
+    layoutCellId->SetName("LayoutCellId");
+    vtkNew<vtkDoubleArray> quality;
+    quality->SetName("ScaledJacobian");
+    std::map<dsm::ElementCode, int> ids;
+    for (size_t h = 0; h < hexes.Hexes.size(); ++h)
+    {
+      vtkIdType v[8];
+      std::array<dsm::Vec3, 8> corners;
+      for (int k = 0; k < 8; ++k)
+      {
+        v[k] = hexes.Hexes[h][k];
+        corners[k] = hexes.Points[hexes.Hexes[h][k]];
+      }
+      output->InsertNextCell(VTK_HEXAHEDRON, 8, v);
+      layoutCell->InsertNextValue(hexes.HexLayoutCell[h]);
+      layoutCellId->InsertNextValue(ids.emplace(hexes.HexLayoutCell[h], int(ids.size())).first->second);
+      quality->InsertNextValue(dsm::HexScaledJacobian(corners));
+    }
+    output->GetCellData()->AddArray(layoutCell);
+    output->GetCellData()->AddArray(layoutCellId);
+    output->GetCellData()->AddArray(quality);
+    vtkNew<vtkStringArray> origin;
+    origin->SetName("LayoutElement");
+    for (const auto& code : hexes.PointLayoutElement)
+      origin->InsertNextValue(code);
+    output->GetPointData()->AddArray(origin);
+    vtkNew<vtkStringArray> text;
+    text->SetName("Report");
+    text->InsertNextValue(report.Describe());
+    output->GetFieldData()->AddArray(text);
+    cache.Timings = timings.str();
+  }
+  catch (const dsm::InputError& e)
+  {
+    vtkErrorMacro(<< e.what());
+    output->Initialize();
+    return 0;
+  }
+  return 1;
+}

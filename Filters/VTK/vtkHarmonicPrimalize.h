@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Primalization of a valid sheet configuration into an all-hex mesh (paper sections 6 and 7):
+// the refined tet mesh (7.1), 2D harmonic maps of the dual faces (6.1), reference polyhedra
+// (6.2), 3D harmonic maps of the dual cells (6.3) and the lattice with merged vertices (7.2).
+// Input: a domain with sheets. Output: VTK_HEXAHEDRON cells with LayoutCell, LayoutCellId and
+// ScaledJacobian, points with LayoutElement; the validator's report as field data. Changing only
+// subdivisions reuses the maps (section 4.3). An invalid configuration or mesh is an error.
+#ifndef vtkHarmonicPrimalize_h
+#define vtkHarmonicPrimalize_h
+
+#include "DualSheetFiltersModule.h"
+#include "vtkUnstructuredGridAlgorithm.h"
+
+#include <memory>
+
+class DUALSHEETFILTERS_EXPORT vtkHarmonicPrimalize : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkHarmonicPrimalize* New();
+  vtkTypeMacro(vtkHarmonicPrimalize, vtkUnstructuredGridAlgorithm);
+
+  // > 0: this many subdivisions on both sides of every sheet instead of each sheet's own.
+  vtkSetClampMacro(SubdivisionOverride, int, 0, 64);
+  vtkGetMacro(SubdivisionOverride, int);
+
+  // After an update: whether the last run reused the cached maps, and its stage timings.
+  vtkGetMacro(ReusedMaps, bool);
+  const char* GetTimings() const;
+
+protected:
+  vtkHarmonicPrimalize();
+  ~vtkHarmonicPrimalize() override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int SubdivisionOverride = 0;
+  bool ReusedMaps = false;
+
+private:
+  struct Cache;
+  std::unique_ptr<Cache> Maps;
+  vtkHarmonicPrimalize(const vtkHarmonicPrimalize&) = delete;
+  void operator=(const vtkHarmonicPrimalize&) = delete;
+};
+
+#endif
