@@ -9,7 +9,10 @@
 #include "vtkHexLayoutExtract.h"
 #include "vtkHexMeshValidator.h"
 
+#include <vtkCellData.h>
 #include <vtkExodusIIWriter.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
 #include <vtkNew.h>
 #include <vtkOutputWindow.h>
 #include <vtkUnstructuredGrid.h>
@@ -116,8 +119,17 @@ int main(int argc, char* argv[])
   bool written = false;
   if (EndsWith(output, ".exo") || EndsWith(output, ".e"))
   {
+    // Exodus II holds numeric variables only: drop the code strings and the report.
+    vtkNew<vtkUnstructuredGrid> numeric;
+    numeric->ShallowCopy(validator->GetOutputDataObject(0));
+    for (vtkDataSetAttributes* attributes : { static_cast<vtkDataSetAttributes*>(numeric->GetPointData()),
+           static_cast<vtkDataSetAttributes*>(numeric->GetCellData()) })
+      for (int a = attributes->GetNumberOfArrays() - 1; a >= 0; --a)
+        if (!attributes->GetArray(a))
+          attributes->RemoveArray(a);
+    numeric->GetFieldData()->Initialize();
     vtkNew<vtkExodusIIWriter> writer;
-    writer->SetInputConnection(validator->GetOutputPort());
+    writer->SetInputData(numeric);
     writer->SetFileName(output.c_str());
     writer->WriteAllTimeStepsOff();
     written = writer->Write() != 0;

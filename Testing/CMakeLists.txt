@@ -23,7 +23,8 @@ set(python_tests
   Pipeline
   BadInput
   LayoutImage
-  CommandLine)
+  CommandLine
+  Primalize)
 set(environment "DSM_PLUGIN=${DSM_PLUGIN};DSM_DATA=${DSM_DATA_DIR};DSM_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/Baselines;DSM_TEMP=${CMAKE_CURRENT_BINARY_DIR}/Temporary;DSM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/Python")
 foreach (name IN LISTS python_tests)
   add_test(NAME python.${name}

@@ -135,6 +135,10 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     text->SetName("Report");
     text->InsertNextValue(report.Describe());
     output->GetFieldData()->AddArray(text);
+    vtkNew<vtkIntArray> reused;
+    reused->SetName("ReusedMaps");
+    reused->InsertNextValue(this->ReusedMaps ? 1 : 0);
+    output->GetFieldData()->AddArray(reused);
     cache.Timings = timings.str();
   }
   catch (const dsm::InputError& e)

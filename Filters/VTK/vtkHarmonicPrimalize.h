@@ -3,7 +3,7 @@
 // the refined tet mesh (7.1), 2D harmonic maps of the dual faces (6.1), reference polyhedra
 // (6.2), 3D harmonic maps of the dual cells (6.3) and the lattice with merged vertices (7.2).
 // Input: a domain with sheets. Output: VTK_HEXAHEDRON cells with LayoutCell, LayoutCellId and
-// ScaledJacobian, points with LayoutElement; the validator's report as field data. Changing only
+// ScaledJacobian, points with LayoutElement; the validator's Report and ReusedMaps as field data. Changing only
 // subdivisions reuses the maps (section 4.3). An invalid configuration or mesh is an error.
 #ifndef vtkHarmonicPrimalize_h
 #define vtkHarmonicPrimalize_h

@@ -40,6 +40,30 @@ check(code == 1 and "nowhere.off: no such file" in out, "a missing surface exits
 code, out = run("-o")
 check(code == 1 and "usage:" in out, "bad arguments print the usage")
 
+# dsm-mesh: the whole job, to .vtu and Exodus II.
+mesher = os.path.join(ARGS.bin, "dsm-mesh")
+
+
+def run_mesher(*arguments):
+    result = subprocess.run([mesher] + list(arguments), capture_output=True, text=True)
+    print(result.stdout[-3000:], result.stderr[-2000:])
+    return result.returncode, result.stdout + result.stderr
+
+
+code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("ogrid-mesh.vtu"), "--subdivisions", "2")
+check(code == 0 and "VALID hex mesh: 640 hexes" in out, "dsm-mesh writes a valid 640-hex O-grid mesh")
+check("refinement (7.1)" in out and "3D parameterization (6.2, 6.3)" in out and "layout: 10 hexes" in out,
+      "with stage timings and the layout summary")
+check("vtkHarmonicPrimalize 100%" in out, "and progress")
+mesh = XMLUnstructuredGridReader(FileName=[temp("ogrid-mesh.vtu")])
+check(fetch(mesh).GetNumberOfCells() == 640 and validate(mesh)[0], "the .vtu reads back valid")
+code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("ogrid-mesh.exo"), "--subdivisions", "1")
+exodus = ExodusIIReader(FileName=[temp("ogrid-mesh.exo")])
+exodus.UpdatePipeline()
+check(code == 0 and exodus.GetDataInformation().GetNumberOfCells() == 80, "Exodus II output reads back: 80 hexes")
+code, out = run_mesher(data("cylinder-c4.json"), "-o", temp("c4-mesh.vtu"))
+check(code == 2 and "C4" in out and not os.path.exists(temp("c4-mesh.vtu")), "dsm-mesh: invalid configuration exits 2, no file")
+
 # pvbatch loads the plugin and runs the chain too.
 script = temp("batch.py")
 with open(script, "w") as f:

@@ -1,0 +1,61 @@
+# SPDX-License-Identifier: AGPL-3.0-or-later
+"""Harmonic Primalize in pvpython: valid hex meshes, subdivisions reuse the maps, an image baseline."""
+from paraview.simple import *
+import dsmtest
+from dsmtest import check, compare_image, data, fetch, field, validate, watch
+
+dsmtest.load_plugin(globals())
+
+# The cube with its three planes and per-sheet subdivisions (4, 4, [2, 3]): 8 x 8 x 5 hexes.
+cube = DualSheetConfigurationReader(FileName=data("cube-3-planes.json"))
+cube_mesh = HarmonicPrimalize(Input=OutputPort(cube, 0))
+grid = fetch(cube_mesh)
+check(grid.GetNumberOfCells() == 8 * 8 * 5, "cube: (4+4)(4+4)(2+3) = 320 hexes (got %d)" % grid.GetNumberOfCells())
+valid, min_sj, _ = validate(cube_mesh)
+check(valid, "cube mesh is valid (min scaled Jacobian %.3f)" % min_sj)
+
+# The O-grid: 10 layout hexes, 2 subdivisions per side.
+reader = DualSheetConfigurationReader(FileName=data("cylinder-ogrid.json"))
+mesh = HarmonicPrimalize(Input=OutputPort(reader, 0), SubdivisionOverride=2)
+grid = fetch(mesh)
+check(grid.GetNumberOfCells() == 10 * 4 * 4 * 4, "O-grid: 640 hexes (got %d)" % grid.GetNumberOfCells())
+types = set(grid.GetCellType(i) for i in range(grid.GetNumberOfCells()))
+check(types == {12}, "all cells are VTK_HEXAHEDRON")
+valid, min_sj, report = validate(mesh)
+check(valid, "O-grid mesh is valid (min scaled Jacobian %.3f)" % min_sj)
+check(field(grid, "ReusedMaps") == 0, "the first run computes the maps")
+mesh.SubdivisionOverride = 3
+grid = fetch(mesh)
+check(grid.GetNumberOfCells() == 10 * 6 * 6 * 6, "3 subdivisions: 2160 hexes (got %d)" % grid.GetNumberOfCells())
+check(field(grid, "ReusedMaps") == 1, "new subdivisions reuse the maps")
+check(validate(mesh)[0], "and the new mesh is valid")
+mesh.SubdivisionOverride = 2
+
+# An invalid configuration: an error, no mesh.
+bad = HarmonicPrimalize(Input=OutputPort(DualSheetConfigurationReader(FileName=data("cylinder-c4.json")), 0))
+messages = watch(bad)
+check(fetch(bad).GetNumberOfCells() == 0 and any("C4" in m for m in messages), "C4 configuration: an error, no mesh")
+
+# The final mesh colored by scaled Jacobian, cut open.
+view = CreateView("RenderView")
+view.ViewSize = [600, 450]
+view.OrientationAxesVisibility = 0
+view.Background = [1, 1, 1]
+view.UseColorPaletteForBackground = 0
+cut = Clip(Input=mesh)
+cut.ClipType = "Plane"
+cut.ClipType.Normal = [1, 1, 0]
+cut.Crinkleclip = 1
+display = Show(cut, view)
+display.SetRepresentationType("Surface With Edges")
+ColorBy(display, ("CELLS", "ScaledJacobian"))
+display.LookupTable = GetColorTransferFunction("ScaledJacobian")
+display.LookupTable.ApplyPreset("Viridis (matplotlib)", True)
+display.LookupTable.RescaleTransferFunction(0.5, 1.0)
+view.CameraPosition = [1.6, -2.2, 1.4]
+view.CameraFocalPoint = [0, 0, 0]
+view.CameraViewUp = [0, 0, 1]
+ResetCamera(view)
+compare_image(view, "CylinderOGridHexMesh.png")
+
+dsmtest.finish()
