@@ -103,7 +103,8 @@ int main(int argc, char* argv[])
     static_cast<long long>(layoutGrid->GetNumberOfPoints()));
 
   vtkNew<vtkHarmonicPrimalize> primalize;
-  primalize->SetInputConnection(reader->GetOutputPort(0));
+  primalize->SetInputConnection(0, reader->GetOutputPort(0));
+  primalize->SetInputConnection(1, reader->GetOutputPort(1));
   primalize->SetSubdivisionOverride(subdivisions);
   vtkNew<vtkHexMeshValidator> validator;
   validator->SetInputConnection(primalize->GetOutputPort());

@@ -270,6 +270,12 @@
         <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid" /></DataTypeDomain>
         <Documentation>A domain with its sheets (a valid configuration).</Documentation>
       </InputProperty>
+      <InputProperty name="FeatureGraph" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
+        <Hints><Optional /></Hints>
+        <Documentation>The domain's feature graph: its nodes become hex vertices and its arcs runs of hex edges (section 6.4).</Documentation>
+      </InputProperty>
       <IntVectorProperty name="SubdivisionOverride" command="SetSubdivisionOverride" number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0" max="64" />
         <Documentation>If positive, this many subdivisions on both sides of every sheet instead of the sheets' own.</Documentation>

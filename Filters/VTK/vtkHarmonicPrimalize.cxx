@@ -13,6 +13,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkPolyData.h>
 #include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 
@@ -28,6 +29,7 @@ struct vtkHarmonicPrimalize::Cache
   std::vector<dsm::Vec3> Points;
   std::vector<std::array<int, 4>> Tets;
   dsm::SheetValues Values;
+  dsm::FeatureGraph Features;
   dsm::RefinedMesh Refined;
   std::vector<dsm::DualFaceMap> Faces;
   std::vector<dsm::DualCellMap> Cells;
@@ -38,7 +40,16 @@ struct vtkHarmonicPrimalize::Cache
 vtkHarmonicPrimalize::vtkHarmonicPrimalize()
   : Maps(std::make_unique<Cache>())
 {
+  this->SetNumberOfInputPorts(2);
   dsm::vtk::UseSMPTools();
+}
+
+int vtkHarmonicPrimalize::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPolyData");
+  if (port == 1)
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
 }
 
 vtkHarmonicPrimalize::~vtkHarmonicPrimalize() = default;
@@ -63,26 +74,29 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     vtkUnstructuredGrid* domain = vtkUnstructuredGrid::GetData(inputVector[0]);
     const dsm::TetMesh mesh = dsm::vtk::ToTetMesh(domain);
     const dsm::vtk::SheetArrays sheets = dsm::vtk::ReadSheets(domain);
+    const dsm::FeatureGraph features = dsm::vtk::ToFeatureGraph(vtkPolyData::GetData(inputVector[1]));
     Cache& cache = *this->Maps;
-    this->ReusedMaps = cache.Valid && cache.Points == mesh.Points && cache.Tets == mesh.Tets && cache.Values == sheets.Values;
+    this->ReusedMaps = cache.Valid && cache.Points == mesh.Points && cache.Tets == mesh.Tets &&
+      cache.Values == sheets.Values && cache.Features.Nodes == features.Nodes && cache.Features.Arcs == features.Arcs;
     if (!this->ReusedMaps)
     {
       cache.Valid = false;
       // Only a valid configuration is primalized (paper section 4.1.1).
       const dsm::DualStructure dual = dsm::ExtractDualStructure(mesh, sheets.Values, { false, false });
-      const auto diagnostics = dsm::CheckConfiguration(mesh, sheets.Values, sheets.Ids, dual, {}, {});
+      const auto diagnostics = dsm::CheckConfiguration(mesh, sheets.Values, sheets.Ids, dual, features, {});
       if (!diagnostics.empty())
         throw dsm::InputError("the sheet configuration is invalid:\n" + dsm::Describe(diagnostics));
       lap("topology check");
       cache.Refined = dsm::RefineConforming(mesh, sheets.Values, {}, [this](double p) { this->UpdateProgress(0.4 * p); });
       lap("refinement (7.1)");
-      cache.Faces = dsm::ParameterizeDualFaces(cache.Refined, [this](double p) { this->UpdateProgress(0.4 + 0.1 * p); });
+      cache.Faces = dsm::ParameterizeDualFaces(cache.Refined, features, [this](double p) { this->UpdateProgress(0.4 + 0.1 * p); });
       lap("2D parameterization (6.1)");
       cache.Cells = dsm::ParameterizeDualCells(cache.Refined, cache.Faces, [this](double p) { this->UpdateProgress(0.5 + 0.4 * p); });
       lap("3D parameterization (6.2, 6.3)");
       cache.Points = mesh.Points;
       cache.Tets = mesh.Tets;
       cache.Values = sheets.Values;
+      cache.Features = features;
       cache.Valid = true;
     }
     std::vector<std::array<int, 2>> subdivisions = sheets.Subdivisions;

@@ -2,7 +2,8 @@
 // Primalization of a valid sheet configuration into an all-hex mesh (paper sections 6 and 7):
 // the refined tet mesh (7.1), 2D harmonic maps of the dual faces (6.1), reference polyhedra
 // (6.2), 3D harmonic maps of the dual cells (6.3) and the lattice with merged vertices (7.2).
-// Input: a domain with sheets. Output: VTK_HEXAHEDRON cells with LayoutCell, LayoutCellId and
+// Input 0: a domain with sheets; input 1 (optional): its feature graph, then preserved (6.4):
+// every feature node a hex vertex, every feature arc a run of hex edges. Output: VTK_HEXAHEDRON cells with LayoutCell, LayoutCellId and
 // ScaledJacobian, points with LayoutElement; the validator's Report and ReusedMaps as field data. Changing only
 // subdivisions reuses the maps (section 4.3). An invalid configuration or mesh is an error.
 #ifndef vtkHarmonicPrimalize_h
@@ -30,6 +31,7 @@ public:
 protected:
   vtkHarmonicPrimalize();
   ~vtkHarmonicPrimalize() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int SubdivisionOverride = 0;

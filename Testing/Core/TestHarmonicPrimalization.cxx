@@ -21,7 +21,7 @@ Primalized Primalize(const ChainRun& r, const std::vector<std::array<int, 2>>& s
 {
   Primalized p;
   p.Refined = dsm::RefineConforming(r.Domain.Tets, r.Values);
-  p.Faces = dsm::ParameterizeDualFaces(p.Refined);
+  p.Faces = dsm::ParameterizeDualFaces(p.Refined, r.Domain.Features);
   p.Cells = dsm::ParameterizeDualCells(p.Refined, p.Faces);
   p.Mesh = dsm::GenerateHexLattice(p.Refined, p.Cells, subdivisions);
   p.Report = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
@@ -41,6 +41,8 @@ TEST(HarmonicPrimalization, CubeThreePlanesWithSubdivisions)
   EXPECT_EQ(p.Mesh.Hexes.size(), size_t((2 + 3) * (1 + 2) * (2 + 2)));
   EXPECT_TRUE(p.Report.Valid()) << p.Report.Describe();
   EXPECT_EQ(p.Report.Points, (5 + 1) * (3 + 1) * (4 + 1));
+  // With the cube's feature graph preserved the lattice is regular (the bound).
+  EXPECT_GT(p.Report.MinScaledJacobian, 0.99);
 }
 
 TEST(HarmonicPrimalization, CubeTwoPlanesPerAxis)

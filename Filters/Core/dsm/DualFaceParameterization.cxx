@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace dsm
 {
@@ -131,8 +132,64 @@ int SolveHarmonic(const std::vector<Vec3>& points, const std::unordered_map<int,
 }
 }
 
-std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const ProgressCallback& progress)
+std::vector<std::vector<int>> RefinedFeatureArcs(const RefinedMesh& refined, const FeatureGraph& features)
 {
+  const auto& points = refined.Tets.Points;
+  std::unordered_map<int, std::set<int>> adjacent; // along boundary facet triangles
+  for (size_t t = 0; t < refined.FacetTriangles.size(); ++t)
+  {
+    if (refined.Plc.Facets[refined.FacetTriangleFacet[t]].Sheet >= 0)
+      continue;
+    const auto& tri = refined.FacetTriangles[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      adjacent[tri[k]].insert(tri[(k + 1) % 3]);
+      adjacent[tri[(k + 1) % 3]].insert(tri[k]);
+    }
+  }
+  std::vector<std::vector<int>> arcs;
+  for (const auto& arc : features.Arcs)
+  {
+    std::vector<int> refinedArc{ arc.front() };
+    for (size_t i = 0; i + 1 < arc.size(); ++i)
+    {
+      // Walk from u to v along refined boundary edges on the segment u-v.
+      const Vec3 a = points[arc[i]], b = points[arc[i + 1]];
+      const Vec3 d = b - a;
+      const double length2 = d.squaredNorm();
+      int current = arc[i];
+      double along = 0;
+      while (current != arc[i + 1])
+      {
+        int best = -1;
+        double bestAlong = 2;
+        for (int w : adjacent[current])
+        {
+          const double t = (points[w] - a).dot(d) / length2;
+          const double off = (points[w] - a - t * d).norm();
+          if (t > along + 1e-12 && t <= 1 + 1e-12 && off <= 1e-9 * std::sqrt(length2) && t < bestAlong)
+          {
+            best = w;
+            bestAlong = t;
+          }
+        }
+        if (best < 0)
+          throw InputError("feature arc edge (" + std::to_string(arc[i]) + ", " + std::to_string(arc[i + 1]) +
+            ") is not an edge path of the refined boundary");
+        refinedArc.push_back(best);
+        current = best;
+        along = bestAlong;
+      }
+    }
+    arcs.push_back(std::move(refinedArc));
+  }
+  return arcs;
+}
+
+std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const FeatureGraph& features,
+  const ProgressCallback& progress)
+{
+  const std::vector<std::vector<int>> arcs = RefinedFeatureArcs(refined, features);
   const auto& points = refined.Tets.Points;
   const auto& triangles = refined.FacetTriangles;
   const auto& facets = refined.Plc.Facets;
@@ -316,25 +373,113 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
       face.DualEdgeSheets.push_back(carrier[runs[r].first]);
     }
 
-    // Dirichlet values on the loop by arc length along each run's polyline.
+    // Feature points of this face (paper section 6.4).
+    std::unordered_set<int> inFace;
+    for (const auto& t : face.Triangles)
+      inFace.insert(t.begin(), t.end());
+    std::unordered_set<int> onFeature;
+    for (const auto& arc : arcs)
+      onFeature.insert(arc.begin(), arc.end());
+
+    // Dirichlet values on the loop by arc length along each run's polyline; a boundary run
+    // crossed by a feature arc is split there and its halves mapped separately, the crossing
+    // to the polyline's middle (the origin for a sheet face, the side's midpoint otherwise).
     std::unordered_map<int, Vec2> fixed;
+    std::unordered_map<int, size_t> runOfPoint;
     for (size_t r = 0; r < runs.size(); ++r)
     {
-      std::vector<double> length{ 0 };
-      for (size_t k = runs[r].first; k < runs[r].second; ++k)
-        length.push_back(length.back() + (points[loop[(k + 1) % m]] - points[loop[k]]).norm());
       const auto& poly = targets[r];
-      std::vector<double> polyLength{ 0 };
-      for (size_t k = 1; k < poly.size(); ++k)
-        polyLength.push_back(polyLength.back() + (poly[k] - poly[k - 1]).norm());
-      for (size_t k = runs[r].first; k < runs[r].second; ++k)
+      std::vector<int> runPoints;
+      for (size_t k = runs[r].first; k <= runs[r].second; ++k)
+        runPoints.push_back(loop[k % m]);
+      for (size_t k = 1; k + 1 < runPoints.size(); ++k)
+        runOfPoint[runPoints[k]] = r;
+      size_t split = 0;
+      const bool boundaryRun = face.Sheet < 0 || carrier[runs[r].first] == -1;
+      for (size_t k = 1; boundaryRun && k + 1 < runPoints.size() && !split; ++k)
+        split = onFeature.count(runPoints[k]) ? k : 0;
+      // The polyline as two halves when split (both halves have the same length).
+      std::vector<std::pair<std::vector<int>, std::vector<Vec2>>> pieces;
+      if (split)
       {
-        const double s = length[k - runs[r].first] / length.back() * polyLength.back();
-        size_t seg = 1;
-        while (seg + 1 < poly.size() && polyLength[seg] < s)
-          ++seg;
-        const double t = (s - polyLength[seg - 1]) / (polyLength[seg] - polyLength[seg - 1]);
-        fixed[loop[k]] = poly[seg - 1] + t * (poly[seg] - poly[seg - 1]);
+        const Vec2 middle = poly.size() == 3 ? poly[1] : Vec2(0.5 * (poly[0] + poly[1]));
+        pieces.push_back({ { runPoints.begin(), runPoints.begin() + split + 1 }, { poly.front(), middle } });
+        pieces.push_back({ { runPoints.begin() + split, runPoints.end() }, { middle, poly.back() } });
+      }
+      else
+        pieces.push_back({ runPoints, poly });
+      for (const auto& [piece, line] : pieces)
+      {
+        std::vector<double> length{ 0 };
+        for (size_t k = 1; k < piece.size(); ++k)
+          length.push_back(length.back() + (points[piece[k]] - points[piece[k - 1]]).norm());
+        std::vector<double> lineLength{ 0 };
+        for (size_t k = 1; k < line.size(); ++k)
+          lineLength.push_back(lineLength.back() + (line[k] - line[k - 1]).norm());
+        for (size_t k = 0; k < piece.size(); ++k)
+        {
+          const double at = length[k] / length.back() * lineLength.back();
+          size_t seg = 1;
+          while (seg + 1 < line.size() && lineLength[seg] < at)
+            ++seg;
+          const double t = (at - lineLength[seg - 1]) / (lineLength[seg] - lineLength[seg - 1]);
+          fixed.emplace(piece[k], line[seg - 1] + t * (line[seg] - line[seg - 1]));
+        }
+      }
+    }
+    // Inside a boundary dual face: a feature node goes to the origin, each arc piece to the
+    // segments between the origin and the midpoints of the sides it crosses (Fig. 18b, c).
+    if (face.Sheet < 0)
+    {
+      auto sideMidpoint = [&](int crossing) {
+        const auto& poly = targets[runOfPoint.at(crossing)];
+        return Vec2(0.5 * (poly.front() + poly.back()));
+      };
+      for (int node : features.Nodes)
+        if (inFace.count(node) && !runOfPoint.count(node) && !fixed.count(node))
+          fixed[node] = Vec2::Zero();
+      for (const auto& arc : arcs)
+      {
+        // Maximal runs of the arc inside this face, cut at the face's boundary loop.
+        std::vector<std::vector<int>> pieces{ {} };
+        for (int p : arc)
+        {
+          if (!inFace.count(p))
+          {
+            if (!pieces.back().empty())
+              pieces.push_back({});
+            continue;
+          }
+          pieces.back().push_back(p);
+          if (runOfPoint.count(p) && pieces.back().size() > 1)
+            pieces.push_back({ p });
+        }
+        for (const auto& piece : pieces)
+        {
+          if (piece.size() < 2)
+            continue;
+          const bool startsOnLoop = runOfPoint.count(piece.front()) > 0, endsOnLoop = runOfPoint.count(piece.back()) > 0;
+          if (!startsOnLoop && !endsOnLoop)
+            continue; // an arc that never reaches the loop: D4, reported by the checks
+          std::vector<double> length{ 0 };
+          for (size_t k = 1; k < piece.size(); ++k)
+            length.push_back(length.back() + (points[piece[k]] - points[piece[k - 1]]).norm());
+          const double total = length.back();
+          for (size_t k = 0; k < piece.size(); ++k)
+          {
+            if (runOfPoint.count(piece[k]))
+              continue; // loop points keep their boundary values
+            const double s = length[k] / total;
+            Vec2 uv;
+            if (startsOnLoop && endsOnLoop) // runs through: split at its middle
+              uv = s <= 0.5 ? Vec2((1 - 2 * s) * sideMidpoint(piece.front())) : Vec2((2 * s - 1) * sideMidpoint(piece.back()));
+            else if (startsOnLoop) // crossing -> node
+              uv = (1 - s) * sideMidpoint(piece.front());
+            else // node -> crossing
+              uv = s * sideMidpoint(piece.back());
+            fixed[piece[k]] = uv;
+          }
+        }
       }
     }
 

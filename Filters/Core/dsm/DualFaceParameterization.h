@@ -7,6 +7,7 @@
 #pragma once
 
 #include "dsm/ConformingRefinement.h"
+#include "dsm/FeatureGraph.h"
 
 namespace dsm
 {
@@ -31,5 +32,13 @@ struct DualFaceMap
 };
 
 // Throws InputError for a dual face that is not a disk or touches the boundary more than once.
-std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const ProgressCallback& progress = {});
+// With a feature graph (surface vertex IDs, which index the refined mesh too), the boundary
+// conditions preserve it (paper section 6.4, Fig. 18): an arc's crossing of a boundary dual
+// edge maps to the edge's middle, a feature node to the center of its boundary dual face, and
+// arcs inside a boundary dual face to segments between the center and the sides' midpoints.
+std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const FeatureGraph& features = {},
+  const ProgressCallback& progress = {});
+
+// Each feature arc as the refined mesh's points along it, in order.
+std::vector<std::vector<int>> RefinedFeatureArcs(const RefinedMesh& refined, const FeatureGraph& features);
 }
