@@ -24,6 +24,7 @@ add_library(DualSheetCore STATIC
   dsm/TetGen.cxx
   dsm/SheetFunctions.cxx
   dsm/SurfaceCheck.cxx
+  dsm/SurfaceDistance.cxx
   dsm/SurfaceIO.cxx
   dsm/Tetrahedralize.cxx
   dsm/TopologyExtraction.cxx)

@@ -106,9 +106,12 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     const dsm::HexMesh hexes = dsm::GenerateHexLattice(cache.Refined, cache.Cells, subdivisions,
       [this](double p) { this->UpdateProgress(0.9 + 0.1 * p); });
     lap("lattice (6.3, 7.2)");
-    const dsm::HexMeshReport report = dsm::ValidateHexMesh(hexes.Points, hexes.Hexes);
+    dsm::HexMeshReport report = dsm::ValidateHexMesh(hexes.Points, hexes.Hexes);
     if (!report.Valid())
       throw dsm::InputError("the hex mesh is not valid, so it is not output:\n" + report.Describe());
+    dsm::CheckAgainstSurface(report, hexes.Points, hexes.Hexes, dsm::vtk::BoundaryOf(mesh), features);
+    if (report.FeatureNodesMissing + report.FeatureArcsMissing > 0)
+      vtkWarningMacro("The mesh misses features of the input:\n" << report.Describe());
 
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();

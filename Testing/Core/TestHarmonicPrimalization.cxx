@@ -25,6 +25,7 @@ Primalized Primalize(const ChainRun& r, const std::vector<std::array<int, 2>>& s
   p.Cells = dsm::ParameterizeDualCells(p.Refined, p.Faces);
   p.Mesh = dsm::GenerateHexLattice(p.Refined, p.Cells, subdivisions);
   p.Report = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
+  dsm::CheckAgainstSurface(p.Report, p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features);
   int inverted = 0;
   for (const auto& c : p.Cells)
     inverted += c.InvertedTets;
@@ -43,6 +44,9 @@ TEST(HarmonicPrimalization, CubeThreePlanesWithSubdivisions)
   EXPECT_EQ(p.Report.Points, (5 + 1) * (3 + 1) * (4 + 1));
   // With the cube's feature graph preserved the lattice is regular (the bound).
   EXPECT_GT(p.Report.MinScaledJacobian, 0.99);
+  EXPECT_EQ(p.Report.FeatureNodesMissing, 0);
+  EXPECT_EQ(p.Report.FeatureArcsMissing, 0);
+  EXPECT_LT(p.Report.BoundaryDistance, 1e-9);
 }
 
 TEST(HarmonicPrimalization, CubeTwoPlanesPerAxis)
@@ -61,6 +65,8 @@ TEST(HarmonicPrimalization, CubeTwoPlanesPerAxis)
   EXPECT_EQ(r.Layout.Hexes.size(), 8u);
   EXPECT_EQ(p.Mesh.Hexes.size(), 8u * 4 * 4 * 4);
   EXPECT_TRUE(p.Report.Valid()) << p.Report.Describe();
+  EXPECT_GT(p.Report.MinScaledJacobian, 0.99);
+  EXPECT_EQ(p.Report.FeatureNodesMissing + p.Report.FeatureArcsMissing, 0);
 }
 
 TEST(HarmonicPrimalization, CylinderOGrid)
@@ -71,6 +77,8 @@ TEST(HarmonicPrimalization, CylinderOGrid)
   const Primalized p = Primalize(r, std::vector<std::array<int, 2>>(5, { 2, 2 }));
   EXPECT_EQ(p.Mesh.Hexes.size(), 10u * 64);
   EXPECT_TRUE(p.Report.Valid()) << p.Report.Describe();
+  EXPECT_EQ(p.Report.FeatureArcsMissing, 0); // the two rims
+  EXPECT_LT(p.Report.BoundaryDistance, 0.005);
   std::cout << "cylinder O-grid: min scaled Jacobian " << p.Report.MinScaledJacobian << ", mean "
             << p.Report.MeanScaledJacobian << std::endl;
 }
@@ -82,6 +90,7 @@ TEST(HarmonicPrimalization, SphereWithOffsetSheet)
   const Primalized p = Primalize(r, std::vector<std::array<int, 2>>(4, { 2, 2 }));
   EXPECT_EQ(p.Mesh.Hexes.size(), 7u * 64);
   EXPECT_TRUE(p.Report.Valid()) << p.Report.Describe();
+  EXPECT_LT(p.Report.BoundaryDistance, 0.005);
   std::cout << "sphere: min scaled Jacobian " << p.Report.MinScaledJacobian << ", mean "
             << p.Report.MeanScaledJacobian << std::endl;
 }

@@ -2,6 +2,7 @@
 #include "dsm/HexMeshValidator.h"
 
 #include "dsm/HexMeshTopology.h"
+#include "dsm/SurfaceDistance.h"
 #include "dsm/Tetrahedralize.h"
 
 #include <Eigen/Geometry>
@@ -69,7 +70,8 @@ std::string HexMeshReport::Describe() const
   for (const auto& [v, c] : BoundaryEdgeValences)
     s << " " << v << ":" << c;
   if (BoundaryDistance >= 0)
-    s << "\n  boundary distance / diagonal " << BoundaryDistance;
+    s << "\n  boundary distance / diagonal " << BoundaryDistance << ", feature nodes missing " << FeatureNodesMissing
+      << " of " << FeatureNodes << ", feature arcs missing " << FeatureArcsMissing << " of " << FeatureArcs;
   return s.str();
 }
 
@@ -157,5 +159,95 @@ HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector
   for (const auto& [edge, valence] : CountHexEdges(hexes))
     ++(boundaryEdgeUse.count(edge) ? r.BoundaryEdgeValences : r.InteriorEdgeValences)[valence];
   return r;
+}
+}
+
+namespace dsm
+{
+void CheckAgainstSurface(HexMeshReport& report, const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 8>>& hexes, const SurfaceMesh& surface, const FeatureGraph& features)
+{
+  const double diagonal = BoundingBoxDiagonal(surface.Points);
+  const double tolerance = 1e-7 * diagonal;
+  std::vector<EdgeKey> boundaryEdges;
+  std::set<int> boundaryPoints;
+  for (const auto& [key, uses] : CollectHexFaces(hexes))
+  {
+    if (uses.size() != 1)
+      continue;
+    const int* f = HexFaces[uses[0].Face];
+    for (int k = 0; k < 4; ++k)
+    {
+      const int a = hexes[uses[0].Hex][f[k]], b = hexes[uses[0].Hex][f[(k + 1) % 4]];
+      boundaryPoints.insert(a);
+      if (a < b)
+        boundaryEdges.push_back({ a, b });
+      else
+        boundaryEdges.push_back({ b, a });
+    }
+  }
+  std::sort(boundaryEdges.begin(), boundaryEdges.end());
+  boundaryEdges.erase(std::unique(boundaryEdges.begin(), boundaryEdges.end()), boundaryEdges.end());
+  const SurfaceDistance distance(surface);
+  report.BoundaryDistance = 0;
+  for (int p : boundaryPoints)
+    report.BoundaryDistance = std::max(report.BoundaryDistance, distance.Distance(points[p]) / diagonal);
+
+  report.FeatureNodes = int(features.Nodes.size());
+  report.FeatureNodesMissing = 0;
+  for (int node : features.Nodes)
+  {
+    bool found = false;
+    for (int p : boundaryPoints)
+      found |= (points[p] - surface.Points[node]).norm() <= tolerance;
+    report.FeatureNodesMissing += found ? 0 : 1;
+  }
+  // An arc is present when hex boundary edges join points on it all along its length (curved
+  // arcs: the edges are chords between points on the arc).
+  auto arcParameter = [&](const std::vector<int>& arc, const Vec3& x) {
+    double along = 0;
+    for (size_t i = 0; i + 1 < arc.size(); ++i)
+    {
+      const Vec3 a = surface.Points[arc[i]], d = surface.Points[arc[i + 1]] - a;
+      const double t = std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      if ((a + t * d - x).norm() <= tolerance)
+        return along + t * d.norm();
+      along += d.norm();
+    }
+    return -1.0;
+  };
+  report.FeatureArcs = int(features.Arcs.size());
+  report.FeatureArcsMissing = 0;
+  for (const auto& arc : features.Arcs)
+  {
+    double length = 0;
+    for (size_t i = 0; i + 1 < arc.size(); ++i)
+      length += (surface.Points[arc[i + 1]] - surface.Points[arc[i]]).norm();
+    const bool closed = arc.front() == arc.back();
+    std::vector<std::pair<double, double>> spans;
+    for (const auto& [a, b] : boundaryEdges)
+    {
+      double sa = arcParameter(arc, points[a]), sb = arcParameter(arc, points[b]);
+      if (sa < 0 || sb < 0)
+        continue;
+      if (sa > sb)
+        std::swap(sa, sb);
+      if (closed && sb - sa > length / 2) // the span across the loop's start
+      {
+        spans.push_back({ sb, length });
+        spans.push_back({ 0, sa });
+      }
+      else
+        spans.push_back({ sa, sb });
+    }
+    std::sort(spans.begin(), spans.end());
+    double covered = 0, reach = 0;
+    for (const auto& [from, to] : spans)
+    {
+      covered += std::max(0.0, to - std::max(from, reach));
+      reach = std::max(reach, to);
+    }
+    report.FeatureArcsMissing += covered >= (1 - 1e-6) * length ? 0 : 1;
+  }
 }
 }

@@ -3,7 +3,7 @@
 // duplicate points, positively oriented cells (scaled Jacobian as Verdict computes it).
 #pragma once
 
-#include "dsm/Types.h"
+#include "dsm/FeatureGraph.h"
 
 #include <map>
 
@@ -25,7 +25,9 @@ struct HexMeshReport
   double MinScaledJacobian = 0, MeanScaledJacobian = 0, Percentile1ScaledJacobian = 0;
   std::map<int, int> InteriorEdgeValences; // valence -> count
   std::map<int, int> BoundaryEdgeValences;
-  double BoundaryDistance = -1; // max distance of hex boundary points to a reference surface / diagonal; -1: not measured
+  double BoundaryDistance = -1; // max distance of hex boundary points to the input surface / its diagonal; -1: not measured
+  int FeatureNodes = 0, FeatureNodesMissing = 0; // nodes that are not a hex vertex
+  int FeatureArcs = 0, FeatureArcsMissing = 0;   // arcs not covered by hex boundary edges
 
   bool Conforming() const
   {
@@ -43,4 +45,8 @@ struct HexMeshReport
 double HexScaledJacobian(const std::array<Vec3, 8>& corners);
 
 HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes);
+
+// Adds the comparison with the input: boundary distance, feature nodes and arcs present.
+void CheckAgainstSurface(HexMeshReport& report, const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 8>>& hexes, const SurfaceMesh& surface, const FeatureGraph& features);
 }

@@ -1,12 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/SheetFunctions.h"
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Side_of_triangle_mesh.h>
-#include <CGAL/Surface_mesh.h>
+#include "dsm/SurfaceDistance.h"
+
 
 #include <Eigen/Geometry>
 
@@ -92,49 +88,22 @@ Vec3 SketchSheet::FromCanvas(const Vec2& uv) const
   return Origin_ + uv[0] * U_ + uv[1] * V_;
 }
 
-struct BoundaryOffsetSheet::Tree
-{
-  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-  using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
-  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
-  using AabbTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
-  Mesh Surface;
-  AabbTree Aabb;
-  std::unique_ptr<CGAL::Side_of_triangle_mesh<Mesh, Kernel>> Inside;
-};
-
 BoundaryOffsetSheet::BoundaryOffsetSheet(const SurfaceMesh& boundary, double distance)
-  : Tree_(std::make_unique<Tree>())
+  : Boundary_(std::make_unique<SurfaceDistance>(boundary))
   , Distance_(distance)
 {
   if (!(distance > 0))
   {
     throw InputError("an offset sheet's distance must be positive");
   }
-  std::vector<Tree::Mesh::Vertex_index> vertices;
-  for (const Vec3& p : boundary.Points)
-  {
-    vertices.push_back(Tree_->Surface.add_vertex({ p[0], p[1], p[2] }));
-  }
-  for (const auto& t : boundary.Triangles)
-  {
-    Tree_->Surface.add_face(vertices[t[0]], vertices[t[1]], vertices[t[2]]);
-  }
-  Tree_->Aabb.insert(faces(Tree_->Surface).first, faces(Tree_->Surface).second, Tree_->Surface);
-  Tree_->Aabb.accelerate_distance_queries();
-  Tree_->Inside = std::make_unique<CGAL::Side_of_triangle_mesh<Tree::Mesh, Tree::Kernel>>(Tree_->Aabb);
-  // CGAL builds its trees on the first query; do it here so that Value() is thread-safe.
-  Value(boundary.Points.empty() ? Vec3::Zero() : boundary.Points[0]);
 }
 
 BoundaryOffsetSheet::~BoundaryOffsetSheet() = default;
 
 double BoundaryOffsetSheet::Value(const Vec3& x) const
 {
-  const Tree::Kernel::Point_3 p(x[0], x[1], x[2]);
-  const double d = std::sqrt(Tree_->Aabb.squared_distance(p));
-  const bool outside = (*Tree_->Inside)(p) == CGAL::ON_UNBOUNDED_SIDE;
-  return Distance_ - (outside ? -d : d);
+  const double d = Boundary_->Distance(x);
+  return Distance_ - (Boundary_->Inside(x) ? d : -d);
 }
 
 std::vector<double> EvaluateSheet(const SheetFunction& function, const std::vector<Vec3>& points)

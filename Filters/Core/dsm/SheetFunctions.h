@@ -10,6 +10,8 @@
 
 namespace dsm
 {
+class SurfaceDistance;
+
 class SheetFunction
 {
 public:
@@ -92,8 +94,7 @@ public:
   double Distance() const { return Distance_; }
 
 private:
-  struct Tree;
-  std::unique_ptr<Tree> Tree_;
+  std::unique_ptr<SurfaceDistance> Boundary_;
   double Distance_;
 };
 

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "dsm/SurfaceDistance.h"
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <cmath>
+
+namespace dsm
+{
+struct SurfaceDistance::Tree
+{
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  using AabbTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+  Mesh Surface;
+  AabbTree Aabb;
+  std::unique_ptr<CGAL::Side_of_triangle_mesh<Mesh, Kernel>> Side;
+};
+
+SurfaceDistance::SurfaceDistance(const SurfaceMesh& surface)
+  : Tree_(std::make_unique<Tree>())
+{
+  std::vector<Tree::Mesh::Vertex_index> vertices;
+  for (const Vec3& p : surface.Points)
+    vertices.push_back(Tree_->Surface.add_vertex({ p[0], p[1], p[2] }));
+  for (const auto& t : surface.Triangles)
+    Tree_->Surface.add_face(vertices[t[0]], vertices[t[1]], vertices[t[2]]);
+  Tree_->Aabb.insert(faces(Tree_->Surface).first, faces(Tree_->Surface).second, Tree_->Surface);
+  Tree_->Aabb.accelerate_distance_queries();
+  Tree_->Side = std::make_unique<CGAL::Side_of_triangle_mesh<Tree::Mesh, Tree::Kernel>>(Tree_->Aabb);
+  // CGAL builds its trees on the first query; do it here so that queries are thread-safe.
+  if (!surface.Points.empty())
+  {
+    Distance(surface.Points[0]);
+    Inside(surface.Points[0]);
+  }
+}
+
+SurfaceDistance::~SurfaceDistance() = default;
+
+double SurfaceDistance::Distance(const Vec3& p) const
+{
+  return std::sqrt(Tree_->Aabb.squared_distance(Tree::Kernel::Point_3(p[0], p[1], p[2])));
+}
+
+Vec3 SurfaceDistance::Closest(const Vec3& p) const
+{
+  const auto c = Tree_->Aabb.closest_point(Tree::Kernel::Point_3(p[0], p[1], p[2]));
+  return { c.x(), c.y(), c.z() };
+}
+
+bool SurfaceDistance::Inside(const Vec3& p) const
+{
+  return (*Tree_->Side)(Tree::Kernel::Point_3(p[0], p[1], p[2])) != CGAL::ON_UNBOUNDED_SIDE;
+}
+}

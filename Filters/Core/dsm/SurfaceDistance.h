@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Distance, closest point and inside test for a closed triangle surface (CGAL AABB tree):
+// the boundary-offset sheet, the validator's boundary distance and surface projection use it.
+#pragma once
+
+#include "dsm/Types.h"
+
+#include <memory>
+
+namespace dsm
+{
+class SurfaceDistance
+{
+public:
+  explicit SurfaceDistance(const SurfaceMesh& surface);
+  ~SurfaceDistance();
+  // Thread-safe once constructed.
+  double Distance(const Vec3& p) const;
+  Vec3 Closest(const Vec3& p) const;
+  bool Inside(const Vec3& p) const;
+
+private:
+  struct Tree;
+  std::unique_ptr<Tree> Tree_;
+};
+}
