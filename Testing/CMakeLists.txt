@@ -43,3 +43,5 @@ set_tests_properties(gui.LoadPluginAndRender PROPERTIES LABELS gui TIMEOUT 300
 # Benchmarks print tables (scripts/benchmark); they are not tests.
 add_executable(dsm-benchmark-topology Benchmark/BenchmarkTopology.cxx)
 target_link_libraries(dsm-benchmark-topology PRIVATE DualSheet::Filters DualSheet::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+add_executable(dsm-benchmark-primalize Benchmark/BenchmarkPrimalize.cxx)
+target_link_libraries(dsm-benchmark-primalize PRIVATE DualSheet::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)

@@ -89,6 +89,7 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
       lap("topology check");
       cache.Refined = dsm::RefineConforming(mesh, sheets.Values, {}, [this](double p) { this->UpdateProgress(0.4 * p); });
       lap("refinement (7.1)");
+      timings << "refined mesh " << cache.Refined.Tets.Points.size() << " points, " << cache.Refined.Tets.Tets.size() << " tets\n";
       cache.Faces = dsm::ParameterizeDualFaces(cache.Refined, features, [this](double p) { this->UpdateProgress(0.4 + 0.1 * p); });
       lap("2D parameterization (6.1)");
       cache.Cells = dsm::ParameterizeDualCells(cache.Refined, cache.Faces, [this](double p) { this->UpdateProgress(0.5 + 0.4 * p); });

@@ -240,12 +240,11 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
     face.Triangles.push_back(tri);
   }
 
-  std::vector<DualFaceMap> result;
-  size_t done = 0;
-  for (auto& [key, face] : faces)
-  {
-    if (progress)
-      progress(double(done++) / faces.size());
+  std::vector<DualFaceMap> all;
+  for (auto& kv : faces)
+    all.push_back(std::move(kv.second));
+  // Maps one dual face; false for a piece with nothing to map.
+  auto parameterize = [&](DualFaceMap& face) -> bool {
     // Boundary loop: directed edges without their reverse.
     std::map<EdgeKey, int> directed;
     for (const auto& t : face.Triangles)
@@ -260,7 +259,7 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
         next[e.first] = e.second;
       }
     if (next.empty())
-      continue; // a closed sheet piece without dual edges: nothing to map
+      return false; // a closed sheet piece without dual edges: nothing to map
     std::vector<int> loop{ next.begin()->first };
     while (true)
     {
@@ -301,7 +300,7 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
     while (start < m && carrier[start] == carrier[(start + m - 1) % m])
       ++start;
     if (start == m)
-      continue; // one dual edge all around (a sheet loop): no polygon
+      return false; // one dual edge all around (a sheet loop): no polygon
     std::rotate(loop.begin(), loop.begin() + start, loop.end());
     std::rotate(carrier.begin(), carrier.begin() + start, carrier.end());
     // Runs of one carrier are the dual edges: [first edge, end edge).
@@ -491,7 +490,29 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
       face.FlippedTriangles = SolveHarmonic(points, fixed, face, Weights::MeanValue);
       face.MeanValueWeights = true;
     }
-    result.push_back(std::move(face));
+    return true;
+  };
+  // Dual faces are independent: both cores (vtkSMPTools through dsm::ParallelFor).
+  std::vector<char> keep(all.size(), 0);
+  std::vector<std::string> errors(all.size());
+  ParallelFor(0, static_cast<long long>(all.size()), [&](long long begin, long long end) {
+    for (long long f = begin; f < end; ++f)
+      try
+      {
+        keep[f] = parameterize(all[f]);
+      }
+      catch (const InputError& e)
+      {
+        errors[f] = e.what();
+      }
+  });
+  std::vector<DualFaceMap> result;
+  for (size_t f = 0; f < all.size(); ++f)
+  {
+    if (!errors[f].empty())
+      throw InputError(errors[f]);
+    if (keep[f])
+      result.push_back(std::move(all[f]));
   }
   if (progress)
     progress(1.0);

@@ -95,13 +95,12 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
         cellFaces[it->second].push_back({ int(f), side == '+' });
     }
   }
-  std::vector<int> cellOfTet = refined.TetDualCell;
+  std::vector<std::vector<int>> tetsOfCell(refined.DualCellCodes.size());
+  for (size_t t = 0; t < refined.TetDualCell.size(); ++t)
+    tetsOfCell[refined.TetDualCell[t]].push_back(int(t));
 
   std::vector<DualCellMap> cells(refined.DualCellCodes.size());
-  for (size_t c = 0; c < cells.size(); ++c)
-  {
-    if (progress)
-      progress(double(c) / cells.size());
+  auto parameterize = [&](size_t c) {
     DualCellMap& cell = cells[c];
     cell.Code = refined.DualCellCodes[c];
     std::unordered_map<int, int> cornerOf;
@@ -199,10 +198,8 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
 
     // The cell's tets and the 3D harmonic map with cotangent weights.
     std::unordered_map<int, int> local;
-    for (size_t t = 0; t < refined.Tets.Tets.size(); ++t)
+    for (int t : tetsOfCell[c])
     {
-      if (cellOfTet[t] != int(c))
-        continue;
       std::array<int, 4> tet;
       for (int k = 0; k < 4; ++k)
       {
@@ -261,7 +258,23 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
       const Vec3& a = cell.UVW[t[0]];
       cell.InvertedTets += (cell.UVW[t[1]] - a).cross(cell.UVW[t[2]] - a).dot(cell.UVW[t[3]] - a) <= 0 ? 1 : 0;
     }
-  }
+  };
+  // Dual cells are independent: both cores (vtkSMPTools through dsm::ParallelFor).
+  std::vector<std::string> errors(cells.size());
+  ParallelFor(0, static_cast<long long>(cells.size()), [&](long long begin, long long end) {
+    for (long long c = begin; c < end; ++c)
+      try
+      {
+        parameterize(size_t(c));
+      }
+      catch (const InputError& e)
+      {
+        errors[c] = e.what();
+      }
+  });
+  for (const std::string& e : errors)
+    if (!e.empty())
+      throw InputError(e);
   if (progress)
     progress(1.0);
   return cells;
@@ -282,13 +295,18 @@ public:
       Lo = Lo.cwiseMin(p);
       Hi = Hi.cwiseMax(p);
     }
-    Resolution = std::max(1, int(std::cbrt(double(cell.Tets.size()) / 4)));
+    Resolution = std::max(1, int(std::cbrt(double(cell.Tets.size()))));
     const Vec3 pad = 1e-9 * (Hi - Lo + Vec3::Ones());
     Lo -= pad;
     Hi += pad;
     Buckets.resize(size_t(Resolution) * Resolution * Resolution);
+    Inverse.resize(cell.Tets.size());
     for (size_t t = 0; t < cell.Tets.size(); ++t)
     {
+      Eigen::Matrix4d m;
+      for (int c = 0; c < 4; ++c)
+        m.col(c) << cell.UVW[cell.Tets[t][c]], 1.0;
+      Inverse[t] = m.fullPivLu().inverse();
       Vec3 lo = cell.UVW[cell.Tets[t][0]], hi = lo;
       for (int v : cell.Tets[t])
       {
@@ -318,11 +336,7 @@ public:
           for (int k = std::max(0, b[2] - radius); k <= std::min(Resolution - 1, b[2] + radius); ++k)
             for (int t : Buckets[(size_t(i) * Resolution + j) * Resolution + k])
             {
-              const auto& tet = Cell.Tets[t];
-              Eigen::Matrix4d m;
-              for (int c = 0; c < 4; ++c)
-                m.col(c) << Cell.UVW[tet[c]], 1.0;
-              const Eigen::Vector4d lambda = m.fullPivLu().solve(Eigen::Vector4d(uvw[0], uvw[1], uvw[2], 1));
+              const Eigen::Vector4d lambda = Inverse[t] * Eigen::Vector4d(uvw[0], uvw[1], uvw[2], 1);
               if (lambda.allFinite() && lambda.minCoeff() > best)
               {
                 best = lambda.minCoeff();
@@ -330,7 +344,7 @@ public:
                 bestTet = t;
               }
             }
-      if (radius > 2 && bestTet >= 0)
+      if (radius >= 2 && bestTet >= 0)
         break;
     }
     if (bestTet < 0)
@@ -356,6 +370,7 @@ private:
   Vec3 Lo, Hi;
   int Resolution;
   std::vector<std::vector<int>> Buckets;
+  std::vector<Eigen::Matrix4d> Inverse; // barycentric coordinates from (u, v, w, 1), per tet
 };
 
 long long Gcd(long long a, long long b)

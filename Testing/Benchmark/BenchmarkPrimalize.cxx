@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Primalization speed and memory (paper section 8 reports 1-2 min for refinement and 2D maps,
+// ~1 min for 3D maps and lattice, ~2 GB, with 150k-200k refined vertices). One row per run:
+// stage times, peak memory (this process and TetGen's child), and the time to re-subdivide
+// with cached maps. Prints a table row; asserts nothing.
+#include "vtkDualSheetConfigurationReader.h"
+#include "vtkHarmonicPrimalize.h"
+
+#include <vtkNew.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+namespace
+{
+double Seconds(const std::chrono::steady_clock::time_point& since)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+double PeakMegabytes(int who)
+{
+  rusage usage{};
+  getrusage(who, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+// "stage 1.23 s" lines -> the seconds of the stage whose name starts with `prefix`.
+double StageSeconds(const std::string& timings, const std::string& prefix)
+{
+  std::istringstream in(timings);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(prefix, 0) == 0)
+      return std::stod(line.substr(line.rfind(' ', line.size() - 3) + 1));
+  return 0;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc < 5)
+  {
+    std::fprintf(stderr, "usage: dsm-benchmark-primalize CONFIG.json EDGE_LENGTH SUBDIVISIONS RESUBDIVISIONS [--header]\n");
+    return 1;
+  }
+  if (argc > 5)
+    std::printf("| case | domain points | refined points | hexes | domain [s] | refine [s] | 2D [s] | 3D [s] | lattice [s] | "
+                "total [s] | re-subdivide [s] | hexes after | peak MB (self / TetGen) |\n"
+                "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  const std::string config = argv[1];
+  const double edge = std::stod(argv[2]);
+  const int first = std::stoi(argv[3]), second = std::stoi(argv[4]);
+
+  const auto start = std::chrono::steady_clock::now();
+  vtkNew<vtkDualSheetConfigurationReader> reader;
+  reader->SetFileName(config.c_str());
+  reader->SetTargetEdgeLength(edge);
+  reader->Update();
+  const double domainSeconds = Seconds(start);
+  vtkNew<vtkHarmonicPrimalize> primalize;
+  primalize->SetInputConnection(0, reader->GetOutputPort(0));
+  primalize->SetInputConnection(1, reader->GetOutputPort(1));
+  primalize->SetSubdivisionOverride(first);
+  const auto primalizeStart = std::chrono::steady_clock::now();
+  primalize->Update();
+  const double total = domainSeconds + Seconds(primalizeStart);
+  const std::string timings = primalize->GetTimings();
+  auto* mesh = vtkUnstructuredGrid::SafeDownCast(primalize->GetOutputDataObject(0));
+  const long long hexes = mesh->GetNumberOfCells();
+
+  primalize->SetSubdivisionOverride(second);
+  const auto again = std::chrono::steady_clock::now();
+  primalize->Update();
+  const double resubdivide = Seconds(again);
+  const long long hexesAfter = vtkUnstructuredGrid::SafeDownCast(primalize->GetOutputDataObject(0))->GetNumberOfCells();
+  if (!primalize->GetReusedMaps())
+    std::fprintf(stderr, "warning: the second run did not reuse the maps\n");
+
+  std::string name = config.substr(config.find_last_of('/') + 1);
+  std::string refined = "-";
+  const auto at = timings.find("refined mesh ");
+  if (at != std::string::npos)
+    refined = timings.substr(at + 13, timings.find(' ', at + 13) - at - 13);
+  std::printf("| %s h=%g | %lld | %s | %lld | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.3f | %lld | %.0f / %.0f |\n",
+    name.c_str(), edge, static_cast<long long>(vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0))->GetNumberOfPoints()),
+    refined.c_str(), hexes, domainSeconds, StageSeconds(timings, "refinement"), StageSeconds(timings, "2D"),
+    StageSeconds(timings, "3D"), StageSeconds(timings, "lattice"), total, resubdivide, hexesAfter,
+    PeakMegabytes(RUSAGE_SELF), PeakMegabytes(RUSAGE_CHILDREN));
+  return 0;
+}
