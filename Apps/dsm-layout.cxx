@@ -25,7 +25,7 @@ namespace
 {
 void Usage()
 {
-  std::cerr << "usage: dsm-layout CONFIG.json -o LAYOUT.vtu [--edge-length H] [--diagnostics DIAG.vtp]\n"
+  std::cerr << "usage: dsm-layout CONFIG.json -o LAYOUT.vtu [--tet-edge-length T] [--diagnostics DIAG.vtp]\n"
                "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D4) and writes its hex layout.\n";
 }
 
@@ -40,7 +40,7 @@ int main(int argc, char* argv[])
     const std::string a = argv[i];
     if ((a == "-o" || a == "--output") && i + 1 < argc)
       output = argv[++i];
-    else if (a == "--edge-length" && i + 1 < argc)
+    else if (a == "--tet-edge-length" && i + 1 < argc)
       edgeLength = std::stod(argv[++i]);
     else if (a == "--diagnostics" && i + 1 < argc)
       diagnosticsFile = argv[++i];

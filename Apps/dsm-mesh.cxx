@@ -26,11 +26,12 @@ namespace
 {
 void Usage()
 {
-  std::cerr << "usage: dsm-mesh CONFIG.json -o MESH.vtu|MESH.exo [--edge-length H] [--subdivisions N]\n"
+  std::cerr << "usage: dsm-mesh CONFIG.json -o MESH.vtu|MESH.exo [--edge-length H | --subdivisions N] [--tet-edge-length T]\n"
                "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D4), primalizes it into an\n"
                "  all-hex mesh, validates the mesh and writes it (.vtu, or Exodus II for .exo/.e).\n"
-               "  --edge-length H   tet edge length of the domain (default: the file's)\n"
-               "  --subdivisions N  N subdivisions on both sides of every sheet (default: the file's)\n";
+               "  --edge-length H      subdivide every sheet side for hex edges of about H\n"
+               "  --subdivisions N     N subdivisions on both sides of every sheet (default: the file's)\n"
+               "  --tet-edge-length T  tet edge length of the domain (default: the file's)\n";
 }
 
 bool EndsWith(const std::string& s, const std::string& suffix)
@@ -42,7 +43,7 @@ bool EndsWith(const std::string& s, const std::string& suffix)
 int main(int argc, char* argv[])
 {
   std::string config, output;
-  double edgeLength = 0;
+  double edgeLength = 0, tetEdgeLength = 0;
   int subdivisions = 0;
   for (int i = 1; i < argc; ++i)
   {
@@ -51,6 +52,8 @@ int main(int argc, char* argv[])
       output = argv[++i];
     else if (a == "--edge-length" && i + 1 < argc)
       edgeLength = std::stod(argv[++i]);
+    else if (a == "--tet-edge-length" && i + 1 < argc)
+      tetEdgeLength = std::stod(argv[++i]);
     else if (a == "--subdivisions" && i + 1 < argc)
       subdivisions = std::stoi(argv[++i]);
     else if (a == "-h" || a == "--help")
@@ -75,7 +78,7 @@ int main(int argc, char* argv[])
 
   vtkNew<vtkDualSheetConfigurationReader> reader;
   reader->SetFileName(config.c_str());
-  reader->SetTargetEdgeLength(edgeLength);
+  reader->SetTargetEdgeLength(tetEdgeLength);
   if (!dsmcli::Stage("domain and sheets", reader))
     return 1;
   auto domain = vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0));
@@ -106,6 +109,7 @@ int main(int argc, char* argv[])
   primalize->SetInputConnection(0, reader->GetOutputPort(0));
   primalize->SetInputConnection(1, reader->GetOutputPort(1));
   primalize->SetSubdivisionOverride(subdivisions);
+  primalize->SetTargetEdgeLength(edgeLength);
   vtkNew<vtkHexMeshValidator> validator;
   validator->SetInputConnection(primalize->GetOutputPort());
   if (!dsmcli::Stage("primalization", primalize))

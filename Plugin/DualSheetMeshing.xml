@@ -280,6 +280,10 @@
         <IntRangeDomain name="range" min="0" max="64" />
         <Documentation>If positive, this many subdivisions on both sides of every sheet instead of the sheets' own.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="TargetEdgeLength" command="SetTargetEdgeLength" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>If positive (and no override), every sheet side is subdivided for hex edges of about this length (section 4.2).</Documentation>
+      </DoubleVectorProperty>
       <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
     </SourceProxy>
 

@@ -101,6 +101,8 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
       cache.Valid = true;
     }
     std::vector<std::array<int, 2>> subdivisions = sheets.Subdivisions;
+    if (this->TargetEdgeLength > 0)
+      subdivisions = dsm::SubdivisionsForEdgeLength(cache.Refined, cache.Cells, int(sheets.Ids.size()), this->TargetEdgeLength);
     if (this->SubdivisionOverride > 0)
       for (auto& s : subdivisions)
         s = { this->SubdivisionOverride, this->SubdivisionOverride };

@@ -23,6 +23,9 @@ public:
   // > 0: this many subdivisions on both sides of every sheet instead of each sheet's own.
   vtkSetClampMacro(SubdivisionOverride, int, 0, 64);
   vtkGetMacro(SubdivisionOverride, int);
+  // > 0 (and no override): subdivisions chosen for hex edges of about this length (section 4.2).
+  vtkSetClampMacro(TargetEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TargetEdgeLength, double);
 
   // After an update: whether the last run reused the cached maps, and its stage timings.
   vtkGetMacro(ReusedMaps, bool);
@@ -35,6 +38,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int SubdivisionOverride = 0;
+  double TargetEdgeLength = 0;
   bool ReusedMaps = false;
 
 private:

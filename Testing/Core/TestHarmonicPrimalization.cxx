@@ -94,3 +94,18 @@ TEST(HarmonicPrimalization, SphereWithOffsetSheet)
   std::cout << "sphere: min scaled Jacobian " << p.Report.MinScaledJacobian << ", mean "
             << p.Report.MeanScaledJacobian << std::endl;
 }
+
+TEST(HarmonicPrimalization, SubdivisionsFromATargetEdgeLength)
+{
+  // Planes through the center of the unit cube: each side spans 0.5, so h = 0.125 -> 4.
+  const ChainRun r = RunConfiguration(Configuration("cube.off", CenterPlanes()));
+  const dsm::RefinedMesh refined = dsm::RefineConforming(r.Domain.Tets, r.Values);
+  const auto faces = dsm::ParameterizeDualFaces(refined, r.Domain.Features);
+  const auto cells = dsm::ParameterizeDualCells(refined, faces);
+  const auto subdivisions = dsm::SubdivisionsForEdgeLength(refined, cells, 3, 0.125);
+  for (const auto& s : subdivisions)
+    EXPECT_EQ(s, (std::array<int, 2>{ 4, 4 }));
+  const dsm::HexMesh mesh = dsm::GenerateHexLattice(refined, cells, subdivisions);
+  EXPECT_EQ(mesh.Hexes.size(), 512u);
+  EXPECT_TRUE(dsm::ValidateHexMesh(mesh.Points, mesh.Hexes).Valid());
+}

@@ -384,6 +384,58 @@ long long Gcd(long long a, long long b)
 }
 }
 
+std::vector<std::array<int, 2>> SubdivisionsForEdgeLength(const RefinedMesh& refined,
+  const std::vector<DualCellMap>& cells, int numberOfSheets, double edgeLength)
+{
+  if (!(edgeLength > 0))
+    throw InputError("the target hex edge length must be positive");
+  std::vector<std::array<double, 2>> sum(numberOfSheets, { 0, 0 });
+  std::vector<std::array<int, 2>> count(numberOfSheets, { 0, 0 });
+  for (const DualCellMap& cell : cells)
+  {
+    const auto& poly = cell.Polyhedron;
+    std::vector<std::set<int>> neighbors(poly.Corners.size());
+    std::map<std::pair<int, int>, std::set<int>> sheetsOfEdge;
+    for (size_t f = 0; f < poly.Faces.size(); ++f)
+      for (size_t k = 0; k < poly.Faces[f].size(); ++k)
+      {
+        const int a = poly.Faces[f][k], b = poly.Faces[f][(k + 1) % poly.Faces[f].size()];
+        neighbors[a].insert(b);
+        neighbors[b].insert(a);
+        sheetsOfEdge[{ std::min(a, b), std::max(a, b) }].insert(cell.FaceSheets[f]);
+      }
+    for (size_t c = 0; c < poly.Corners.size(); ++c)
+    {
+      if (!cell.CornerIsDualVertex[c])
+        continue;
+      std::set<int> sheets;
+      for (int n : neighbors[c])
+        for (int s : sheetsOfEdge[{ std::min(int(c), n), std::max(int(c), n) }])
+          sheets.insert(s);
+      for (int n : neighbors[c])
+      {
+        const auto& on = sheetsOfEdge[{ std::min(int(c), n), std::max(int(c), n) }];
+        for (int s : sheets)
+        {
+          if (on.count(s) || s < 0)
+            continue;
+          // The block spans half the dual edge to another dual vertex, all of it to the boundary.
+          const double full = (refined.Tets.Points[cell.CornerPoints[c]] - refined.Tets.Points[cell.CornerPoints[n]]).norm();
+          const int side = cell.Code[s] == '+' ? 0 : 1;
+          sum[s][side] += cell.CornerIsDualVertex[n] ? 0.5 * full : full;
+          ++count[s][side];
+        }
+      }
+    }
+  }
+  std::vector<std::array<int, 2>> subdivisions(numberOfSheets, { 1, 1 });
+  for (int s = 0; s < numberOfSheets; ++s)
+    for (int side = 0; side < 2; ++side)
+      if (count[s][side] > 0)
+        subdivisions[s][side] = std::max(1, int(std::lround(sum[s][side] / count[s][side] / edgeLength)));
+  return subdivisions;
+}
+
 HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCellMap>& cells,
   const std::vector<std::array<int, 2>>& subdivisions, const ProgressCallback& progress)
 {

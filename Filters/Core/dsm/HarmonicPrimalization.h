@@ -37,6 +37,12 @@ struct HexMesh
                                                // code of the element with the largest weight
 };
 
+// Subdivisions per sheet side (front, back) for hex edges of about `edgeLength` (paper section
+// 4.2: "initialized according to a given target edge length"): each side's lattice blocks
+// are measured along their dual edges and averaged.
+std::vector<std::array<int, 2>> SubdivisionsForEdgeLength(const RefinedMesh& refined,
+  const std::vector<DualCellMap>& cells, int numberOfSheets, double edgeLength);
+
 // Subdivisions per sheet (front, back), indexed like the sheets.
 HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCellMap>& cells,
   const std::vector<std::array<int, 2>>& subdivisions, const ProgressCallback& progress = {});
