@@ -31,7 +31,8 @@ void Usage()
                "  all-hex mesh, validates the mesh and writes it (.vtu, or Exodus II for .exo/.e).\n"
                "  --edge-length H      subdivide every sheet side for hex edges of about H\n"
                "  --subdivisions N     N subdivisions on both sides of every sheet (default: the file's)\n"
-               "  --tet-edge-length T  tet edge length of the domain (default: the file's)\n";
+               "  --tet-edge-length T  tet edge length of the domain (default: the file's)\n"
+               "  --smooth S           S sweeps of feature-preserving smoothing (default 10; 0: none)\n";
 }
 
 bool EndsWith(const std::string& s, const std::string& suffix)
@@ -44,7 +45,7 @@ int main(int argc, char* argv[])
 {
   std::string config, output;
   double edgeLength = 0, tetEdgeLength = 0;
-  int subdivisions = 0;
+  int subdivisions = 0, smoothing = 10;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -54,6 +55,8 @@ int main(int argc, char* argv[])
       edgeLength = std::stod(argv[++i]);
     else if (a == "--tet-edge-length" && i + 1 < argc)
       tetEdgeLength = std::stod(argv[++i]);
+    else if (a == "--smooth" && i + 1 < argc)
+      smoothing = std::stoi(argv[++i]);
     else if (a == "--subdivisions" && i + 1 < argc)
       subdivisions = std::stoi(argv[++i]);
     else if (a == "-h" || a == "--help")
@@ -110,6 +113,7 @@ int main(int argc, char* argv[])
   primalize->SetInputConnection(1, reader->GetOutputPort(1));
   primalize->SetSubdivisionOverride(subdivisions);
   primalize->SetTargetEdgeLength(edgeLength);
+  primalize->SetSmoothingIterations(smoothing);
   vtkNew<vtkHexMeshValidator> validator;
   validator->SetInputConnection(primalize->GetOutputPort());
   if (!dsmcli::Stage("primalization", primalize))

@@ -284,6 +284,10 @@
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>If positive (and no override), every sheet side is subdivided for hex edges of about this length (section 4.2).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SmoothingIterations" command="SetSmoothingIterations" number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="0" max="1000" />
+        <Documentation>Final adjustment (section 4.3): sweeps of smoothing that keep boundary vertices on the surface and feature vertices on their arcs, and never lower the worst scaled Jacobian around a vertex.</Documentation>
+      </IntVectorProperty>
       <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
     </SourceProxy>
 

@@ -15,6 +15,7 @@ add_library(DualSheetCore STATIC
   dsm/HermiteRBF.cxx
   dsm/HexLayout.cxx
   dsm/HexMeshTopology.cxx
+  dsm/HexSmoothing.cxx
   dsm/HexMeshValidator.cxx
   dsm/Isolated.cxx
   dsm/OrientationField.cxx

@@ -3,6 +3,7 @@
 
 #include "DualSheetConversion.h"
 #include "dsm/HarmonicPrimalization.h"
+#include "dsm/HexSmoothing.h"
 
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -106,13 +107,20 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     if (this->SubdivisionOverride > 0)
       for (auto& s : subdivisions)
         s = { this->SubdivisionOverride, this->SubdivisionOverride };
-    const dsm::HexMesh hexes = dsm::GenerateHexLattice(cache.Refined, cache.Cells, subdivisions,
+    dsm::HexMesh hexes = dsm::GenerateHexLattice(cache.Refined, cache.Cells, subdivisions,
       [this](double p) { this->UpdateProgress(0.9 + 0.1 * p); });
     lap("lattice (6.3, 7.2)");
+    const dsm::SurfaceMesh boundary = dsm::vtk::BoundaryOf(mesh);
+    if (this->SmoothingIterations > 0)
+    {
+      const auto smoothing = dsm::SmoothHexMesh(hexes.Points, hexes.Hexes, boundary, features, this->SmoothingIterations);
+      lap("smoothing (4.3)");
+      timings << "min scaled Jacobian " << smoothing.MinScaledJacobianBefore << " -> " << smoothing.MinScaledJacobianAfter << "\n";
+    }
     dsm::HexMeshReport report = dsm::ValidateHexMesh(hexes.Points, hexes.Hexes);
     if (!report.Valid())
       throw dsm::InputError("the hex mesh is not valid, so it is not output:\n" + report.Describe());
-    dsm::CheckAgainstSurface(report, hexes.Points, hexes.Hexes, dsm::vtk::BoundaryOf(mesh), features);
+    dsm::CheckAgainstSurface(report, hexes.Points, hexes.Hexes, boundary, features);
     if (report.FeatureNodesMissing + report.FeatureArcsMissing > 0)
       vtkWarningMacro("The mesh misses features of the input:\n" << report.Describe());
 

@@ -27,6 +27,11 @@ public:
   vtkSetClampMacro(TargetEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(TargetEdgeLength, double);
 
+  // Final adjustment (section 4.3): sweeps of feature-preserving smoothing that never lower the
+  // worst scaled Jacobian around a vertex; 0 keeps the lattice as mapped.
+  vtkSetClampMacro(SmoothingIterations, int, 0, 1000);
+  vtkGetMacro(SmoothingIterations, int);
+
   // After an update: whether the last run reused the cached maps, and its stage timings.
   vtkGetMacro(ReusedMaps, bool);
   const char* GetTimings() const;
@@ -39,6 +44,7 @@ protected:
 
   int SubdivisionOverride = 0;
   double TargetEdgeLength = 0;
+  int SmoothingIterations = 10;
   bool ReusedMaps = false;
 
 private:

@@ -3,6 +3,7 @@
 #include "TestSupport.h"
 
 #include "dsm/HarmonicPrimalization.h"
+#include "dsm/HexSmoothing.h"
 
 using namespace dsmtest;
 
@@ -108,4 +109,22 @@ TEST(HarmonicPrimalization, SubdivisionsFromATargetEdgeLength)
   const dsm::HexMesh mesh = dsm::GenerateHexLattice(refined, cells, subdivisions);
   EXPECT_EQ(mesh.Hexes.size(), 512u);
   EXPECT_TRUE(dsm::ValidateHexMesh(mesh.Points, mesh.Hexes).Valid());
+}
+
+TEST(HexSmoothing, ImprovesTheOGridAndKeepsItValidAndOnItsFeatures)
+{
+  const ChainRun r = RunConfiguration(Configuration("cylinder.off",
+    R"({"type": "cylinder", "center": [0,0,0], "axis": [0,0,1], "radius": 0.25},)" + Plane(0, 0, 0, 1, 0, 0) + "," +
+      Plane(0, 0, 0, 0, 1, 0) + "," + Plane(0, 0, -0.2, 0, 0, 1) + "," + Plane(0, 0, 0.2, 0, 0, 1)));
+  Primalized p = Primalize(r, std::vector<std::array<int, 2>>(5, { 2, 2 }));
+  const auto result = dsm::SmoothHexMesh(p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features, 10);
+  dsm::HexMeshReport after = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
+  dsm::CheckAgainstSurface(after, p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features);
+  std::cout << "smoothing: min scaled Jacobian " << result.MinScaledJacobianBefore << " -> " << result.MinScaledJacobianAfter
+            << " (" << result.AcceptedMoves << " moves, " << result.RejectedMoves << " rejected); mean "
+            << p.Report.MeanScaledJacobian << " -> " << after.MeanScaledJacobian << std::endl;
+  EXPECT_TRUE(after.Valid()) << after.Describe();
+  EXPECT_GE(after.MinScaledJacobian, p.Report.MinScaledJacobian);
+  EXPECT_EQ(after.FeatureArcsMissing, 0);
+  EXPECT_LT(after.BoundaryDistance, 1e-6);
 }

@@ -8,15 +8,15 @@ dsmtest.load_plugin(globals())
 
 # The cube with its three planes and per-sheet subdivisions (4, 4, [2, 3]): 8 x 8 x 5 hexes.
 cube = DualSheetConfigurationReader(FileName=data("cube-3-planes.json"))
-cube_mesh = HarmonicPrimalize(Input=OutputPort(cube, 0))
+cube_mesh = HarmonicPrimalize(Input=OutputPort(cube, 0), FeatureGraph=OutputPort(cube, 1))
 grid = fetch(cube_mesh)
 check(grid.GetNumberOfCells() == 8 * 8 * 5, "cube: (4+4)(4+4)(2+3) = 320 hexes (got %d)" % grid.GetNumberOfCells())
 valid, min_sj, _ = validate(cube_mesh)
-check(valid, "cube mesh is valid (min scaled Jacobian %.3f)" % min_sj)
+check(valid and min_sj > 0.99, "cube mesh is valid, min scaled Jacobian > 0.99 with its features kept (%.4f)" % min_sj)
 
 # The O-grid: 10 layout hexes, 2 subdivisions per side.
 reader = DualSheetConfigurationReader(FileName=data("cylinder-ogrid.json"))
-mesh = HarmonicPrimalize(Input=OutputPort(reader, 0), SubdivisionOverride=2)
+mesh = HarmonicPrimalize(Input=OutputPort(reader, 0), FeatureGraph=OutputPort(reader, 1), SubdivisionOverride=2)
 grid = fetch(mesh)
 check(grid.GetNumberOfCells() == 10 * 4 * 4 * 4, "O-grid: 640 hexes (got %d)" % grid.GetNumberOfCells())
 types = set(grid.GetCellType(i) for i in range(grid.GetNumberOfCells()))
