@@ -2,14 +2,19 @@
 // What the command-line tools share: running a pipeline stage with progress lines and timing.
 #pragma once
 
+#include "vtkDualSheetConfigurationReader.h"
+#include "vtkDualSheetIntersect.h"
+
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
 #include <vtkNew.h>
+#include <vtkUnstructuredGrid.h>
 
 #include <chrono>
 #include <cstdio>
+#include <string>
 
 namespace dsmcli
 {
@@ -42,5 +47,30 @@ inline bool Stage(const char* name, vtkAlgorithm* algorithm)
   std::printf("%s: %.3f s%s\n", name, seconds, ok ? "" : " (failed)");
   algorithm->RemoveObserver(tag);
   return ok;
+}
+
+// Reads the configuration into `reader` and runs `intersect` on it: 0 when the configuration
+// is valid, 1 for bad input, 2 for an invalid configuration (after printing why).
+inline int ReadAndCheck(const std::string& config, double tetEdgeLength, vtkDualSheetConfigurationReader* reader,
+  vtkDualSheetIntersect* intersect)
+{
+  reader->SetFileName(config.c_str());
+  reader->SetTargetEdgeLength(tetEdgeLength);
+  if (!Stage("domain and sheets", reader))
+    return 1;
+  auto domain = vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0));
+  std::printf("  %lld points, %lld tets\n", static_cast<long long>(domain->GetNumberOfPoints()),
+    static_cast<long long>(domain->GetNumberOfCells()));
+  intersect->SetInputConnection(0, reader->GetOutputPort(0));
+  intersect->SetInputConnection(1, reader->GetOutputPort(1));
+  if (!Stage("topology extraction", intersect))
+    return 1;
+  if (intersect->GetNumberOfDiagnostics() > 0)
+  {
+    std::printf("INVALID sheet configuration: %d violation(s); see the messages above.\n",
+      intersect->GetNumberOfDiagnostics());
+    return 2;
+  }
+  return 0;
 }
 }

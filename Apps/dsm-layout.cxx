@@ -65,19 +65,9 @@ int main(int argc, char* argv[])
   vtkOutputWindow::GetInstance()->PromptUserOff();
 
   vtkNew<vtkDualSheetConfigurationReader> reader;
-  reader->SetFileName(config.c_str());
-  reader->SetTargetEdgeLength(edgeLength);
-  if (!dsmcli::Stage("domain and sheets", reader))
-    return 1;
-  auto domain = vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0));
-  std::printf("  %lld points, %lld tets\n", static_cast<long long>(domain->GetNumberOfPoints()),
-    static_cast<long long>(domain->GetNumberOfCells()));
-
   vtkNew<vtkDualSheetIntersect> intersect;
-  intersect->SetInputConnection(0, reader->GetOutputPort(0));
-  intersect->SetInputConnection(1, reader->GetOutputPort(1));
-  const bool intersected = dsmcli::Stage("topology extraction", intersect);
-  if (!diagnosticsFile.empty() && intersected)
+  const int checked = dsmcli::ReadAndCheck(config, edgeLength, reader, intersect);
+  if (!diagnosticsFile.empty() && checked != 1)
   {
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetInputConnection(intersect->GetOutputPort(1));
@@ -85,14 +75,8 @@ int main(int argc, char* argv[])
     writer->SetDataModeToBinary();
     writer->Write();
   }
-  if (!intersected)
-    return 1;
-  if (intersect->GetNumberOfDiagnostics() > 0)
-  {
-    std::printf("INVALID sheet configuration: %d violation(s); see the messages above.\n",
-      intersect->GetNumberOfDiagnostics());
-    return 2;
-  }
+  if (checked != 0)
+    return checked;
 
   vtkNew<vtkHexLayoutExtract> layout;
   layout->SetInputConnection(intersect->GetOutputPort(0));

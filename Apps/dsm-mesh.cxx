@@ -80,26 +80,10 @@ int main(int argc, char* argv[])
   vtkOutputWindow::GetInstance()->PromptUserOff();
 
   vtkNew<vtkDualSheetConfigurationReader> reader;
-  reader->SetFileName(config.c_str());
-  reader->SetTargetEdgeLength(tetEdgeLength);
-  if (!dsmcli::Stage("domain and sheets", reader))
-    return 1;
-  auto domain = vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0));
-  std::printf("  %lld points, %lld tets\n", static_cast<long long>(domain->GetNumberOfPoints()),
-    static_cast<long long>(domain->GetNumberOfCells()));
-
   vtkNew<vtkDualSheetIntersect> intersect;
-  intersect->SetInputConnection(0, reader->GetOutputPort(0));
-  intersect->SetInputConnection(1, reader->GetOutputPort(1));
   intersect->ComputeSheetPatchesOff();
-  if (!dsmcli::Stage("topology extraction", intersect))
-    return 1;
-  if (intersect->GetNumberOfDiagnostics() > 0)
-  {
-    std::printf("INVALID sheet configuration: %d violation(s); see the messages above.\n",
-      intersect->GetNumberOfDiagnostics());
-    return 2;
-  }
+  if (const int checked = dsmcli::ReadAndCheck(config, tetEdgeLength, reader, intersect))
+    return checked;
   vtkNew<vtkHexLayoutExtract> layout;
   layout->SetInputConnection(intersect->GetOutputPort(0));
   if (!dsmcli::Stage("hex layout", layout))

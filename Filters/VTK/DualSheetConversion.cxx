@@ -103,6 +103,18 @@ vtkSmartPointer<vtkStringArray> CodeArray(const char* name, const std::vector<El
   return a;
 }
 
+// Points with one vertex cell each, so that they render and pick.
+vtkSmartPointer<vtkPolyData> PointCloud(const std::vector<Vec3>& positions)
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(ToPoints(positions));
+  vtkNew<vtkCellArray> verts;
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+    verts->InsertNextCell(1, &i);
+  pd->SetVerts(verts);
+  return pd;
+}
+
 std::string JoinIds(const std::vector<int>& ids)
 {
   std::string s;
@@ -430,12 +442,7 @@ vtkSmartPointer<vtkMultiBlockDataSet> FromDualStructure(const DualStructure& dua
       orientation->InsertNextValue(t.Orientation);
       tets->InsertNextValue(t.Tet);
     }
-    auto pd = vtkSmartPointer<vtkPolyData>::New();
-    pd->SetPoints(ToPoints(positions));
-    vtkNew<vtkCellArray> verts;
-    for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
-      verts->InsertNextCell(1, &i);
-    pd->SetVerts(verts);
+    auto pd = PointCloud(positions);
     pd->GetPointData()->AddArray(CodeArray("CellCode", codes));
     pd->GetPointData()->AddArray(sheets);
     pd->GetPointData()->AddArray(orientation);
@@ -463,12 +470,7 @@ vtkSmartPointer<vtkMultiBlockDataSet> FromDualStructure(const DualStructure& dua
         ids.push_back(sheetIds[s]);
       bounding->InsertNextValue(JoinIds(ids));
     }
-    auto pd = vtkSmartPointer<vtkPolyData>::New();
-    pd->SetPoints(ToPoints(positions));
-    vtkNew<vtkCellArray> verts;
-    for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
-      verts->InsertNextCell(1, &i);
-    pd->SetVerts(verts);
+    auto pd = PointCloud(positions);
     pd->GetPointData()->AddArray(CodeArray("VertexCode", codes));
     for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ points, boundaryPoints, centroid, boundaryCentroid, bounding })
       pd->GetPointData()->AddArray(a);
@@ -582,7 +584,6 @@ DualStructure ToDualStructure(vtkMultiBlockDataSet* blocks)
 
 vtkSmartPointer<vtkPolyData> FromDiagnostics(const std::vector<Diagnostic>& diagnostics)
 {
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
   std::vector<Vec3> positions;
   auto type = NamedArray<vtkStringArray>("Type");
   auto message = NamedArray<vtkStringArray>("Message");
@@ -600,11 +601,7 @@ vtkSmartPointer<vtkPolyData> FromDiagnostics(const std::vector<Diagnostic>& diag
     arcs->InsertNextValue(JoinIds(d.Arcs));
     nodes->InsertNextValue(JoinIds(d.Nodes));
   }
-  pd->SetPoints(ToPoints(positions));
-  vtkNew<vtkCellArray> verts;
-  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
-    verts->InsertNextCell(1, &i);
-  pd->SetVerts(verts);
+  auto pd = PointCloud(positions);
   for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ type, typeId, message, sheets, arcs, nodes })
     pd->GetPointData()->AddArray(a);
   return pd;

@@ -58,8 +58,7 @@ TEST(ConformingRefinement, CubeThreePlanes)
 TEST(ConformingRefinement, CylinderOGrid)
 {
   const ChainRun r = RunConfiguration(Configuration("cylinder.off",
-    R"({"type": "cylinder", "center": [0,0,0], "axis": [0,0,1], "radius": 0.25},)" + Plane(0, 0, 0, 1, 0, 0) + "," +
-      Plane(0, 0, 0, 0, 1, 0) + "," + Plane(0, 0, -0.2, 0, 0, 1) + "," + Plane(0, 0, 0.2, 0, 0, 1),
+    CylinderOGridSheets(),
     R"("target_edge_length": 0.05,)"));
   ExpectConforming(r, dsm::RefineConforming(r.Domain.Tets, r.Values));
 }

@@ -61,16 +61,7 @@ TEST(DualFaceParameterization, CubeThreePlanes)
 
 TEST(DualFaceParameterization, CubeTwoPlanesPerAxis)
 {
-  std::string sheets;
-  for (int axis = 0; axis < 3; ++axis)
-    for (double at : { -0.2, 0.2 })
-    {
-      double o[3] = { 0, 0, 0 }, n[3] = { 0, 0, 0 };
-      o[axis] = at;
-      n[axis] = 1;
-      sheets += (sheets.empty() ? "" : ",") + Plane(o[0], o[1], o[2], n[0], n[1], n[2]);
-    }
-  const ChainRun r = RunConfiguration(Configuration("cube.off", sheets));
+  const ChainRun r = RunConfiguration(Configuration("cube.off", TwoPlanesPerAxis()));
   const auto faces = Parameterize(r);
   // Per plane: 9 pieces; the middle one is interior with 4 dual edges (valence 4), the 4 edge
   // pieces touch the boundary with valence 2, the 4 corner pieces with valence 1.
@@ -96,8 +87,7 @@ TEST(DualFaceParameterization, CubeTwoPlanesPerAxis)
 TEST(DualFaceParameterization, CylinderOGrid)
 {
   const ChainRun r = RunConfiguration(Configuration("cylinder.off",
-    R"({"type": "cylinder", "center": [0,0,0], "axis": [0,0,1], "radius": 0.25},)" + Plane(0, 0, 0, 1, 0, 0) + "," +
-      Plane(0, 0, 0, 0, 1, 0) + "," + Plane(0, 0, -0.2, 0, 0, 1) + "," + Plane(0, 0, 0.2, 0, 0, 1)));
+    CylinderOGridSheets()));
   const auto faces = Parameterize(r);
   // The 8 interior valence-3 layout edges are the inner cylinder's pieces between the two cross
   // planes... and the cross planes' pieces inside the core: 3-sided interior dual faces.

@@ -52,16 +52,7 @@ TEST(HarmonicPrimalization, CubeThreePlanesWithSubdivisions)
 
 TEST(HarmonicPrimalization, CubeTwoPlanesPerAxis)
 {
-  std::string sheets;
-  for (int axis = 0; axis < 3; ++axis)
-    for (double at : { -0.2, 0.2 })
-    {
-      double o[3] = { 0, 0, 0 }, n[3] = { 0, 0, 0 };
-      o[axis] = at;
-      n[axis] = 1;
-      sheets += (sheets.empty() ? "" : ",") + Plane(o[0], o[1], o[2], n[0], n[1], n[2]);
-    }
-  const ChainRun r = RunConfiguration(Configuration("cube.off", sheets));
+  const ChainRun r = RunConfiguration(Configuration("cube.off", TwoPlanesPerAxis()));
   const Primalized p = Primalize(r, std::vector<std::array<int, 2>>(6, { 2, 2 }));
   EXPECT_EQ(r.Layout.Hexes.size(), 8u);
   EXPECT_EQ(p.Mesh.Hexes.size(), 8u * 4 * 4 * 4);
@@ -73,8 +64,7 @@ TEST(HarmonicPrimalization, CubeTwoPlanesPerAxis)
 TEST(HarmonicPrimalization, CylinderOGrid)
 {
   const ChainRun r = RunConfiguration(Configuration("cylinder.off",
-    R"({"type": "cylinder", "center": [0,0,0], "axis": [0,0,1], "radius": 0.25},)" + Plane(0, 0, 0, 1, 0, 0) + "," +
-      Plane(0, 0, 0, 0, 1, 0) + "," + Plane(0, 0, -0.2, 0, 0, 1) + "," + Plane(0, 0, 0.2, 0, 0, 1)));
+    CylinderOGridSheets()));
   const Primalized p = Primalize(r, std::vector<std::array<int, 2>>(5, { 2, 2 }));
   EXPECT_EQ(p.Mesh.Hexes.size(), 10u * 64);
   EXPECT_TRUE(p.Report.Valid()) << p.Report.Describe();
@@ -114,8 +104,7 @@ TEST(HarmonicPrimalization, SubdivisionsFromATargetEdgeLength)
 TEST(HexSmoothing, ImprovesTheOGridAndKeepsItValidAndOnItsFeatures)
 {
   const ChainRun r = RunConfiguration(Configuration("cylinder.off",
-    R"({"type": "cylinder", "center": [0,0,0], "axis": [0,0,1], "radius": 0.25},)" + Plane(0, 0, 0, 1, 0, 0) + "," +
-      Plane(0, 0, 0, 0, 1, 0) + "," + Plane(0, 0, -0.2, 0, 0, 1) + "," + Plane(0, 0, 0.2, 0, 0, 1)));
+    CylinderOGridSheets()));
   Primalized p = Primalize(r, std::vector<std::array<int, 2>>(5, { 2, 2 }));
   const auto result = dsm::SmoothHexMesh(p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features, 10);
   dsm::HexMeshReport after = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);

@@ -24,16 +24,7 @@ TEST(HexLayout, CubeThreePlanesIsOneHex)
 
 TEST(HexLayout, CubeTwoPlanesPerAxisIsEightHexes)
 {
-  std::string sheets;
-  for (int axis = 0; axis < 3; ++axis)
-    for (double at : { -0.2, 0.2 })
-    {
-      double o[3] = { 0, 0, 0 }, n[3] = { 0, 0, 0 };
-      o[axis] = at;
-      n[axis] = 1;
-      sheets += (sheets.empty() ? "" : ",") + Plane(o[0], o[1], o[2], n[0], n[1], n[2]);
-    }
-  const ChainRun r = RunConfiguration(Configuration("cube.off", sheets));
+  const ChainRun r = RunConfiguration(Configuration("cube.off", TwoPlanesPerAxis()));
   ExpectValidLayout(r, 8, 27);
   EXPECT_EQ(r.Report.SingularInteriorEdges(), 0);
 }
@@ -41,8 +32,7 @@ TEST(HexLayout, CubeTwoPlanesPerAxisIsEightHexes)
 TEST(HexLayout, CylinderOGridIsTenHexes)
 {
   const ChainRun r = RunConfiguration(Configuration("cylinder.off",
-    R"({"type": "cylinder", "center": [0,0,0], "axis": [0,0,1], "radius": 0.25},)" + Plane(0, 0, 0, 1, 0, 0) + "," +
-      Plane(0, 0, 0, 0, 1, 0) + "," + Plane(0, 0, -0.2, 0, 0, 1) + "," + Plane(0, 0, 0.2, 0, 0, 1)));
+    CylinderOGridSheets()));
   ExpectValidLayout(r, 10, 24);
   int valence3 = 0, valence5 = 0;
   for (const auto& e : dsm::ComputeLayoutEdges(r.Layout))

@@ -91,6 +91,29 @@ inline std::string CenterPlanes()
   return Plane(0, 0, 0, 1, 0, 0) + "," + Plane(0, 0, 0, 0, 1, 0) + "," + Plane(0, 0, 0, 0, 0, 1);
 }
 
+// Two planes per axis at +-0.2 in the unit cube: 8 layout hexes.
+inline std::string TwoPlanesPerAxis()
+{
+  std::string sheets;
+  for (int axis = 0; axis < 3; ++axis)
+    for (double at : { -0.2, 0.2 })
+    {
+      double o[3] = { 0, 0, 0 }, n[3] = { 0, 0, 0 };
+      o[axis] = at;
+      n[axis] = 1;
+      sheets += (sheets.empty() ? "" : ",") + Plane(o[0], o[1], o[2], n[0], n[1], n[2]);
+    }
+  return sheets;
+}
+
+// The cylinder O-grid's sheets: a coaxial cylinder of half the radius, x = 0, y = 0 and two
+// cross planes: 10 layout hexes.
+inline std::string CylinderOGridSheets()
+{
+  return R"({"type": "cylinder", "center": [0,0,0], "axis": [0,0,1], "radius": 0.25},)" + Plane(0, 0, 0, 1, 0, 0) + "," +
+    Plane(0, 0, 0, 0, 1, 0) + "," + Plane(0, 0, -0.2, 0, 0, 1) + "," + Plane(0, 0, 0.2, 0, 0, 1);
+}
+
 inline std::string Configuration(const std::string& surface, const std::string& sheets, const std::string& extra = "")
 {
   return R"({"format": "dual-sheets", "version": 1, "surface": ")" + surface + "\", " + extra +

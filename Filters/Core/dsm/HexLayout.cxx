@@ -70,18 +70,9 @@ HexLayout BuildHexLayout(const DualStructure& dual)
 std::vector<LayoutEdge> ComputeLayoutEdges(const HexLayout& layout)
 {
   std::set<EdgeKey> boundaryEdges;
-  for (const auto& [key, uses] : CollectHexFaces(layout.Hexes))
-  {
-    if (uses.size() != 1)
-      continue;
-    const auto& hex = layout.Hexes[uses[0].Hex];
-    const int* f = HexFaces[uses[0].Face];
+  for (const auto& q : BoundaryQuads(layout.Hexes))
     for (int k = 0; k < 4; ++k)
-    {
-      const int a = hex[f[k]], b = hex[f[(k + 1) % 4]];
-      boundaryEdges.insert({ std::min(a, b), std::max(a, b) });
-    }
-  }
+      boundaryEdges.insert({ std::min(q[k], q[(k + 1) % 4]), std::max(q[k], q[(k + 1) % 4]) });
   std::vector<LayoutEdge> edges;
   for (const auto& [key, valence] : CountHexEdges(layout.Hexes))
   {

@@ -20,6 +20,21 @@ std::map<QuadKey, std::vector<HexFaceUse>> CollectHexFaces(const std::vector<std
   return faces;
 }
 
+std::vector<std::array<int, 4>> BoundaryQuads(const std::vector<std::array<int, 8>>& hexes)
+{
+  std::vector<std::array<int, 4>> quads;
+  for (const auto& [key, uses] : CollectHexFaces(hexes))
+  {
+    if (uses.size() != 1)
+      continue;
+    std::array<int, 4> q;
+    for (int k = 0; k < 4; ++k)
+      q[k] = hexes[uses[0].Hex][HexFaces[uses[0].Face][k]];
+    quads.push_back(q);
+  }
+  return quads;
+}
+
 std::map<EdgeKey, int> CountHexEdges(const std::vector<std::array<int, 8>>& hexes)
 {
   std::map<EdgeKey, int> edges;

@@ -22,5 +22,7 @@ struct HexFaceUse
 };
 
 std::map<QuadKey, std::vector<HexFaceUse>> CollectHexFaces(const std::vector<std::array<int, 8>>& hexes);
+// The quads used by one hex, outward, as point IDs.
+std::vector<std::array<int, 4>> BoundaryQuads(const std::vector<std::array<int, 8>>& hexes);
 std::map<EdgeKey, int> CountHexEdges(const std::vector<std::array<int, 8>>& hexes);
 }

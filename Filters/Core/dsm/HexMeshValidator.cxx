@@ -171,21 +171,13 @@ void CheckAgainstSurface(HexMeshReport& report, const std::vector<Vec3>& points,
   const double tolerance = 1e-7 * diagonal;
   std::vector<EdgeKey> boundaryEdges;
   std::set<int> boundaryPoints;
-  for (const auto& [key, uses] : CollectHexFaces(hexes))
-  {
-    if (uses.size() != 1)
-      continue;
-    const int* f = HexFaces[uses[0].Face];
+  for (const auto& q : BoundaryQuads(hexes))
     for (int k = 0; k < 4; ++k)
     {
-      const int a = hexes[uses[0].Hex][f[k]], b = hexes[uses[0].Hex][f[(k + 1) % 4]];
+      const int a = q[k], b = q[(k + 1) % 4];
       boundaryPoints.insert(a);
-      if (a < b)
-        boundaryEdges.push_back({ a, b });
-      else
-        boundaryEdges.push_back({ b, a });
+      boundaryEdges.push_back({ std::min(a, b), std::max(a, b) });
     }
-  }
   std::sort(boundaryEdges.begin(), boundaryEdges.end());
   boundaryEdges.erase(std::unique(boundaryEdges.begin(), boundaryEdges.end()), boundaryEdges.end());
   const SurfaceDistance distance(surface);

@@ -54,19 +54,13 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
     }
   }
   std::vector<Kind> kind(n, Kind::Interior);
-  for (const auto& [key, uses] : CollectHexFaces(hexes))
-  {
-    if (uses.size() != 1)
-      continue;
-    const int* f = HexFaces[uses[0].Face];
+  for (const auto& q : BoundaryQuads(hexes))
     for (int k = 0; k < 4; ++k)
     {
-      const int a = hexes[uses[0].Hex][f[k]], b = hexes[uses[0].Hex][f[(k + 1) % 4]];
-      kind[a] = Kind::Surface;
-      boundaryNeighbors[a].insert(b);
-      boundaryNeighbors[b].insert(a);
+      kind[q[k]] = Kind::Surface;
+      boundaryNeighbors[q[k]].insert(q[(k + 1) % 4]);
+      boundaryNeighbors[q[(k + 1) % 4]].insert(q[k]);
     }
-  }
   std::vector<std::vector<Vec3>> arcs;
   for (const auto& arc : features.Arcs)
   {
