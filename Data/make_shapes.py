@@ -87,3 +87,57 @@ def sphere(subdivisions=3, r=0.5):
     write_off("sphere.off", [tuple(r * x for x in p) for p in pts], faces)
 
 cube(); cylinder(); sphere()
+
+
+def polyhedron(name, vertices, faces, levels=3):
+    """A convex polyhedron's surface: each face fanned from its centroid, each triangle split
+    `levels` times (so the tets and sheets near it are resolved)."""
+    b = Builder()
+    def split(a, c, d, level):
+        if level == 0:
+            b.triangles.append((b.point(a), b.point(c), b.point(d)))
+            return
+        ac = tuple((a[k] + c[k]) / 2 for k in range(3))
+        cd = tuple((c[k] + d[k]) / 2 for k in range(3))
+        da = tuple((d[k] + a[k]) / 2 for k in range(3))
+        for t in ((a, ac, da), (ac, c, cd), (da, cd, d), (ac, cd, da)):
+            split(*t, level - 1)
+    for face in faces:
+        corners = [vertices[i] for i in face]
+        centre = tuple(sum(p[k] for p in corners) / len(corners) for k in range(3))
+        for i in range(len(corners)):
+            split(centre, corners[i], corners[(i + 1) % len(corners)], levels)
+    write_off(name, b.points, b.triangles)
+
+
+def prism(n, r=0.5, h=0.7):
+    v = [(r * math.cos(2 * math.pi * k / n), r * math.sin(2 * math.pi * k / n), z) for z in (-h / 2, h / 2) for k in range(n)]
+    faces = [list(range(n))[::-1], list(range(n, 2 * n))] + [[k, (k + 1) % n, n + (k + 1) % n, n + k] for k in range(n)]
+    return v, faces
+
+
+# The trivial reference polyhedra of paper Fig. 14 (section 8's sanity check, Fig. 21).
+s = 0.5
+polyhedron("tetrahedron.off", [(s, s, s), (s, -s, -s), (-s, s, -s), (-s, -s, s)],
+           [[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]])
+polyhedron("triangular-prism.off", *prism(3))
+polyhedron("pentagonal-prism.off", *prism(5))
+phi = (1 + 5 ** 0.5) / 2
+dv = [(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
+dv += [(0, a / phi, b * phi) for a in (-1, 1) for b in (-1, 1)]
+dv += [(a / phi, b * phi, 0) for a in (-1, 1) for b in (-1, 1)]
+dv += [(a * phi, 0, b / phi) for a in (-1, 1) for b in (-1, 1)]
+dv = [tuple(0.4 * c for c in p) for p in dv]
+# Faces: the 5 vertices nearest to each of the 12 face directions (icosahedron vertices).
+ico = [(0, a * phi, b) for a in (-1, 1) for b in (-1, 1)] + [(a, 0, b * phi) for a in (-1, 1) for b in (-1, 1)] + \
+      [(a * phi, b, 0) for a in (-1, 1) for b in (-1, 1)]
+dfaces = []
+for n in ico:
+    dots = sorted(range(20), key=lambda i: -sum(dv[i][k] * n[k] for k in range(3)))[:5]
+    c = [sum(dv[i][k] for i in dots) / 5 for k in range(3)]
+    u = [dv[dots[0]][k] - c[k] for k in range(3)]
+    w = [n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2], n[0] * u[1] - n[1] * u[0]]
+    dots.sort(key=lambda i: math.atan2(sum((dv[i][k] - c[k]) * w[k] for k in range(3)),
+                                       sum((dv[i][k] - c[k]) * u[k] for k in range(3))))
+    dfaces.append(dots)
+polyhedron("dodecahedron.off", dv, dfaces, levels=2)

@@ -11,6 +11,7 @@ add_executable(dsm-core-tests
   Core/TestHarmonicPrimalization.cxx
   Core/TestHexLayout.cxx
   Core/TestIsolated.cxx
+  Core/TestReferencePolyhedra.cxx
   Core/TestSheets.cxx
   Core/TestValidator.cxx)
 target_compile_definitions(dsm-core-tests PRIVATE DSM_DATA_DIR="${DSM_DATA_DIR}")

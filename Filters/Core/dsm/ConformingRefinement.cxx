@@ -247,22 +247,26 @@ namespace
 {
 // Degenerate configurations (three sheets meeting exactly on a mesh edge, say) can name one
 // point by two keys; TetGen would drop the copy and shift every later index. Merge them.
-void MergeCoincidentPoints(ConformingPlc& plc)
+void MergeCoincidentPoints(ConformingPlc& plc, double tolerance)
 {
   const size_t n = plc.Points.size();
   std::vector<int> order(n), target(n);
   std::iota(order.begin(), order.end(), 0);
   std::iota(target.begin(), target.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return std::lexicographical_compare(plc.Points[a].data(), plc.Points[a].data() + 3, plc.Points[b].data(), plc.Points[b].data() + 3);
-  });
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return plc.Points[a][0] < plc.Points[b][0]; });
+  // TetGen treats points closer than its tolerance as one: merge them here, to the earliest.
   bool merged = false;
-  for (size_t k = 1; k < n; ++k)
-    if (plc.Points[order[k]] == plc.Points[order[k - 1]])
-    {
-      target[order[k]] = target[order[k - 1]];
-      merged = true;
-    }
+  for (size_t k = 0; k < n; ++k)
+    for (size_t j = k + 1; j < n && plc.Points[order[j]][0] - plc.Points[order[k]][0] <= tolerance; ++j)
+      if ((plc.Points[order[j]] - plc.Points[order[k]]).norm() <= tolerance)
+      {
+        const int a = target[order[k]], b = target[order[j]];
+        target[order[j]] = target[order[k]] = std::min(a, b);
+        merged = true;
+      }
+  for (size_t i = 0; i < n; ++i) // resolve chains to their root
+    while (target[i] != target[target[i]])
+      target[i] = target[target[i]];
   if (!merged)
     return;
   std::vector<int> index(n, -1);
@@ -377,7 +381,7 @@ ConformingPlc BuildConformingPlc(const TetMesh& mesh, const SheetValues& values,
     processTriangle(face, sheet);
   if (builder.Plc.Facets.empty())
     throw InputError("no PLC facets: the mesh has no boundary and no sheet cuts it");
-  MergeCoincidentPoints(builder.Plc);
+  MergeCoincidentPoints(builder.Plc, 1e-9 * BoundingBoxDiagonal(mesh.Points));
   return std::move(builder.Plc);
 }
 
