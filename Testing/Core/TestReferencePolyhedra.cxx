@@ -19,6 +19,7 @@ struct Case
   const char* Surface;
   std::array<int, 3> Signature; // faces of degree 3, 4, 5
   size_t Corners;               // layout hexes: one per corner of the polyhedron
+  double TetEdgeLength;         // fine enough for the sheets near the sharp corners
 };
 
 // One plane per face of a convex polyhedron's surface, offset inward by `fraction` of the
@@ -52,7 +53,8 @@ TEST_P(ReferencePolyhedra, FaceParallelSheetsGiveOneInteriorVertexOfTheSignature
 {
   const Case c = GetParam();
   const dsm::SurfaceMesh surface = dsm::ReadOFF(DataPath(c.Surface));
-  const ChainRun r = RunConfiguration(Configuration(c.Surface, FaceSheets(surface, 0.3), R"("target_edge_length": 0.04,)"));
+  const ChainRun r = RunConfiguration(Configuration(c.Surface, FaceSheets(surface, 0.3),
+    "\"target_edge_length\": " + std::to_string(c.TetEdgeLength) + ","));
   ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
   EXPECT_EQ(r.Layout.Hexes.size(), c.Corners);
   const dsm::RefinedMesh refined = dsm::RefineConforming(r.Domain.Tets, r.Values);
@@ -78,9 +80,9 @@ TEST_P(ReferencePolyhedra, FaceParallelSheetsGiveOneInteriorVertexOfTheSignature
 }
 
 INSTANTIATE_TEST_SUITE_P(Fig21, ReferencePolyhedra,
-  ::testing::Values(Case{ "tetrahedron.off", { 4, 0, 0 }, 4 }, Case{ "triangular-prism.off", { 2, 3, 0 }, 6 },
-    Case{ "cube.off", { 0, 6, 0 }, 8 }, Case{ "pentagonal-prism.off", { 0, 5, 2 }, 10 },
-    Case{ "dodecahedron.off", { 0, 0, 12 }, 20 }),
+  ::testing::Values(Case{ "tetrahedron.off", { 4, 0, 0 }, 4, 0.04 }, Case{ "triangular-prism.off", { 2, 3, 0 }, 6, 0.06 },
+    Case{ "cube.off", { 0, 6, 0 }, 8, 0.06 }, Case{ "pentagonal-prism.off", { 0, 5, 2 }, 10, 0.06 },
+    Case{ "dodecahedron.off", { 0, 0, 12 }, 20, 0.06 }),
   [](const ::testing::TestParamInfo<Case>& info) {
     std::string name = info.param.Surface;
     name = name.substr(0, name.find('.'));
