@@ -66,6 +66,8 @@ int main(int argc, char* argv[])
     return 1;
   }
   const std::string surface = argv[1];
+  // The ten sheets are a timing load, not a valid design: keep their diagnostics off the table.
+  vtkObject::GlobalWarningDisplayOff();
   std::printf("Topology extraction (section 5) + checks C1-C4 (section 4.1.1), fandisk, 10 sheets, median of 7 runs\n\n");
   std::printf("| tet points | tets | variant | threads | dual vertices | diagnostics | time [s] |\n"
               "|---:|---:|---|---:|---:|---:|---:|\n");
