@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Primalization speed and memory (paper section 8 reports 1-2 min for refinement and 2D maps,
 // ~1 min for 3D maps and lattice, ~2 GB, with 150k-200k refined vertices). One row per run:
-// stage times, peak memory (this process and TetGen's child), and the time to re-subdivide
-// with cached maps. Prints a table row; asserts nothing.
+// stage times, peak memory (this process and TetGen's child), and the time to apply a new
+// subdivision of one sheet (its front side + 1) with the cached maps (section 4.3's "quicker
+// this time"). Prints a table row; asserts nothing.
 #include "vtkDualSheetConfigurationReader.h"
 #include "vtkHarmonicPrimalize.h"
 
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkUnstructuredGrid.h>
 
@@ -44,18 +47,18 @@ double StageSeconds(const std::string& timings, const std::string& prefix)
 
 int main(int argc, char* argv[])
 {
-  if (argc < 5)
+  if (argc < 4)
   {
-    std::fprintf(stderr, "usage: dsm-benchmark-primalize CONFIG.json EDGE_LENGTH SUBDIVISIONS RESUBDIVISIONS [--header]\n");
+    std::fprintf(stderr, "usage: dsm-benchmark-primalize CONFIG.json TET_EDGE_LENGTH SUBDIVISIONS [--header]\n");
     return 1;
   }
-  if (argc > 5)
+  if (argc > 4)
     std::printf("| case | domain points | refined points | hexes | domain [s] | refine [s] | 2D [s] | 3D [s] | lattice [s] | "
-                "total [s] | re-subdivide [s] | hexes after | peak MB (self / TetGen) |\n"
-                "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+                "total [s] | one sheet re-subdivided [s] | hexes after | speed-up | peak MB (self / TetGen) |\n"
+                "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   const std::string config = argv[1];
   const double edge = std::stod(argv[2]);
-  const int first = std::stoi(argv[3]), second = std::stoi(argv[4]);
+  const int subdivisions = std::stoi(argv[3]);
 
   const auto start = std::chrono::steady_clock::now();
   vtkNew<vtkDualSheetConfigurationReader> reader;
@@ -63,10 +66,14 @@ int main(int argc, char* argv[])
   reader->SetTargetEdgeLength(edge);
   reader->Update();
   const double domainSeconds = Seconds(start);
+  auto* domain = vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0));
+  auto* perSheet = vtkIntArray::SafeDownCast(domain->GetFieldData()->GetArray("DualSheetSubdivisions"));
+  for (vtkIdType s = 0; s < perSheet->GetNumberOfTuples(); ++s)
+    for (int side = 0; side < 2; ++side)
+      perSheet->SetTypedComponent(s, side, subdivisions);
   vtkNew<vtkHarmonicPrimalize> primalize;
   primalize->SetInputConnection(0, reader->GetOutputPort(0));
   primalize->SetInputConnection(1, reader->GetOutputPort(1));
-  primalize->SetSubdivisionOverride(first);
   const auto primalizeStart = std::chrono::steady_clock::now();
   primalize->Update();
   const double total = domainSeconds + Seconds(primalizeStart);
@@ -74,7 +81,8 @@ int main(int argc, char* argv[])
   auto* mesh = vtkUnstructuredGrid::SafeDownCast(primalize->GetOutputDataObject(0));
   const long long hexes = mesh->GetNumberOfCells();
 
-  primalize->SetSubdivisionOverride(second);
+  perSheet->SetTypedComponent(0, 0, subdivisions + 1);
+  primalize->Modified();
   const auto again = std::chrono::steady_clock::now();
   primalize->Update();
   const double resubdivide = Seconds(again);
@@ -87,10 +95,10 @@ int main(int argc, char* argv[])
   const auto at = timings.find("refined mesh ");
   if (at != std::string::npos)
     refined = timings.substr(at + 13, timings.find(' ', at + 13) - at - 13);
-  std::printf("| %s h=%g | %lld | %s | %lld | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.3f | %lld | %.0f / %.0f |\n",
+  std::printf("| %s h=%g | %lld | %s | %lld | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.3f | %lld | %.0fx | %.0f / %.0f |\n",
     name.c_str(), edge, static_cast<long long>(vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0))->GetNumberOfPoints()),
     refined.c_str(), hexes, domainSeconds, StageSeconds(timings, "refinement"), StageSeconds(timings, "2D"),
-    StageSeconds(timings, "3D"), StageSeconds(timings, "lattice"), total, resubdivide, hexesAfter,
+    StageSeconds(timings, "3D"), StageSeconds(timings, "lattice"), total, resubdivide, hexesAfter, total / resubdivide,
     PeakMegabytes(RUSAGE_SELF), PeakMegabytes(RUSAGE_CHILDREN));
   return 0;
 }
