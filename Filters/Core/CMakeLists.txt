@@ -20,6 +20,7 @@ add_library(DualSheetCore STATIC
   dsm/Isolated.cxx
   dsm/OrientationField.cxx
   dsm/Parallel.cxx
+  dsm/ParameterLocator.cxx
   dsm/ReferencePolyhedron.cxx
   dsm/SheetConfiguration.cxx
   dsm/TetGen.cxx

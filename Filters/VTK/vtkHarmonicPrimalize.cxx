@@ -5,7 +5,9 @@
 #include "dsm/HarmonicPrimalization.h"
 #include "dsm/HexSmoothing.h"
 
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
@@ -27,9 +29,10 @@ vtkStandardNewMacro(vtkHarmonicPrimalize);
 // The maps depend on the tets and the sheets' values only; subdivisions do not enter them.
 struct vtkHarmonicPrimalize::Cache
 {
-  std::vector<dsm::Vec3> Points;
-  std::vector<std::array<int, 4>> Tets;
+  std::vector<double> RawPoints;
+  std::vector<long long> RawCells;
   dsm::SheetValues Values;
+  dsm::SurfaceMesh Boundary;
   dsm::FeatureGraph Features;
   dsm::RefinedMesh Refined;
   std::vector<dsm::DualFaceMap> Faces;
@@ -73,15 +76,28 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
   try
   {
     vtkUnstructuredGrid* domain = vtkUnstructuredGrid::GetData(inputVector[0]);
-    const dsm::TetMesh mesh = dsm::vtk::ToTetMesh(domain);
+    if (!domain || domain->GetNumberOfPoints() == 0)
+      throw dsm::InputError("the domain is empty (connect a domain with sheets)");
+    // The maps depend on the input's points, cells and sheet values: compare those raw arrays,
+    // which is cheap, before converting anything.
+    vtkDataArray* inputPoints = domain->GetPoints()->GetData();
+    vtkDataArray* connectivity = domain->GetCells()->GetConnectivityArray();
+    std::vector<double> rawPoints(inputPoints->GetNumberOfValues());
+    for (vtkIdType i = 0; i < inputPoints->GetNumberOfValues(); ++i)
+      rawPoints[i] = inputPoints->GetComponent(i / 3, i % 3);
+    std::vector<long long> rawCells(connectivity->GetNumberOfValues());
+    for (vtkIdType i = 0; i < connectivity->GetNumberOfValues(); ++i)
+      rawCells[i] = static_cast<long long>(connectivity->GetComponent(i, 0));
     const dsm::vtk::SheetArrays sheets = dsm::vtk::ReadSheets(domain);
     const dsm::FeatureGraph features = dsm::vtk::ToFeatureGraph(vtkPolyData::GetData(inputVector[1]));
     Cache& cache = *this->Maps;
-    this->ReusedMaps = cache.Valid && cache.Points == mesh.Points && cache.Tets == mesh.Tets &&
+    this->ReusedMaps = cache.Valid && cache.RawPoints == rawPoints && cache.RawCells == rawCells &&
       cache.Values == sheets.Values && cache.Features.Nodes == features.Nodes && cache.Features.Arcs == features.Arcs;
+    lap("input");
     if (!this->ReusedMaps)
     {
       cache.Valid = false;
+      const dsm::TetMesh mesh = dsm::vtk::ToTetMesh(domain);
       // Only a valid configuration is primalized (paper section 4.1.1).
       const dsm::DualStructure dual = dsm::ExtractDualStructure(mesh, sheets.Values, { false, false });
       const auto diagnostics = dsm::CheckConfiguration(mesh, sheets.Values, sheets.Ids, dual, features, {});
@@ -95,8 +111,9 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
       lap("2D parameterization (6.1)");
       cache.Cells = dsm::ParameterizeDualCells(cache.Refined, cache.Faces, [this](double p) { this->UpdateProgress(0.5 + 0.4 * p); });
       lap("3D parameterization (6.2, 6.3)");
-      cache.Points = mesh.Points;
-      cache.Tets = mesh.Tets;
+      cache.RawPoints = std::move(rawPoints);
+      cache.RawCells = std::move(rawCells);
+      cache.Boundary = dsm::vtk::BoundaryOf(mesh);
       cache.Values = sheets.Values;
       cache.Features = features;
       cache.Valid = true;
@@ -110,7 +127,7 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     dsm::HexMesh hexes = dsm::GenerateHexLattice(cache.Refined, cache.Cells, subdivisions,
       [this](double p) { this->UpdateProgress(0.9 + 0.1 * p); });
     lap("lattice (6.3, 7.2)");
-    const dsm::SurfaceMesh boundary = dsm::vtk::BoundaryOf(mesh);
+    const dsm::SurfaceMesh& boundary = cache.Boundary;
     if (this->SmoothingIterations > 0)
     {
       const auto smoothing = dsm::SmoothHexMesh(hexes.Points, hexes.Hexes, boundary, features, this->SmoothingIterations);

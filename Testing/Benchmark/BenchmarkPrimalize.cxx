@@ -16,6 +16,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 
@@ -87,6 +88,8 @@ int main(int argc, char* argv[])
   primalize->Update();
   const double resubdivide = Seconds(again);
   const long long hexesAfter = vtkUnstructuredGrid::SafeDownCast(primalize->GetOutputDataObject(0))->GetNumberOfCells();
+  if (std::getenv("DSM_BENCHMARK_VERBOSE"))
+    std::fprintf(stderr, "first run:\n%s\nsecond run:\n%s\n", timings.c_str(), primalize->GetTimings());
   if (!primalize->GetReusedMaps())
     std::fprintf(stderr, "warning: the second run did not reuse the maps\n");
 

@@ -258,6 +258,7 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
       const Vec3& a = cell.UVW[t[0]];
       cell.InvertedTets += (cell.UVW[t[1]] - a).cross(cell.UVW[t[2]] - a).dot(cell.UVW[t[3]] - a) <= 0 ? 1 : 0;
     }
+    cell.Locator = std::make_shared<ParameterLocator>(cell.UVW, cell.Tets, cell.Points, "dual cell " + cell.Code);
   };
   // Dual cells are independent: both cores (vtkSMPTools through dsm::ParallelFor).
   std::vector<std::string> errors(cells.size());
@@ -282,97 +283,6 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
 
 namespace
 {
-// Finds UVW points in a cell's parameter-space image: a uniform grid of its tets.
-class ParameterLocator
-{
-public:
-  ParameterLocator(const DualCellMap& cell)
-    : Cell(cell)
-  {
-    Lo = Hi = cell.UVW[0];
-    for (const Vec3& p : cell.UVW)
-    {
-      Lo = Lo.cwiseMin(p);
-      Hi = Hi.cwiseMax(p);
-    }
-    Resolution = std::max(1, int(std::cbrt(double(cell.Tets.size()))));
-    const Vec3 pad = 1e-9 * (Hi - Lo + Vec3::Ones());
-    Lo -= pad;
-    Hi += pad;
-    Buckets.resize(size_t(Resolution) * Resolution * Resolution);
-    Inverse.resize(cell.Tets.size());
-    for (size_t t = 0; t < cell.Tets.size(); ++t)
-    {
-      Eigen::Matrix4d m;
-      for (int c = 0; c < 4; ++c)
-        m.col(c) << cell.UVW[cell.Tets[t][c]], 1.0;
-      Inverse[t] = m.fullPivLu().inverse();
-      Vec3 lo = cell.UVW[cell.Tets[t][0]], hi = lo;
-      for (int v : cell.Tets[t])
-      {
-        lo = lo.cwiseMin(cell.UVW[v]);
-        hi = hi.cwiseMax(cell.UVW[v]);
-      }
-      const auto a = Bucket(lo), b = Bucket(hi);
-      for (int i = a[0]; i <= b[0]; ++i)
-        for (int j = a[1]; j <= b[1]; ++j)
-          for (int k = a[2]; k <= b[2]; ++k)
-            Buckets[(size_t(i) * Resolution + j) * Resolution + k].push_back(int(t));
-    }
-  }
-
-  // Barycentric interpolation of refined XYZ at uvw in the best tet (clamped if uvw lies
-  // just outside the image, as on the cut-off cross-section).
-  Vec3 Locate(const Vec3& uvw, const std::vector<Vec3>& xyz) const
-  {
-    const auto b = Bucket(uvw);
-    double best = -1e300;
-    Eigen::Vector4d bestLambda(0.25, 0.25, 0.25, 0.25);
-    int bestTet = -1;
-    for (int radius = 0; radius <= Resolution && (bestTet < 0 || best < -1e-9); ++radius)
-    {
-      for (int i = std::max(0, b[0] - radius); i <= std::min(Resolution - 1, b[0] + radius); ++i)
-        for (int j = std::max(0, b[1] - radius); j <= std::min(Resolution - 1, b[1] + radius); ++j)
-          for (int k = std::max(0, b[2] - radius); k <= std::min(Resolution - 1, b[2] + radius); ++k)
-            for (int t : Buckets[(size_t(i) * Resolution + j) * Resolution + k])
-            {
-              const Eigen::Vector4d lambda = Inverse[t] * Eigen::Vector4d(uvw[0], uvw[1], uvw[2], 1);
-              if (lambda.allFinite() && lambda.minCoeff() > best)
-              {
-                best = lambda.minCoeff();
-                bestLambda = lambda;
-                bestTet = t;
-              }
-            }
-      if (radius >= 2 && bestTet >= 0)
-        break;
-    }
-    if (bestTet < 0)
-      throw InputError("dual cell " + Cell.Code + ": a lattice point is outside the cell's parameterization");
-    Eigen::Vector4d lambda = bestLambda.cwiseMax(0.0);
-    lambda /= lambda.sum();
-    Vec3 p = Vec3::Zero();
-    for (int c = 0; c < 4; ++c)
-      p += lambda[c] * xyz[Cell.Points[Cell.Tets[bestTet][c]]];
-    return p;
-  }
-
-private:
-  std::array<int, 3> Bucket(const Vec3& p) const
-  {
-    std::array<int, 3> b;
-    for (int k = 0; k < 3; ++k)
-      b[k] = std::clamp(int((p[k] - Lo[k]) / (Hi[k] - Lo[k]) * Resolution), 0, Resolution - 1);
-    return b;
-  }
-
-  const DualCellMap& Cell;
-  Vec3 Lo, Hi;
-  int Resolution;
-  std::vector<std::vector<int>> Buckets;
-  std::vector<Eigen::Matrix4d> Inverse; // barycentric coordinates from (u, v, w, 1), per tet
-};
-
 long long Gcd(long long a, long long b)
 {
   while (b)
@@ -449,7 +359,7 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
       progress(double(c) / cells.size());
     const DualCellMap& cell = cells[c];
     const ReferencePolyhedron& poly = cell.Polyhedron;
-    const ParameterLocator locator(cell);
+    const ParameterLocator& locator = *cell.Locator;
     std::vector<std::set<int>> neighbors(poly.Corners.size());
     std::map<std::pair<int, int>, std::vector<int>> facesOfEdge;
     for (size_t f = 0; f < poly.Faces.size(); ++f)

@@ -7,7 +7,10 @@
 #pragma once
 
 #include "dsm/DualFaceParameterization.h"
+#include "dsm/ParameterLocator.h"
 #include "dsm/ReferencePolyhedron.h"
+
+#include <memory>
 
 namespace dsm
 {
@@ -22,6 +25,7 @@ struct DualCellMap
   std::vector<Vec3> UVW;             // per entry of Points
   std::vector<std::array<int, 4>> Tets; // indices into Points
   int InvertedTets = 0;              // tets whose UVW image is inverted
+  std::shared_ptr<const ParameterLocator> Locator; // UVW -> XYZ, built with the map
 };
 
 // Throws InputError for a dual cell whose faces do not close up into a polyhedron.

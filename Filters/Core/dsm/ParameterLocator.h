@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Finds points in a dual cell's parameter-space (UVW) image, a uniform grid over its tets, and
+// maps them back to XYZ by barycentric interpolation (paper section 6.3: "map the interpolated
+// UVW coordinate back to the original 3D space"). Built once per 3D map and kept with it, so
+// a new subdivision only queries it.
+#pragma once
+
+#include "dsm/Types.h"
+
+#include <Eigen/Core>
+
+namespace dsm
+{
+class ParameterLocator
+{
+public:
+  // `tets` index `uvw`; `points` maps those indices to refined-mesh points.
+  ParameterLocator(const std::vector<Vec3>& uvw, const std::vector<std::array<int, 4>>& tets,
+    const std::vector<int>& points, std::string name);
+
+  // The refined-mesh XYZ at `uvw`, from the tet holding it (clamped to the nearest one when
+  // `uvw` lies just outside the image, as on a cut-off cross-section).
+  Vec3 Locate(const Vec3& uvw, const std::vector<Vec3>& xyz) const;
+
+private:
+  std::array<int, 3> Bucket(const Vec3& p) const;
+
+  std::string Name;
+  std::vector<std::array<int, 4>> TetPoints; // refined-mesh point IDs
+  std::vector<Eigen::Matrix4d> Inverse;      // barycentric coordinates from (u, v, w, 1)
+  Vec3 Lo, Hi;
+  int Resolution = 1;
+  std::vector<std::vector<int>> Buckets;
+};
+}
