@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/DualFaceParameterization.h"
 
-#include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
+#include "dsm/DirichletSystem.h"
+
 
 #include <cmath>
 #include <map>
@@ -67,24 +67,8 @@ int SolveHarmonic(const std::vector<Vec3>& points, const std::unordered_map<int,
     for (int v : t)
       if (local.emplace(v, int(face.Points.size())).second)
         face.Points.push_back(v);
-  std::vector<int> unknown(face.Points.size(), -1);
-  int nFree = 0;
-  for (size_t i = 0; i < face.Points.size(); ++i)
-    if (!fixed.count(face.Points[i]))
-      unknown[i] = nFree++;
-  std::vector<Eigen::Triplet<double>> entries;
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nFree, 2);
-  auto add = [&](int p, int q, double w) { // row of p, weight of its neighbour q
-    const int i = unknown[local[p]];
-    if (i < 0)
-      return;
-    entries.emplace_back(i, i, w);
-    const int j = unknown[local[q]];
-    if (j >= 0)
-      entries.emplace_back(i, j, -w);
-    else
-      rhs.row(i) += w * fixed.at(q).transpose();
-  };
+  DirichletSystem<2> system(face.Points, fixed);
+  auto add = [&](int p, int q, double w) { system.Add(local[p], local[q], w); };
   for (const auto& t : face.Triangles)
     for (int k = 0; k < 3; ++k)
     {
@@ -105,22 +89,7 @@ int SolveHarmonic(const std::vector<Vec3>& points, const std::unordered_map<int,
         add(a, c, t2 / v.norm());
       }
     }
-  face.UV.assign(face.Points.size(), Vec2::Zero());
-  if (nFree > 0)
-  {
-    Eigen::SparseMatrix<double> laplacian(nFree, nFree);
-    laplacian.setFromTriplets(entries.begin(), entries.end());
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> solver(laplacian);
-    if (solver.info() != Eigen::Success)
-      throw InputError("dual face " + face.Code + ": the harmonic system is singular");
-    const Eigen::MatrixXd uv = solver.solve(rhs);
-    for (size_t i = 0; i < face.Points.size(); ++i)
-      if (unknown[i] >= 0)
-        face.UV[i] = uv.row(unknown[i]).transpose();
-  }
-  for (size_t i = 0; i < face.Points.size(); ++i)
-    if (unknown[i] < 0)
-      face.UV[i] = fixed.at(face.Points[i]);
+  face.UV = system.Solve("dual face " + face.Code);
   int flipped = 0;
   for (const auto& t : face.Triangles)
   {

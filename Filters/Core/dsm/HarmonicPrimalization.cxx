@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/HarmonicPrimalization.h"
 
+#include "dsm/DirichletSystem.h"
+
 #include <Eigen/LU>
-#include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
 
 #include <cmath>
 #include <map>
@@ -211,13 +211,7 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
       }
       cell.Tets.push_back(tet);
     }
-    std::vector<int> unknown(cell.Points.size(), -1);
-    int nFree = 0;
-    for (size_t i = 0; i < cell.Points.size(); ++i)
-      if (!fixed.count(cell.Points[i]))
-        unknown[i] = nFree++;
-    std::vector<Eigen::Triplet<double>> entries;
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nFree, 3);
+    DirichletSystem<3> system(cell.Points, fixed);
     static const int pairs[6][4] = { { 0, 1, 2, 3 }, { 0, 2, 1, 3 }, { 0, 3, 1, 2 }, { 1, 2, 0, 3 }, { 1, 3, 0, 2 }, { 2, 3, 0, 1 } };
     for (const auto& tet : cell.Tets)
       for (const auto& e : pairs)
@@ -225,34 +219,10 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
         const int i = tet[e[0]], j = tet[e[1]];
         const double w = TetCotangent(points[cell.Points[i]], points[cell.Points[j]], points[cell.Points[tet[e[2]]]],
           points[cell.Points[tet[e[3]]]]);
-        for (const auto& [a, b] : { std::pair<int, int>{ i, j }, { j, i } })
-        {
-          const int row = unknown[a];
-          if (row < 0)
-            continue;
-          entries.emplace_back(row, row, w);
-          if (unknown[b] >= 0)
-            entries.emplace_back(row, unknown[b], -w);
-          else
-            rhs.row(row) += w * fixed.at(cell.Points[b]).transpose();
-        }
+        system.Add(i, j, w);
+        system.Add(j, i, w);
       }
-    cell.UVW.assign(cell.Points.size(), Vec3::Zero());
-    if (nFree > 0)
-    {
-      Eigen::SparseMatrix<double> laplacian(nFree, nFree);
-      laplacian.setFromTriplets(entries.begin(), entries.end());
-      Eigen::SparseLU<Eigen::SparseMatrix<double>> solver(laplacian);
-      if (solver.info() != Eigen::Success)
-        throw InputError("dual cell " + cell.Code + ": the 3D harmonic system is singular");
-      const Eigen::MatrixXd uvw = solver.solve(rhs);
-      for (size_t i = 0; i < cell.Points.size(); ++i)
-        if (unknown[i] >= 0)
-          cell.UVW[i] = uvw.row(unknown[i]).transpose();
-    }
-    for (size_t i = 0; i < cell.Points.size(); ++i)
-      if (unknown[i] < 0)
-        cell.UVW[i] = fixed.at(cell.Points[i]);
+    cell.UVW = system.Solve("dual cell " + cell.Code);
     for (const auto& t : cell.Tets)
     {
       const Vec3& a = cell.UVW[t[0]];
@@ -304,27 +274,25 @@ std::vector<std::array<int, 2>> SubdivisionsForEdgeLength(const RefinedMesh& ref
   for (const DualCellMap& cell : cells)
   {
     const auto& poly = cell.Polyhedron;
-    std::vector<std::set<int>> neighbors(poly.Corners.size());
-    std::map<std::pair<int, int>, std::set<int>> sheetsOfEdge;
-    for (size_t f = 0; f < poly.Faces.size(); ++f)
-      for (size_t k = 0; k < poly.Faces[f].size(); ++k)
-      {
-        const int a = poly.Faces[f][k], b = poly.Faces[f][(k + 1) % poly.Faces[f].size()];
-        neighbors[a].insert(b);
-        neighbors[b].insert(a);
-        sheetsOfEdge[{ std::min(a, b), std::max(a, b) }].insert(cell.FaceSheets[f]);
-      }
+    const PolyhedronAdjacency adjacency = Adjacency(poly);
+    const auto& neighbors = adjacency.Neighbors;
+    auto sheetsOf = [&](int a, int b) {
+      std::set<int> on;
+      for (int f : adjacency.Faces(a, b))
+        on.insert(cell.FaceSheets[f]);
+      return on;
+    };
     for (size_t c = 0; c < poly.Corners.size(); ++c)
     {
       if (!cell.CornerIsDualVertex[c])
         continue;
       std::set<int> sheets;
       for (int n : neighbors[c])
-        for (int s : sheetsOfEdge[{ std::min(int(c), n), std::max(int(c), n) }])
+        for (int s : sheetsOf(int(c), n))
           sheets.insert(s);
       for (int n : neighbors[c])
       {
-        const auto& on = sheetsOfEdge[{ std::min(int(c), n), std::max(int(c), n) }];
+        const auto on = sheetsOf(int(c), n);
         for (int s : sheets)
         {
           if (on.count(s) || s < 0)
@@ -360,25 +328,16 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
     const DualCellMap& cell = cells[c];
     const ReferencePolyhedron& poly = cell.Polyhedron;
     const ParameterLocator& locator = *cell.Locator;
-    std::vector<std::set<int>> neighbors(poly.Corners.size());
-    std::map<std::pair<int, int>, std::vector<int>> facesOfEdge;
-    for (size_t f = 0; f < poly.Faces.size(); ++f)
-      for (size_t k = 0; k < poly.Faces[f].size(); ++k)
-      {
-        const int a = poly.Faces[f][k], b = poly.Faces[f][(k + 1) % poly.Faces[f].size()];
-        neighbors[a].insert(b);
-        neighbors[b].insert(a);
-        facesOfEdge[{ std::min(a, b), std::max(a, b) }].push_back(int(f));
-      }
+    const PolyhedronAdjacency adjacency = Adjacency(poly);
     for (size_t corner = 0; corner < poly.Corners.size(); ++corner)
     {
       if (!cell.CornerIsDualVertex[corner])
         continue;
       // The three edges from the corner, each along two sheets and away from the third.
-      std::vector<int> ends(neighbors[corner].begin(), neighbors[corner].end());
+      std::vector<int> ends(adjacency.Neighbors[corner].begin(), adjacency.Neighbors[corner].end());
       std::set<int> sheets;
       for (int e : ends)
-        for (int f : facesOfEdge[{ std::min(int(corner), e), std::max(int(corner), e) }])
+        for (int f : adjacency.Faces(int(corner), e))
           sheets.insert(cell.FaceSheets[f]);
       if (sheets.size() != 3 || sheets.count(-1))
         throw InputError("dual cell " + cell.Code + ": a dual vertex is not on three sheets");
@@ -386,7 +345,7 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
       for (int a = 0; a < 3; ++a)
       {
         std::set<int> on;
-        for (int f : facesOfEdge[{ std::min(int(corner), ends[a]), std::max(int(corner), ends[a]) }])
+        for (int f : adjacency.Faces(int(corner), ends[a]))
           on.insert(cell.FaceSheets[f]);
         for (int s : sheets)
           if (!on.count(s))
@@ -402,8 +361,8 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
       }
       // Face centroid between axes a and b: the face holding both edges.
       auto centroid = [&](int a, int b) {
-        const auto& fa = facesOfEdge[{ std::min(int(corner), end[a]), std::max(int(corner), end[a]) }];
-        const auto& fb = facesOfEdge[{ std::min(int(corner), end[b]), std::max(int(corner), end[b]) }];
+        const auto& fa = adjacency.Faces(int(corner), end[a]);
+        const auto& fb = adjacency.Faces(int(corner), end[b]);
         for (int f : fa)
           if (std::find(fb.begin(), fb.end(), f) != fb.end())
             return poly.FaceCentroids[f];

@@ -6,6 +6,24 @@
 
 namespace dsm
 {
+PolyhedronAdjacency Adjacency(const ReferencePolyhedron& polyhedron)
+{
+  PolyhedronAdjacency adjacency;
+  adjacency.Neighbors.resize(polyhedron.Corners.size());
+  for (size_t f = 0; f < polyhedron.Faces.size(); ++f)
+  {
+    const auto& face = polyhedron.Faces[f];
+    for (size_t k = 0; k < face.size(); ++k)
+    {
+      const int a = face[k], b = face[(k + 1) % face.size()];
+      adjacency.Neighbors[a].insert(b);
+      adjacency.Neighbors[b].insert(a);
+      adjacency.FacesOfEdge[{ std::min(a, b), std::max(a, b) }].push_back(int(f));
+    }
+  }
+  return adjacency;
+}
+
 ReferencePolyhedron RelaxReferencePolyhedron(const std::vector<std::vector<int>>& faces,
   const std::vector<Vec3>& initial, int iterations)
 {

@@ -9,6 +9,9 @@
 
 #include "dsm/Types.h"
 
+#include <map>
+#include <set>
+
 namespace dsm
 {
 struct ReferencePolyhedron
@@ -20,6 +23,15 @@ struct ReferencePolyhedron
   std::array<int, 3> Signature{ 0, 0, 0 };
   int OtherFaces = 0;
 };
+
+// Which corners an edge joins and which faces hold each (undirected) edge.
+struct PolyhedronAdjacency
+{
+  std::vector<std::set<int>> Neighbors;
+  std::map<std::pair<int, int>, std::vector<int>> FacesOfEdge; // key (min, max)
+  const std::vector<int>& Faces(int a, int b) const { return FacesOfEdge.at({ std::min(a, b), std::max(a, b) }); }
+};
+PolyhedronAdjacency Adjacency(const ReferencePolyhedron& polyhedron);
 
 // `faces` index corners; `initial` gives a starting position per corner (e.g. the dual
 // vertices' positions). Throws InputError when a corner is not of degree 3 or an edge is not
