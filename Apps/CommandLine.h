@@ -14,6 +14,8 @@
 
 #include <chrono>
 #include <cstdio>
+#include <map>
+#include <stdexcept>
 #include <string>
 
 namespace dsmcli
@@ -72,5 +74,59 @@ inline int ReadAndCheck(const std::string& config, double tetEdgeLength, vtkDual
     return 2;
   }
   return 0;
+}
+
+// Parses "CONFIG -o OUTPUT [--option value ...]" with the options in `values` (each fills its
+// string). Returns -1 to go on, else the exit code: 0 after --help, 1 for a bad command line.
+inline int ParseArguments(int argc, char* argv[], std::string& config, std::string& output,
+  const std::map<std::string, std::string*>& values, void (*usage)())
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    const auto option = values.find(a);
+    if ((a == "-o" || a == "--output") && i + 1 < argc)
+      output = argv[++i];
+    else if (option != values.end() && i + 1 < argc)
+      *option->second = argv[++i];
+    else if (a == "-h" || a == "--help")
+    {
+      usage();
+      return 0;
+    }
+    else if (config.empty() && !a.empty() && a[0] != '-')
+      config = a;
+    else
+    {
+      usage();
+      return 1;
+    }
+  }
+  if (config.empty() || output.empty())
+  {
+    usage();
+    return 1;
+  }
+  return -1;
+}
+
+// A number given on the command line; false (after saying so) when it is not one.
+template <class T>
+bool ParseNumber(const std::string& text, const char* option, T& value)
+{
+  if (text.empty())
+    return true;
+  try
+  {
+    size_t used = 0;
+    value = static_cast<T>(std::stod(text, &used));
+    if (used == text.size())
+      return true;
+  }
+  catch (const std::exception&)
+  {
+  }
+  std::fprintf(stderr, "%s: '%s' is not a number\n", option, text.c_str());
+  return false;
 }
 }

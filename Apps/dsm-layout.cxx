@@ -33,35 +33,14 @@ void Usage()
 
 int main(int argc, char* argv[])
 {
-  std::string config, output, diagnosticsFile;
+  std::string config, output, diagnosticsFile, tetEdgeLengthText;
+  if (const int code = dsmcli::ParseArguments(argc, argv, config, output,
+        { { "--tet-edge-length", &tetEdgeLengthText }, { "--diagnostics", &diagnosticsFile } }, Usage);
+      code >= 0)
+    return code;
   double edgeLength = 0;
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    if ((a == "-o" || a == "--output") && i + 1 < argc)
-      output = argv[++i];
-    else if (a == "--tet-edge-length" && i + 1 < argc)
-      edgeLength = std::stod(argv[++i]);
-    else if (a == "--diagnostics" && i + 1 < argc)
-      diagnosticsFile = argv[++i];
-    else if (a == "-h" || a == "--help")
-    {
-      Usage();
-      return 0;
-    }
-    else if (config.empty() && a[0] != '-')
-      config = a;
-    else
-    {
-      Usage();
-      return 1;
-    }
-  }
-  if (config.empty() || output.empty())
-  {
-    Usage();
+  if (!dsmcli::ParseNumber(tetEdgeLengthText, "--tet-edge-length", edgeLength))
     return 1;
-  }
   vtkOutputWindow::GetInstance()->PromptUserOff();
 
   vtkNew<vtkDualSheetConfigurationReader> reader;

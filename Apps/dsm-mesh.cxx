@@ -43,40 +43,20 @@ bool EndsWith(const std::string& s, const std::string& suffix)
 
 int main(int argc, char* argv[])
 {
-  std::string config, output;
+  std::string config, output, edgeText, tetEdgeText, smoothText, subdivisionText;
+  if (const int code = dsmcli::ParseArguments(argc, argv, config, output,
+        { { "--edge-length", &edgeText }, { "--tet-edge-length", &tetEdgeText }, { "--smooth", &smoothText },
+          { "--subdivisions", &subdivisionText } },
+        Usage);
+      code >= 0)
+    return code;
   double edgeLength = 0, tetEdgeLength = 0;
   int subdivisions = 0, smoothing = 10;
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    if ((a == "-o" || a == "--output") && i + 1 < argc)
-      output = argv[++i];
-    else if (a == "--edge-length" && i + 1 < argc)
-      edgeLength = std::stod(argv[++i]);
-    else if (a == "--tet-edge-length" && i + 1 < argc)
-      tetEdgeLength = std::stod(argv[++i]);
-    else if (a == "--smooth" && i + 1 < argc)
-      smoothing = std::stoi(argv[++i]);
-    else if (a == "--subdivisions" && i + 1 < argc)
-      subdivisions = std::stoi(argv[++i]);
-    else if (a == "-h" || a == "--help")
-    {
-      Usage();
-      return 0;
-    }
-    else if (config.empty() && !a.empty() && a[0] != '-')
-      config = a;
-    else
-    {
-      Usage();
-      return 1;
-    }
-  }
-  if (config.empty() || output.empty())
-  {
-    Usage();
+  if (!dsmcli::ParseNumber(edgeText, "--edge-length", edgeLength) ||
+    !dsmcli::ParseNumber(tetEdgeText, "--tet-edge-length", tetEdgeLength) ||
+    !dsmcli::ParseNumber(smoothText, "--smooth", smoothing) ||
+    !dsmcli::ParseNumber(subdivisionText, "--subdivisions", subdivisions))
     return 1;
-  }
   vtkOutputWindow::GetInstance()->PromptUserOff();
 
   vtkNew<vtkDualSheetConfigurationReader> reader;

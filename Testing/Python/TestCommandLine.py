@@ -69,6 +69,8 @@ result = subprocess.run([validate_tool, temp("ogrid.vtu").replace("ogrid.vtu", "
 check(result.returncode == 1 and "not a readable" in result.stderr, "dsm-validate: a missing file exits 1")
 code, out = run_mesher(data("sphere-offset.json"), "-o", temp("sphere-mesh.vtu"), "--edge-length", "0.08")
 check(code == 0 and "VALID hex mesh" in out, "dsm-mesh --edge-length picks subdivisions and writes a valid mesh")
+code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("x.vtu"), "--subdivisions", "two")
+check(code == 1 and "'two' is not a number" in out, "dsm-mesh: a bad number exits 1 and names it")
 code, out = run_mesher(data("cylinder-c4.json"), "-o", temp("c4-mesh.vtu"))
 check(code == 2 and "C4" in out and not os.path.exists(temp("c4-mesh.vtu")), "dsm-mesh: invalid configuration exits 2, no file")
 
