@@ -141,3 +141,65 @@ for n in ico:
                                        sum((dv[i][k] - c[k]) * u[k] for k in range(3))))
     dfaces.append(dots)
 polyhedron("dodecahedron.off", dv, dfaces, levels=2)
+
+
+def halfspace_polyhedron(name, normals, radius=0.5):
+    """The convex polyhedron {x : n_i . x <= 1 for all i}, scaled to circumradius `radius`. Its
+    faces are the normals and its corners the triangles of the normals' convex hull (polar duality)."""
+    import itertools
+    def sub(a, b): return [a[k] - b[k] for k in range(3)]
+    def cross(a, b): return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    def dot(a, b): return sum(a[k] * b[k] for k in range(3))
+    hull = []
+    for t in itertools.combinations(range(len(normals)), 3):
+        a, b, c = (normals[i] for i in t)
+        side = [dot(cross(sub(b, a), sub(c, a)), sub(p, a)) for i, p in enumerate(normals) if i not in t]
+        if all(s < 0 for s in side):
+            hull.append(t)
+        elif all(s > 0 for s in side):
+            hull.append((t[0], t[2], t[1]))
+    def corner(t):  # Cramer's rule for n_i . x = 1, i in t
+        rows = [normals[i] for i in t]
+        det = dot(rows[0], cross(rows[1], rows[2]))
+        return [dot([1, 1, 1], [cross(rows[1], rows[2])[k], cross(rows[2], rows[0])[k], cross(rows[0], rows[1])[k]]) / det
+                for k in range(3)]
+    corners = [corner(t) for t in hull]
+    scale = radius / max(math.sqrt(dot(c, c)) for c in corners)
+    corners = [tuple(scale * x for x in c) for c in corners]
+    faces = []
+    for i, n in enumerate(normals):
+        ring = [h for h, t in enumerate(hull) if i in t]
+        u = sub(corners[ring[0]], [scale * x for x in n])
+        w = cross(n, u)
+        ring.sort(key=lambda h: math.atan2(dot(corners[h], w), dot(corners[h], u)))
+        faces.append(ring)
+    polyhedron(name, corners, faces, levels=2)
+
+
+# The six non-trivial reference polyhedra of Fig. 14 (signatures (f3, f4, f5)) as convex
+# polyhedra with planar faces. The face normals were found by sampling points on the sphere,
+# keeping those whose hull has the signature's combinatorics, and maximizing (relative to the size) how far the
+# faces can move inward before an offset plane cuts a corner or edge region it should not;
+# exactly these six and the five trivial ones came out, Liu et al.'s eleven.
+NONTRIVIAL = {
+    (2, 2, 2): [[0.9989, -0.0462, 0.0126], [0.2199, -0.4694, 0.8552], [-0.075, 0.2079, -0.9753],
+                [-0.2198, 0.3354, 0.9161], [-0.4649, -0.8841, 0.0473], [-0.4349, 0.8176, -0.3774]],
+    (1, 3, 3): [[-0.9606, 0.2777, 0.0111], [0.0215, -0.4492, -0.8931], [0.3854, 0.2614, -0.8849],
+                [0.0063, -0.7547, 0.656], [0.4322, 0.7328, 0.5256], [-0.3898, 0.2013, 0.8986],
+                [0.6592, -0.4671, -0.5893]],
+    (0, 4, 4): [[0.3965, -0.5832, 0.709], [-0.1274, -0.1309, -0.9832], [0.3731, -0.9256, -0.064],
+                [0.004, 0.9212, -0.3892], [-0.7638, -0.5969, 0.2455], [-0.1058, 0.6017, 0.7917],
+                [-0.782, 0.5725, -0.2462], [0.9776, 0.1877, -0.095]],
+    (2, 0, 6): [[-0.0945, -0.013, -0.9954], [0.6766, -0.7316, 0.083], [0.3272, -0.6268, 0.7071],
+                [-0.9388, 0.2967, -0.1748], [-0.4794, -0.6719, 0.5645], [0.23, 0.9142, -0.3337],
+                [0.3974, 0.1325, 0.908], [-0.3404, 0.5736, -0.7451]],
+    (0, 3, 6): [[0.061, -0.948, -0.3124], [0.9194, -0.2344, 0.3159], [0.4037, 0.8238, -0.398],
+                [-0.6711, 0.162, -0.7235], [0.2348, -0.5128, 0.8258], [0.3137, -0.2768, -0.9083],
+                [-0.0612, 0.4236, 0.9038], [-0.9173, -0.0452, 0.3956], [-0.7962, 0.6041, 0.034]],
+    (0, 2, 8): [[-0.2156, -0.557, 0.8021], [-0.721, 0.328, 0.6104], [0.3872, 0.1029, 0.9162],
+                [0.9073, 0.3889, -0.1601], [-0.1029, 0.9947, 0.0057], [-0.6706, -0.7399, -0.0539],
+                [0.4611, -0.8447, 0.2718], [0.4145, -0.3766, -0.8285], [0.3085, 0.5476, -0.7778],
+                [-0.6512, 0.2066, -0.7303]],
+}
+for signature, normals in NONTRIVIAL.items():
+    halfspace_polyhedron("polyhedron-%d-%d-%d.off" % signature, normals)

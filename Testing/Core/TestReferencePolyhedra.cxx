@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The paper's sanity check (section 8, Fig. 21), automated for the five trivial reference
-// polyhedra (Fig. 14: the regular polyhedra and prisms): the polyhedron's surface as input and
-// one sheet per face just inside it give a valid hex mesh whose one interior vertex has that
-// signature.
+// The paper's sanity check (section 8, Fig. 21), automated for all eleven reference polyhedra
+// (Fig. 14): the polyhedron's surface as input and one sheet per face just inside it give a
+// valid hex mesh whose one interior vertex has that signature.
 #include "TestSupport.h"
 
 #include "dsm/HarmonicPrimalization.h"
@@ -82,7 +81,10 @@ TEST_P(ReferencePolyhedra, FaceParallelSheetsGiveOneInteriorVertexOfTheSignature
 INSTANTIATE_TEST_SUITE_P(Fig21, ReferencePolyhedra,
   ::testing::Values(Case{ "tetrahedron.off", { 4, 0, 0 }, 4, 0.04 }, Case{ "triangular-prism.off", { 2, 3, 0 }, 6, 0.06 },
     Case{ "cube.off", { 0, 6, 0 }, 8, 0.06 }, Case{ "pentagonal-prism.off", { 0, 5, 2 }, 10, 0.06 },
-    Case{ "dodecahedron.off", { 0, 0, 12 }, 20, 0.06 }),
+    Case{ "dodecahedron.off", { 0, 0, 12 }, 20, 0.06 }, Case{ "polyhedron-2-2-2.off", { 2, 2, 2 }, 8, 0.04 },
+    Case{ "polyhedron-1-3-3.off", { 1, 3, 3 }, 10, 0.04 }, Case{ "polyhedron-0-4-4.off", { 0, 4, 4 }, 12, 0.04 },
+    Case{ "polyhedron-2-0-6.off", { 2, 0, 6 }, 12, 0.03 }, Case{ "polyhedron-0-3-6.off", { 0, 3, 6 }, 14, 0.04 },
+    Case{ "polyhedron-0-2-8.off", { 0, 2, 8 }, 16, 0.04 }),
   [](const ::testing::TestParamInfo<Case>& info) {
     std::string name = info.param.Surface;
     name = name.substr(0, name.find('.'));

@@ -3,8 +3,8 @@
 
 #include "dsm/TetGen.h"
 
+#include <algorithm>
 #include <cmath>
-#include <map>
 #include <sstream>
 
 namespace dsm
@@ -44,22 +44,29 @@ void OrientAndFindBoundary(TetMesh& mesh)
     if ((mesh.Points[tet[1]] - p0).cross(mesh.Points[tet[2]] - p0).dot(mesh.Points[tet[3]] - p0) < 0)
       std::swap(tet[2], tet[3]);
   }
-  // Faces used by one tet, oriented outward (opposite the tet's fourth vertex).
-  std::map<std::array<int, 3>, std::array<int, 3>> faces;
+  // Faces used by one tet, oriented outward (opposite the tet's fourth vertex): sorted by their
+  // vertex sets, a boundary face is the one without an equal neighbour.
   static const int faceCorners[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+  std::vector<std::pair<std::array<int, 3>, std::array<int, 3>>> faces; // key, oriented face
+  faces.reserve(4 * mesh.Tets.size());
   for (const auto& tet : mesh.Tets)
     for (const auto& fc : faceCorners)
     {
       std::array<int, 3> f{ tet[fc[0]], tet[fc[1]], tet[fc[2]] }, key = f;
       std::sort(key.begin(), key.end());
-      auto [it, inserted] = faces.emplace(key, f);
-      if (!inserted)
-        faces.erase(it);
+      faces.push_back({ key, f });
     }
+  std::sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   mesh.BoundaryTriangles.clear();
-  mesh.BoundaryTriangles.reserve(faces.size());
-  for (const auto& kv : faces)
-    mesh.BoundaryTriangles.push_back(kv.second);
+  for (size_t i = 0; i < faces.size();)
+  {
+    size_t j = i + 1;
+    while (j < faces.size() && faces[j].first == faces[i].first)
+      ++j;
+    if (j - i == 1)
+      mesh.BoundaryTriangles.push_back(faces[i].second);
+    i = j;
+  }
 }
 
 TetMesh Tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeOptions& options)

@@ -11,6 +11,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <unordered_map>
 
 namespace dsm
 {
@@ -281,6 +282,168 @@ void ProcessTet(const TetMesh& mesh, const SheetValues& values, int tetIndex, co
 
 // The same dual vertex is found in every tet that holds it within the tolerance (on a shared
 // face, edge or vertex); merge those.
+// Connected regions of equal vertex code. Tet vertices alone miss the part of a region that is
+// thinner than a tet (and would report one region as two, a false C3), so the pieces of every
+// tet face between the sheets that cross it are nodes too. Sheets are linear inside a tet, so
+// there a code's region is convex: every vertex and face piece of one code in one tet is one
+// region.
+void FindCodeRegions(const TetMesh& mesh, const SheetValues& values, DualStructure& dual)
+{
+  const int nPoints = static_cast<int>(mesh.Points.size());
+  const int nSheets = dual.NumberOfSheets;
+  const auto uniform = [&](const std::array<int, 4>& t) {
+    const auto& c = dual.PointCodes[t[0]];
+    return c == dual.PointCodes[t[1]] && c == dual.PointCodes[t[2]] && c == dual.PointCodes[t[3]];
+  };
+  // The faces of the tets that sheets cross, each once.
+  struct FaceHash
+  {
+    size_t operator()(const std::array<int, 3>& f) const
+    {
+      return std::hash<std::uint64_t>()((std::uint64_t(f[0]) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(f[1]) << 21) ^ std::uint64_t(f[2]));
+    }
+  };
+  std::unordered_map<std::array<int, 3>, int, FaceHash> faceIndex;
+  std::vector<std::array<int, 3>> faces;
+  std::vector<std::array<int, 4>> facesOfTet(mesh.Tets.size(), { -1, -1, -1, -1 });
+  for (size_t t = 0; t < mesh.Tets.size(); ++t)
+  {
+    const auto& tet = mesh.Tets[t];
+    if (uniform(tet))
+      continue;
+    for (int k = 0; k < 4; ++k)
+    {
+      std::array<int, 3> f{ tet[TetFaces[k][0]], tet[TetFaces[k][1]], tet[TetFaces[k][2]] };
+      std::sort(f.begin(), f.end());
+      const auto [it, added] = faceIndex.emplace(f, static_cast<int>(faces.size()));
+      if (added)
+        faces.push_back(f);
+      facesOfTet[t][k] = it->second;
+    }
+  }
+
+  struct Piece
+  {
+    ElementCode Code;
+    Vec3 Position;
+  };
+  std::vector<std::vector<Piece>> piecesOfFace(faces.size());
+  std::vector<std::vector<int>> sheetsOfFace(faces.size()); // the sheets that cross it
+  ParallelFor(0, static_cast<long long>(faces.size()), [&](long long begin, long long end) {
+    for (long long i = begin; i < end; ++i)
+    {
+      const auto& f = faces[i];
+      std::vector<int>& crossing = sheetsOfFace[i];
+      for (int s = 0; s < nSheets; ++s)
+        if (dual.PointCodes[f[0]][s] != dual.PointCodes[f[1]][s] || dual.PointCodes[f[0]][s] != dual.PointCodes[f[2]][s])
+          crossing.push_back(s);
+      if (crossing.empty())
+        continue;
+      Polygon triangle;
+      for (int v : f)
+      {
+        triangle.push_back({ mesh.Points[v], {} });
+        for (int s : crossing)
+          triangle.back().Values.push_back(values[s][v]);
+      }
+      std::vector<Polygon> split;
+      ProcessPolygon(triangle, crossing.size(), 0, split);
+      for (const Polygon& polygon : split)
+      {
+        Piece piece{ dual.PointCodes[f[0]], Vec3::Zero() };
+        for (size_t k = 0; k < crossing.size(); ++k)
+        {
+          double mean = 0;
+          for (const Corner& c : polygon)
+            mean += c.Values[k];
+          piece.Code[crossing[k]] = SignOf(mean);
+        }
+        for (const Corner& c : polygon)
+          piece.Position += c.Position / double(polygon.size());
+        piecesOfFace[i].push_back(std::move(piece));
+      }
+    }
+  });
+
+  // Nodes: the points, then every face's pieces.
+  std::vector<int> firstPiece(faces.size() + 1, nPoints);
+  for (size_t i = 0; i < faces.size(); ++i)
+    firstPiece[i + 1] = firstPiece[i] + static_cast<int>(piecesOfFace[i].size());
+  std::vector<const ElementCode*> nodeCode(firstPiece.back());
+  std::vector<const Vec3*> nodePosition(firstPiece.back());
+  for (int i = 0; i < nPoints; ++i)
+  {
+    nodeCode[i] = &dual.PointCodes[i];
+    nodePosition[i] = &mesh.Points[i];
+  }
+  for (size_t f = 0; f < faces.size(); ++f)
+    for (size_t k = 0; k < piecesOfFace[f].size(); ++k)
+    {
+      nodeCode[firstPiece[f] + k] = &piecesOfFace[f][k].Code;
+      nodePosition[firstPiece[f] + k] = &piecesOfFace[f][k].Position;
+    }
+  std::vector<int> parent(firstPiece.back());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<int> nodes;
+  for (size_t t = 0; t < mesh.Tets.size(); ++t)
+  {
+    const auto& tet = mesh.Tets[t];
+    nodes.assign(tet.begin(), tet.end());
+    for (int f : facesOfTet[t])
+      if (f >= 0)
+        for (int k = firstPiece[f]; k < firstPiece[f + 1]; ++k)
+          nodes.push_back(k);
+    for (size_t i = 1; i < nodes.size(); ++i)
+      for (size_t j = 0; j < i; ++j)
+        if (*nodeCode[nodes[i]] == *nodeCode[nodes[j]])
+        {
+          parent[FindRoot(parent, nodes[i])] = FindRoot(parent, nodes[j]);
+          break;
+        }
+  }
+
+  const int nNodes = static_cast<int>(parent.size());
+  std::vector<int> nodeRegion(nNodes), rootToRegion(nNodes, -1), nodesInRegion;
+  for (int i = 0; i < nNodes; ++i)
+  {
+    const int root = FindRoot(parent, i);
+    if (rootToRegion[root] < 0)
+    {
+      rootToRegion[root] = static_cast<int>(dual.Regions.size());
+      dual.Regions.push_back({ *nodeCode[i] });
+      nodesInRegion.push_back(0);
+    }
+    const int r = nodeRegion[i] = rootToRegion[root];
+    dual.Regions[r].Points += i < nPoints;
+    dual.Regions[r].Centroid += *nodePosition[i];
+    nodesInRegion[r] += 1;
+  }
+  dual.PointRegion.assign(nodeRegion.begin(), nodeRegion.begin() + nPoints);
+  std::vector<char> onBoundary(nPoints, 0);
+  for (const auto& tri : mesh.BoundaryTriangles)
+    for (int v : tri)
+      onBoundary[v] = 1;
+  for (int i = 0; i < nPoints; ++i)
+    if (onBoundary[i])
+    {
+      CodeRegion& region = dual.Regions[nodeRegion[i]];
+      region.BoundaryPoints += 1;
+      region.BoundaryCentroid += mesh.Points[i];
+    }
+  std::vector<std::set<int>> bounding(dual.Regions.size());
+  for (size_t f = 0; f < faces.size(); ++f)
+    for (int k = firstPiece[f]; k < firstPiece[f + 1]; ++k)
+      bounding[nodeRegion[k]].insert(sheetsOfFace[f].begin(), sheetsOfFace[f].end());
+  for (size_t r = 0; r < dual.Regions.size(); ++r)
+  {
+    CodeRegion& region = dual.Regions[r];
+    region.Centroid /= nodesInRegion[r];
+    if (region.BoundaryPoints > 0)
+      region.BoundaryCentroid /= region.BoundaryPoints;
+    region.BoundingSheets.assign(bounding[r].begin(), bounding[r].end());
+  }
+}
+
 std::vector<TriplePoint> MergeTriplePoints(std::vector<TriplePoint> candidates, double tolerance)
 {
   std::sort(candidates.begin(), candidates.end(), [](const TriplePoint& a, const TriplePoint& b) {
@@ -350,63 +513,7 @@ DualStructure ExtractDualStructure(const TetMesh& mesh, const SheetValues& value
   }
   dual.TriplePoints = MergeTriplePoints(std::move(candidates), 1e-6 * dual.MeanEdgeLength);
 
-  // Regions of equal vertex code, connected through tet edges.
-  std::vector<int> parent(nPoints);
-  std::iota(parent.begin(), parent.end(), 0);
-  for (const auto& t : mesh.Tets)
-    for (const auto& e : TetEdges)
-      if (dual.PointCodes[t[e[0]]] == dual.PointCodes[t[e[1]]])
-        parent[FindRoot(parent, t[e[0]])] = FindRoot(parent, t[e[1]]);
-  std::vector<int> rootToRegion(nPoints, -1);
-  dual.PointRegion.assign(nPoints, -1);
-  for (int i = 0; i < nPoints; ++i)
-  {
-    const int root = FindRoot(parent, i);
-    if (rootToRegion[root] < 0)
-    {
-      rootToRegion[root] = static_cast<int>(dual.Regions.size());
-      dual.Regions.push_back({ dual.PointCodes[i] });
-    }
-    CodeRegion& region = dual.Regions[rootToRegion[root]];
-    dual.PointRegion[i] = rootToRegion[root];
-    region.Points += 1;
-    region.Centroid += mesh.Points[i];
-  }
-  std::vector<char> onBoundary(nPoints, 0);
-  for (const auto& tri : mesh.BoundaryTriangles)
-    for (int v : tri)
-      onBoundary[v] = 1;
-  for (int i = 0; i < nPoints; ++i)
-  {
-    if (onBoundary[i])
-    {
-      CodeRegion& region = dual.Regions[dual.PointRegion[i]];
-      region.BoundaryPoints += 1;
-      region.BoundaryCentroid += mesh.Points[i];
-    }
-  }
-  std::vector<std::set<int>> bounding(dual.Regions.size());
-  for (const auto& t : mesh.Tets)
-    for (const auto& e : TetEdges)
-    {
-      const int a = t[e[0]], b = t[e[1]];
-      if (dual.PointRegion[a] == dual.PointRegion[b])
-        continue;
-      for (int s = 0; s < nSheets; ++s)
-        if (dual.PointCodes[a][s] != dual.PointCodes[b][s])
-        {
-          bounding[dual.PointRegion[a]].insert(s);
-          bounding[dual.PointRegion[b]].insert(s);
-        }
-    }
-  for (size_t r = 0; r < dual.Regions.size(); ++r)
-  {
-    CodeRegion& region = dual.Regions[r];
-    region.Centroid /= region.Points;
-    if (region.BoundaryPoints > 0)
-      region.BoundaryCentroid /= region.BoundaryPoints;
-    region.BoundingSheets.assign(bounding[r].begin(), bounding[r].end());
-  }
+  FindCodeRegions(mesh, values, dual);
   if (progress) progress(1.0);
   return dual;
 }

@@ -43,7 +43,8 @@ struct SheetPatch
   ElementCode EdgeCode;
 };
 
-// A connected region of the volume with one vertex code, as seen by the tet-mesh points.
+// A connected region of the volume with one vertex code (found through tet vertices and the
+// pieces of tet edges between sheet crossings; Points counts the vertices only).
 struct CodeRegion
 {
   ElementCode VertexCode;
