@@ -15,6 +15,7 @@
 #include <vtkPointData.h>
 #include <vtkNew.h>
 #include <vtkOutputWindow.h>
+#include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
@@ -85,7 +86,10 @@ int main(int argc, char* argv[])
   std::printf("%s", primalize->GetTimings());
   if (!dsmcli::Stage("validation", validator))
     return 1;
-  std::printf("%s\n", validator->GetReport());
+  // The primalization's report adds the checks against the input surface and its features.
+  auto* primal = vtkUnstructuredGrid::SafeDownCast(primalize->GetOutputDataObject(0));
+  auto* report = vtkStringArray::SafeDownCast(primal->GetFieldData()->GetAbstractArray("Report"));
+  std::printf("%s\n", report ? report->GetValue(0).c_str() : validator->GetReport());
   if (!validator->GetValid())
     return 1;
 

@@ -5,6 +5,9 @@
 #include "dsm/HarmonicPrimalization.h"
 #include "dsm/HexSmoothing.h"
 
+#include <fstream>
+#include <iterator>
+
 using namespace dsmtest;
 
 namespace
@@ -84,6 +87,25 @@ TEST(HarmonicPrimalization, SphereWithOffsetSheet)
   EXPECT_LT(p.Report.BoundaryDistance, 0.005);
   std::cout << "sphere: min scaled Jacobian " << p.Report.MinScaledJacobian << ", mean "
             << p.Report.MeanScaledJacobian << std::endl;
+}
+
+// A mechanical part (CGAL's cross-shaped plate) with the shipped configuration: five layout hexes
+// (the plus sign's five squares, one layer), every corner and edge of the plate kept.
+TEST(HarmonicPrimalization, CrossPlateKeepsEveryFeature)
+{
+  std::ifstream file(DataPath("cross-plate.json"));
+  const ChainRun r = RunConfiguration(std::string(std::istreambuf_iterator<char>(file), {}));
+  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  EXPECT_EQ(r.Layout.Hexes.size(), 5u);
+  EXPECT_EQ(r.Layout.Points.size(), 24u);
+  const Primalized p = Primalize(r, std::vector<std::array<int, 2>>(7, { 2, 2 }));
+  EXPECT_EQ(p.Mesh.Hexes.size(), 5u * 64);
+  EXPECT_TRUE(p.Report.Valid()) << p.Report.Describe();
+  EXPECT_EQ(p.Report.FeatureNodes, 24);
+  EXPECT_EQ(p.Report.FeatureArcs, 36);
+  EXPECT_EQ(p.Report.FeatureNodesMissing + p.Report.FeatureArcsMissing, 0);
+  EXPECT_LT(p.Report.BoundaryDistance, 0.005);
+  EXPECT_GT(p.Report.MinScaledJacobian, 0.5);
 }
 
 TEST(HarmonicPrimalization, SubdivisionsFromATargetEdgeLength)
