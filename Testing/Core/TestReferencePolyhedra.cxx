@@ -5,8 +5,13 @@
 #include "TestSupport.h"
 
 #include "dsm/HarmonicPrimalization.h"
+#include "dsm/ReferencePolyhedron.h"
 
+#include <cmath>
 #include <map>
+#include <set>
+#include <numeric>
+#include <random>
 
 using namespace dsmtest;
 using dsm::Vec3;
@@ -42,6 +47,40 @@ std::string FaceSheets(const dsm::SurfaceMesh& surface, double fraction)
   }
   return sheets;
 }
+
+// Sorted distances between all corner pairs: equal for congruent (or mirrored) polyhedra.
+std::vector<double> PairwiseDistances(const dsm::ReferencePolyhedron& p)
+{
+  std::vector<double> d;
+  for (size_t i = 0; i < p.Corners.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      d.push_back((p.Corners[i] - p.Corners[j]).norm());
+  std::sort(d.begin(), d.end());
+  return d;
+}
+
+double LargestDifference(const std::vector<double>& a, const std::vector<double>& b)
+{
+  double worst = a.size() == b.size() ? 0 : 1e300;
+  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    worst = std::max(worst, std::abs(a[i] - b[i]));
+  return worst;
+}
+
+// Every face's Newell normal points away from the center: the orientation a hex inherits.
+bool FacesPointOutward(const dsm::ReferencePolyhedron& p)
+{
+  for (size_t f = 0; f < p.Faces.size(); ++f)
+  {
+    Vec3 normal = Vec3::Zero();
+    const auto& face = p.Faces[f];
+    for (size_t k = 0; k < face.size(); ++k)
+      normal += p.Corners[face[k]].cross(p.Corners[face[(k + 1) % face.size()]]);
+    if (normal.dot(p.FaceCentroids[f]) <= 0)
+      return false;
+  }
+  return true;
+}
 }
 
 class ReferencePolyhedra : public ::testing::TestWithParam<Case>
@@ -74,6 +113,12 @@ TEST_P(ReferencePolyhedra, FaceParallelSheetsGiveOneInteriorVertexOfTheSignature
       ++interior;
       EXPECT_EQ(cell.Polyhedron.Signature, c.Signature);
       EXPECT_EQ(cell.Polyhedron.OtherFaces, 0);
+      // Mapped onto its tabulated type (section 6.2): congruent to it, oriented like the cell.
+      const auto match = dsm::MatchReferencePolyhedron(cell.Polyhedron.Faces);
+      ASSERT_TRUE(match.has_value());
+      EXPECT_EQ(match->Reference->Signature, c.Signature);
+      EXPECT_LT(LargestDifference(PairwiseDistances(cell.Polyhedron), PairwiseDistances(*match->Reference)), 1e-12);
+      EXPECT_TRUE(FacesPointOutward(cell.Polyhedron));
     }
   EXPECT_EQ(interior, 1);
 }
@@ -91,3 +136,83 @@ INSTANTIATE_TEST_SUITE_P(Fig21, ReferencePolyhedra,
     name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
     return name;
   });
+
+TEST(ReferencePolyhedronTable, ElevenTypesOneSignatureEach)
+{
+  const auto& table = dsm::ReferencePolyhedronTable();
+  ASSERT_EQ(table.size(), 11u);
+  std::set<std::array<int, 3>> signatures;
+  for (const auto& p : table)
+  {
+    signatures.insert(p.Signature);
+    EXPECT_EQ(p.OtherFaces, 0);
+    EXPECT_EQ(3 * p.Signature[0] + 2 * p.Signature[1] + p.Signature[2], 12); // Euler, degree-3 corners
+    Vec3 center = Vec3::Zero();
+    for (const Vec3& x : p.Corners)
+      center += x / double(p.Corners.size());
+    EXPECT_LT(center.norm(), 1e-9);
+    double shortest = 1e300, longest = 0;
+    for (const auto& [edge, faces] : dsm::Adjacency(p).FacesOfEdge)
+    {
+      const double length = (p.Corners[edge.first] - p.Corners[edge.second]).norm();
+      shortest = std::min(shortest, length);
+      longest = std::max(longest, length);
+    }
+    std::cout << "(" << p.Signature[0] << "," << p.Signature[1] << "," << p.Signature[2] << "): edges " << shortest
+              << " - " << longest << std::endl;
+    EXPECT_GT(shortest, 0.8);
+    EXPECT_LT(longest, 1.2);
+    EXPECT_TRUE(FacesPointOutward(p));
+  }
+  EXPECT_EQ(signatures.size(), 11u);
+}
+
+TEST(ReferencePolyhedronTable, IsomorphismFindsRelabelledAndMirroredCells)
+{
+  std::mt19937 random(7);
+  for (const auto& reference : dsm::ReferencePolyhedronTable())
+    for (bool mirror : { false, true })
+    {
+      // Relabel the corners, rotate every cycle and shuffle the faces.
+      std::vector<int> label(reference.Corners.size());
+      std::iota(label.begin(), label.end(), 0);
+      std::shuffle(label.begin(), label.end(), random);
+      std::vector<std::vector<int>> faces;
+      for (const auto& f : reference.Faces)
+      {
+        std::vector<int> g;
+        for (int v : f)
+          g.push_back(label[v]);
+        std::rotate(g.begin(), g.begin() + random() % g.size(), g.end());
+        if (mirror)
+          std::reverse(g.begin(), g.end());
+        faces.push_back(g);
+      }
+      std::shuffle(faces.begin(), faces.end(), random);
+      const auto match = dsm::MatchReferencePolyhedron(faces);
+      ASSERT_TRUE(match.has_value());
+      EXPECT_EQ(match->Reference->Signature, reference.Signature);
+      // Whatever the map, the cell's polyhedron is congruent to the type and oriented like the cell.
+      const dsm::ReferencePolyhedron p = dsm::ReferencePolyhedronOf(faces, std::vector<Vec3>(label.size(), Vec3::Zero()));
+      EXPECT_LT(LargestDifference(PairwiseDistances(p), PairwiseDistances(reference)), 1e-12);
+      EXPECT_TRUE(FacesPointOutward(p));
+    }
+}
+
+TEST(ReferencePolyhedronTable, CellsOutsideTheTableAreRelaxedFromThemselves)
+{
+  // A hexagonal prism has faces of degree 6: no tabulated type, relaxed instead.
+  std::vector<std::vector<int>> faces{ { 5, 4, 3, 2, 1, 0 }, { 6, 7, 8, 9, 10, 11 } };
+  std::vector<Vec3> initial;
+  for (int k = 0; k < 6; ++k)
+  {
+    faces.push_back({ k, (k + 1) % 6, 6 + (k + 1) % 6, 6 + k });
+    initial.push_back(Vec3(std::cos(k * M_PI / 3), std::sin(k * M_PI / 3), -0.5));
+  }
+  for (int k = 0; k < 6; ++k)
+    initial.push_back(initial[k] + Vec3(0, 0, 1));
+  EXPECT_FALSE(dsm::MatchReferencePolyhedron(faces).has_value());
+  const dsm::ReferencePolyhedron p = dsm::ReferencePolyhedronOf(faces, initial);
+  EXPECT_EQ(p.OtherFaces, 2);
+  EXPECT_TRUE(FacesPointOutward(p));
+}

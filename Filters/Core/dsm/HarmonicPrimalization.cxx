@@ -125,7 +125,7 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
       initial.push_back(points[p]);
     try
     {
-      cell.Polyhedron = RelaxReferencePolyhedron(cycles, initial);
+      cell.Polyhedron = ReferencePolyhedronOf(cycles, initial);
     }
     catch (const InputError& e)
     {

@@ -1,15 +1,17 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Reference polyhedra (paper section 6.2): a polyhedron with degree-3 vertices whose faces are
 // a dual cell's dual faces, made as equilateral as possible by interleaved averaging of vertex
-// positions and normalizing of edge vectors, centered at the origin. Built from the dual cell's
-// own face cycles, so the vertex map is the identity and any face degree works (the paper's 11
-// types with degrees 3-5 included); a boundary dual cell's polyhedron includes the corners
-// that stand for its boundary dual vertices (section 6.3, Fig. 16).
+// positions and normalizing of edge vectors, centered at the origin. Liu et al.'s eleven types
+// with face degrees 3-5 (Fig. 14) are tabulated and a dual cell is mapped onto its type by
+// graph isomorphism; any other cell (a face of degree 6 or more) is relaxed from its own face
+// cycles. A boundary dual cell's polyhedron includes the corners that stand for its boundary
+// dual vertices (section 6.3, Fig. 16).
 #pragma once
 
 #include "dsm/Types.h"
 
 #include <map>
+#include <optional>
 #include <set>
 
 namespace dsm
@@ -38,4 +40,27 @@ PolyhedronAdjacency Adjacency(const ReferencePolyhedron& polyhedron);
 // shared by exactly two faces.
 ReferencePolyhedron RelaxReferencePolyhedron(const std::vector<std::vector<int>>& faces,
   const std::vector<Vec3>& initial, int iterations = 2000);
+
+// The eleven types, one per signature, each relaxed from a convex polyhedron of its
+// combinatorics. Equilateral polyhedra are not rigid (a unit-edge prism can shear), so the start
+// matters: the table's shapes gave slightly better meshes than relaxing every cell from its own
+// corners (Fig. 21 cases: same minimum, mean scaled Jacobian up to 0.0004 higher).
+const std::vector<ReferencePolyhedron>& ReferencePolyhedronTable();
+
+// A dual cell's corners mapped onto a table polyhedron. The search backtracks over the image of
+// one directed edge and the orientation; each choice is propagated face by face, which fixes
+// the whole map (polyhedral graphs are rigid), or fails.
+struct PolyhedronMatch
+{
+  const ReferencePolyhedron* Reference = nullptr;
+  std::vector<int> CornerMap; // dual cell corner -> reference corner
+  bool Mirrored = false;      // the cell is the reference's mirror image
+};
+// `faces` are counter-clockwise seen from outside. Empty when the signature is not tabulated.
+std::optional<PolyhedronMatch> MatchReferencePolyhedron(const std::vector<std::vector<int>>& faces);
+
+// The dual cell's reference polyhedron in the cell's corner numbering: the table's type, reflected
+// when the cell is its mirror image so that every hex comes out positively oriented, or else
+// relaxed from `initial`. Throws InputError as RelaxReferencePolyhedron does.
+ReferencePolyhedron ReferencePolyhedronOf(const std::vector<std::vector<int>>& faces, const std::vector<Vec3>& initial);
 }
