@@ -74,6 +74,8 @@
       <OutputPort name="Orientation Field" index="2" />
       <Hints>
         <ReaderFactory extensions="json" file_description="Dual Sheet Configuration" />
+        <!-- The orientation field is there to inspect, not to cover the model on opening. -->
+        <View type="None" port="2" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -26,7 +26,9 @@ set(python_tests
   LayoutImage
   CommandLine
   Primalize)
-set(environment "DSM_PLUGIN=${DSM_PLUGIN};DSM_DATA=${DSM_DATA_DIR};DSM_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/Baselines;DSM_TEMP=${CMAKE_CURRENT_BINARY_DIR}/Temporary;DSM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/Python")
+set(environment "DSM_PLUGIN=${DSM_PLUGIN};DSM_DATA=${DSM_DATA_DIR};DSM_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/Baselines;DSM_TEMP=${CMAKE_CURRENT_BINARY_DIR}/Temporary;DSM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+set(gui_environment "${environment};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/Python:${CMAKE_CURRENT_SOURCE_DIR}/Gui")
+list(APPEND environment "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/Python")
 foreach (name IN LISTS python_tests)
   add_test(NAME python.${name}
     COMMAND "${PVPYTHON}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/Python/Test${name}.py")
@@ -40,6 +42,21 @@ add_test(NAME gui.LoadPluginAndRender
   COMMAND "${PARAVIEW_GUI}" "--script=${CMAKE_CURRENT_SOURCE_DIR}/Python/TestGui.py")
 set_tests_properties(gui.LoadPluginAndRender PROPERTIES LABELS gui TIMEOUT 300
   ENVIRONMENT "${environment}")
+add_test(NAME gui.LiveDiagnostics
+  COMMAND "${PARAVIEW_GUI}" --dr "--script=${CMAKE_CURRENT_SOURCE_DIR}/Gui/GuiLiveDiagnostics.py")
+set_tests_properties(gui.LiveDiagnostics PROPERTIES LABELS gui TIMEOUT 300 ENVIRONMENT "${environment}")
+
+# GUI tests played back by ParaView's test utility: menus and Apply through QtTesting, each ending
+# in the view compared with Testing/Baselines/<name>.png. The plugin is auto-loaded.
+get_filename_component(plugin_dir "${DSM_PLUGIN}" DIRECTORY)
+foreach (name IN ITEMS PreviewSubdivisions Smoothing InvalidConfigurationDoesNotCrash)
+  add_test(NAME gui.${name}
+    COMMAND "${PARAVIEW_GUI}" --dr "--data-directory=${DSM_DATA_DIR}" "--test-directory=${CMAKE_CURRENT_BINARY_DIR}/Temporary"
+      "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/Gui/Gui${name}.xml"
+      "--test-baseline=${CMAKE_CURRENT_SOURCE_DIR}/Baselines/Gui${name}.png" --exit)
+  set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 300
+    ENVIRONMENT "${gui_environment};PV_PLUGIN_PATH=${plugin_dir}")
+endforeach ()
 
 # Benchmarks print tables (scripts/benchmark); they are not tests.
 add_executable(dsm-benchmark-topology Benchmark/BenchmarkTopology.cxx)

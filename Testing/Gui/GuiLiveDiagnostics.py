@@ -1,0 +1,79 @@
+# SPDX-License-Identifier: AGPL-3.0-or-later
+"""Run by the ParaView GUI (paraview --script=...): live diagnostics in the GUI's pipeline. A plane
+parallel to another leaves regions without a layout vertex (C3): markers with the sheets' IDs;
+turning it (what its widget does) removes them; a sheet dragged outside the volume is reported,
+the layout refuses, and everything comes back when the sheet does."""
+import os
+import sys
+import traceback
+
+sys.stdout = sys.stderr = sys.__stderr__
+
+try:
+    from paraview.simple import *
+    import dsmtest
+    from dsmtest import check, compare_image, data, fetch
+
+    dsmtest.load_plugin(globals())
+
+    def markers(intersect):
+        d = fetch(intersect, 1)
+        a = d.GetPointData()
+        return [(a.GetAbstractArray("Type").GetValue(i), a.GetAbstractArray("SheetIds").GetValue(i))
+                for i in range(d.GetNumberOfPoints())]
+
+    view = GetActiveViewOrCreate("RenderView")
+    view.OrientationAxesVisibility = 0
+    surface = OFFSurfaceReader(FileName=data("cylinder.off"))
+    Show(surface, view).Opacity = 0.2
+    domain = DualSheetDomain(Input=surface, TargetEdgeLength=0.06)
+    core = DualSheet(Input=OutputPort(domain, 0), SheetName="core", SheetFunction="Cylinder")
+    core.SheetFunction.Radius = 0.25
+    x = DualSheet(Input=OutputPort(core, 0), SheetName="x=0", SheetFunction="Plane")
+    y = DualSheet(Input=OutputPort(x, 0), SheetName="y", SheetFunction="Plane")
+    y.SheetFunction.Normal = [1, 0, 0]  # parallel to x=0
+    y.SheetFunction.Origin = [0.1, 0, 0]
+    mid = DualSheet(Input=OutputPort(y, 0), SheetName="mid", SheetFunction="Plane")
+    mid.SheetFunction.Normal = [0, 0, 1]
+    for sheet in (core, x, y, mid):
+        Show(OutputPort(sheet, 1), view).Opacity = 0.4
+    intersect = DualSheetIntersect(Input=OutputPort(mid, 0), FeatureGraph=OutputPort(domain, 1))
+    marker = Show(OutputPort(intersect, 1), view)
+    marker.SetRepresentationType("Point Gaussian")
+    marker.GaussianRadius = 0.04
+    marker.ColorArrayName = ["POINTS", ""]
+    marker.AmbientColor = marker.DiffuseColor = [1, 0, 0]
+    view.CameraPosition = [1.4, -2.2, 1.6]
+    view.CameraFocalPoint = [0, 0, 0]
+    view.CameraViewUp = [0, 0, 1]
+    ResetCamera(view)
+    Render(view)
+    found = markers(intersect)
+    check(found and all(t == "C3" and "0" in s.split() for t, s in found),
+          "C3 markers (regions without a layout vertex) naming the core while y is parallel to x (got %s)" % found[:3])
+    compare_image(view, "GuiDiagnosticShown.png")
+
+    # The user turns the parallel plane to y = 0.
+    y.SheetFunction.Normal = [0, 1, 0]
+    y.SheetFunction.Origin = [0, 0, 0]
+    Render(view)
+    check(markers(intersect) == [], "no marker once the plane is y = 0 (got %s)" % markers(intersect))
+    compare_image(view, "GuiDiagnosticGone.png")
+
+    # Dragged outside the volume: reported with the sheet's ID, the layout refuses, the GUI stays.
+    y.SheetFunction.Origin = [0, 3, 0]
+    Render(view)
+    found = markers(intersect)
+    check(("SheetOutsideVolume", "2") in found, "a sheet outside the volume is named (got %s)" % found)
+    layout = HexLayoutExtract(Input=intersect)
+    layout.UpdatePipeline()
+    check(layout.GetDataInformation().GetNumberOfCells() == 0, "no layout from an invalid configuration")
+    y.SheetFunction.Origin = [0, 0, 0]
+    layout.UpdatePipeline()
+    check(layout.GetDataInformation().GetNumberOfCells() > 0, "the layout comes back once the sheet is back")
+    failed = len(dsmtest._failures)
+except Exception:
+    traceback.print_exc()
+    failed = 1
+print("GUI test", "failed" if failed else "passed", flush=True)
+os._exit(1 if failed else 0)
