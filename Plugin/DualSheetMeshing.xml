@@ -306,4 +306,27 @@
       <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
     </SourceProxy>
   </ProxyGroup>
+  <ProxyGroup name="writers">
+    <WriterProxy name="DualSheetConfigurationWriter" class="vtkDualSheetConfigurationWriter"
+                 label="Dual Sheet Configuration Writer">
+      <Documentation short_help="Saves the sheet configuration (JSON) of a domain with sheets.">
+        Writes the configuration file the Dual Sheet Configuration Reader opens: the domain's settings, its
+        diagnostic thresholds and every sheet (type, parameters, ID, name, subdivisions). The domain's boundary is
+        written next to it as an .off file of the same name. Save the output of the last Dual Sheet filter.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid" /></DataTypeDomain>
+        <Documentation>A domain with sheets.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The .json file to write.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <Property name="Input" show="0" />
+        <Property name="FileName" show="0" />
+        <WriterFactory extensions="json" file_description="Dual Sheet Configuration" />
+      </Hints>
+    </WriterProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

@@ -26,7 +26,8 @@ set(python_tests
   LayoutImage
   CommandLine
   Primalize
-  StateAndTrace)
+  StateAndTrace
+  SaveConfiguration)
 set(environment "DSM_PLUGIN=${DSM_PLUGIN};DSM_DATA=${DSM_DATA_DIR};DSM_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/Baselines;DSM_TEMP=${CMAKE_CURRENT_BINARY_DIR}/Temporary;DSM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 set(gui_environment "${environment};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/Python:${CMAKE_CURRENT_SOURCE_DIR}/Gui")
 list(APPEND environment "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/Python")

@@ -2,6 +2,7 @@ set(classes
   vtkBoundaryOffsetSheet
   vtkDualSheet
   vtkDualSheetConfigurationReader
+  vtkDualSheetConfigurationWriter
   vtkDualSheetDomain
   vtkDualSheetIntersect
   vtkDualSheetRefine

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "DualSheetConversion.h"
 
+#include "dsm/SheetConfiguration.h"
 #include "dsm/SurfaceIO.h"
 #include "dsm/Tetrahedralize.h"
 
@@ -262,7 +263,8 @@ TetMesh ToTetMesh(vtkUnstructuredGrid* grid)
   return mesh;
 }
 
-void AppendSheet(vtkUnstructuredGrid* domain, const DualSheet& sheet, const std::vector<double>& values)
+void AppendSheet(vtkUnstructuredGrid* domain, const DualSheet& sheet, const std::vector<double>& values,
+  const std::string& spec)
 {
   vtkFieldData* fd = domain->GetFieldData();
   auto ids = vtkIntArray::SafeDownCast(fd->GetArray("DualSheetIds"));
@@ -271,12 +273,13 @@ void AppendSheet(vtkUnstructuredGrid* domain, const DualSheet& sheet, const std:
     fd->AddArray(NamedArray<vtkIntArray>("DualSheetIds"));
     fd->AddArray(NamedArray<vtkStringArray>("DualSheetNames"));
     fd->AddArray(NamedArray<vtkIntArray>("DualSheetSubdivisions", 2));
+    fd->AddArray(NamedArray<vtkStringArray>("DualSheetSpecs"));
     ids = vtkIntArray::SafeDownCast(fd->GetArray("DualSheetIds"));
   }
   else
   {
     // Copy-on-write: the input's field arrays are shared with upstream.
-    for (const char* name : { "DualSheetIds", "DualSheetNames", "DualSheetSubdivisions" })
+    for (const char* name : { "DualSheetIds", "DualSheetNames", "DualSheetSubdivisions", "DualSheetSpecs" })
     {
       vtkAbstractArray* a = fd->GetAbstractArray(name);
       vtkSmartPointer<vtkAbstractArray> copy = vtkSmartPointer<vtkAbstractArray>::Take(a->NewInstance());
@@ -290,6 +293,7 @@ void AppendSheet(vtkUnstructuredGrid* domain, const DualSheet& sheet, const std:
   }
   ids->InsertNextValue(sheet.Id);
   vtkStringArray::SafeDownCast(fd->GetAbstractArray("DualSheetNames"))->InsertNextValue(sheet.Name);
+  vtkStringArray::SafeDownCast(fd->GetAbstractArray("DualSheetSpecs"))->InsertNextValue(spec);
   vtkIntArray::SafeDownCast(fd->GetArray("DualSheetSubdivisions"))
     ->InsertNextTypedTuple(std::array<int, 2>{ sheet.FrontSubdivisions, sheet.BackSubdivisions }.data());
   const std::string name = SheetArrayPrefix + std::to_string(sheet.Id);
@@ -418,9 +422,17 @@ vtkSmartPointer<vtkPolyData> FromOrientationField(const OrientationField& field,
   return pd;
 }
 
-void SetDomainOutputs(const Domain& domain, vtkInformationVector* outputs)
+void SetDomainOutputs(const Domain& domain, const DomainOptions& options, vtkInformationVector* outputs)
 {
-  vtkUnstructuredGrid::GetData(outputs, 0)->ShallowCopy(FromTetMesh(domain.Tets));
+  vtkUnstructuredGrid* grid = vtkUnstructuredGrid::GetData(outputs, 0);
+  grid->ShallowCopy(FromTetMesh(domain.Tets));
+  SheetConfiguration settings;
+  settings.FeatureAngle = options.FeatureAngle;
+  settings.TargetEdgeLength = options.TargetEdgeLength;
+  settings.FeatureEdits = options.FeatureEdits;
+  auto text = NamedArray<vtkStringArray>("DomainSettings");
+  text->InsertNextValue(WriteSheetConfiguration(settings, ""));
+  grid->GetFieldData()->AddArray(text);
   vtkPolyData::GetData(outputs, 1)->ShallowCopy(FromFeatureGraph(domain.Features, domain.Surface.Points));
   vtkPolyData::GetData(outputs, 2)->ShallowCopy(FromOrientationField(domain.Field, domain.Surface));
 }

@@ -47,7 +47,10 @@ struct SheetArrays
   SheetValues Values;
 };
 // Adds one sheet to a domain (throws InputError if the ID is already used).
-void AppendSheet(vtkUnstructuredGrid* domain, const DualSheet& sheet, const std::vector<double>& values);
+// `spec` is the sheet as configuration JSON (WriteSheetSpec), empty when it cannot be written
+// (an implicit function the file format has no type for).
+void AppendSheet(vtkUnstructuredGrid* domain, const DualSheet& sheet, const std::vector<double>& values,
+  const std::string& spec);
 SheetArrays ReadSheets(vtkUnstructuredGrid* domain);
 
 vtkSmartPointer<vtkPolyData> FromFeatureGraph(const FeatureGraph& graph, const std::vector<Vec3>& points);
@@ -55,7 +58,9 @@ FeatureGraph ToFeatureGraph(vtkPolyData* polyData);
 vtkSmartPointer<vtkPolyData> FromOrientationField(const OrientationField& field, const SurfaceMesh& surface);
 
 // Ports 0, 1, 2 of a domain source: tets, feature graph, orientation field.
-void SetDomainOutputs(const Domain& domain, vtkInformationVector* outputs);
+// Also records the domain's settings (field array "DomainSettings": a configuration without
+// sheets) so that the configuration can be written back.
+void SetDomainOutputs(const Domain& domain, const DomainOptions& options, vtkInformationVector* outputs);
 
 // The dual structure as blocks: DualVertices, DualCells, IntersectionCurves, SheetPatches.
 vtkSmartPointer<vtkMultiBlockDataSet> FromDualStructure(const DualStructure& dual, const std::vector<int>& sheetIds);

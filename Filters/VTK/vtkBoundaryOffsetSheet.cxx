@@ -2,6 +2,7 @@
 #include "vtkBoundaryOffsetSheet.h"
 
 #include "DualSheetConversion.h"
+#include "dsm/SheetConfiguration.h"
 
 #include <vtkDoubleArray.h>
 #include <vtkObjectFactory.h>
@@ -24,6 +25,13 @@ bool vtkBoundaryOffsetSheet::EvaluateSheet(vtkUnstructuredGrid* domain, vtkDoubl
     vtkErrorMacro(<< e.what());
     return false;
   }
+  return true;
+}
+
+bool vtkBoundaryOffsetSheet::DescribeSheet(dsm::SheetSpec& spec)
+{
+  spec.Type = "offset";
+  spec.Distance = this->Distance;
   return true;
 }
 

@@ -22,6 +22,7 @@ protected:
   vtkBoundaryOffsetSheet() = default;
   ~vtkBoundaryOffsetSheet() override = default;
   bool EvaluateSheet(vtkUnstructuredGrid* domain, vtkDoubleArray* values) override;
+  bool DescribeSheet(dsm::SheetSpec& spec) override;
 
   double Distance = 0.1;
 

@@ -2,8 +2,14 @@
 #include "vtkDualSheet.h"
 
 #include "DualSheetConversion.h"
+#include "dsm/SheetConfiguration.h"
+#include "vtkHermiteRBFFunction.h"
+#include "vtkSketchRBFFunction.h"
 
 #include <vtkContourFilter.h>
+#include <vtkCylinder.h>
+#include <vtkPlane.h>
+#include <vtkSphere.h>
 #include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -92,6 +98,50 @@ bool vtkDualSheet::EvaluateSheet(vtkUnstructuredGrid* domain, vtkDoubleArray* va
   return true;
 }
 
+bool vtkDualSheet::DescribeSheet(dsm::SheetSpec& spec)
+{
+  const auto vec = [](const double* v) { return dsm::Vec3(v[0], v[1], v[2]); };
+  if (auto* plane = vtkPlane::SafeDownCast(this->ImplicitFunction))
+  {
+    spec.Type = "plane";
+    spec.Origin = vec(plane->GetOrigin());
+    spec.Normal = vec(plane->GetNormal());
+  }
+  else if (auto* sphere = vtkSphere::SafeDownCast(this->ImplicitFunction))
+  {
+    spec.Type = "sphere";
+    spec.Origin = vec(sphere->GetCenter());
+    spec.Radius = sphere->GetRadius();
+  }
+  else if (auto* cylinder = vtkCylinder::SafeDownCast(this->ImplicitFunction))
+  {
+    spec.Type = "cylinder";
+    spec.Origin = vec(cylinder->GetCenter());
+    spec.Axis = vec(cylinder->GetAxis());
+    spec.Radius = cylinder->GetRadius();
+  }
+  else if (auto* freeform = vtkHermiteRBFFunction::SafeDownCast(this->ImplicitFunction))
+  {
+    spec.Type = "hrbf";
+    const std::vector<double> v = freeform->GetConstraintValues();
+    for (size_t i = 0; i + 6 <= v.size(); i += 6)
+      spec.Constraints3.push_back({ dsm::Vec3(v[i], v[i + 1], v[i + 2]), dsm::Vec3(v[i + 3], v[i + 4], v[i + 5]) });
+  }
+  else if (auto* sketch = vtkSketchRBFFunction::SafeDownCast(this->ImplicitFunction))
+  {
+    spec.Type = "sketch";
+    spec.Origin = vec(sketch->GetOrigin());
+    spec.Normal = vec(sketch->GetNormal());
+    spec.Up = vec(sketch->GetUp());
+    const std::vector<double> v = sketch->GetConstraintValues();
+    for (size_t i = 0; i + 4 <= v.size(); i += 4)
+      spec.Constraints2.push_back({ dsm::Vec2(v[i], v[i + 1]), dsm::Vec2(v[i + 2], v[i + 3]) });
+  }
+  else
+    return false;
+  return !this->ImplicitFunction->GetTransform();
+}
+
 int vtkDualSheet::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
@@ -114,7 +164,14 @@ int vtkDualSheet::RequestData(vtkInformation*, vtkInformationVector** inputVecto
       return 0;
     }
     this->UpdateProgress(0.7);
-    dsm::vtk::AppendSheet(output, sheet, std::vector<double>(values->GetPointer(0), values->GetPointer(0) + values->GetNumberOfValues()));
+    dsm::SheetSpec spec;
+    spec.Id = sheet.Id;
+    spec.Name = sheet.Name;
+    spec.FrontSubdivisions = sheet.FrontSubdivisions;
+    spec.BackSubdivisions = sheet.BackSubdivisions;
+    dsm::vtk::AppendSheet(output, sheet,
+      std::vector<double>(values->GetPointer(0), values->GetPointer(0) + values->GetNumberOfValues()),
+      this->DescribeSheet(spec) ? dsm::WriteSheetSpec(spec) : std::string());
 
     const std::string arrayName = "DualSheet " + std::to_string(sheet.Id);
     vtkNew<vtkContourFilter> contour;

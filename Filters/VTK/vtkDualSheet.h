@@ -13,6 +13,11 @@
 class vtkDoubleArray;
 class vtkImplicitFunction;
 
+namespace dsm
+{
+struct SheetSpec;
+}
+
 class DUALSHEETFILTERS_EXPORT vtkDualSheet : public vtkUnstructuredGridAlgorithm
 {
 public:
@@ -46,6 +51,9 @@ protected:
 
   // Fills one value per domain point; returns false after reporting an error.
   virtual bool EvaluateSheet(vtkUnstructuredGrid* domain, vtkDoubleArray* values);
+  // The sheet's type and parameters as in a configuration file; false when the function has no
+  // type there (then the configuration cannot be saved).
+  virtual bool DescribeSheet(dsm::SheetSpec& spec);
 
   vtkImplicitFunction* ImplicitFunction = nullptr;
   int SheetId = -1;

@@ -45,12 +45,13 @@ int vtkDualSheetConfigurationReader::RequestData(vtkInformation*, vtkInformation
       this->TargetEdgeLength > 0 ? this->TargetEdgeLength : config.TargetEdgeLength, config.FeatureEdits };
     const dsm::Domain domain = dsm::PrepareDomain(dsm::vtk::ReadSurfaceFile(config.SurfacePath), config.SurfacePath,
       options, [this](double p) { this->UpdateProgress(0.8 * p); });
-    dsm::vtk::SetDomainOutputs(domain, outputVector);
+    dsm::vtk::SetDomainOutputs(domain, options, outputVector);
     vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
     for (size_t i = 0; i < config.Sheets.size(); ++i)
     {
       const dsm::DualSheet sheet = dsm::MakeDualSheet(config.Sheets[i], domain.Surface);
-      dsm::vtk::AppendSheet(output, sheet, dsm::EvaluateSheet(*sheet.Function, domain.Tets.Points));
+      dsm::vtk::AppendSheet(output, sheet, dsm::EvaluateSheet(*sheet.Function, domain.Tets.Points),
+        dsm::WriteSheetSpec(config.Sheets[i]));
       this->UpdateProgress(0.8 + 0.2 * (i + 1) / config.Sheets.size());
     }
     // The file's diagnostic thresholds travel with the domain (Dual Sheet Intersect uses them

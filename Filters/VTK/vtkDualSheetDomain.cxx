@@ -91,7 +91,7 @@ int vtkDualSheetDomain::RequestData(vtkInformation*, vtkInformationVector** inpu
     const dsm::DomainOptions options{ this->FeatureAngle, this->TargetEdgeLength, *this->FeatureEdits };
     const dsm::Domain domain = dsm::PrepareDomain(std::move(surface), "input surface", options,
       [this](double p) { this->UpdateProgress(p); });
-    dsm::vtk::SetDomainOutputs(domain, outputVector);
+    dsm::vtk::SetDomainOutputs(domain, options, outputVector);
   }
   catch (const dsm::InputError& e)
   {

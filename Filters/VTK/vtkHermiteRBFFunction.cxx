@@ -40,6 +40,17 @@ void vtkHermiteRBFFunction::RemoveAllConstraints()
   this->Modified();
 }
 
+std::vector<double> vtkHermiteRBFFunction::GetConstraintValues() const
+{
+  std::vector<double> values;
+  for (const auto& c : this->Internal->Constraints)
+  {
+    values.insert(values.end(), c.Position.data(), c.Position.data() + 3);
+    values.insert(values.end(), c.Gradient.data(), c.Gradient.data() + 3);
+  }
+  return values;
+}
+
 int vtkHermiteRBFFunction::GetNumberOfConstraints() const
 {
   return static_cast<int>(this->Internal->Constraints.size());

@@ -9,6 +9,7 @@
 #include "vtkImplicitFunction.h"
 
 #include <memory>
+#include <vector>
 
 class DUALSHEETFILTERS_EXPORT vtkHermiteRBFFunction : public vtkImplicitFunction
 {
@@ -20,6 +21,8 @@ public:
   void AddConstraint(double x, double y, double z, double gx, double gy, double gz);
   void RemoveAllConstraints();
   int GetNumberOfConstraints() const;
+  // x, y, z, gx, gy, gz per constraint.
+  std::vector<double> GetConstraintValues() const;
 
   using vtkImplicitFunction::EvaluateFunction;
   double EvaluateFunction(double x[3]) override;

@@ -43,6 +43,17 @@ void vtkSketchRBFFunction::RemoveAllConstraints()
   this->Modified();
 }
 
+std::vector<double> vtkSketchRBFFunction::GetConstraintValues() const
+{
+  std::vector<double> values;
+  for (const auto& c : this->Internal->Constraints)
+  {
+    values.insert(values.end(), c.Position.data(), c.Position.data() + 2);
+    values.insert(values.end(), c.Gradient.data(), c.Gradient.data() + 2);
+  }
+  return values;
+}
+
 int vtkSketchRBFFunction::GetNumberOfConstraints() const
 {
   return static_cast<int>(this->Internal->Constraints.size());

@@ -9,6 +9,7 @@
 #include "vtkImplicitFunction.h"
 
 #include <memory>
+#include <vector>
 
 class DUALSHEETFILTERS_EXPORT vtkSketchRBFFunction : public vtkImplicitFunction
 {
@@ -28,6 +29,8 @@ public:
   void AddConstraint(double u, double v, double gu, double gv);
   void RemoveAllConstraints();
   int GetNumberOfConstraints() const;
+  // u, v, gu, gv per constraint.
+  std::vector<double> GetConstraintValues() const;
 
   using vtkImplicitFunction::EvaluateFunction;
   double EvaluateFunction(double x[3]) override;

@@ -258,7 +258,9 @@ SheetConfiguration ReadSheetConfiguration(const std::string& path)
   return ParseSheetConfiguration(text.str(), std::filesystem::path(path).parent_path().string(), path);
 }
 
-std::string WriteSheetConfiguration(const SheetConfiguration& c, const std::string& baseDirectory)
+namespace
+{
+Json SheetJson(const SheetSpec& s)
 {
   auto vec = [](const auto& v) {
     Json a = Json::array();
@@ -266,6 +268,27 @@ std::string WriteSheetConfiguration(const SheetConfiguration& c, const std::stri
       a.push_back(v[k]);
     return a;
   };
+  Json j;
+  j["type"] = s.Type;
+  j["id"] = s.Id;
+  if (!s.Name.empty())
+    j["name"] = s.Name;
+  j["subdivisions"] = { s.FrontSubdivisions, s.BackSubdivisions };
+  if (s.Type == "plane") { j["origin"] = vec(s.Origin); j["normal"] = vec(s.Normal); }
+  if (s.Type == "sphere") { j["center"] = vec(s.Origin); j["radius"] = s.Radius; }
+  if (s.Type == "cylinder") { j["center"] = vec(s.Origin); j["axis"] = vec(s.Axis); j["radius"] = s.Radius; }
+  if (s.Type == "offset") j["distance"] = s.Distance;
+  if (s.Type == "sketch") { j["origin"] = vec(s.Origin); j["normal"] = vec(s.Normal); j["up"] = vec(s.Up); }
+  for (const auto& k : s.Constraints3)
+    j["constraints"].push_back({ { "position", vec(k.Position) }, { "gradient", vec(k.Gradient) } });
+  for (const auto& k : s.Constraints2)
+    j["constraints"].push_back({ { "position", vec(k.Position) }, { "gradient", vec(k.Gradient) } });
+  return j;
+}
+}
+
+std::string WriteSheetConfiguration(const SheetConfiguration& c, const std::string& baseDirectory)
+{
   Json json;
   json["format"] = "dual-sheets";
   json["version"] = SheetConfiguration::Version;
@@ -289,25 +312,27 @@ std::string WriteSheetConfiguration(const SheetConfiguration& c, const std::stri
   json["thresholds"] = { { "min_angle", c.Thresholds.MinimumAngleDegrees }, { "c2_distance", c.Thresholds.C2Distance } };
   json["sheets"] = Json::array();
   for (const SheetSpec& s : c.Sheets)
-  {
-    Json j;
-    j["type"] = s.Type;
-    j["id"] = s.Id;
-    if (!s.Name.empty())
-      j["name"] = s.Name;
-    j["subdivisions"] = { s.FrontSubdivisions, s.BackSubdivisions };
-    if (s.Type == "plane") { j["origin"] = vec(s.Origin); j["normal"] = vec(s.Normal); }
-    if (s.Type == "sphere") { j["center"] = vec(s.Origin); j["radius"] = s.Radius; }
-    if (s.Type == "cylinder") { j["center"] = vec(s.Origin); j["axis"] = vec(s.Axis); j["radius"] = s.Radius; }
-    if (s.Type == "offset") j["distance"] = s.Distance;
-    if (s.Type == "sketch") { j["origin"] = vec(s.Origin); j["normal"] = vec(s.Normal); j["up"] = vec(s.Up); }
-    for (const auto& k : s.Constraints3)
-      j["constraints"].push_back({ { "position", vec(k.Position) }, { "gradient", vec(k.Gradient) } });
-    for (const auto& k : s.Constraints2)
-      j["constraints"].push_back({ { "position", vec(k.Position) }, { "gradient", vec(k.Gradient) } });
-    json["sheets"].push_back(j);
-  }
+    json["sheets"].push_back(SheetJson(s));
   return json.dump(2);
+}
+
+std::string WriteSheetSpec(const SheetSpec& spec)
+{
+  return SheetJson(spec).dump();
+}
+
+SheetSpec ParseSheetSpec(const std::string& text, size_t index)
+{
+  Json json;
+  try
+  {
+    json = Json::parse(text);
+  }
+  catch (const Json::parse_error& e)
+  {
+    throw InputError("sheet " + std::to_string(index) + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+  return ReadSheet(json, index);
 }
 
 DualSheet MakeDualSheet(const SheetSpec& s, const SurfaceMesh& boundary)

@@ -42,6 +42,10 @@ SheetConfiguration ReadSheetConfiguration(const std::string& path);
 SheetConfiguration ParseSheetConfiguration(const std::string& json, const std::string& baseDirectory,
   const std::string& name);
 std::string WriteSheetConfiguration(const SheetConfiguration& configuration, const std::string& baseDirectory);
+// One sheet as the JSON object of a configuration's "sheets" array, and back (checked as when
+// reading a file; `index` names it in errors).
+std::string WriteSheetSpec(const SheetSpec& spec);
+SheetSpec ParseSheetSpec(const std::string& json, size_t index);
 
 // The offset sheet needs the boundary; the others do not use it.
 DualSheet MakeDualSheet(const SheetSpec& spec, const SurfaceMesh& boundary);

@@ -1,0 +1,69 @@
+# SPDX-License-Identifier: AGPL-3.0-or-later
+"""Sheets designed in the pipeline are saved as a configuration file (File > Save Data, .json) and
+open again with the same sheets and the same hex layout; the boundary is saved next to it."""
+import json
+import os
+
+from paraview.simple import *
+
+import dsmtest
+from dsmtest import check, data, fetch, temp, validate
+
+dsmtest.load_plugin(globals())
+
+
+def sheet_fields(proxy):
+    fd = fetch(proxy).GetFieldData()
+    ids = fd.GetArray("DualSheetIds")
+    names = fd.GetAbstractArray("DualSheetNames")
+    subdivisions = fd.GetArray("DualSheetSubdivisions")
+    return [(int(ids.GetValue(i)), names.GetValue(i), tuple(int(x) for x in subdivisions.GetTuple2(i)))
+            for i in range(ids.GetNumberOfTuples())]
+
+
+def layout_hexes(domain_port, features=None):
+    intersect = DualSheetIntersect(Input=domain_port, FeatureGraph=features) if features else DualSheetIntersect(Input=domain_port)
+    return fetch(HexLayoutExtract(Input=intersect)).GetNumberOfCells()
+
+
+# Every sheet type: freeform, 2D sketch, boundary offset, plane, sphere, cylinder.
+domain = DualSheetDomain(Input=OFFSurfaceReader(FileName=data("cube.off")), TargetEdgeLength=0.08, FeatureAngle=40)
+free = DualSheet(Input=OutputPort(domain, 0), SheetName="freeform", FrontSubdivisions=2, BackSubdivisions=3)
+free.SheetFunction = "Freeform"
+free.SheetFunction.Constraints = [0, 0, -0.3, 1, 0, 0.2, 0.05, 0, 0.3, 1, 0, -0.2]
+sketch = DualSheet(Input=OutputPort(free, 0), SheetName="sketch")
+sketch.SheetFunction = "2D Sketch"
+sketch.SheetFunction.Constraints = [-0.3, 0.05, 0.2, 1, 0, -0.02, 0, 1, 0.3, 0.05, -0.2, 1]
+offset = BoundaryOffsetSheet(Input=OutputPort(sketch, 0), Distance=0.15, SheetName="shell")
+across = DualSheet(Input=OutputPort(offset, 0), SheetName="z", SheetId=7)
+across.SheetFunction = "Plane"
+across.SheetFunction.Normal = [0, 0, 1]
+designed = layout_hexes(OutputPort(across, 0))
+check(designed == 7, "the designed configuration has 7 layout hexes (got %d)" % designed)
+
+path = temp("designed.json")
+for stale in (path, temp("designed.off")):
+    if os.path.exists(stale):
+        os.remove(stale)
+SaveData(path, proxy=OutputPort(across, 0))
+check(os.path.exists(path) and os.path.exists(temp("designed.off")), "File > Save Data writes designed.json and designed.off")
+saved = json.load(open(path))
+check([s["type"] for s in saved["sheets"]] == ["hrbf", "sketch", "offset", "plane"], "every sheet's type is saved")
+check(saved["surface"] == "designed.off" and saved["feature_angle"] == 40 and saved["target_edge_length"] == 0.08,
+      "the domain's surface and settings are saved (got %s, %s, %s)" % (saved["surface"], saved["feature_angle"],
+                                                                        saved.get("target_edge_length")))
+
+reader = DualSheetConfigurationReader(FileName=path)
+check(sheet_fields(reader) == sheet_fields(across), "IDs, names and subdivisions come back: %s" % sheet_fields(reader))
+reopened = layout_hexes(OutputPort(reader, 0), OutputPort(reader, 1))
+check(reopened == designed, "the saved file gives the same %d layout hexes (got %d)" % (designed, reopened))
+
+# A configuration read from a file saves to the same sheets.
+ogrid = DualSheetConfigurationReader(FileName=data("cylinder-ogrid.json"))
+path2 = temp("ogrid-resaved.json")
+SaveData(path2, proxy=OutputPort(ogrid, 0))
+again = DualSheetConfigurationReader(FileName=path2)
+check(sheet_fields(again) == sheet_fields(ogrid), "a read configuration saves to the same sheets")
+hexes = layout_hexes(OutputPort(again, 0), OutputPort(again, 1))
+check(hexes == 10, "and to the same 10-hex O-grid (got %d)" % hexes)
+dsmtest.finish()
