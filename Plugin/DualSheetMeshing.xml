@@ -293,6 +293,50 @@
       <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
     </SourceProxy>
 
+    <SourceProxy name="HexVertexMove" class="vtkHexVertexMove" label="Move Hex Vertex">
+      <Documentation short_help="Drags one hex vertex and keeps the mesh valid (section 4.3).">
+        Final adjustment by hand: moves the vertex PointId toward the target (drag the handle). A boundary vertex stays
+        on the surface and an arc vertex on its arc; a feature node does not move. The vertex goes as far as every hex
+        around it keeps the minimum scaled Jacobian, then its neighbours are smoothed. Connect the domain and its
+        feature graph so that the surface and the features are the input's (without them, the mesh's own boundary).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid" /></DataTypeDomain>
+        <Documentation>An all-hex mesh (Harmonic Primalize's output).</Documentation>
+      </InputProperty>
+      <InputProperty name="Domain" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid" /></DataTypeDomain>
+        <Hints><Optional /></Hints>
+        <Documentation>The domain the mesh was made for: its boundary is the surface boundary vertices stay on.</Documentation>
+      </InputProperty>
+      <InputProperty name="FeatureGraph" command="SetInputConnection" port_index="2">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
+        <Hints><Optional /></Hints>
+        <Documentation>The domain's feature graph: arc vertices stay on their arcs, nodes stay.</Documentation>
+      </InputProperty>
+      <IdTypeVectorProperty name="PointId" command="SetPointId" number_of_elements="1" default_values="-1">
+        <Documentation>The hex vertex to move (its ID in the spreadsheet or a point selection); -1 moves nothing.</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="TargetPosition" command="SetTargetPosition" number_of_elements="3" default_values="0 0 0">
+        <Documentation>Where the vertex should go; the handle in the view sets it.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumScaledJacobian" command="SetMinimumScaledJacobian" number_of_elements="1" default_values="0.05">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>The vertex stops where a hex around it would fall below this scaled Jacobian.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="LocalSmoothingIterations" command="SetLocalSmoothingIterations" number_of_elements="1" default_values="3">
+        <IntRangeDomain name="range" min="0" max="100" />
+        <Documentation>Sweeps of smoothing over the moved vertex's neighbours afterwards.</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Target" panel_widget="InteractiveHandle">
+        <Property function="WorldPosition" name="TargetPosition" />
+      </PropertyGroup>
+      <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
+    </SourceProxy>
+
     <SourceProxy name="HexMeshValidator" class="vtkHexMeshValidator" label="Hex Mesh Validator">
       <Documentation short_help="Checks that a grid is a valid all-hex mesh.">
         All cells hexahedra, conforming, closed 2-manifold boundary, no duplicate points, scaled Jacobians

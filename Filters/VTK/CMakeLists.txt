@@ -10,6 +10,7 @@ set(classes
   vtkHermiteRBFFunction
   vtkHexLayoutExtract
   vtkHexMeshValidator
+  vtkHexVertexMove
   vtkOFFReader
   vtkSketchRBFFunction)
 

@@ -62,14 +62,6 @@ vtkSmartPointer<vtkPoints> ToPoints(const std::vector<Vec3>& points)
   return p;
 }
 
-std::vector<Vec3> FromPoints(vtkPoints* points)
-{
-  std::vector<Vec3> out(points ? points->GetNumberOfPoints() : 0);
-  for (size_t i = 0; i < out.size(); ++i)
-    points->GetPoint(static_cast<vtkIdType>(i), out[i].data());
-  return out;
-}
-
 Vec3 Point(vtkPoints* points, vtkIdType i)
 {
   Vec3 p;
@@ -124,6 +116,15 @@ std::string JoinIds(const std::vector<int>& ids)
   return s;
 }
 }
+
+std::vector<Vec3> FromPoints(vtkPoints* points)
+{
+  std::vector<Vec3> out(points ? points->GetNumberOfPoints() : 0);
+  for (size_t i = 0; i < out.size(); ++i)
+    points->GetPoint(static_cast<vtkIdType>(i), out[i].data());
+  return out;
+}
+
 
 void UseSMPTools()
 {
@@ -675,16 +676,16 @@ vtkSmartPointer<vtkPolyData> FromLayoutEdges(const HexLayout& layout, const std:
   return pd;
 }
 
-HexMeshReport ValidateGrid(vtkUnstructuredGrid* grid)
+std::vector<std::array<int, 8>> HexCells(vtkUnstructuredGrid* grid, int* otherCells)
 {
   std::vector<std::array<int, 8>> hexes;
-  int nonHex = 0;
+  int others = 0;
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
   {
     if (grid->GetCellType(c) != VTK_HEXAHEDRON)
     {
-      ++nonHex;
+      ++others;
       continue;
     }
     grid->GetCellPoints(c, ids);
@@ -693,6 +694,15 @@ HexMeshReport ValidateGrid(vtkUnstructuredGrid* grid)
       hex[k] = int(ids->GetId(k));
     hexes.push_back(hex);
   }
+  if (otherCells)
+    *otherCells = others;
+  return hexes;
+}
+
+HexMeshReport ValidateGrid(vtkUnstructuredGrid* grid)
+{
+  int nonHex = 0;
+  const std::vector<std::array<int, 8>> hexes = HexCells(grid, &nonHex);
   HexMeshReport report = ValidateHexMesh(FromPoints(grid->GetPoints()), hexes);
   report.NonHexCells = nonHex;
   report.Cells += nonHex;

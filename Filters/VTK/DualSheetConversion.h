@@ -18,6 +18,7 @@
 class vtkDataSet;
 class vtkInformationVector;
 class vtkMultiBlockDataSet;
+class vtkPoints;
 class vtkPolyData;
 class vtkUnstructuredGrid;
 
@@ -70,6 +71,9 @@ vtkSmartPointer<vtkPolyData> FromDiagnostics(const std::vector<Diagnostic>& diag
 vtkSmartPointer<vtkUnstructuredGrid> FromHexLayout(const HexLayout& layout);
 vtkSmartPointer<vtkPolyData> FromLayoutEdges(const HexLayout& layout, const std::vector<LayoutEdge>& edges);
 
+// The VTK_HEXAHEDRON cells of a grid; `otherCells` counts the rest.
+std::vector<std::array<int, 8>> HexCells(vtkUnstructuredGrid* grid, int* otherCells = nullptr);
+std::vector<Vec3> FromPoints(vtkPoints* points);
 // Hex cells of a grid (VTK_HEXAHEDRON); other cell types are counted in the report.
 HexMeshReport ValidateGrid(vtkUnstructuredGrid* grid);
 }

@@ -139,3 +139,49 @@ TEST(HexSmoothing, ImprovesTheOGridAndKeepsItValidAndOnItsFeatures)
   EXPECT_EQ(after.FeatureArcsMissing, 0);
   EXPECT_LT(after.BoundaryDistance, 1e-6);
 }
+
+TEST(HexSmoothing, DraggedVertexStaysOnItsPlaceAndKeepsTheMeshValid)
+{
+  const ChainRun r = RunConfiguration(Configuration("cube.off", TwoPlanesPerAxis()));
+  Primalized p = Primalize(r, std::vector<std::array<int, 2>>(6, { 1, 1 }));
+  ASSERT_TRUE(p.Report.Valid());
+  const auto nearest = [&](const dsm::Vec3& x) {
+    int best = 0;
+    for (int i = 0; i < int(p.Mesh.Points.size()); ++i)
+      if ((p.Mesh.Points[i] - x).norm() < (p.Mesh.Points[best] - x).norm())
+        best = i;
+    return best;
+  };
+  const auto check = [&](const char* what) {
+    dsm::HexMeshReport report = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
+    dsm::CheckAgainstSurface(report, p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features);
+    EXPECT_TRUE(report.Valid()) << what << ": " << report.Describe();
+    EXPECT_GE(report.MinScaledJacobian, 0.05) << what;
+    EXPECT_LT(report.BoundaryDistance, 1e-6) << what;
+    EXPECT_EQ(report.FeatureNodesMissing + report.FeatureArcsMissing, 0) << what;
+  };
+  // An interior vertex dragged far: it stops before any hex around it degenerates.
+  const int center = nearest(dsm::Vec3(0, 0, 0));
+  const dsm::VertexMove inner = dsm::MoveHexVertex(p.Mesh.Points, p.Mesh.Hexes, center, dsm::Vec3(2, 0, 0),
+    r.Domain.Surface, r.Domain.Features);
+  EXPECT_GT(inner.Fraction, 0.0);
+  EXPECT_LT(inner.Fraction, 0.5);
+  EXPECT_GT(inner.Reached.x(), 0.05);
+  check("interior vertex");
+  // A vertex in the middle of a face, dragged off the surface: it slides along the face.
+  const int face = nearest(dsm::Vec3(0.5, 0, 0));
+  const dsm::VertexMove onFace = dsm::MoveHexVertex(p.Mesh.Points, p.Mesh.Hexes, face, dsm::Vec3(0.8, 0.1, 0.05),
+    r.Domain.Surface, r.Domain.Features);
+  EXPECT_NEAR(onFace.Reached.x(), 0.5, 1e-9);
+  EXPECT_GT(onFace.Reached.y(), 0.05);
+  check("face vertex");
+  // A corner of the cube is a feature node: it stays.
+  const int corner = nearest(dsm::Vec3(0.5, 0.5, 0.5));
+  const dsm::Vec3 before = p.Mesh.Points[corner];
+  EXPECT_TRUE(dsm::MoveHexVertex(p.Mesh.Points, p.Mesh.Hexes, corner, dsm::Vec3(0, 0, 0), r.Domain.Surface,
+    r.Domain.Features).Fixed);
+  EXPECT_EQ(p.Mesh.Points[corner], before);
+  check("corner");
+  EXPECT_THROW(dsm::MoveHexVertex(p.Mesh.Points, p.Mesh.Hexes, -1, dsm::Vec3::Zero(), r.Domain.Surface, r.Domain.Features),
+    dsm::InputError);
+}

@@ -31,6 +31,33 @@ check(field(grid, "ReusedMaps") == 1, "new subdivisions reuse the maps")
 check(validate(mesh)[0], "and the new mesh is valid")
 mesh.SubdivisionOverride = 2
 
+# Dragging a hex vertex (Move Hex Vertex): the cube's center vertex toward a far target stops
+# while the hexes around it stay valid; a face vertex slides on its face; a bad ID is an error.
+def nearest(grid, x):
+    return min(range(grid.GetNumberOfPoints()),
+               key=lambda i: sum((a - b) ** 2 for a, b in zip(grid.GetPoint(i), x)))
+
+
+cube_grid = fetch(cube_mesh)
+drag = MoveHexVertex(Input=cube_mesh, Domain=OutputPort(cube, 0), FeatureGraph=OutputPort(cube, 1),
+                     PointId=nearest(cube_grid, (0, 0, 0)), TargetPosition=[2, 0, 0])
+dragged = fetch(drag)
+fraction = field(dragged, "MovedFraction")
+check(0 < fraction < 1, "the interior vertex moves part of the way (%.3f)" % fraction)
+valid, min_sj, _ = validate(drag)
+check(valid and min_sj >= 0.05, "after the drag the mesh is valid, min scaled Jacobian >= 0.05 (%.3f)" % min_sj)
+face = nearest(cube_grid, (0.5, 0, 0))
+drag.PointId = face
+drag.TargetPosition = [0.9, 0.12, 0.0]
+dragged = fetch(drag)
+x = dragged.GetPoint(face)
+check(abs(x[0] - 0.5) < 1e-9 and x[1] > 0.05, "a face vertex slides along its face (%s)" % (x,))
+check(validate(drag)[0], "and the mesh stays valid")
+drag.PointId = 10 ** 6
+messages = watch(drag)
+check(fetch(drag).GetNumberOfCells() == 0 and any("does not exist" in m for m in messages),
+      "a vertex ID that does not exist: an error, no mesh")
+
 # An invalid configuration: an error, no mesh.
 bad = HarmonicPrimalize(Input=OutputPort(DualSheetConfigurationReader(FileName=data("cylinder-c4.json")), 0))
 messages = watch(bad)

@@ -34,62 +34,80 @@ Vec3 OnPolyline(const std::vector<Vec3>& line, const Vec3& x)
   }
   return best;
 }
-}
 
-SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
-  const SurfaceMesh& surface, const FeatureGraph& features, int iterations, const std::vector<int>& only)
+// Where each hex-mesh vertex may go: anywhere, on the surface, along one arc, or nowhere.
+struct VertexPlaces
 {
-  const size_t n = points.size();
-  const double tolerance = 1e-7 * BoundingBoxDiagonal(surface.Points);
-  std::vector<std::set<int>> neighbors(n), boundaryNeighbors(n);
-  std::vector<std::vector<int>> hexesOf(n);
-  for (size_t h = 0; h < hexes.size(); ++h)
+  std::vector<std::set<int>> Neighbors, BoundaryNeighbors;
+  std::vector<std::vector<int>> HexesOf;
+  std::vector<Kind> Places;
+  std::vector<std::vector<Vec3>> Arcs;
+  std::vector<int> ArcOf;
+
+  VertexPlaces(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, const SurfaceMesh& surface,
+    const FeatureGraph& features)
   {
-    for (int v : hexes[h])
-      hexesOf[v].push_back(int(h));
-    for (const auto& e : HexEdges)
+    const size_t n = points.size();
+    const double tolerance = 1e-7 * BoundingBoxDiagonal(surface.Points);
+    Neighbors.resize(n);
+    BoundaryNeighbors.resize(n);
+    HexesOf.resize(n);
+    for (size_t h = 0; h < hexes.size(); ++h)
     {
-      neighbors[hexes[h][e[0]]].insert(hexes[h][e[1]]);
-      neighbors[hexes[h][e[1]]].insert(hexes[h][e[0]]);
-    }
-  }
-  std::vector<Kind> kind(n, Kind::Interior);
-  for (const auto& q : BoundaryQuads(hexes))
-    for (int k = 0; k < 4; ++k)
-    {
-      kind[q[k]] = Kind::Surface;
-      boundaryNeighbors[q[k]].insert(q[(k + 1) % 4]);
-      boundaryNeighbors[q[(k + 1) % 4]].insert(q[k]);
-    }
-  std::vector<std::vector<Vec3>> arcs;
-  for (const auto& arc : features.Arcs)
-  {
-    arcs.emplace_back();
-    for (int v : arc)
-      arcs.back().push_back(surface.Points[v]);
-  }
-  std::vector<int> arcOf(n, -1);
-  for (size_t v = 0; v < n; ++v)
-  {
-    if (kind[v] != Kind::Surface)
-      continue;
-    for (int node : features.Nodes)
-      if ((points[v] - surface.Points[node]).norm() <= tolerance)
-        kind[v] = Kind::Fixed;
-    for (size_t a = 0; a < arcs.size() && kind[v] == Kind::Surface; ++a)
-      if ((OnPolyline(arcs[a], points[v]) - points[v]).norm() <= tolerance)
+      for (int v : hexes[h])
+        HexesOf[v].push_back(int(h));
+      for (const auto& e : HexEdges)
       {
-        kind[v] = Kind::Arc;
-        arcOf[v] = int(a);
+        Neighbors[hexes[h][e[0]]].insert(hexes[h][e[1]]);
+        Neighbors[hexes[h][e[1]]].insert(hexes[h][e[0]]);
       }
+    }
+    Places.assign(n, Kind::Interior);
+    for (const auto& q : BoundaryQuads(hexes))
+      for (int k = 0; k < 4; ++k)
+      {
+        Places[q[k]] = Kind::Surface;
+        BoundaryNeighbors[q[k]].insert(q[(k + 1) % 4]);
+        BoundaryNeighbors[q[(k + 1) % 4]].insert(q[k]);
+      }
+    for (const auto& arc : features.Arcs)
+    {
+      Arcs.emplace_back();
+      for (int v : arc)
+        Arcs.back().push_back(surface.Points[v]);
+    }
+    ArcOf.assign(n, -1);
+    for (size_t v = 0; v < n; ++v)
+    {
+      if (Places[v] != Kind::Surface)
+        continue;
+      for (int node : features.Nodes)
+        if ((points[v] - surface.Points[node]).norm() <= tolerance)
+          Places[v] = Kind::Fixed;
+      for (size_t a = 0; a < Arcs.size() && Places[v] == Kind::Surface; ++a)
+        if ((OnPolyline(Arcs[a], points[v]) - points[v]).norm() <= tolerance)
+        {
+          Places[v] = Kind::Arc;
+          ArcOf[v] = int(a);
+        }
+    }
   }
-  std::vector<char> movable(n, only.empty() ? 1 : 0);
-  for (int v : only)
-    movable[v] = 1;
-  const SurfaceDistance distance(surface);
-  auto worst = [&](int v) {
+
+  // x moved onto the place of v.
+  Vec3 Constrain(int v, const Vec3& x, const SurfaceDistance& distance) const
+  {
+    switch (Places[v])
+    {
+      case Kind::Surface: return distance.Closest(x);
+      case Kind::Arc: return OnPolyline(Arcs[ArcOf[v]], x);
+      default: return x;
+    }
+  }
+
+  double Worst(int v, const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes) const
+  {
     double q = 1;
-    for (int h : hexesOf[v])
+    for (int h : HexesOf[v])
     {
       std::array<Vec3, 8> c;
       for (int k = 0; k < 8; ++k)
@@ -97,31 +115,41 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
       q = std::min(q, HexScaledJacobian(c));
     }
     return q;
-  };
+  }
+};
+}
+
+SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
+  const SurfaceMesh& surface, const FeatureGraph& features, int iterations, const std::vector<int>& only)
+{
+  const size_t n = points.size();
+  const VertexPlaces places(points, hexes, surface, features);
+  std::vector<char> movable(n, only.empty() ? 1 : 0);
+  for (int v : only)
+    movable[v] = 1;
+  const SurfaceDistance distance(surface);
+  auto worst = [&](int v) { return places.Worst(v, points, hexes); };
   SmoothingResult result;
   result.MinScaledJacobianBefore = ValidateHexMesh(points, hexes).MinScaledJacobian;
   for (int it = 0; it < iterations; ++it)
     for (size_t v = 0; v < n; ++v)
     {
-      if (!movable[v] || kind[v] == Kind::Fixed)
+      if (!movable[v] || places.Places[v] == Kind::Fixed)
         continue;
       // Average over the neighbours of the same kind of place (along an arc: its arc neighbours).
       Vec3 sum = Vec3::Zero();
       int count = 0;
-      for (int w : kind[v] == Kind::Interior ? neighbors[v] : boundaryNeighbors[v])
+      const auto& kind = places.Places;
+      for (int w : kind[v] == Kind::Interior ? places.Neighbors[v] : places.BoundaryNeighbors[v])
       {
-        if (kind[v] == Kind::Arc && !(kind[w] == Kind::Fixed || (kind[w] == Kind::Arc && arcOf[w] == arcOf[v])))
+        if (kind[v] == Kind::Arc && !(kind[w] == Kind::Fixed || (kind[w] == Kind::Arc && places.ArcOf[w] == places.ArcOf[v])))
           continue;
         sum += points[w];
         ++count;
       }
       if (count == 0)
         continue;
-      Vec3 target = sum / count;
-      if (kind[v] == Kind::Surface)
-        target = distance.Closest(target);
-      else if (kind[v] == Kind::Arc)
-        target = OnPolyline(arcs[arcOf[v]], target);
+      const Vec3 target = places.Constrain(int(v), sum / count, distance);
       const Vec3 old = points[v];
       const double before = worst(int(v));
       points[v] = target;
@@ -135,5 +163,45 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
     }
   result.MinScaledJacobianAfter = ValidateHexMesh(points, hexes).MinScaledJacobian;
   return result;
+}
+VertexMove MoveHexVertex(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, int vertex,
+  const Vec3& target, const SurfaceMesh& surface, const FeatureGraph& features, double minimumScaledJacobian,
+  int localSmoothing)
+{
+  if (vertex < 0 || vertex >= int(points.size()))
+    throw InputError("hex vertex " + std::to_string(vertex) + " does not exist (the mesh has " +
+      std::to_string(points.size()) + " points)");
+  const VertexPlaces places(points, hexes, surface, features);
+  const SurfaceDistance distance(surface);
+  VertexMove move;
+  move.Fixed = places.Places[vertex] == Kind::Fixed;
+  if (move.Fixed)
+    return move;
+  const Vec3 start = points[vertex];
+  const Vec3 goal = places.Constrain(vertex, target, distance);
+  // The hexes around the vertex may not get worse than the bound (nor than they are).
+  const double bound = std::min(minimumScaledJacobian, places.Worst(vertex, points, hexes));
+  auto acceptable = [&](double t) {
+    points[vertex] = places.Constrain(vertex, start + t * (goal - start), distance);
+    return places.Worst(vertex, points, hexes) >= bound;
+  };
+  double good = 0, bad = 1; // bisection on the fraction of the way
+  if (acceptable(1))
+    good = 1;
+  else
+    for (int i = 0; i < 30; ++i)
+    {
+      const double t = 0.5 * (good + bad);
+      (acceptable(t) ? good : bad) = t;
+    }
+  acceptable(good);
+  move.Fraction = good;
+  if (localSmoothing > 0 && good > 0)
+  {
+    std::vector<int> ring(places.Neighbors[vertex].begin(), places.Neighbors[vertex].end());
+    SmoothHexMesh(points, hexes, surface, features, localSmoothing, ring);
+  }
+  move.Reached = points[vertex];
+  return move;
 }
 }

@@ -19,4 +19,18 @@ struct SmoothingResult
 // `only`: if not empty, the vertices that may move (local smoothing); others stay.
 SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const SurfaceMesh& surface, const FeatureGraph& features, int iterations, const std::vector<int>& only = {});
+
+// Dragging one hex vertex (section 4.3): toward `target`, kept on its place (the surface, its
+// arc; a feature node does not move), as far as the hexes around it keep a scaled Jacobian of
+// at least the bound (or of what they had, if less); then `localSmoothing` sweeps over its
+// neighbours. Throws InputError for a vertex that does not exist.
+struct VertexMove
+{
+  Vec3 Reached = Vec3::Zero();
+  double Fraction = 0; // of the way to the (constrained) target
+  bool Fixed = false;  // a feature node
+};
+VertexMove MoveHexVertex(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, int vertex,
+  const Vec3& target, const SurfaceMesh& surface, const FeatureGraph& features, double minimumScaledJacobian = 0.05,
+  int localSmoothing = 3);
 }
