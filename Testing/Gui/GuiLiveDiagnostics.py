@@ -3,17 +3,12 @@
 parallel to another leaves regions without a layout vertex (C3): markers with the sheets' IDs;
 turning it (what its widget does) removes them; a sheet dragged outside the volume is reported,
 the layout refuses, and everything comes back when the sheet does."""
-import os
-import sys
-import traceback
+from paraview.simple import *
+import dsmtest
+from dsmtest import check, compare_image, data, fetch
 
-sys.stdout = sys.stderr = sys.__stderr__
 
-try:
-    from paraview.simple import *
-    import dsmtest
-    from dsmtest import check, compare_image, data, fetch
-
+def main():
     dsmtest.load_plugin(globals())
 
     def markers(intersect):
@@ -71,9 +66,6 @@ try:
     y.SheetFunction.Origin = [0, 0, 0]
     layout.UpdatePipeline()
     check(layout.GetDataInformation().GetNumberOfCells() > 0, "the layout comes back once the sheet is back")
-    failed = len(dsmtest._failures)
-except Exception:
-    traceback.print_exc()
-    failed = 1
-print("GUI test", "failed" if failed else "passed", flush=True)
-os._exit(1 if failed else 0)
+
+
+dsmtest.gui_main(main)

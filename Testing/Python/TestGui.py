@@ -1,18 +1,12 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 """Run by the ParaView GUI (paraview --script=...): the plugin loads in the GUI and the chain
 renders in its view. The GUI has no exit-after-script option, so this ends the process itself."""
-import os
-import sys
-import traceback
+from paraview.simple import *
+import dsmtest
+from dsmtest import check, compare_image, data
 
-# The GUI sends print() to its output window; the test log wants the terminal.
-sys.stdout = sys.stderr = sys.__stderr__
 
-try:
-    from paraview.simple import *
-    import dsmtest
-    from dsmtest import check, compare_image, data
-
+def main():
     dsmtest.load_plugin(globals())
     reader = DualSheetConfigurationReader(FileName=data("cylinder-ogrid.json"))
     layout = HexLayoutExtract(Input=DualSheetIntersect(Input=OutputPort(reader, 0), FeatureGraph=OutputPort(reader, 1)))
@@ -27,9 +21,6 @@ try:
     view.CameraViewUp = [0, 0, 1]
     ResetCamera(view)
     compare_image(view, "GuiCylinderOGridLayout.png")
-    failed = len(dsmtest._failures)
-except Exception:
-    traceback.print_exc()
-    failed = 1
-print("GUI test", "failed" if failed else "passed", flush=True)
-os._exit(1 if failed else 0)
+
+
+dsmtest.gui_main(main)

@@ -104,6 +104,22 @@ def compare_image(view, baseline_name, threshold=10):
           % (baseline_name, error, threshold, shot))
 
 
+def gui_main(body):
+    """For the scripts the ParaView GUI runs (paraview --script=...): the GUI sends print() to its
+    output window and has no exit-after-script option, so this points the output at the terminal,
+    runs body and ends the process with the checks' verdict."""
+    import traceback
+    sys.stdout = sys.stderr = sys.__stderr__
+    try:
+        body()
+        failed = len(_failures)
+    except Exception:
+        traceback.print_exc()
+        failed = 1
+    print("GUI test", "failed" if failed else "passed", flush=True)
+    os._exit(1 if failed else 0)
+
+
 def finish():
     # Views go before the interpreter does: tearing down their GL contexts at exit trips Xvfb.
     from paraview.simple import Delete, GetViews
