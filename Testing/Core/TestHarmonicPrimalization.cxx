@@ -5,9 +5,6 @@
 #include "dsm/HarmonicPrimalization.h"
 #include "dsm/HexSmoothing.h"
 
-#include <fstream>
-#include <iterator>
-
 using namespace dsmtest;
 
 namespace
@@ -93,8 +90,7 @@ TEST(HarmonicPrimalization, SphereWithOffsetSheet)
 // (the plus sign's five squares, one layer), every corner and edge of the plate kept.
 TEST(HarmonicPrimalization, CrossPlateKeepsEveryFeature)
 {
-  std::ifstream file(DataPath("cross-plate.json"));
-  const ChainRun r = RunConfiguration(std::string(std::istreambuf_iterator<char>(file), {}));
+  const ChainRun r = RunDataConfiguration("cross-plate.json");
   ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
   EXPECT_EQ(r.Layout.Hexes.size(), 5u);
   EXPECT_EQ(r.Layout.Points.size(), 24u);
@@ -104,6 +100,23 @@ TEST(HarmonicPrimalization, CrossPlateKeepsEveryFeature)
   EXPECT_EQ(p.Report.FeatureNodes, 24);
   EXPECT_EQ(p.Report.FeatureArcs, 36);
   EXPECT_EQ(p.Report.FeatureNodesMissing + p.Report.FeatureArcsMissing, 0);
+  EXPECT_LT(p.Report.BoundaryDistance, 0.005);
+  EXPECT_GT(p.Report.MinScaledJacobian, 0.5);
+}
+
+// A part with a through-hole (CGAL's pipe, genus 1): a cylinder sheet in the wall and three planes
+// give a ring of four layout hexes; the four rims are kept.
+TEST(HarmonicPrimalization, PipeRingKeepsItsRims)
+{
+  const ChainRun r = RunDataConfiguration("pipe-ring.json");
+  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  EXPECT_EQ(r.Layout.Hexes.size(), 4u);
+  EXPECT_EQ(r.Layout.Points.size(), 16u);
+  const Primalized p = Primalize(r, std::vector<std::array<int, 2>>(4, { 2, 2 }));
+  EXPECT_EQ(p.Mesh.Hexes.size(), 4u * 64);
+  EXPECT_TRUE(p.Report.Valid()) << p.Report.Describe();
+  EXPECT_EQ(p.Report.FeatureArcs, 4);
+  EXPECT_EQ(p.Report.FeatureArcsMissing, 0);
   EXPECT_LT(p.Report.BoundaryDistance, 0.005);
   EXPECT_GT(p.Report.MinScaledJacobian, 0.5);
 }

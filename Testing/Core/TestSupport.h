@@ -13,7 +13,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <iostream>
+#include <iterator>
+#include <stdexcept>
 
 namespace dsmtest
 {
@@ -65,6 +68,15 @@ inline ChainRun RunConfiguration(const std::string& json)
             << r.Dual.TriplePoints.size() << "\n"
             << dsm::Describe(r.Diagnostics) << "\nlayout " << r.Report.Describe() << std::endl;
   return r;
+}
+
+// A configuration file shipped in Data/.
+inline ChainRun RunDataConfiguration(const std::string& name)
+{
+  std::ifstream file(DataPath(name));
+  if (!file)
+    throw std::runtime_error("cannot open " + DataPath(name));
+  return RunConfiguration(std::string(std::istreambuf_iterator<char>(file), {}));
 }
 
 // Index of the surface vertex at p in a Data/ surface (for feature-graph edits).
