@@ -293,6 +293,31 @@
       <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
     </SourceProxy>
 
+    <SourceProxy name="HexLayoutPreview" class="vtkHexLayoutPreview" label="Hex Layout Preview">
+      <Documentation short_help="The hex edges on the sheets and the boundary, and one sheet's two sides (section 4.2).">
+        Layout preview of Harmonic Primalize's mesh. Output 0: the quads on the dual sheets and on the boundary (cell
+        array Sheet; -1 is the boundary): shown as Surface With Edges they are the final hex edges on the sheets.
+        Output 1: the selected sheet's boundary loop drawn twice, just in front of and just behind the sheet (cell
+        array Side: +1 front, -1 back), so that its front and back subdivisions can be told apart. Changing
+        subdivisions upstream updates it at once: the primalization reuses its maps.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid" /></DataTypeDomain>
+        <Documentation>A hex mesh from Harmonic Primalize (it carries each hex's dual cell).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="SelectedSheet" command="SetSelectedSheet" number_of_elements="1" default_values="-1">
+        <Documentation>The sheet whose loop is drawn: its position in the element codes (the order of the sheets); -1 draws none.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LoopOffset" command="SetLoopOffset" number_of_elements="1" default_values="0.01">
+        <DoubleRangeDomain name="range" min="0" max="0.1" />
+        <Documentation>How far the loop's two copies are from the sheet, relative to the bounding-box diagonal.</Documentation>
+      </DoubleVectorProperty>
+      <OutputPort name="Sheet And Boundary Quads" index="0" />
+      <OutputPort name="Selected Sheet Sides" index="1" />
+      <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
+    </SourceProxy>
+
     <SourceProxy name="HexVertexMove" class="vtkHexVertexMove" label="Move Hex Vertex">
       <Documentation short_help="Drags one hex vertex and keeps the mesh valid (section 4.3).">
         Final adjustment by hand: moves the vertex PointId toward the target (drag the handle). A boundary vertex stays

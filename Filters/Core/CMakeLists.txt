@@ -16,6 +16,7 @@ add_library(DualSheetCore STATIC
   dsm/HexLayout.cxx
   dsm/HexMeshTopology.cxx
   dsm/HexSmoothing.cxx
+  dsm/LayoutPreview.cxx
   dsm/HexMeshValidator.cxx
   dsm/Isolated.cxx
   dsm/OrientationField.cxx

@@ -9,6 +9,7 @@ set(classes
   vtkHarmonicPrimalize
   vtkHermiteRBFFunction
   vtkHexLayoutExtract
+  vtkHexLayoutPreview
   vtkHexMeshValidator
   vtkHexVertexMove
   vtkOFFReader

@@ -151,6 +151,8 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     layoutCell->SetName("LayoutCell");
     vtkNew<vtkIntArray> layoutCellId;
     layoutCellId->SetName("LayoutCellId");
+    vtkNew<vtkStringArray> dualCell;
+    dualCell->SetName("DualCell");
     vtkNew<vtkDoubleArray> quality;
     quality->SetName("ScaledJacobian");
     std::map<dsm::ElementCode, int> ids;
@@ -165,10 +167,12 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
       }
       output->InsertNextCell(VTK_HEXAHEDRON, 8, v);
       layoutCell->InsertNextValue(hexes.HexLayoutCell[h]);
+      dualCell->InsertNextValue(hexes.HexDualCell[h]);
       layoutCellId->InsertNextValue(ids.emplace(hexes.HexLayoutCell[h], int(ids.size())).first->second);
       quality->InsertNextValue(dsm::HexScaledJacobian(corners));
     }
     output->GetCellData()->AddArray(layoutCell);
+    output->GetCellData()->AddArray(dualCell);
     output->GetCellData()->AddArray(layoutCellId);
     output->GetCellData()->AddArray(quality);
     vtkNew<vtkStringArray> origin;

@@ -4,6 +4,9 @@
 
 #include "dsm/HarmonicPrimalization.h"
 #include "dsm/HexSmoothing.h"
+#include "dsm/LayoutPreview.h"
+
+#include <map>
 
 using namespace dsmtest;
 
@@ -197,4 +200,27 @@ TEST(HexSmoothing, DraggedVertexStaysOnItsPlaceAndKeepsTheMeshValid)
   check("corner");
   EXPECT_THROW(dsm::MoveHexVertex(p.Mesh.Points, p.Mesh.Hexes, -1, dsm::Vec3::Zero(), r.Domain.Surface, r.Domain.Features),
     dsm::InputError);
+}
+
+TEST(LayoutPreview, SheetQuadsAndTheSelectedSheetsTwoSides)
+{
+  // The cube's three center planes, subdivisions (2, 3) (1, 2) (2, 2): a 5 x 3 x 4 lattice.
+  const ChainRun r = RunConfiguration(Configuration("cube.off", CenterPlanes()));
+  const Primalized p = Primalize(r, { { 2, 3 }, { 1, 2 }, { 2, 2 } });
+  ASSERT_TRUE(p.Report.Valid());
+  ASSERT_EQ(p.Mesh.HexDualCell.size(), p.Mesh.Hexes.size());
+  const dsm::LayoutPreview preview = dsm::PreviewLayout(p.Mesh.Points, p.Mesh.Hexes, p.Mesh.HexDualCell, 0, 0.01);
+  std::map<int, int> quadsOn;
+  for (int s : preview.QuadSheet)
+    ++quadsOn[s];
+  EXPECT_EQ(quadsOn[-1], 2 * (5 * 3 + 3 * 4 + 4 * 5)); // the boundary
+  EXPECT_EQ(quadsOn[0], 3 * 4);                      // the x = 0 plane: y x z quads
+  EXPECT_EQ(quadsOn[1], 5 * 4);
+  EXPECT_EQ(quadsOn[2], 5 * 3);
+  // Sheet 0's loop runs around the square x = 0 (2 * (3 + 4) edges), once in front and once behind.
+  ASSERT_EQ(preview.LoopSegments.size(), 2u * 2 * (3 + 4));
+  for (size_t e = 0; e < preview.LoopSegments.size(); ++e)
+    for (int v : preview.LoopSegments[e])
+      EXPECT_NEAR(preview.LoopPoints[v].x(), 0.01 * preview.LoopSide[e], 1e-9);
+  EXPECT_THROW(dsm::PreviewLayout(p.Mesh.Points, p.Mesh.Hexes, {}, 0, 0.01), dsm::InputError);
 }

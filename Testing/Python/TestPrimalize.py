@@ -31,6 +31,20 @@ check(field(grid, "ReusedMaps") == 1, "new subdivisions reuse the maps")
 check(validate(mesh)[0], "and the new mesh is valid")
 mesh.SubdivisionOverride = 2
 
+# Layout preview: the hex edges on the sheets and the boundary; the z sheet's loop, front and back.
+preview = HexLayoutPreview(Input=cube_mesh, SelectedSheet=2)
+quads = fetch(preview, 0)
+on = quads.GetCellData().GetArray("Sheet")
+counts = {}
+for i in range(on.GetNumberOfTuples()):
+    counts[int(on.GetValue(i))] = counts.get(int(on.GetValue(i)), 0) + 1
+check(counts == {-1: 2 * (64 + 40 + 40), 0: 40, 1: 40, 2: 64},
+      "preview: the boundary's and each sheet's quads (got %s)" % counts)
+loops = fetch(preview, 1)
+sides = loops.GetCellData().GetArray("Side")
+check(loops.GetNumberOfCells() == 2 * 32 and sorted(set(sides.GetValue(i) for i in range(sides.GetNumberOfTuples()))) == [-1, 1],
+      "the z sheet's loop (32 edges) drawn in front and behind (got %d segments)" % loops.GetNumberOfCells())
+
 # Dragging a hex vertex (Move Hex Vertex): the cube's center vertex toward a far target stops
 # while the hexes around it stay valid; a face vertex slides on its face; a bad ID is an error.
 def nearest(grid, x):

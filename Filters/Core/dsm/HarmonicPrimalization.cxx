@@ -438,6 +438,7 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
             mesh.Hexes.push_back({ at(i, j, k), at(i + 1, j, k), at(i + 1, j + 1, k), at(i, j + 1, k), at(i, j, k + 1),
               at(i + 1, j, k + 1), at(i + 1, j + 1, k + 1), at(i, j + 1, k + 1) });
             mesh.HexLayoutCell.push_back(hexCode);
+            mesh.HexDualCell.push_back(cell.Code);
           }
     }
   }

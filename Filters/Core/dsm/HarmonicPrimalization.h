@@ -37,6 +37,7 @@ struct HexMesh
   std::vector<Vec3> Points;
   std::vector<std::array<int, 8>> Hexes; // VTK_HEXAHEDRON order
   std::vector<ElementCode> HexLayoutCell; // the layout hex (cell code) each hex subdivides
+  std::vector<ElementCode> HexDualCell;   // the dual cell (vertex code) whose regular subregion holds it
   std::vector<ElementCode> PointLayoutElement; // the layout element a point came from: the
                                                // code of the element with the largest weight
 };
