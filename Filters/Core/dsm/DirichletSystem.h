@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The linear system of a harmonic map with fixed boundary values (paper sections 6.1 and 6.3):
 // one row per free point, weighted edges to its neighbours, the fixed neighbours moved to the
-// right-hand side; solved with Eigen's sparse LU (weights need not be symmetric).
+// right-hand side. Cotangent weights give a symmetric positive definite system, solved by sparse
+// Cholesky (LDLT); other weights (the mean-value fallback) by sparse LU.
 #pragma once
 
 #include "dsm/Types.h"
 
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 
@@ -52,10 +54,21 @@ public:
     {
       Eigen::SparseMatrix<double> laplacian(Free, Free);
       laplacian.setFromTriplets(Entries.begin(), Entries.end());
-      Eigen::SparseLU<Eigen::SparseMatrix<double>> solver(laplacian);
-      if (solver.info() != Eigen::Success)
-        throw InputError(what + ": the harmonic system is singular");
-      const Eigen::MatrixXd x = solver.solve(Rhs);
+      Eigen::MatrixXd x;
+      const Eigen::SparseMatrix<double> transposed = laplacian.transpose();
+      if ((laplacian - transposed).norm() <= 1e-12 * laplacian.norm())
+      {
+        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> cholesky(laplacian);
+        if (cholesky.info() == Eigen::Success)
+          x = cholesky.solve(Rhs);
+      }
+      if (x.size() == 0)
+      {
+        Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(laplacian);
+        if (lu.info() != Eigen::Success)
+          throw InputError(what + ": the harmonic system is singular");
+        x = lu.solve(Rhs);
+      }
       for (size_t i = 0; i < Points.size(); ++i)
         if (Unknown[i] >= 0)
           values[i] = x.row(Unknown[i]).transpose();

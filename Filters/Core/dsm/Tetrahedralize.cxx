@@ -44,28 +44,44 @@ void OrientAndFindBoundary(TetMesh& mesh)
     if ((mesh.Points[tet[1]] - p0).cross(mesh.Points[tet[2]] - p0).dot(mesh.Points[tet[3]] - p0) < 0)
       std::swap(tet[2], tet[3]);
   }
-  // Faces used by one tet, oriented outward (opposite the tet's fourth vertex): sorted by their
-  // vertex sets, a boundary face is the one without an equal neighbour.
+  // Faces used by one tet, oriented outward (opposite the tet's fourth vertex): bucketed by their
+  // smallest vertex (a counting sort), a boundary face is one whose vertex set is alone in its
+  // bucket.
   static const int faceCorners[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
-  std::vector<std::pair<std::array<int, 3>, std::array<int, 3>>> faces; // key, oriented face
-  faces.reserve(4 * mesh.Tets.size());
+  struct Face
+  {
+    std::array<int, 2> Rest; // the two larger vertices, ascending
+    std::array<int, 3> Oriented;
+  };
+  std::vector<int> start(mesh.Points.size() + 1, 0);
+  for (const auto& tet : mesh.Tets)
+    for (const auto& fc : faceCorners)
+      ++start[std::min({ tet[fc[0]], tet[fc[1]], tet[fc[2]] }) + 1];
+  for (size_t i = 1; i < start.size(); ++i)
+    start[i] += start[i - 1];
+  std::vector<Face> faces(4 * mesh.Tets.size());
+  std::vector<int> fill(start.begin(), start.end() - 1);
   for (const auto& tet : mesh.Tets)
     for (const auto& fc : faceCorners)
     {
-      std::array<int, 3> f{ tet[fc[0]], tet[fc[1]], tet[fc[2]] }, key = f;
+      std::array<int, 3> key{ tet[fc[0]], tet[fc[1]], tet[fc[2]] };
       std::sort(key.begin(), key.end());
-      faces.push_back({ key, f });
+      faces[fill[key[0]]++] = { { key[1], key[2] }, { tet[fc[0]], tet[fc[1]], tet[fc[2]] } };
     }
-  std::sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   mesh.BoundaryTriangles.clear();
-  for (size_t i = 0; i < faces.size();)
+  for (size_t b = 0; b + 1 < start.size(); ++b)
   {
-    size_t j = i + 1;
-    while (j < faces.size() && faces[j].first == faces[i].first)
-      ++j;
-    if (j - i == 1)
-      mesh.BoundaryTriangles.push_back(faces[i].second);
-    i = j;
+    const auto first = faces.begin() + start[b], last = faces.begin() + start[b + 1];
+    std::sort(first, last, [](const Face& x, const Face& y) { return x.Rest < y.Rest; });
+    for (auto i = first; i != last;)
+    {
+      auto j = i + 1;
+      while (j != last && j->Rest == i->Rest)
+        ++j;
+      if (j - i == 1)
+        mesh.BoundaryTriangles.push_back(i->Oriented);
+      i = j;
+    }
   }
 }
 
