@@ -89,40 +89,46 @@ TEST(HarmonicPrimalization, SphereWithOffsetSheet)
             << p.Report.MeanScaledJacobian << std::endl;
 }
 
-// A mechanical part (CGAL's cross-shaped plate) with the shipped configuration: five layout hexes
-// (the plus sign's five squares, one layer), every corner and edge of the plate kept.
-TEST(HarmonicPrimalization, CrossPlateKeepsEveryFeature)
+// Mechanical parts with their shipped configurations, every feature kept: CGAL's cross-shaped
+// plate (the plus sign's five squares, one layer) and its pipe (a tube, genus 1: a cylinder
+// sheet in the wall and three planes make a ring of four layout hexes).
+struct PartCase
 {
-  const ChainRun r = RunDataConfiguration("cross-plate.json");
+  const char* Configuration;
+  size_t LayoutHexes, LayoutVertices, Sheets;
+  int FeatureNodes, FeatureArcs;
+};
+
+class MechanicalParts : public ::testing::TestWithParam<PartCase>
+{
+};
+
+TEST_P(MechanicalParts, ValidMeshesThatKeepEveryFeature)
+{
+  const PartCase c = GetParam();
+  const ChainRun r = RunDataConfiguration(c.Configuration);
   ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
-  EXPECT_EQ(r.Layout.Hexes.size(), 5u);
-  EXPECT_EQ(r.Layout.Points.size(), 24u);
-  const Primalized p = Primalize(r, std::vector<std::array<int, 2>>(7, { 2, 2 }));
-  EXPECT_EQ(p.Mesh.Hexes.size(), 5u * 64);
+  EXPECT_EQ(r.Layout.Hexes.size(), c.LayoutHexes);
+  EXPECT_EQ(r.Layout.Points.size(), c.LayoutVertices);
+  ASSERT_EQ(r.Sheets.size(), c.Sheets);
+  const Primalized p = Primalize(r, std::vector<std::array<int, 2>>(c.Sheets, { 2, 2 }));
+  EXPECT_EQ(p.Mesh.Hexes.size(), c.LayoutHexes * 64);
   EXPECT_TRUE(p.Report.Valid()) << p.Report.Describe();
-  EXPECT_EQ(p.Report.FeatureNodes, 24);
-  EXPECT_EQ(p.Report.FeatureArcs, 36);
+  EXPECT_EQ(p.Report.FeatureNodes, c.FeatureNodes);
+  EXPECT_EQ(p.Report.FeatureArcs, c.FeatureArcs);
   EXPECT_EQ(p.Report.FeatureNodesMissing + p.Report.FeatureArcsMissing, 0);
   EXPECT_LT(p.Report.BoundaryDistance, 0.005);
   EXPECT_GT(p.Report.MinScaledJacobian, 0.5);
 }
 
-// A part with a through-hole (CGAL's pipe, genus 1): a cylinder sheet in the wall and three planes
-// give a ring of four layout hexes; the four rims are kept.
-TEST(HarmonicPrimalization, PipeRingKeepsItsRims)
-{
-  const ChainRun r = RunDataConfiguration("pipe-ring.json");
-  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
-  EXPECT_EQ(r.Layout.Hexes.size(), 4u);
-  EXPECT_EQ(r.Layout.Points.size(), 16u);
-  const Primalized p = Primalize(r, std::vector<std::array<int, 2>>(4, { 2, 2 }));
-  EXPECT_EQ(p.Mesh.Hexes.size(), 4u * 64);
-  EXPECT_TRUE(p.Report.Valid()) << p.Report.Describe();
-  EXPECT_EQ(p.Report.FeatureArcs, 4);
-  EXPECT_EQ(p.Report.FeatureArcsMissing, 0);
-  EXPECT_LT(p.Report.BoundaryDistance, 0.005);
-  EXPECT_GT(p.Report.MinScaledJacobian, 0.5);
-}
+INSTANTIATE_TEST_SUITE_P(Data, MechanicalParts,
+  ::testing::Values(PartCase{ "cross-plate.json", 5, 24, 7, 24, 36 }, PartCase{ "pipe-ring.json", 4, 16, 4, 0, 4 }),
+  [](const ::testing::TestParamInfo<PartCase>& info) {
+    std::string name = info.param.Configuration;
+    name = name.substr(0, name.find('.'));
+    name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
+    return name;
+  });
 
 TEST(HarmonicPrimalization, SubdivisionsFromATargetEdgeLength)
 {
