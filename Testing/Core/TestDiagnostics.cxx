@@ -107,6 +107,21 @@ TEST(Diagnostics, C3RegionCutOffByOneSheet)
   EXPECT_EQ(r.Diagnostics.size(), 1u) << dsm::Describe(r.Diagnostics);
 }
 
+// A slab between two planes far thinner than a tet holds no tet vertex; it is still one region
+// per code (joined through the tet faces it crosses), so there is no C3, and two layout hexes.
+TEST(Diagnostics, NoC3ForARegionThinnerThanATet)
+{
+  const ChainRun r = RunConfiguration(Configuration("cube.off",
+    Plane(0, 0, 0, 1, 0, 0) + "," + Plane(0.01, 0, 0, 1, 0, 0) + "," + Plane(0, 0, 0, 0, 1, 0) + "," +
+      Plane(0, 0, 0, 0, 0, 1),
+    R"("target_edge_length": 0.1, "thresholds": {"c2_distance": 0.001},)"));
+  ASSERT_GT(TetSize(r), 5 * 0.01);
+  EXPECT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  EXPECT_EQ(r.Layout.Hexes.size(), 2u);
+  EXPECT_EQ(r.Layout.Points.size(), 12u);
+  EXPECT_TRUE(r.Report.Valid()) << r.Report.Describe();
+}
+
 TEST(Diagnostics, C4SameTripletTwice)
 {
   // The foundation issue's case: cylinder sheet + x = 0 + one cross plane, without y = 0.
