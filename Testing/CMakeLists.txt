@@ -29,7 +29,6 @@ set(python_tests
   StateAndTrace
   SaveConfiguration)
 set(environment "DSM_PLUGIN=${DSM_PLUGIN};DSM_DATA=${DSM_DATA_DIR};DSM_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/Baselines;DSM_TEMP=${CMAKE_CURRENT_BINARY_DIR}/Temporary;DSM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-set(gui_environment "${environment};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/Python:${CMAKE_CURRENT_SOURCE_DIR}/Gui")
 list(APPEND environment "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/Python")
 foreach (name IN LISTS python_tests)
   add_test(NAME python.${name}
@@ -48,7 +47,7 @@ add_test(NAME gui.LiveDiagnostics
   COMMAND "${PARAVIEW_GUI}" --dr "--script=${CMAKE_CURRENT_SOURCE_DIR}/Gui/GuiLiveDiagnostics.py")
 set_tests_properties(gui.LiveDiagnostics PROPERTIES LABELS gui TIMEOUT 300 ENVIRONMENT "${environment}")
 
-# GUI tests played back by ParaView's test utility: menus and Apply through QtTesting, each ending
+# GUI tests played back by ParaView's test utility (XML event scripts: menus, panel fields, Apply), each ending
 # in the view compared with Testing/Baselines/<name>.png. The plugin is auto-loaded.
 get_filename_component(plugin_dir "${DSM_PLUGIN}" DIRECTORY)
 foreach (name IN ITEMS PreviewSubdivisions Smoothing InvalidConfigurationDoesNotCrash)
@@ -57,7 +56,7 @@ foreach (name IN ITEMS PreviewSubdivisions Smoothing InvalidConfigurationDoesNot
       "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/Gui/Gui${name}.xml"
       "--test-baseline=${CMAKE_CURRENT_SOURCE_DIR}/Baselines/Gui${name}.png" --exit)
   set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 300
-    ENVIRONMENT "${gui_environment};PV_PLUGIN_PATH=${plugin_dir}")
+    ENVIRONMENT "${environment};PV_PLUGIN_PATH=${plugin_dir}")
 endforeach ()
 
 # Benchmarks print tables (scripts/benchmark); they are not tests.
