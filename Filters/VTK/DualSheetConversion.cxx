@@ -52,16 +52,6 @@ vtkSmartPointer<ArrayT> NamedArray(const char* name, int components = 1)
   return a;
 }
 
-vtkSmartPointer<vtkPoints> ToPoints(const std::vector<Vec3>& points)
-{
-  auto p = vtkSmartPointer<vtkPoints>::New();
-  p->SetDataTypeToDouble();
-  p->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
-  for (size_t i = 0; i < points.size(); ++i)
-    p->SetPoint(static_cast<vtkIdType>(i), points[i].data());
-  return p;
-}
-
 Vec3 Point(vtkPoints* points, vtkIdType i)
 {
   Vec3 p;
@@ -115,6 +105,16 @@ std::string JoinIds(const std::vector<int>& ids)
     s += (s.empty() ? "" : " ") + std::to_string(i);
   return s;
 }
+}
+
+vtkSmartPointer<vtkPoints> ToPoints(const std::vector<Vec3>& points)
+{
+  auto p = vtkSmartPointer<vtkPoints>::New();
+  p->SetDataTypeToDouble();
+  p->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
+  for (size_t i = 0; i < points.size(); ++i)
+    p->SetPoint(static_cast<vtkIdType>(i), points[i].data());
+  return p;
 }
 
 std::vector<Vec3> FromPoints(vtkPoints* points)
@@ -620,26 +620,43 @@ vtkSmartPointer<vtkPolyData> FromDiagnostics(const std::vector<Diagnostic>& diag
   return pd;
 }
 
-vtkSmartPointer<vtkUnstructuredGrid> FromHexLayout(const HexLayout& layout)
+vtkSmartPointer<vtkDoubleArray> ScaledJacobianArray(vtkUnstructuredGrid* grid)
+{
+  auto quality = NamedArray<vtkDoubleArray>("ScaledJacobian");
+  quality->SetNumberOfValues(grid->GetNumberOfCells());
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    std::array<Vec3, 8> corners;
+    grid->GetCellPoints(c, ids);
+    const bool hex = grid->GetCellType(c) == VTK_HEXAHEDRON;
+    for (int k = 0; hex && k < 8; ++k)
+      grid->GetPoint(ids->GetId(k), corners[k].data());
+    quality->SetValue(c, hex ? HexScaledJacobian(corners) : -1.0);
+  }
+  return quality;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> FromHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes)
 {
   auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  grid->SetPoints(ToPoints(layout.Points));
-  grid->Allocate(static_cast<vtkIdType>(layout.Hexes.size()));
-  auto cellId = NamedArray<vtkIntArray>("LayoutCellId");
-  auto quality = NamedArray<vtkDoubleArray>("ScaledJacobian");
-  for (size_t h = 0; h < layout.Hexes.size(); ++h)
+  grid->SetPoints(ToPoints(points));
+  grid->Allocate(static_cast<vtkIdType>(hexes.size()));
+  for (const auto& hex : hexes)
   {
-    vtkIdType ids[8];
-    std::array<Vec3, 8> corners;
-    for (int k = 0; k < 8; ++k)
-    {
-      ids[k] = layout.Hexes[h][k];
-      corners[k] = layout.Points[layout.Hexes[h][k]];
-    }
+    const vtkIdType ids[8] = { hex[0], hex[1], hex[2], hex[3], hex[4], hex[5], hex[6], hex[7] };
     grid->InsertNextCell(VTK_HEXAHEDRON, 8, ids);
-    cellId->InsertNextValue(int(h));
-    quality->InsertNextValue(HexScaledJacobian(corners));
   }
+  grid->GetCellData()->AddArray(ScaledJacobianArray(grid));
+  return grid;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> FromHexLayout(const HexLayout& layout)
+{
+  auto grid = FromHexMesh(layout.Points, layout.Hexes);
+  auto cellId = NamedArray<vtkIntArray>("LayoutCellId");
+  for (size_t h = 0; h < layout.Hexes.size(); ++h)
+    cellId->InsertNextValue(int(h));
   auto boundary = NamedArray<vtkUnsignedCharArray>("OnBoundary");
   for (char b : layout.OnBoundary)
     boundary->InsertNextValue(b);
@@ -647,7 +664,6 @@ vtkSmartPointer<vtkUnstructuredGrid> FromHexLayout(const HexLayout& layout)
   grid->GetPointData()->AddArray(boundary);
   grid->GetCellData()->AddArray(CodeArray("CellCode", layout.CellCodes));
   grid->GetCellData()->AddArray(cellId);
-  grid->GetCellData()->AddArray(quality);
   return grid;
 }
 

@@ -16,6 +16,7 @@
 #include <vtkSmartPointer.h>
 
 class vtkDataSet;
+class vtkDoubleArray;
 class vtkInformationVector;
 class vtkMultiBlockDataSet;
 class vtkPoints;
@@ -74,6 +75,11 @@ vtkSmartPointer<vtkPolyData> FromLayoutEdges(const HexLayout& layout, const std:
 // The VTK_HEXAHEDRON cells of a grid; `otherCells` counts the rest.
 std::vector<std::array<int, 8>> HexCells(vtkUnstructuredGrid* grid, int* otherCells = nullptr);
 std::vector<Vec3> FromPoints(vtkPoints* points);
+vtkSmartPointer<vtkPoints> ToPoints(const std::vector<Vec3>& points);
+// Verdict's scaled Jacobian of every cell, -1 for a cell that is not a hex (cell array ScaledJacobian).
+vtkSmartPointer<vtkDoubleArray> ScaledJacobianArray(vtkUnstructuredGrid* grid);
+// VTK_HEXAHEDRON cells with their ScaledJacobian.
+vtkSmartPointer<vtkUnstructuredGrid> FromHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes);
 // Hex cells of a grid (VTK_HEXAHEDRON); other cell types are counted in the report.
 HexMeshReport ValidateGrid(vtkUnstructuredGrid* grid);
 }

@@ -141,40 +141,23 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     if (report.FeatureNodesMissing + report.FeatureArcsMissing > 0)
       vtkWarningMacro("The mesh misses features of the input:\n" << report.Describe());
 
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    for (const dsm::Vec3& p : hexes.Points)
-      points->InsertNextPoint(p.data());
-    output->SetPoints(points);
-    output->Allocate(static_cast<vtkIdType>(hexes.Hexes.size()));
+    output->ShallowCopy(dsm::vtk::FromHexMesh(hexes.Points, hexes.Hexes));
     vtkNew<vtkStringArray> layoutCell;
     layoutCell->SetName("LayoutCell");
     vtkNew<vtkIntArray> layoutCellId;
     layoutCellId->SetName("LayoutCellId");
     vtkNew<vtkStringArray> dualCell;
     dualCell->SetName("DualCell");
-    vtkNew<vtkDoubleArray> quality;
-    quality->SetName("ScaledJacobian");
     std::map<dsm::ElementCode, int> ids;
     for (size_t h = 0; h < hexes.Hexes.size(); ++h)
     {
-      vtkIdType v[8];
-      std::array<dsm::Vec3, 8> corners;
-      for (int k = 0; k < 8; ++k)
-      {
-        v[k] = hexes.Hexes[h][k];
-        corners[k] = hexes.Points[hexes.Hexes[h][k]];
-      }
-      output->InsertNextCell(VTK_HEXAHEDRON, 8, v);
       layoutCell->InsertNextValue(hexes.HexLayoutCell[h]);
       dualCell->InsertNextValue(hexes.HexDualCell[h]);
       layoutCellId->InsertNextValue(ids.emplace(hexes.HexLayoutCell[h], int(ids.size())).first->second);
-      quality->InsertNextValue(dsm::HexScaledJacobian(corners));
     }
     output->GetCellData()->AddArray(layoutCell);
     output->GetCellData()->AddArray(dualCell);
     output->GetCellData()->AddArray(layoutCellId);
-    output->GetCellData()->AddArray(quality);
     vtkNew<vtkStringArray> origin;
     origin->SetName("LayoutElement");
     for (const auto& code : hexes.PointLayoutElement)

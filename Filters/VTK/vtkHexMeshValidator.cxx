@@ -33,20 +33,7 @@ int vtkHexMeshValidator::RequestData(vtkInformation*, vtkInformationVector** inp
   this->MinScaledJacobian = report.MinScaledJacobian;
   this->Report = report.Describe();
 
-  vtkNew<vtkDoubleArray> quality;
-  quality->SetName("ScaledJacobian");
-  quality->SetNumberOfValues(input->GetNumberOfCells());
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
-  {
-    std::array<dsm::Vec3, 8> corners;
-    input->GetCellPoints(c, ids);
-    const bool hex = input->GetCellType(c) == VTK_HEXAHEDRON;
-    for (int k = 0; hex && k < 8; ++k)
-      input->GetPoint(ids->GetId(k), corners[k].data());
-    quality->SetValue(c, hex ? dsm::HexScaledJacobian(corners) : -1.0);
-  }
-  output->GetCellData()->AddArray(quality);
+  output->GetCellData()->AddArray(dsm::vtk::ScaledJacobianArray(input));
 
   auto addNumber = [&](const char* name, double value) {
     vtkNew<vtkDoubleArray> a;

@@ -71,21 +71,8 @@ int vtkHexVertexMove::RequestData(vtkInformation*, vtkInformationVector** inputV
                                     << "% of the way: further on a hex around it would fall below a scaled Jacobian of "
                                     << this->MinimumScaledJacobian << ".");
 
-    vtkNew<vtkPoints> moved;
-    moved->SetDataTypeToDouble();
-    for (const dsm::Vec3& p : points)
-      moved->InsertNextPoint(p.data());
-    output->SetPoints(moved);
-    vtkNew<vtkDoubleArray> quality;
-    quality->SetName("ScaledJacobian");
-    for (const auto& hex : hexes)
-    {
-      std::array<dsm::Vec3, 8> corners;
-      for (int k = 0; k < 8; ++k)
-        corners[k] = points[hex[k]];
-      quality->InsertNextValue(dsm::HexScaledJacobian(corners));
-    }
-    output->GetCellData()->AddArray(quality);
+    output->SetPoints(dsm::vtk::ToPoints(points));
+    output->GetCellData()->AddArray(dsm::vtk::ScaledJacobianArray(output));
     vtkNew<vtkDoubleArray> fraction;
     fraction->SetName("MovedFraction");
     fraction->InsertNextValue(move.Fraction);

@@ -123,12 +123,7 @@ TEST_P(MechanicalParts, ValidMeshesThatKeepEveryFeature)
 
 INSTANTIATE_TEST_SUITE_P(Data, MechanicalParts,
   ::testing::Values(PartCase{ "cross-plate.json", 5, 24, 7, 24, 36 }, PartCase{ "pipe-ring.json", 4, 16, 4, 0, 4 }),
-  [](const ::testing::TestParamInfo<PartCase>& info) {
-    std::string name = info.param.Configuration;
-    name = name.substr(0, name.find('.'));
-    name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
-    return name;
-  });
+  [](const ::testing::TestParamInfo<PartCase>& info) { return TestNameOf(info.param.Configuration); });
 
 TEST(HarmonicPrimalization, SubdivisionsFromATargetEdgeLength)
 {

@@ -130,12 +130,7 @@ INSTANTIATE_TEST_SUITE_P(Fig21, ReferencePolyhedra,
     Case{ "polyhedron-1-3-3.off", { 1, 3, 3 }, 10, 0.04 }, Case{ "polyhedron-0-4-4.off", { 0, 4, 4 }, 12, 0.04 },
     Case{ "polyhedron-2-0-6.off", { 2, 0, 6 }, 12, 0.03 }, Case{ "polyhedron-0-3-6.off", { 0, 3, 6 }, 14, 0.04 },
     Case{ "polyhedron-0-2-8.off", { 0, 2, 8 }, 16, 0.04 }),
-  [](const ::testing::TestParamInfo<Case>& info) {
-    std::string name = info.param.Surface;
-    name = name.substr(0, name.find('.'));
-    name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
-    return name;
-  });
+  [](const ::testing::TestParamInfo<Case>& info) { return TestNameOf(info.param.Surface); });
 
 TEST(ReferencePolyhedronTable, ElevenTypesOneSignatureEach)
 {

@@ -70,6 +70,14 @@ inline ChainRun RunConfiguration(const std::string& json)
   return r;
 }
 
+// A test name from a Data/ file name: "pentagonal-prism.off" -> "pentagonalprism".
+inline std::string TestNameOf(std::string file)
+{
+  file = file.substr(0, file.find('.'));
+  file.erase(std::remove(file.begin(), file.end(), '-'), file.end());
+  return file;
+}
+
 // A configuration file shipped in Data/.
 inline ChainRun RunDataConfiguration(const std::string& name)
 {

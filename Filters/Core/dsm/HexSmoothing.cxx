@@ -119,18 +119,31 @@ struct VertexPlaces
 };
 }
 
-SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
-  const SurfaceMesh& surface, const FeatureGraph& features, int iterations, const std::vector<int>& only)
+namespace
+{
+double MinScaledJacobian(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes)
+{
+  double q = 1;
+  for (const auto& hex : hexes)
+  {
+    std::array<Vec3, 8> c;
+    for (int k = 0; k < 8; ++k)
+      c[k] = points[hex[k]];
+    q = std::min(q, HexScaledJacobian(c));
+  }
+  return q;
+}
+
+SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
+  const VertexPlaces& places, const SurfaceDistance& distance, int iterations, const std::vector<int>& only)
 {
   const size_t n = points.size();
-  const VertexPlaces places(points, hexes, surface, features);
   std::vector<char> movable(n, only.empty() ? 1 : 0);
   for (int v : only)
     movable[v] = 1;
-  const SurfaceDistance distance(surface);
   auto worst = [&](int v) { return places.Worst(v, points, hexes); };
   SmoothingResult result;
-  result.MinScaledJacobianBefore = ValidateHexMesh(points, hexes).MinScaledJacobian;
+  result.MinScaledJacobianBefore = MinScaledJacobian(points, hexes);
   for (int it = 0; it < iterations; ++it)
     for (size_t v = 0; v < n; ++v)
     {
@@ -161,8 +174,15 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
       else
         ++result.AcceptedMoves;
     }
-  result.MinScaledJacobianAfter = ValidateHexMesh(points, hexes).MinScaledJacobian;
+  result.MinScaledJacobianAfter = MinScaledJacobian(points, hexes);
   return result;
+}
+}
+
+SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
+  const SurfaceMesh& surface, const FeatureGraph& features, int iterations, const std::vector<int>& only)
+{
+  return Smooth(points, hexes, VertexPlaces(points, hexes, surface, features), SurfaceDistance(surface), iterations, only);
 }
 VertexMove MoveHexVertex(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, int vertex,
   const Vec3& target, const SurfaceMesh& surface, const FeatureGraph& features, double minimumScaledJacobian,
@@ -199,7 +219,7 @@ VertexMove MoveHexVertex(std::vector<Vec3>& points, const std::vector<std::array
   if (localSmoothing > 0 && good > 0)
   {
     std::vector<int> ring(places.Neighbors[vertex].begin(), places.Neighbors[vertex].end());
-    SmoothHexMesh(points, hexes, surface, features, localSmoothing, ring);
+    Smooth(points, hexes, places, distance, localSmoothing, ring);
   }
   move.Reached = points[vertex];
   return move;
