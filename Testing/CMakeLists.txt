@@ -12,6 +12,7 @@ add_executable(dsm-core-tests
   Core/TestHexLayout.cxx
   Core/TestIsolated.cxx
   Core/TestReferencePolyhedra.cxx
+  Core/TestSheetEditingTools.cxx
   Core/TestSheets.cxx
   Core/TestValidator.cxx)
 target_compile_definitions(dsm-core-tests PRIVATE DSM_DATA_DIR="${DSM_DATA_DIR}")

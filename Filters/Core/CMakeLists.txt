@@ -23,6 +23,7 @@ add_library(DualSheetCore STATIC
   dsm/Parallel.cxx
   dsm/ParameterLocator.cxx
   dsm/ReferencePolyhedron.cxx
+  dsm/SheetEditingTools.cxx
   dsm/SheetConfiguration.cxx
   dsm/TetGen.cxx
   dsm/SheetFunctions.cxx
