@@ -1,6 +1,23 @@
+# The sheet tools' panels (Qt) are built here; their 3D widgets are the DualSheet::Widgets module.
+set(CMAKE_AUTOMOC ON)
+set(widgets "${PROJECT_SOURCE_DIR}/Widgets")
+paraview_plugin_add_property_widget(
+  KIND GROUP_WIDGET
+  TYPE "dsm_freeform_tool"
+  CLASS_NAME pqFreeformSheetPropertyWidget
+  INTERFACES freeform_interfaces
+  SOURCES freeform_sources)
+
 paraview_add_plugin(DualSheetMeshing
   REQUIRED_ON_SERVER
+  REQUIRED_ON_CLIENT
   VERSION "${PROJECT_VERSION}"
-  MODULES DualSheet::Filters
-  MODULE_FILES "${PROJECT_SOURCE_DIR}/Filters/VTK/vtk.module"
+  MODULES DualSheet::Filters DualSheet::Widgets
+  MODULE_FILES "${PROJECT_SOURCE_DIR}/Filters/VTK/vtk.module" "${widgets}/vtk.module"
+  UI_INTERFACES ${freeform_interfaces}
+  SOURCES ${freeform_sources}
+    "${widgets}/pqFreeformSheetPropertyWidget.cxx" "${widgets}/pqFreeformSheetPropertyWidget.h"
+    "${widgets}/SheetToolSupport.cxx" "${widgets}/SheetToolSupport.h"
   SERVER_MANAGER_XML DualSheetMeshing.xml)
+target_include_directories(DualSheetMeshing PRIVATE "${widgets}")
+target_link_libraries(DualSheetMeshing PRIVATE ParaView::pqApplicationComponents ParaView::pqCore)

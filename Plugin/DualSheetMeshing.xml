@@ -6,11 +6,20 @@
         Hermite thin-plate RBF implicit surface [MGV11] (paper section 4.1): the sheet passes through
         every constraint position with the constraint's gradient as its normal. Positive along the gradients.
       </Documentation>
+      <InputProperty name="Input" is_internal="1" />
       <DoubleVectorProperty name="Constraints" command="AddConstraint" clean_command="RemoveAllConstraints"
-                            repeat_command="1" number_of_elements_per_command="6" number_of_elements="6"
-                            default_values="0 0 0 1 0 0" use_index="0">
-        <Documentation>Constraints as x y z gx gy gz, one after the other.</Documentation>
+                            repeat_command="1" number_of_elements_per_command="6" number_of_elements="0"
+                            default_values="none" use_index="0">
+        <Documentation>Constraints as x y z gx gy gz, one after the other. The Freeform tool places them:
+          Shift+click on the boundary.</Documentation>
       </DoubleVectorProperty>
+      <PropertyGroup label="Freeform Tool" panel_widget="dsm_freeform_tool">
+        <Property name="Constraints" function="Constraints" />
+        <Property name="Input" function="Input" />
+      </PropertyGroup>
+      <Hints>
+        <ProxyList><Link name="Input" with_property="Input" /></ProxyList>
+      </Hints>
     </Proxy>
     <Proxy name="SketchRBF" class="vtkSketchRBFFunction" label="2D Sketch">
       <Documentation short_help="2D sketch on a canvas plane, extruded along its normal.">
@@ -32,6 +41,49 @@
         <Documentation>Constraints as u v gu gv in canvas coordinates.</Documentation>
       </DoubleVectorProperty>
     </Proxy>
+  </ProxyGroup>
+
+  <!-- The sheet-editing tools' 3D widgets (Widgets/): a widget and its representation each. -->
+  <ProxyGroup name="dual_sheet_widgets">
+    <Proxy name="FreeformSheetRepresentation" class="vtkFreeformSheetRepresentation">
+      <IntVectorProperty name="Visibility" command="SetVisibility" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <DoubleVectorProperty name="PlaceWidget" command="PlaceWidget" argument_is_array="1"
+                            number_of_elements="6" default_values="none" />
+      <DoubleVectorProperty name="Constraints" command="SetConstraint" set_number_command="SetNumberOfConstraints"
+                            repeat_command="1" use_index="1" number_of_elements_per_command="6"
+                            number_of_elements="0" default_values="none" information_property="ConstraintsInfo" />
+      <DoubleVectorProperty name="ConstraintsInfo" command="GetConstraints" information_only="1">
+        <DoubleArrayInformationHelper />
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="FreeformSheetWidget" class="vtkFreeformSheetWidget">
+      <ProxyProperty name="Representation" command="SetRepresentation" />
+      <IntVectorProperty name="Enabled" command="SetEnabled" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+    </Proxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="representations">
+    <NewWidgetRepresentationProxy name="FreeformSheetWidgetRepresentation" class="vtk3DWidgetRepresentation">
+      <IntVectorProperty name="Enabled" command="SetEnabled" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <SubProxy>
+        <Proxy name="Prop" proxygroup="dual_sheet_widgets" proxyname="FreeformSheetRepresentation" />
+        <ExposedProperties>
+          <Property name="Visibility" />
+          <Property name="PlaceWidget" />
+          <Property name="Constraints" />
+          <Property name="ConstraintsInfo" />
+        </ExposedProperties>
+      </SubProxy>
+      <SubProxy>
+        <Proxy name="Widget" proxygroup="dual_sheet_widgets" proxyname="FreeformSheetWidget" />
+      </SubProxy>
+    </NewWidgetRepresentationProxy>
   </ProxyGroup>
 
   <ProxyGroup name="dual_sheet_functions">
@@ -119,7 +171,11 @@
       <OutputPort name="Tets" index="0" />
       <OutputPort name="Feature Graph" index="1" />
       <OutputPort name="Orientation Field" index="2" />
-      <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
+      <Hints>
+        <ShowInMenu category="Dual Sheet Meshing" />
+        <!-- The boundary with the field would cover the tets and the sheets: shown on demand. -->
+        <View type="None" port="2" />
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="DualSheet" class="vtkDualSheet" label="Dual Sheet">

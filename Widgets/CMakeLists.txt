@@ -1,0 +1,8 @@
+# The widget representations and widgets of the sheet-editing tools; the pq*PropertyWidgets that
+# put them in ParaView's panel are built with the plugin (Plugin/CMakeLists.txt).
+vtk_module_add_module(DualSheet::Widgets
+  FORCE_STATIC
+  CLASSES
+    vtkFreeformSheetRepresentation
+    vtkFreeformSheetWidget)
+vtk_module_link(DualSheet::Widgets PRIVATE DualSheet::Core)

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// What the sheet-tool panels share: the domain a sheet is built on, and showing or hiding it.
+// The widgets read the boundary from the pipeline's objects in this process (the built-in
+// session, ParaView's default); see Widgets/README.md.
+#ifndef SheetToolSupport_h
+#define SheetToolSupport_h
+
+#include <vtkSMNewWidgetRepresentationProxy.h>
+
+class pqView;
+class vtkPolyData;
+class vtkSMProxy;
+
+namespace dsm
+{
+namespace gui
+{
+// The boundary with its 4-RoSy field (the third output of a Dual Sheet Domain or a configuration
+// reader) upstream of `source`, or null.
+vtkPolyData* DomainBoundary(vtkSMProxy* source);
+
+// Shows or hides the domain in `view`: the first output of the sheets using `sheetFunction`,
+// `source` and everything upstream of it. Space in the Freeform tool.
+void SetBoundaryVisibility(vtkSMProxy* sheetFunction, vtkSMProxy* source, pqView* view, bool visible);
+
+template <class Representation>
+Representation* WidgetRepresentation(vtkSMNewWidgetRepresentationProxy* widget)
+{
+  vtkSMProxy* prop = widget ? widget->GetRepresentationProxy() : nullptr;
+  return prop ? Representation::SafeDownCast(prop->GetClientSideObject()) : nullptr;
+}
+}
+}
+
+#endif
