@@ -8,15 +8,23 @@ paraview_plugin_add_property_widget(
   INTERFACES freeform_interfaces
   SOURCES freeform_sources)
 
+paraview_plugin_add_property_widget(
+  KIND GROUP_WIDGET
+  TYPE "dsm_stroke_tool"
+  CLASS_NAME pqSheetStrokePropertyWidget
+  INTERFACES stroke_interfaces
+  SOURCES stroke_sources)
+
 paraview_add_plugin(DualSheetMeshing
   REQUIRED_ON_SERVER
   REQUIRED_ON_CLIENT
   VERSION "${PROJECT_VERSION}"
   MODULES DualSheet::Filters DualSheet::Widgets
   MODULE_FILES "${PROJECT_SOURCE_DIR}/Filters/VTK/vtk.module" "${widgets}/vtk.module"
-  UI_INTERFACES ${freeform_interfaces}
-  SOURCES ${freeform_sources}
+  UI_INTERFACES ${freeform_interfaces} ${stroke_interfaces}
+  SOURCES ${freeform_sources} ${stroke_sources}
     "${widgets}/pqFreeformSheetPropertyWidget.cxx" "${widgets}/pqFreeformSheetPropertyWidget.h"
+    "${widgets}/pqSheetStrokePropertyWidget.cxx" "${widgets}/pqSheetStrokePropertyWidget.h"
     "${widgets}/SheetToolSupport.cxx" "${widgets}/SheetToolSupport.h"
   SERVER_MANAGER_XML DualSheetMeshing.xml)
 target_include_directories(DualSheetMeshing PRIVATE "${widgets}")

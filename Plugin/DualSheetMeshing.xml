@@ -38,8 +38,49 @@
       <DoubleVectorProperty name="Constraints" command="AddConstraint" clean_command="RemoveAllConstraints"
                             repeat_command="1" number_of_elements_per_command="4" number_of_elements="4"
                             default_values="0 0 1 0" use_index="0">
-        <Documentation>Constraints as u v gu gv in canvas coordinates.</Documentation>
+        <Documentation>Constraints as u v gu gv in canvas coordinates. The 2D Sketch tool makes them from a
+          stroke: Shift+drag in the view.</Documentation>
       </DoubleVectorProperty>
+      <InputProperty name="Input" is_internal="1" />
+      <PropertyGroup label="2D Sketch Tool" panel_widget="dsm_stroke_tool">
+        <Property name="Origin" function="Origin" />
+        <Property name="Normal" function="Normal" />
+        <Property name="Up" function="Up" />
+        <Property name="Constraints" function="Constraints" />
+        <Property name="Input" function="Input" />
+        <Hints><StrokeTool widget="SketchStrokeWidgetRepresentation" /></Hints>
+      </PropertyGroup>
+      <Hints>
+        <ProxyList><Link name="Input" with_property="Input" /></ProxyList>
+      </Hints>
+    </Proxy>
+    <Proxy name="StrokeCylinder" class="vtkCylinder" label="Cylinder (Stroke)">
+      <Documentation short_help="Cylinder sheet drawn as a stroke.">
+        A cylinder sheet made with the Cylinder tool (paper section 4.1, Fig. 7): a stroke drawn on the screen is
+        projected onto a canvas parallel to the screen; its best-fit circle gives the center and the radius, the
+        view direction the axis. Positive away from the axis.
+      </Documentation>
+      <InputProperty name="Input" is_internal="1" />
+      <DoubleVectorProperty name="Center" command="SetCenter" number_of_elements="3" default_values="0 0 0">
+        <Documentation>A point on the axis.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Axis" command="SetAxis" number_of_elements="3" default_values="0 0 1">
+        <Documentation>The axis direction.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Radius" command="SetRadius" number_of_elements="1" default_values="0.25">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>The radius.</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Cylinder Tool" panel_widget="dsm_stroke_tool">
+        <Property name="Center" function="Center" />
+        <Property name="Axis" function="Axis" />
+        <Property name="Radius" function="Radius" />
+        <Property name="Input" function="Input" />
+        <Hints><StrokeTool widget="CylinderStrokeWidgetRepresentation" /></Hints>
+      </PropertyGroup>
+      <Hints>
+        <ProxyList><Link name="Input" with_property="Input" /></ProxyList>
+      </Hints>
     </Proxy>
   </ProxyGroup>
 
@@ -59,6 +100,64 @@
       </DoubleVectorProperty>
     </Proxy>
     <Proxy name="FreeformSheetWidget" class="vtkFreeformSheetWidget">
+      <ProxyProperty name="Representation" command="SetRepresentation" />
+      <IntVectorProperty name="Enabled" command="SetEnabled" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+    </Proxy>
+    <Proxy name="CylinderStrokeRepresentation" class="vtkSheetStrokeRepresentation">
+      <IntVectorProperty name="Mode" command="SetMode" number_of_elements="1" default_values="0" />
+      <IntVectorProperty name="Visibility" command="SetVisibility" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <DoubleVectorProperty name="PlaceWidget" command="PlaceWidget" argument_is_array="1"
+                            number_of_elements="6" default_values="none" />
+      <DoubleVectorProperty name="Center" command="SetCenter" number_of_elements="3" default_values="0 0 0"
+                            information_property="CenterInfo" />
+      <DoubleVectorProperty name="CenterInfo" command="GetCenter" number_of_elements="3" default_values="0 0 0" information_only="1">
+        <SimpleDoubleInformationHelper />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Axis" command="SetAxis" number_of_elements="3" default_values="0 0 0"
+                            information_property="AxisInfo" />
+      <DoubleVectorProperty name="AxisInfo" command="GetAxis" number_of_elements="3" default_values="0 0 0" information_only="1">
+        <SimpleDoubleInformationHelper />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Radius" command="SetRadius" number_of_elements="1" default_values="0"
+                            information_property="RadiusInfo" />
+      <DoubleVectorProperty name="RadiusInfo" command="GetRadius" number_of_elements="1" default_values="0" information_only="1">
+        <SimpleDoubleInformationHelper />
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="SketchStrokeRepresentation" class="vtkSheetStrokeRepresentation">
+      <IntVectorProperty name="Mode" command="SetMode" number_of_elements="1" default_values="1" />
+      <IntVectorProperty name="Visibility" command="SetVisibility" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <DoubleVectorProperty name="PlaceWidget" command="PlaceWidget" argument_is_array="1"
+                            number_of_elements="6" default_values="none" />
+      <DoubleVectorProperty name="Origin" command="SetOrigin" number_of_elements="3" default_values="0 0 0"
+                            information_property="OriginInfo" />
+      <DoubleVectorProperty name="OriginInfo" command="GetOrigin" number_of_elements="3" default_values="0 0 0" information_only="1">
+        <SimpleDoubleInformationHelper />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Normal" command="SetNormal" number_of_elements="3" default_values="0 0 0"
+                            information_property="NormalInfo" />
+      <DoubleVectorProperty name="NormalInfo" command="GetNormal" number_of_elements="3" default_values="0 0 0" information_only="1">
+        <SimpleDoubleInformationHelper />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Up" command="SetUp" number_of_elements="3" default_values="0 0 0"
+                            information_property="UpInfo" />
+      <DoubleVectorProperty name="UpInfo" command="GetUp" number_of_elements="3" default_values="0 0 0" information_only="1">
+        <SimpleDoubleInformationHelper />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Constraints" command="SetConstraint" set_number_command="SetNumberOfConstraints"
+                            repeat_command="1" use_index="1" number_of_elements_per_command="4"
+                            number_of_elements="0" default_values="none" information_property="ConstraintsInfo" />
+      <DoubleVectorProperty name="ConstraintsInfo" command="GetConstraints" information_only="1">
+        <DoubleArrayInformationHelper />
+      </DoubleVectorProperty>
+    </Proxy>
+    <Proxy name="SheetStrokeWidget" class="vtkSheetStrokeWidget">
       <ProxyProperty name="Representation" command="SetRepresentation" />
       <IntVectorProperty name="Enabled" command="SetEnabled" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
@@ -84,6 +183,50 @@
         <Proxy name="Widget" proxygroup="dual_sheet_widgets" proxyname="FreeformSheetWidget" />
       </SubProxy>
     </NewWidgetRepresentationProxy>
+    <NewWidgetRepresentationProxy name="CylinderStrokeWidgetRepresentation" class="vtk3DWidgetRepresentation">
+      <IntVectorProperty name="Enabled" command="SetEnabled" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <SubProxy>
+        <Proxy name="Prop" proxygroup="dual_sheet_widgets" proxyname="CylinderStrokeRepresentation" />
+        <ExposedProperties>
+          <Property name="Visibility" />
+          <Property name="PlaceWidget" />
+          <Property name="Center" />
+          <Property name="CenterInfo" />
+          <Property name="Axis" />
+          <Property name="AxisInfo" />
+          <Property name="Radius" />
+          <Property name="RadiusInfo" />
+        </ExposedProperties>
+      </SubProxy>
+      <SubProxy>
+        <Proxy name="Widget" proxygroup="dual_sheet_widgets" proxyname="SheetStrokeWidget" />
+      </SubProxy>
+    </NewWidgetRepresentationProxy>
+    <NewWidgetRepresentationProxy name="SketchStrokeWidgetRepresentation" class="vtk3DWidgetRepresentation">
+      <IntVectorProperty name="Enabled" command="SetEnabled" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <SubProxy>
+        <Proxy name="Prop" proxygroup="dual_sheet_widgets" proxyname="SketchStrokeRepresentation" />
+        <ExposedProperties>
+          <Property name="Visibility" />
+          <Property name="PlaceWidget" />
+          <Property name="Origin" />
+          <Property name="OriginInfo" />
+          <Property name="Normal" />
+          <Property name="NormalInfo" />
+          <Property name="Up" />
+          <Property name="UpInfo" />
+          <Property name="Constraints" />
+          <Property name="ConstraintsInfo" />
+        </ExposedProperties>
+      </SubProxy>
+      <SubProxy>
+        <Proxy name="Widget" proxygroup="dual_sheet_widgets" proxyname="SheetStrokeWidget" />
+      </SubProxy>
+    </NewWidgetRepresentationProxy>
   </ProxyGroup>
 
   <ProxyGroup name="dual_sheet_functions">
@@ -92,6 +235,7 @@
     <Proxy group="implicit_functions" name="Cylinder" />
     <Proxy group="implicit_functions" name="HermiteRBF" />
     <Proxy group="implicit_functions" name="SketchRBF" />
+    <Proxy group="implicit_functions" name="StrokeCylinder" />
   </ProxyGroup>
 
   <ProxyGroup name="sources">

@@ -4,5 +4,7 @@ vtk_module_add_module(DualSheet::Widgets
   FORCE_STATIC
   CLASSES
     vtkFreeformSheetRepresentation
-    vtkFreeformSheetWidget)
+    vtkFreeformSheetWidget
+    vtkSheetStrokeRepresentation
+    vtkSheetStrokeWidget)
 vtk_module_link(DualSheet::Widgets PRIVATE DualSheet::Core)

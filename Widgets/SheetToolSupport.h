@@ -7,6 +7,9 @@
 
 #include <vtkSMNewWidgetRepresentationProxy.h>
 
+#include <QObject>
+#include <QVariant>
+
 class pqView;
 class vtkPolyData;
 class vtkSMProxy;
@@ -22,6 +25,31 @@ vtkPolyData* DomainBoundary(vtkSMProxy* source);
 // Shows or hides the domain in `view`: the first output of the sheets using `sheetFunction`,
 // `source` and everything upstream of it. Space in the Freeform tool.
 void SetBoundaryVisibility(vtkSMProxy* sheetFunction, vtkSMProxy* source, pqView* view, bool visible);
+
+// One property's value as a Qt property, so that the panel applies what a widget changed
+// (pqPropertyWidget::addPropertyLink over the whole property: a list, or one value).
+class LinkedValue : public QObject
+{
+  Q_OBJECT
+  Q_PROPERTY(QVariant value READ value WRITE setValue NOTIFY valueChanged)
+
+public:
+  using QObject::QObject;
+  QVariant value() const { return this->Value; }
+  void setValue(const QVariant& value)
+  {
+    if (value == this->Value)
+      return;
+    this->Value = value;
+    Q_EMIT this->valueChanged();
+  }
+
+Q_SIGNALS:
+  void valueChanged();
+
+private:
+  QVariant Value;
+};
 
 template <class Representation>
 Representation* WidgetRepresentation(vtkSMNewWidgetRepresentationProxy* widget)

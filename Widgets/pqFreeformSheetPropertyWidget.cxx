@@ -51,7 +51,11 @@ pqFreeformSheetPropertyWidget::pqFreeformSheetPropertyWidget(
   layout->addWidget(this->Summary);
 
   if (vtkSMProperty* constraints = group->GetProperty("Constraints"))
-    this->addPropertyLink(this, "constraints", SIGNAL(constraintsChanged()), constraints);
+  {
+    auto* values = new dsm::gui::LinkedValue(this);
+    this->addPropertyLink(values, "value", SIGNAL(valueChanged()), constraints);
+    this->connect(values, SIGNAL(valueChanged()), SLOT(updateSummary()));
+  }
   this->connect(show, SIGNAL(toggled(bool)), SLOT(setWidgetVisible(bool)));
   this->connect(this, SIGNAL(interaction()), SLOT(updateSummary()));
   this->connect(this, SIGNAL(endInteraction()), SLOT(updateSummary()));
@@ -70,15 +74,6 @@ pqFreeformSheetPropertyWidget::pqFreeformSheetPropertyWidget(
 }
 
 pqFreeformSheetPropertyWidget::~pqFreeformSheetPropertyWidget() = default;
-
-void pqFreeformSheetPropertyWidget::setConstraints(const QList<QVariant>& values)
-{
-  if (values == this->Constraints)
-    return;
-  this->Constraints = values;
-  this->updateSummary();
-  Q_EMIT this->constraintsChanged();
-}
 
 void pqFreeformSheetPropertyWidget::apply()
 {

@@ -14,8 +14,6 @@ class pqFreeformSheetPropertyWidget : public pqInteractivePropertyWidget
 {
   Q_OBJECT
   typedef pqInteractivePropertyWidget Superclass;
-  // The Constraints property's values (x y z gx gy gz each), applied with the panel.
-  Q_PROPERTY(QList<QVariant> constraints READ constraints WRITE setConstraints NOTIFY constraintsChanged)
 
 public:
   pqFreeformSheetPropertyWidget(vtkSMProxy* proxy, vtkSMPropertyGroup* group, QWidget* parent = nullptr);
@@ -23,12 +21,6 @@ public:
 
   void apply() override;
   void reset() override;
-
-  QList<QVariant> constraints() const { return this->Constraints; }
-  void setConstraints(const QList<QVariant>& values);
-
-Q_SIGNALS:
-  void constraintsChanged();
 
 protected Q_SLOTS:
   void placeWidget() override;
@@ -41,7 +33,6 @@ private Q_SLOTS:
 private:
   QLabel* Summary;
   QPushButton* Hide;
-  QList<QVariant> Constraints;
 };
 
 #endif
