@@ -15,14 +15,22 @@ paraview_plugin_add_property_widget(
   INTERFACES stroke_interfaces
   SOURCES stroke_sources)
 
+paraview_plugin_add_property_widget(
+  KIND GROUP_WIDGET
+  TYPE "dsm_feature_graph_tool"
+  CLASS_NAME pqFeatureGraphEditPropertyWidget
+  INTERFACES feature_interfaces
+  SOURCES feature_sources)
+
 paraview_add_plugin(DualSheetMeshing
   REQUIRED_ON_SERVER
   REQUIRED_ON_CLIENT
   VERSION "${PROJECT_VERSION}"
   MODULES DualSheet::Filters DualSheet::Widgets
   MODULE_FILES "${PROJECT_SOURCE_DIR}/Filters/VTK/vtk.module" "${widgets}/vtk.module"
-  UI_INTERFACES ${freeform_interfaces} ${stroke_interfaces}
-  SOURCES ${freeform_sources} ${stroke_sources}
+  UI_INTERFACES ${freeform_interfaces} ${stroke_interfaces} ${feature_interfaces}
+  SOURCES ${freeform_sources} ${stroke_sources} ${feature_sources}
+    "${widgets}/pqFeatureGraphEditPropertyWidget.cxx" "${widgets}/pqFeatureGraphEditPropertyWidget.h"
     "${widgets}/pqFreeformSheetPropertyWidget.cxx" "${widgets}/pqFreeformSheetPropertyWidget.h"
     "${widgets}/pqSheetStrokePropertyWidget.cxx" "${widgets}/pqSheetStrokePropertyWidget.h"
     "${widgets}/SheetToolSupport.cxx" "${widgets}/SheetToolSupport.h"

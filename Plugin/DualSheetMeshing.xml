@@ -157,6 +157,17 @@
         <DoubleArrayInformationHelper />
       </DoubleVectorProperty>
     </Proxy>
+    <Proxy name="FeatureGraphEditRepresentation" class="vtkFeatureGraphEditRepresentation">
+      <IntVectorProperty name="Visibility" command="SetVisibility" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+    </Proxy>
+    <Proxy name="FeatureGraphEditWidget" class="vtkFeatureGraphEditWidget">
+      <ProxyProperty name="Representation" command="SetRepresentation" />
+      <IntVectorProperty name="Enabled" command="SetEnabled" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+    </Proxy>
     <Proxy name="SheetStrokeWidget" class="vtkSheetStrokeWidget">
       <ProxyProperty name="Representation" command="SetRepresentation" />
       <IntVectorProperty name="Enabled" command="SetEnabled" number_of_elements="1" default_values="0">
@@ -181,6 +192,20 @@
       </SubProxy>
       <SubProxy>
         <Proxy name="Widget" proxygroup="dual_sheet_widgets" proxyname="FreeformSheetWidget" />
+      </SubProxy>
+    </NewWidgetRepresentationProxy>
+    <NewWidgetRepresentationProxy name="FeatureGraphEditWidgetRepresentation" class="vtk3DWidgetRepresentation">
+      <IntVectorProperty name="Enabled" command="SetEnabled" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <SubProxy>
+        <Proxy name="Prop" proxygroup="dual_sheet_widgets" proxyname="FeatureGraphEditRepresentation" />
+        <ExposedProperties>
+          <Property name="Visibility" />
+        </ExposedProperties>
+      </SubProxy>
+      <SubProxy>
+        <Proxy name="Widget" proxygroup="dual_sheet_widgets" proxyname="FeatureGraphEditWidget" />
       </SubProxy>
     </NewWidgetRepresentationProxy>
     <NewWidgetRepresentationProxy name="CylinderStrokeWidgetRepresentation" class="vtk3DWidgetRepresentation">
@@ -312,6 +337,12 @@
                          number_of_elements_per_command="1" number_of_elements="0" panel_visibility="advanced">
         <Documentation>Vertices made into feature nodes on no arc.</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Feature Graph Tool" panel_widget="dsm_feature_graph_tool">
+        <Property name="AddedArcEdges" function="AddedArcEdges" />
+        <Property name="AddedNodes" function="AddedNodes" />
+        <Property name="RemovedNodes" function="RemovedNodes" />
+        <Property name="IsolatedNodes" function="IsolatedNodes" />
+      </PropertyGroup>
       <OutputPort name="Tets" index="0" />
       <OutputPort name="Feature Graph" index="1" />
       <OutputPort name="Orientation Field" index="2" />

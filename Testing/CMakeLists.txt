@@ -20,7 +20,10 @@ target_link_libraries(dsm-core-tests PRIVATE DualSheet::Core GTest::gtest_main)
 gtest_discover_tests(dsm-core-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 # The sheet tools' widget representations, driven through their actions (no GUI).
-add_executable(dsm-widget-tests Widgets/TestFreeformSheetRepresentation.cxx Widgets/TestSheetStrokeRepresentation.cxx)
+add_executable(dsm-widget-tests
+  Widgets/TestFeatureGraphEditRepresentation.cxx
+  Widgets/TestFreeformSheetRepresentation.cxx
+  Widgets/TestSheetStrokeRepresentation.cxx)
 target_compile_definitions(dsm-widget-tests PRIVATE DSM_DATA_DIR="${DSM_DATA_DIR}")
 target_link_libraries(dsm-widget-tests PRIVATE DualSheet::Widgets DualSheet::Filters
   DualSheet::Core VTK::RenderingOpenGL2 VTK::InteractionStyle GTest::gtest_main)
@@ -58,7 +61,7 @@ set_tests_properties(gui.LiveDiagnostics PROPERTIES LABELS gui TIMEOUT 300 ENVIR
 # GUI tests played back by ParaView's test utility (XML event scripts: menus, panel fields, Apply), each ending
 # in the view compared with Testing/Baselines/<name>.png. The plugin is auto-loaded.
 get_filename_component(plugin_dir "${DSM_PLUGIN}" DIRECTORY)
-foreach (name IN ITEMS PreviewSubdivisions Smoothing InvalidConfigurationDoesNotCrash FreeformTool CylinderStroke SketchStroke)
+foreach (name IN ITEMS PreviewSubdivisions Smoothing InvalidConfigurationDoesNotCrash FreeformTool CylinderStroke SketchStroke FeatureGraphEdit)
   add_test(NAME gui.${name}
     COMMAND "${PARAVIEW_GUI}" --dr "--data-directory=${DSM_DATA_DIR}" "--test-directory=${CMAKE_CURRENT_BINARY_DIR}/Temporary"
       "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/Gui/Gui${name}.xml"

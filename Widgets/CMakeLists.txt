@@ -3,8 +3,12 @@
 vtk_module_add_module(DualSheet::Widgets
   FORCE_STATIC
   CLASSES
+    vtkFeatureGraphEditRepresentation
+    vtkFeatureGraphEditWidget
     vtkFreeformSheetRepresentation
     vtkFreeformSheetWidget
     vtkSheetStrokeRepresentation
-    vtkSheetStrokeWidget)
+    vtkSheetStrokeWidget
+  SOURCES SurfacePicking.cxx
+  PRIVATE_HEADERS SurfacePicking.h)
 vtk_module_link(DualSheet::Widgets PRIVATE DualSheet::Core)

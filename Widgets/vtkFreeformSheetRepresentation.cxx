@@ -3,16 +3,15 @@
 
 #include "dsm/SheetEditingTools.h"
 #include "dsm/SheetFunctions.h"
+#include "SurfacePicking.h"
 
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
 #include <vtkBoundingBox.h>
 #include <vtkBox.h>
 #include <vtkCamera.h>
-#include <vtkCellLocator.h>
 #include <vtkContourFilter.h>
 #include <vtkDoubleArray.h>
-#include <vtkGenericCell.h>
 #include <vtkGlyph3D.h>
 #include <vtkImageData.h>
 #include <vtkInteractorObserver.h>
@@ -41,12 +40,6 @@ struct Constraint
   vtkIdType Cell = -1; // the boundary triangle it lies on; -1 inside the volume
 };
 
-struct BoundaryHit
-{
-  Vec3 Position;
-  vtkIdType Cell;
-};
-
 // A glyph actor for the constraints, colored per point.
 struct GlyphActor
 {
@@ -72,8 +65,7 @@ struct GlyphActor
 struct vtkFreeformSheetRepresentation::Internals
 {
   std::vector<Constraint> Constraints;
-  vtkSmartPointer<vtkPolyData> Boundary;
-  vtkNew<vtkCellLocator> Locator;
+  dsm::widgets::SurfacePicker Boundary;
   vtkNew<vtkDoubleArray> Values;
   double PlacedBounds[6] = { -0.5, 0.5, -0.5, 0.5, -0.5, 0.5 };
   double Bounds[6];
@@ -105,8 +97,8 @@ struct vtkFreeformSheetRepresentation::Internals
 
   const double* ModelBounds()
   {
-    if (this->Boundary && this->Boundary->GetNumberOfPoints() > 0)
-      this->Boundary->GetBounds(this->Bounds);
+    if (!this->Boundary.Empty())
+      this->Boundary.Surface()->GetBounds(this->Bounds);
     else
       std::copy(this->PlacedBounds, this->PlacedBounds + 6, this->Bounds);
     return this->Bounds;
@@ -136,15 +128,11 @@ struct vtkFreeformSheetRepresentation::Internals
   void Corners(vtkIdType cell, const Vec3& x, std::array<Vec3, 3>& directions,
     std::array<Vec3, 3>& normals, Vec3& weights) const
   {
-    const vtkIdType* ids;
-    vtkIdType n;
-    this->Boundary->GetCellPoints(cell, n, ids);
-    Vec3 p[3];
-    for (int c = 0; c < 3; ++c)
-      this->Boundary->GetPoint(ids[c], p[c].data());
+    const auto ids = this->Boundary.CornerIds(cell);
+    const auto p = this->Boundary.Corners(cell);
     const Vec3 faceNormal = (p[1] - p[0]).cross(p[2] - p[0]).normalized();
-    vtkDataArray* normalArray = this->Boundary->GetPointData()->GetArray("Normals");
-    vtkDataArray* directionArray = this->Boundary->GetPointData()->GetArray("Direction");
+    vtkDataArray* normalArray = this->Boundary.Surface()->GetPointData()->GetArray("Normals");
+    vtkDataArray* directionArray = this->Boundary.Surface()->GetPointData()->GetArray("Direction");
     for (int c = 0; c < 3; ++c)
     {
       normals[c] = faceNormal;
@@ -170,31 +158,7 @@ struct vtkFreeformSheetRepresentation::Internals
     return normal.normalized();
   }
 
-  std::optional<BoundaryHit> Pick(const Vec3& from, const Vec3& to)
-  {
-    if (!this->Boundary || this->Boundary->GetNumberOfCells() == 0)
-      return std::nullopt;
-    double t, x[3], pcoords[3];
-    int subId;
-    vtkIdType cell = -1;
-    vtkNew<vtkGenericCell> scratch;
-    if (!this->Locator->IntersectWithLine(
-          from.data(), to.data(), 0.0, t, x, pcoords, subId, cell, scratch))
-      return std::nullopt;
-    return BoundaryHit{ Vec3(x[0], x[1], x[2]), cell };
-  }
-
-  // The boundary triangle a constraint lies on, if it is on the boundary.
-  vtkIdType Attach(const Vec3& x)
-  {
-    if (!this->Boundary || this->Boundary->GetNumberOfCells() == 0)
-      return -1;
-    double closest[3], d2;
-    vtkIdType cell;
-    int subId;
-    this->Locator->FindClosestPoint(x.data(), closest, cell, subId, d2);
-    return std::sqrt(d2) <= 1e-6 * this->Diagonal() ? cell : -1;
-  }
+  vtkIdType Attach(const Vec3& x) { return this->Boundary.Attach(x, 1e-6 * this->Diagonal()); }
 };
 
 vtkFreeformSheetRepresentation::vtkFreeformSheetRepresentation()
@@ -208,14 +172,7 @@ vtkFreeformSheetRepresentation::~vtkFreeformSheetRepresentation() = default;
 void vtkFreeformSheetRepresentation::SetBoundary(vtkPolyData* boundary)
 {
   auto& in = *this->Internal;
-  if (in.Boundary == boundary)
-    return;
-  in.Boundary = boundary;
-  if (boundary && boundary->GetNumberOfCells() > 0)
-  {
-    in.Locator->SetDataSet(boundary);
-    in.Locator->BuildLocator();
-  }
+  in.Boundary.SetSurface(boundary);
   for (auto& c : in.Constraints)
     c.Cell = in.Attach(c.Position);
   this->Modified();
@@ -263,29 +220,17 @@ vtkDoubleArray* vtkFreeformSheetRepresentation::GetConstraints()
   return in.Values;
 }
 
-namespace
-{
-// The pick ray through a display point, from the near to the far clipping plane.
-std::pair<Vec3, Vec3> RayAt(vtkRenderer* renderer, const double display[2])
-{
-  double nearPoint[4], farPoint[4];
-  vtkInteractorObserver::ComputeDisplayToWorld(renderer, display[0], display[1], 0.0, nearPoint);
-  vtkInteractorObserver::ComputeDisplayToWorld(renderer, display[0], display[1], 1.0, farPoint);
-  return { Vec3(nearPoint[0], nearPoint[1], nearPoint[2]), Vec3(farPoint[0], farPoint[1], farPoint[2]) };
-}
-}
-
 bool vtkFreeformSheetRepresentation::AddConstraint(const double display[2])
 {
   auto& in = *this->Internal;
   if (!this->Renderer)
     return false;
-  const auto [from, to] = RayAt(this->Renderer, display);
+  const auto [from, to] = dsm::widgets::RayAt(this->Renderer, display);
   const auto sheet = in.Sheet();
   Constraint added;
   if (!this->BoundaryHidden)
   {
-    const auto hit = in.Pick(from, to);
+    const auto hit = in.Boundary.Pick(from, to);
     if (!hit)
       return false;
     std::array<Vec3, 3> directions, normals;
@@ -352,8 +297,8 @@ bool vtkFreeformSheetRepresentation::MoveSelectedConstraint(const double display
   Constraint& c = in.Constraints[this->SelectedConstraint];
   if (c.Cell >= 0)
   {
-    const auto [from, to] = RayAt(this->Renderer, display);
-    const auto hit = in.Pick(from, to);
+    const auto [from, to] = dsm::widgets::RayAt(this->Renderer, display);
+    const auto hit = in.Boundary.Pick(from, to);
     if (!hit)
       return false;
     c.Position = hit->Position;

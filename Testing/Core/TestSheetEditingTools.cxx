@@ -92,3 +92,14 @@ TEST(SheetEditingTools, StrokeBecomesEvenlySpacedHermiteConstraints)
   EXPECT_THROW(dsm::StrokeConstraints({ Vec2(0, 0), Vec2(0, 0) }, 4), dsm::InputError);
   EXPECT_THROW(dsm::StrokeConstraints(stroke, 1), dsm::InputError);
 }
+
+TEST(SheetEditingTools, FeatureGraphPicksTheNearestCornerAndEdge)
+{
+  const std::array<Vec3, 3> t = { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0) };
+  EXPECT_EQ(dsm::NearestCorner(t, Vec3(0.1, 0.1, 0)), 0);
+  EXPECT_EQ(dsm::NearestCorner(t, Vec3(0.7, 0.2, 0)), 1);
+  EXPECT_EQ(dsm::NearestCorner(t, Vec3(0.2, 0.6, 0)), 2);
+  EXPECT_EQ(dsm::NearestEdge(t, Vec3(0.5, 0.05, 0)), 0);  // along y = 0
+  EXPECT_EQ(dsm::NearestEdge(t, Vec3(0.45, 0.45, 0)), 1); // the hypotenuse
+  EXPECT_EQ(dsm::NearestEdge(t, Vec3(0.05, 0.5, 0)), 2);  // along x = 0
+}

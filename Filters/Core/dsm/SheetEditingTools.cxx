@@ -147,4 +147,28 @@ std::vector<StrokeConstraint> StrokeConstraints(const std::vector<Vec2>& stroke,
   }
   return constraints;
 }
+
+int NearestCorner(const std::array<Vec3, 3>& corners, const Vec3& x)
+{
+  int best = 0;
+  for (int c = 1; c < 3; ++c)
+    if ((corners[c] - x).squaredNorm() < (corners[best] - x).squaredNorm())
+      best = c;
+  return best;
+}
+
+int NearestEdge(const std::array<Vec3, 3>& corners, const Vec3& x)
+{
+  const auto distance = [&](int k) {
+    const Vec3& a = corners[k];
+    const Vec3 ab = corners[(k + 1) % 3] - a;
+    const double t = std::clamp((x - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+    return (a + t * ab - x).squaredNorm();
+  };
+  int best = 0;
+  for (int k = 1; k < 3; ++k)
+    if (distance(k) < distance(best))
+      best = k;
+  return best;
+}
 }

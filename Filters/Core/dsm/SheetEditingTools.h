@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The geometry behind the sheet-editing tools of paper section 4.1 (Fig. 6-7), apart from any
-// widget: a Freeform constraint oriented by the 4-RoSy field and turned about the surface normal,
-// the sheet under the cursor, and a screen stroke on the canvas made into a cylinder (best-fit
-// circle) or into 2D Hermite constraints.
+// The geometry behind the editing tools of paper section 4.1 (Fig. 6-7), apart from any widget:
+// a Freeform constraint oriented by the 4-RoSy field and turned about the surface normal, the
+// sheet under the cursor, a screen stroke on the canvas made into a cylinder (best-fit circle) or
+// into 2D Hermite constraints, and the surface vertex or edge picked for the feature graph (4.1.2).
 #pragma once
 
 #include "dsm/Types.h"
@@ -42,4 +42,10 @@ struct StrokeConstraint
 // The stroke resampled to `count` points evenly spaced along its length, each a 2D Hermite
 // constraint. Throws InputError for a stroke shorter than a point or a count below 2.
 std::vector<StrokeConstraint> StrokeConstraints(const std::vector<Vec2>& stroke, int count);
+
+// Of a triangle picked at `x`, the corner nearest to it (0, 1, 2) and the edge nearest to it
+// (k: from corner k to corner k + 1 mod 3): what a click on the surface means to the feature
+// graph tool.
+int NearestCorner(const std::array<Vec3, 3>& corners, const Vec3& x);
+int NearestEdge(const std::array<Vec3, 3>& corners, const Vec3& x);
 }
