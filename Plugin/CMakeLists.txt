@@ -22,14 +22,20 @@ paraview_plugin_add_property_widget(
   INTERFACES feature_interfaces
   SOURCES feature_sources)
 
+paraview_plugin_add_auto_start(
+  CLASS_NAME pqDiagnosticSelectionBehavior
+  INTERFACES selection_interfaces
+  SOURCES selection_sources)
+
 paraview_add_plugin(DualSheetMeshing
   REQUIRED_ON_SERVER
   REQUIRED_ON_CLIENT
   VERSION "${PROJECT_VERSION}"
   MODULES DualSheet::Filters DualSheet::Widgets
   MODULE_FILES "${PROJECT_SOURCE_DIR}/Filters/VTK/vtk.module" "${widgets}/vtk.module"
-  UI_INTERFACES ${freeform_interfaces} ${stroke_interfaces} ${feature_interfaces}
-  SOURCES ${freeform_sources} ${stroke_sources} ${feature_sources}
+  UI_INTERFACES ${freeform_interfaces} ${stroke_interfaces} ${feature_interfaces} ${selection_interfaces}
+  SOURCES ${freeform_sources} ${stroke_sources} ${feature_sources} ${selection_sources}
+    "${widgets}/pqDiagnosticSelectionBehavior.cxx" "${widgets}/pqDiagnosticSelectionBehavior.h"
     "${widgets}/pqFeatureGraphEditPropertyWidget.cxx" "${widgets}/pqFeatureGraphEditPropertyWidget.h"
     "${widgets}/pqFreeformSheetPropertyWidget.cxx" "${widgets}/pqFreeformSheetPropertyWidget.h"
     "${widgets}/pqSheetStrokePropertyWidget.cxx" "${widgets}/pqSheetStrokePropertyWidget.h"

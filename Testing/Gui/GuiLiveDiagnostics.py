@@ -48,6 +48,17 @@ def main():
           "C3 markers (regions without a layout vertex) naming the core while y is parallel to x (got %s)" % found[:3])
     compare_image(view, "GuiDiagnosticShown.png")
 
+    # Picking a diagnostic selects the sheets it names in the pipeline browser.
+    named = {int(i) for i in found[0][1].split()}
+    SelectIDs(IDs=[0, 0], FieldType="POINT", Source=OutputPort(intersect, 1))
+    selected = servermanager.ProxyManager().GetSelectionModel("ActiveSources")
+    picked = {selected.GetSelectedProxy(i) for i in range(selected.GetNumberOfSelectedProxies())}
+    expected = {s.SMProxy for s, i in ((core, 0), (x, 1), (y, 2), (mid, 3)) if i in named}
+    check(picked == expected and GetActiveSource().SMProxy in expected,
+          "picking the first C3 marker selects its sheets %s (got %d proxies)" % (sorted(named), len(picked)))
+    ClearSelection(OutputPort(intersect, 1))
+    SetActiveSource(intersect)
+
     # The user turns the parallel plane to y = 0.
     y.SheetFunction.Normal = [0, 1, 0]
     y.SheetFunction.Origin = [0, 0, 0]
