@@ -56,8 +56,11 @@ def main():
     expected = {s.SMProxy for s, i in ((core, 0), (x, 1), (y, 2), (mid, 3)) if i in named}
     check(picked == expected and GetActiveSource().SMProxy in expected,
           "picking the first C3 marker selects its sheets %s (got %d proxies)" % (sorted(named), len(picked)))
-    ClearSelection(OutputPort(intersect, 1))
+    # An empty pick (an ID that is no marker) and a cleared selection select nothing and keep the GUI up.
     SetActiveSource(intersect)
+    SelectIDs(IDs=[0, 9999], FieldType="POINT", Source=OutputPort(intersect, 1))
+    ClearSelection(OutputPort(intersect, 1))
+    check(GetActiveSource().SMProxy == intersect.SMProxy, "an empty pick leaves the selection alone")
 
     # The user turns the parallel plane to y = 0.
     y.SheetFunction.Normal = [0, 1, 0]
