@@ -9,6 +9,8 @@ vtk_module_add_module(DualSheet::Widgets
     vtkFreeformSheetWidget
     vtkSheetStrokeRepresentation
     vtkSheetStrokeWidget
+    vtkSheetToolRepresentation
+    vtkSheetToolWidget
   SOURCES SurfacePicking.cxx
   PRIVATE_HEADERS SurfacePicking.h)
 vtk_module_link(DualSheet::Widgets PRIVATE DualSheet::Core)

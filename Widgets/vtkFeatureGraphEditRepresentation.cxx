@@ -71,6 +71,8 @@ struct vtkFeatureGraphEditRepresentation::Internals
 vtkFeatureGraphEditRepresentation::vtkFeatureGraphEditRepresentation()
   : Internal(std::make_unique<Internals>())
 {
+  for (vtkActor* a : this->Internal->Actors())
+    this->AddActor(a);
 }
 
 vtkFeatureGraphEditRepresentation::~vtkFeatureGraphEditRepresentation() = default;
@@ -178,27 +180,6 @@ double* vtkFeatureGraphEditRepresentation::GetBounds()
   if (!this->Internal->Surface.Empty())
     this->Internal->Surface.Surface()->GetBounds(this->Internal->Bounds);
   return this->Internal->Bounds;
-}
-
-void vtkFeatureGraphEditRepresentation::GetActors(vtkPropCollection* actors)
-{
-  for (vtkActor* a : this->Internal->Actors())
-    actors->AddItem(a);
-}
-
-void vtkFeatureGraphEditRepresentation::ReleaseGraphicsResources(vtkWindow* window)
-{
-  for (vtkActor* a : this->Internal->Actors())
-    a->ReleaseGraphicsResources(window);
-}
-
-int vtkFeatureGraphEditRepresentation::RenderOpaqueGeometry(vtkViewport* viewport)
-{
-  this->BuildRepresentation();
-  int count = 0;
-  for (vtkActor* a : this->Internal->Actors())
-    count += a->RenderOpaqueGeometry(viewport);
-  return count;
 }
 
 void vtkFeatureGraphEditRepresentation::PrintSelf(ostream& os, vtkIndent indent)

@@ -7,18 +7,18 @@
 #define vtkFeatureGraphEditRepresentation_h
 
 #include "DualSheetWidgetsModule.h"
-#include "vtkWidgetRepresentation.h"
+#include "vtkSheetToolRepresentation.h"
 
 #include <memory>
 #include <vector>
 
 class vtkPolyData;
 
-class DUALSHEETWIDGETS_EXPORT vtkFeatureGraphEditRepresentation : public vtkWidgetRepresentation
+class DUALSHEETWIDGETS_EXPORT vtkFeatureGraphEditRepresentation : public vtkSheetToolRepresentation
 {
 public:
   static vtkFeatureGraphEditRepresentation* New();
-  vtkTypeMacro(vtkFeatureGraphEditRepresentation, vtkWidgetRepresentation);
+  vtkTypeMacro(vtkFeatureGraphEditRepresentation, vtkSheetToolRepresentation);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   // The Dual Sheet Domain's edit lists, by surface vertex ID.
@@ -46,9 +46,6 @@ public:
   void BuildRepresentation() override;
   int ComputeInteractionState(int x, int y, int modify = 0) override;
   double* GetBounds() override;
-  void GetActors(vtkPropCollection* actors) override;
-  void ReleaseGraphicsResources(vtkWindow* window) override;
-  int RenderOpaqueGeometry(vtkViewport* viewport) override;
 
 protected:
   vtkFeatureGraphEditRepresentation();

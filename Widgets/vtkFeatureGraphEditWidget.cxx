@@ -3,20 +3,11 @@
 
 #include "vtkFeatureGraphEditRepresentation.h"
 
-#include <vtkCallbackCommand.h>
-#include <vtkEvent.h>
 #include <vtkObjectFactory.h>
-#include <vtkRenderWindowInteractor.h>
-#include <vtkWidgetCallbackMapper.h>
-#include <vtkWidgetEvent.h>
 
 vtkStandardNewMacro(vtkFeatureGraphEditWidget);
 
-vtkFeatureGraphEditWidget::vtkFeatureGraphEditWidget()
-{
-  this->CallbackMapper->SetCallbackMethod(vtkCommand::LeftButtonPressEvent, vtkEvent::ShiftModifier, 0,
-    0, nullptr, vtkWidgetEvent::Select, this, ToggleAction);
-}
+vtkFeatureGraphEditWidget::vtkFeatureGraphEditWidget() = default;
 
 vtkFeatureGraphEditWidget::~vtkFeatureGraphEditWidget() = default;
 
@@ -31,19 +22,10 @@ void vtkFeatureGraphEditWidget::CreateDefaultRepresentation()
     this->WidgetRep = vtkFeatureGraphEditRepresentation::New();
 }
 
-void vtkFeatureGraphEditWidget::ToggleAction(vtkAbstractWidget* w)
+vtkSheetToolWidget::Press vtkFeatureGraphEditWidget::OnPress(Modifier modifier, const double display[2])
 {
-  auto* self = static_cast<vtkFeatureGraphEditWidget*>(w);
-  auto* rep = vtkFeatureGraphEditRepresentation::SafeDownCast(self->WidgetRep);
-  const double display[2] = { double(self->Interactor->GetEventPosition()[0]),
-    double(self->Interactor->GetEventPosition()[1]) };
-  if (!rep || !rep->ToggleEdit(display))
-    return;
-  self->EventCallbackCommand->SetAbortFlag(1);
-  self->InvokeEvent(vtkCommand::StartInteractionEvent, nullptr);
-  self->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
-  self->InvokeEvent(vtkCommand::EndInteractionEvent, nullptr);
-  self->Render();
+  auto* rep = vtkFeatureGraphEditRepresentation::SafeDownCast(this->WidgetRep);
+  return modifier == Modifier::Shift && rep && rep->ToggleEdit(display) ? Press::Changed : Press::Ignored;
 }
 
 void vtkFeatureGraphEditWidget::PrintSelf(ostream& os, vtkIndent indent)

@@ -5,15 +5,15 @@
 #define vtkFeatureGraphEditWidget_h
 
 #include "DualSheetWidgetsModule.h"
-#include "vtkAbstractWidget.h"
+#include "vtkSheetToolWidget.h"
 
 class vtkFeatureGraphEditRepresentation;
 
-class DUALSHEETWIDGETS_EXPORT vtkFeatureGraphEditWidget : public vtkAbstractWidget
+class DUALSHEETWIDGETS_EXPORT vtkFeatureGraphEditWidget : public vtkSheetToolWidget
 {
 public:
   static vtkFeatureGraphEditWidget* New();
-  vtkTypeMacro(vtkFeatureGraphEditWidget, vtkAbstractWidget);
+  vtkTypeMacro(vtkFeatureGraphEditWidget, vtkSheetToolWidget);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   void SetRepresentation(vtkFeatureGraphEditRepresentation* representation);
@@ -23,8 +23,10 @@ protected:
   vtkFeatureGraphEditWidget();
   ~vtkFeatureGraphEditWidget() override;
 
+  Press OnPress(Modifier modifier, const double display[2]) override;
+  bool OnDrag(const double[2], const int[2]) override { return false; }
+
 private:
-  static void ToggleAction(vtkAbstractWidget* widget);
   vtkFeatureGraphEditWidget(const vtkFeatureGraphEditWidget&) = delete;
   void operator=(const vtkFeatureGraphEditWidget&) = delete;
 };

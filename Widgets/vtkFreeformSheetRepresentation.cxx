@@ -165,6 +165,21 @@ vtkFreeformSheetRepresentation::vtkFreeformSheetRepresentation()
   : Internal(std::make_unique<Internals>())
 {
   this->InteractionState = Outside;
+  this->AddActor(this->Internal->Arrows.Actor);
+  this->AddActor(this->Internal->Balls.Actor);
+  this->AddActor(this->Internal->Preview);
+  this->Internal->Preview->SetVisibility(false);
+}
+
+void vtkFreeformSheetRepresentation::SetPreviewVisible(bool visible)
+{
+  this->Internal->Preview->SetVisibility(visible);
+  this->Modified();
+}
+
+bool vtkFreeformSheetRepresentation::GetPreviewVisible() const
+{
+  return this->Internal->Preview->GetVisibility() != 0;
 }
 
 vtkFreeformSheetRepresentation::~vtkFreeformSheetRepresentation() = default;
@@ -398,7 +413,9 @@ void vtkFreeformSheetRepresentation::BuildRepresentation()
   in.Arrows.Glyph->SetScaleFactor(2 * size);
   in.Balls.Glyph->SetScaleFactor(0.5 * size);
 
-  // The sheet preview, sampled over the model's box.
+  // The sheet preview, sampled over the model's box while it is shown.
+  if (!this->GetPreviewVisible())
+    return;
   const auto sheet = in.Sheet();
   const double* b = in.ModelBounds();
   const int n = 40;
@@ -422,45 +439,11 @@ double* vtkFreeformSheetRepresentation::GetBounds()
   return const_cast<double*>(this->Internal->ModelBounds());
 }
 
-void vtkFreeformSheetRepresentation::GetActors(vtkPropCollection* actors)
-{
-  actors->AddItem(this->Internal->Arrows.Actor);
-  actors->AddItem(this->Internal->Balls.Actor);
-  actors->AddItem(this->Internal->Preview);
-}
-
-void vtkFreeformSheetRepresentation::ReleaseGraphicsResources(vtkWindow* window)
-{
-  this->Internal->Arrows.Actor->ReleaseGraphicsResources(window);
-  this->Internal->Balls.Actor->ReleaseGraphicsResources(window);
-  this->Internal->Preview->ReleaseGraphicsResources(window);
-}
-
-int vtkFreeformSheetRepresentation::RenderOpaqueGeometry(vtkViewport* viewport)
-{
-  this->BuildRepresentation();
-  return this->Internal->Arrows.Actor->RenderOpaqueGeometry(viewport) +
-    this->Internal->Balls.Actor->RenderOpaqueGeometry(viewport);
-}
-
-int vtkFreeformSheetRepresentation::RenderTranslucentPolygonalGeometry(vtkViewport* viewport)
-{
-  if (!this->PreviewVisible)
-    return 0;
-  this->BuildRepresentation();
-  return this->Internal->Preview->RenderTranslucentPolygonalGeometry(viewport);
-}
-
-vtkTypeBool vtkFreeformSheetRepresentation::HasTranslucentPolygonalGeometry()
-{
-  return this->PreviewVisible ? 1 : 0;
-}
-
 void vtkFreeformSheetRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Constraints: " << this->Internal->Constraints.size() << "\n";
   os << indent << "SelectedConstraint: " << this->SelectedConstraint << "\n";
   os << indent << "BoundaryHidden: " << this->BoundaryHidden << "\n";
-  os << indent << "PreviewVisible: " << this->PreviewVisible << "\n";
+  os << indent << "PreviewVisible: " << this->GetPreviewVisible() << "\n";
 }

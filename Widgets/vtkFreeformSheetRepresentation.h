@@ -6,18 +6,18 @@
 #define vtkFreeformSheetRepresentation_h
 
 #include "DualSheetWidgetsModule.h"
-#include "vtkWidgetRepresentation.h"
+#include "vtkSheetToolRepresentation.h"
 
 #include <memory>
 
 class vtkDoubleArray;
 class vtkPolyData;
 
-class DUALSHEETWIDGETS_EXPORT vtkFreeformSheetRepresentation : public vtkWidgetRepresentation
+class DUALSHEETWIDGETS_EXPORT vtkFreeformSheetRepresentation : public vtkSheetToolRepresentation
 {
 public:
   static vtkFreeformSheetRepresentation* New();
-  vtkTypeMacro(vtkFreeformSheetRepresentation, vtkWidgetRepresentation);
+  vtkTypeMacro(vtkFreeformSheetRepresentation, vtkSheetToolRepresentation);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum InteractionStateType
@@ -39,8 +39,8 @@ public:
 
   // The sheet through the constraints, sampled over the model's box: shown while the constraints
   // differ from the applied ones (the panel turns it off on Apply).
-  vtkSetMacro(PreviewVisible, bool);
-  vtkGetMacro(PreviewVisible, bool);
+  void SetPreviewVisible(bool visible);
+  bool GetPreviewVisible() const;
 
   // With the boundary hidden, Shift+click picks the sheet inside instead of the boundary.
   vtkSetMacro(BoundaryHidden, bool);
@@ -65,11 +65,6 @@ public:
   void BuildRepresentation() override;
   int ComputeInteractionState(int x, int y, int modify = 0) override;
   double* GetBounds() override;
-  void GetActors(vtkPropCollection* actors) override;
-  void ReleaseGraphicsResources(vtkWindow* window) override;
-  int RenderOpaqueGeometry(vtkViewport* viewport) override;
-  int RenderTranslucentPolygonalGeometry(vtkViewport* viewport) override;
-  vtkTypeBool HasTranslucentPolygonalGeometry() override;
 
 protected:
   vtkFreeformSheetRepresentation();
@@ -77,7 +72,6 @@ protected:
 
   int SelectedConstraint = -1;
   bool BoundaryHidden = false;
-  bool PreviewVisible = false;
 
 private:
   struct Internals;

@@ -11,16 +11,16 @@
 #define vtkFreeformSheetWidget_h
 
 #include "DualSheetWidgetsModule.h"
-#include "vtkAbstractWidget.h"
 #include "vtkCommand.h"
+#include "vtkSheetToolWidget.h"
 
 class vtkFreeformSheetRepresentation;
 
-class DUALSHEETWIDGETS_EXPORT vtkFreeformSheetWidget : public vtkAbstractWidget
+class DUALSHEETWIDGETS_EXPORT vtkFreeformSheetWidget : public vtkSheetToolWidget
 {
 public:
   static vtkFreeformSheetWidget* New();
-  vtkTypeMacro(vtkFreeformSheetWidget, vtkAbstractWidget);
+  vtkTypeMacro(vtkFreeformSheetWidget, vtkSheetToolWidget);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   // Invoked on Space with the new hidden state (bool*) as call data.
@@ -30,36 +30,26 @@ public:
   };
 
   void SetRepresentation(vtkFreeformSheetRepresentation* representation);
+  void CreateDefaultRepresentation() override;
 
   // The key actions, also for the panel's buttons. Each returns whether it did something.
   bool QuarterTurnSelectedConstraint();
   bool RemoveSelectedConstraint();
   void ToggleBoundary();
-  void CreateDefaultRepresentation() override;
 
 protected:
   vtkFreeformSheetWidget();
   ~vtkFreeformSheetWidget() override;
 
-  enum class Mode
-  {
-    Idle,
-    Moving,
-    Turning
-  };
-  Mode State = Mode::Idle;
-  int LastX = 0;
+  Press OnPress(Modifier modifier, const double display[2]) override;
+  bool OnDrag(const double display[2], const int delta[2]) override;
+  bool OnDelete() override;
+
+  bool Turning = false; // the drag turns the constraint instead of moving it
 
 private:
   vtkFreeformSheetRepresentation* Representation() const;
-  void Changed();
-  static void AddAction(vtkAbstractWidget* widget);
-  static void SelectAction(vtkAbstractWidget* widget);
-  static void TurnAction(vtkAbstractWidget* widget);
-  static void MoveAction(vtkAbstractWidget* widget);
-  static void EndSelectAction(vtkAbstractWidget* widget);
   static void QuarterTurnAction(vtkAbstractWidget* widget);
-  static void DeleteAction(vtkAbstractWidget* widget);
   static void ToggleBoundaryAction(vtkAbstractWidget* widget);
   vtkFreeformSheetWidget(const vtkFreeformSheetWidget&) = delete;
   void operator=(const vtkFreeformSheetWidget&) = delete;

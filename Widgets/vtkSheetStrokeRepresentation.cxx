@@ -25,6 +25,7 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -115,6 +116,7 @@ struct vtkSheetStrokeRepresentation::Internals
   std::vector<CanvasConstraint> Constraints;
   std::vector<Vec2> StrokeDisplay;
   bool Stroking = false;
+  std::array<Vec3, 3> Before; // the canvas before the stroke: kept when the stroke fits nothing
   std::string StrokeError;
   double PlacedBounds[6] = { -0.5, 0.5, -0.5, 0.5, -0.5, 0.5 };
   double Out[3];
@@ -184,6 +186,8 @@ struct vtkSheetStrokeRepresentation::Internals
 vtkSheetStrokeRepresentation::vtkSheetStrokeRepresentation()
   : Internal(std::make_unique<Internals>())
 {
+  for (vtkActor* a : this->Internal->Actors())
+    this->AddActor(a);
 }
 
 vtkSheetStrokeRepresentation::~vtkSheetStrokeRepresentation() = default;
@@ -312,6 +316,7 @@ void vtkSheetStrokeRepresentation::StartStroke(const double display[2])
   camera->GetDirectionOfProjection(direction.data());
   camera->GetViewUp(up.data());
   const double* b = in.PlacedBounds;
+  in.Before = { in.Origin, in.Normal, in.Up };
   in.Origin = Vec3(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]));
   in.Normal = -direction;
   in.Up = up;
@@ -371,6 +376,9 @@ bool vtkSheetStrokeRepresentation::EndStroke()
   catch (const dsm::InputError& e)
   {
     in.StrokeError = e.what();
+    in.Origin = in.Before[0];
+    in.Normal = in.Before[1];
+    in.Up = in.Before[2];
     return false;
   }
   this->SelectedHandle = -1;
@@ -549,30 +557,6 @@ void vtkSheetStrokeRepresentation::BuildRepresentation()
 double* vtkSheetStrokeRepresentation::GetBounds()
 {
   return this->Internal->PlacedBounds;
-}
-
-void vtkSheetStrokeRepresentation::GetActors(vtkPropCollection* actors)
-{
-  auto& in = *this->Internal;
-  for (vtkActor* a : in.Actors())
-    actors->AddItem(a);
-}
-
-void vtkSheetStrokeRepresentation::ReleaseGraphicsResources(vtkWindow* window)
-{
-  auto& in = *this->Internal;
-  for (vtkActor* a : in.Actors())
-    a->ReleaseGraphicsResources(window);
-}
-
-int vtkSheetStrokeRepresentation::RenderOpaqueGeometry(vtkViewport* viewport)
-{
-  this->BuildRepresentation();
-  auto& in = *this->Internal;
-  int count = 0;
-  for (vtkActor* a : in.Actors())
-    count += a->RenderOpaqueGeometry(viewport);
-  return count;
 }
 
 

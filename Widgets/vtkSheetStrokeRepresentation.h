@@ -9,17 +9,17 @@
 #define vtkSheetStrokeRepresentation_h
 
 #include "DualSheetWidgetsModule.h"
-#include "vtkWidgetRepresentation.h"
+#include "vtkSheetToolRepresentation.h"
 
 #include <memory>
 
 class vtkDoubleArray;
 
-class DUALSHEETWIDGETS_EXPORT vtkSheetStrokeRepresentation : public vtkWidgetRepresentation
+class DUALSHEETWIDGETS_EXPORT vtkSheetStrokeRepresentation : public vtkSheetToolRepresentation
 {
 public:
   static vtkSheetStrokeRepresentation* New();
-  vtkTypeMacro(vtkSheetStrokeRepresentation, vtkWidgetRepresentation);
+  vtkTypeMacro(vtkSheetStrokeRepresentation, vtkSheetToolRepresentation);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum ModeType
@@ -74,9 +74,6 @@ public:
   void BuildRepresentation() override;
   int ComputeInteractionState(int x, int y, int modify = 0) override;
   double* GetBounds() override;
-  void GetActors(vtkPropCollection* actors) override;
-  void ReleaseGraphicsResources(vtkWindow* window) override;
-  int RenderOpaqueGeometry(vtkViewport* viewport) override;
 
 protected:
   vtkSheetStrokeRepresentation();

@@ -10,15 +10,15 @@
 #define vtkSheetStrokeWidget_h
 
 #include "DualSheetWidgetsModule.h"
-#include "vtkAbstractWidget.h"
+#include "vtkSheetToolWidget.h"
 
 class vtkSheetStrokeRepresentation;
 
-class DUALSHEETWIDGETS_EXPORT vtkSheetStrokeWidget : public vtkAbstractWidget
+class DUALSHEETWIDGETS_EXPORT vtkSheetStrokeWidget : public vtkSheetToolWidget
 {
 public:
   static vtkSheetStrokeWidget* New();
-  vtkTypeMacro(vtkSheetStrokeWidget, vtkAbstractWidget);
+  vtkTypeMacro(vtkSheetStrokeWidget, vtkSheetToolWidget);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   void SetRepresentation(vtkSheetStrokeRepresentation* representation);
@@ -31,26 +31,22 @@ protected:
   vtkSheetStrokeWidget();
   ~vtkSheetStrokeWidget() override;
 
+  Press OnPress(Modifier modifier, const double display[2]) override;
+  bool OnDrag(const double display[2], const int delta[2]) override;
+  bool OnRelease() override;
+  bool OnDelete() override;
+
   enum class Mode
   {
-    Idle,
     Stroking,
     Moving,
     Turning,
     TurningCanvas
   };
-  Mode State = Mode::Idle;
-  int Last[2] = { 0, 0 };
+  Mode State = Mode::Moving;
 
 private:
   vtkSheetStrokeRepresentation* Representation() const;
-  void Begin(Mode state);
-  static void StrokeAction(vtkAbstractWidget* widget);
-  static void SelectAction(vtkAbstractWidget* widget);
-  static void TurnAction(vtkAbstractWidget* widget);
-  static void MoveAction(vtkAbstractWidget* widget);
-  static void EndSelectAction(vtkAbstractWidget* widget);
-  static void DeleteAction(vtkAbstractWidget* widget);
   vtkSheetStrokeWidget(const vtkSheetStrokeWidget&) = delete;
   void operator=(const vtkSheetStrokeWidget&) = delete;
 };

@@ -3,54 +3,36 @@
 // the domain's edits, and the domain accepts them.
 #include "vtkFeatureGraphEditRepresentation.h"
 
-#include "vtkDualSheetDomain.h"
-#include "vtkOFFReader.h"
+#include "WidgetTestSupport.h"
 
 #include <gtest/gtest.h>
 
 #include <vtkAutoInit.h>
-#include <vtkCamera.h>
-#include <vtkCellArray.h>
-#include <vtkNew.h>
-#include <vtkPolyData.h>
-#include <vtkRenderWindow.h>
-#include <vtkRenderer.h>
 
 VTK_MODULE_INIT(vtkRenderingOpenGL2);
 
+using namespace dsmtest;
+
 namespace
 {
-struct FeatureScene
+// Looking down -z onto the face z = 0.5, slightly off its center.
+struct FeatureScene : CubeDomain, ToolView
 {
-  vtkNew<vtkOFFReader> reader;
-  vtkNew<vtkDualSheetDomain> domain;
-  vtkNew<vtkRenderWindow> window;
-  vtkNew<vtkRenderer> renderer;
   vtkNew<vtkFeatureGraphEditRepresentation> tool;
 
   FeatureScene()
+    : ToolView(Vec3(0.1, 0.05, 5), Vec3(0.1, 0.05, 0))
   {
-    reader->SetFileName(DSM_DATA_DIR "/cube.off");
-    domain->SetInputConnection(reader->GetOutputPort());
-    domain->SetTargetEdgeLength(0.25);
-    domain->Update();
-    window->SetOffScreenRendering(1);
-    window->SetSize(400, 400);
-    window->AddRenderer(renderer);
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetPosition(0.1, 0.05, 5); // looking down -z onto the face z = 0.5
-    camera->SetFocalPoint(0.1, 0.05, 0);
-    camera->SetClippingRange(0.5, 20);
-    tool->SetRenderer(renderer);
-    tool->SetSurface(vtkPolyData::SafeDownCast(domain->GetOutputDataObject(2)));
+    tool->SetRenderer(this->Renderer);
+    tool->SetSurface(this->Boundary());
   }
 
-  double Z(int vertex) { return vtkPolyData::SafeDownCast(domain->GetOutputDataObject(2))->GetPoint(vertex)[2]; }
+  double Z(int vertex) { return this->Boundary()->GetPoint(vertex)[2]; }
 
   vtkIdType FeatureNodes()
   {
-    domain->Update();
-    return vtkPolyData::SafeDownCast(domain->GetOutputDataObject(1))->GetNumberOfVerts();
+    this->Domain->Update();
+    return vtkPolyData::SafeDownCast(this->Domain->GetOutputDataObject(1))->GetNumberOfVerts();
   }
 };
 const double Center[2] = { 200, 200 };
@@ -66,7 +48,7 @@ TEST(FeatureGraphTool, ClickMakesAnIsolatedNodeTheDomainAccepts)
   const auto& nodes = scene.tool->GetEdits(vtkFeatureGraphEditRepresentation::IsolatedNode);
   ASSERT_EQ(nodes.size(), 1u);
   EXPECT_NEAR(scene.Z(nodes[0]), 0.5, 1e-12);
-  scene.domain->AddIsolatedNode(nodes[0]);
+  scene.Domain->AddIsolatedNode(nodes[0]);
   EXPECT_EQ(scene.FeatureNodes(), before + 1);
 
   // The same click again takes the edit back.
@@ -89,7 +71,7 @@ TEST(FeatureGraphTool, ClickMakesASurfaceEdgeAnArc)
   EXPECT_NEAR(scene.Z(edges[1]), 0.5, 1e-12);
   // A surface edge of the picked face: the domain takes it as a new arc with two new end nodes.
   const vtkIdType before = scene.FeatureNodes();
-  scene.domain->AddArcEdge(edges[0], edges[1]);
+  scene.Domain->AddArcEdge(edges[0], edges[1]);
   EXPECT_EQ(scene.FeatureNodes(), before + 2);
   ASSERT_TRUE(scene.tool->ToggleEdit(Center));
   EXPECT_TRUE(scene.tool->GetEdits(vtkFeatureGraphEditRepresentation::ArcEdge).empty());

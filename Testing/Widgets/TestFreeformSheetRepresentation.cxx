@@ -3,53 +3,28 @@
 // display coordinates, as the widget does for the mouse: on the cube's domain and 4-RoSy field.
 #include "vtkFreeformSheetRepresentation.h"
 
-#include "vtkDualSheetDomain.h"
-#include "vtkOFFReader.h"
+#include "WidgetTestSupport.h"
 
 #include <gtest/gtest.h>
 
 #include <vtkAutoInit.h>
-#include <vtkCamera.h>
 #include <vtkDoubleArray.h>
-#include <vtkInteractorObserver.h>
-#include <vtkNew.h>
-#include <vtkPolyData.h>
-#include <vtkRenderWindow.h>
-#include <vtkRenderer.h>
-
-#include <Eigen/Core>
 
 VTK_MODULE_INIT(vtkRenderingOpenGL2);
 
+using namespace dsmtest;
+
 namespace
 {
-using Vec3 = Eigen::Vector3d;
-const double Pi = 3.14159265358979323846;
-
-struct FreeformScene
+struct FreeformScene : CubeDomain, ToolView
 {
-  vtkNew<vtkOFFReader> reader;
-  vtkNew<vtkDualSheetDomain> domain;
-  vtkNew<vtkRenderWindow> window;
-  vtkNew<vtkRenderer> renderer;
   vtkNew<vtkFreeformSheetRepresentation> tool;
 
   explicit FreeformScene(const Vec3& eye)
+    : ToolView(eye, Vec3::Zero())
   {
-    reader->SetFileName(DSM_DATA_DIR "/cube.off");
-    domain->SetInputConnection(reader->GetOutputPort());
-    domain->SetTargetEdgeLength(0.25);
-    domain->Update(2);
-    window->SetOffScreenRendering(1);
-    window->SetSize(400, 400);
-    window->AddRenderer(renderer);
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetPosition(eye.data());
-    camera->SetFocalPoint(0, 0, 0);
-    camera->SetViewUp(0, 1, 0);
-    camera->SetClippingRange(0.5, 20);
-    tool->SetRenderer(renderer);
-    tool->SetBoundary(vtkPolyData::SafeDownCast(domain->GetOutputDataObject(2)));
+    tool->SetRenderer(this->Renderer);
+    tool->SetBoundary(this->Boundary());
   }
 
   Vec3 Position(int i) { return Vec3(tool->GetConstraints()->GetTuple(i)); }
@@ -121,8 +96,7 @@ TEST(FreeformTool, HiddenBoundaryPicksTheSheetInside)
   scene.tool->SetNumberOfConstraints(1);
   scene.tool->SetConstraint(0, 0, 0, 0, 1, 1, 0);
   scene.tool->SetBoundaryHidden(true);
-  double center[3];
-  vtkInteractorObserver::ComputeWorldToDisplay(scene.renderer, 0, 0, 0, center);
+  const Vec2 center = scene.Display(Vec3::Zero());
   ASSERT_TRUE(scene.Add(center[0], center[1]));
   ASSERT_EQ(scene.tool->GetNumberOfConstraints(), 2);
   EXPECT_LT(scene.Position(1).norm(), 0.01);

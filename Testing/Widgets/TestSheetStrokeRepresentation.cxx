@@ -3,58 +3,34 @@
 // actions with display coordinates, as vtkSheetStrokeWidget does for the mouse.
 #include "vtkSheetStrokeRepresentation.h"
 
+#include "WidgetTestSupport.h"
 #include "dsm/HermiteRBF.h"
 
 #include <gtest/gtest.h>
 
 #include <vtkAutoInit.h>
-#include <vtkCamera.h>
 #include <vtkDoubleArray.h>
-#include <vtkInteractorObserver.h>
-#include <vtkNew.h>
-#include <vtkRenderWindow.h>
-#include <vtkRenderer.h>
-
-#include <Eigen/Geometry>
 
 #include <cmath>
 
 VTK_MODULE_INIT(vtkRenderingOpenGL2);
 
+using namespace dsmtest;
+
 namespace
 {
-using Vec2 = Eigen::Vector2d;
-using Vec3 = Eigen::Vector3d;
-const double Pi = 3.14159265358979323846;
-
-// A 400 x 400 view of the unit cube [-0.5, 0.5]^3 from `eye`, looking at its center.
-struct StrokeScene
+// The tool over the unit cube [-0.5, 0.5]^3, seen from `eye`.
+struct StrokeScene : ToolView
 {
-  vtkNew<vtkRenderWindow> window;
-  vtkNew<vtkRenderer> renderer;
   vtkNew<vtkSheetStrokeRepresentation> tool;
 
   StrokeScene(int mode, const Vec3& eye)
+    : ToolView(eye, Vec3::Zero())
   {
-    window->SetOffScreenRendering(1);
-    window->SetSize(400, 400);
-    window->AddRenderer(renderer);
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetPosition(eye.data());
-    camera->SetFocalPoint(0, 0, 0);
-    camera->SetViewUp(0, 1, 0);
-    camera->SetClippingRange(0.5, 20);
-    tool->SetRenderer(renderer);
+    tool->SetRenderer(this->Renderer);
     tool->SetMode(mode);
     double bounds[6] = { -0.5, 0.5, -0.5, 0.5, -0.5, 0.5 };
     tool->PlaceWidget(bounds);
-  }
-
-  Vec2 Display(const Vec3& x)
-  {
-    double d[3];
-    vtkInteractorObserver::ComputeWorldToDisplay(renderer, x[0], x[1], x[2], d);
-    return Vec2(d[0], d[1]);
   }
 
   void Stroke(const std::vector<Vec2>& display)
@@ -116,10 +92,14 @@ TEST(CylinderTool, AStraightStrokeLeavesTheCylinderAsItWas)
 {
   StrokeScene scene(vtkSheetStrokeRepresentation::Cylinder, Vec3(0, 0, 5));
   scene.tool->SetRadius(0.3);
+  scene.tool->SetCenter(0.1, 0.2, 0.3);
+  scene.tool->SetAxis(1, 0, 0);
   scene.Stroke({ Vec2(100, 100), Vec2(150, 150), Vec2(200, 200), Vec2(250, 250) });
   EXPECT_FALSE(scene.tool->EndStroke());
   EXPECT_NE(std::string(scene.tool->GetStrokeError()).find("straight"), std::string::npos);
   EXPECT_DOUBLE_EQ(scene.tool->GetRadius(), 0.3);
+  EXPECT_TRUE(Vec3(scene.tool->GetCenter()).isApprox(Vec3(0.1, 0.2, 0.3)));
+  EXPECT_TRUE(Vec3(scene.tool->GetAxis()).isApprox(Vec3(1, 0, 0)));
 }
 
 TEST(SketchTool, StrokeBecomesHermiteConstraintsOnTheCanvas)
