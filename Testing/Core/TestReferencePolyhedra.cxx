@@ -128,7 +128,7 @@ INSTANTIATE_TEST_SUITE_P(Fig21, ReferencePolyhedra,
     Case{ "cube.off", { 0, 6, 0 }, 8, 0.06 }, Case{ "pentagonal-prism.off", { 0, 5, 2 }, 10, 0.06 },
     Case{ "dodecahedron.off", { 0, 0, 12 }, 20, 0.06 }, Case{ "polyhedron-2-2-2.off", { 2, 2, 2 }, 8, 0.04 },
     Case{ "polyhedron-1-3-3.off", { 1, 3, 3 }, 10, 0.04 }, Case{ "polyhedron-0-4-4.off", { 0, 4, 4 }, 12, 0.04 },
-    Case{ "polyhedron-2-0-6.off", { 2, 0, 6 }, 12, 0.03 }, Case{ "polyhedron-0-3-6.off", { 0, 3, 6 }, 14, 0.04 },
+    Case{ "polyhedron-2-0-6.off", { 2, 0, 6 }, 12, 0.04 }, Case{ "polyhedron-0-3-6.off", { 0, 3, 6 }, 14, 0.04 },
     Case{ "polyhedron-0-2-8.off", { 0, 2, 8 }, 16, 0.04 }),
   [](const ::testing::TestParamInfo<Case>& info) { return TestNameOf(info.param.Surface); });
 

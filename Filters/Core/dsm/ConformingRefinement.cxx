@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/ConformingRefinement.h"
 
-#include "dsm/Tetrahedralize.h"
-
+#include "dsm/Isolated.h"
 #include "dsm/TetGen.h"
+#include "dsm/Tetrahedralize.h"
 
 #include <Eigen/LU>
 
@@ -385,7 +385,9 @@ ConformingPlc BuildConformingPlc(const TetMesh& mesh, const SheetValues& values,
   return std::move(builder.Plc);
 }
 
-RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, const RefinementOptions& options,
+namespace
+{
+RefinedMesh RefineOnce(const TetMesh& mesh, const SheetValues& values, const RefinementOptions& options,
   const ProgressCallback& progress)
 {
   RefinedMesh refined;
@@ -473,5 +475,30 @@ RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, con
   }
   if (progress) progress(1.0);
   return refined;
+}
+}
+
+RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, const RefinementOptions& options,
+  const ProgressCallback& progress)
+{
+  std::string tried;
+  RefinementOptions attempt = options;
+  for (const double snap : { options.SnapFraction, 0.1, 0.2 })
+  {
+    if (snap < attempt.SnapFraction)
+      continue;
+    attempt.SnapFraction = snap;
+    try
+    {
+      return RefineOnce(mesh, values, attempt, progress);
+    }
+    catch (const ProcessCrashed& e)
+    {
+      tried += (tried.empty() ? "" : ", ") + std::to_string(snap).substr(0, 4);
+      if (snap >= 0.2)
+        throw ProcessCrashed(std::string(e.what()) + " with snap fractions " + tried);
+    }
+  }
+  throw InputError("refining the tet mesh: no snap fraction to try");
 }
 }

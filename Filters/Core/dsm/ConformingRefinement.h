@@ -45,7 +45,9 @@ struct RefinementOptions
 // Algorithm 1 over every tet and the boundary. Throws InputError if the sheets make no region.
 ConformingPlc BuildConformingPlc(const TetMesh& mesh, const SheetValues& values, const RefinementOptions& options = {});
 
-// The PLC tetrahedralized by TetGen; every tet lies in one dual cell.
+// The PLC tetrahedralized by TetGen; every tet lies in one dual cell. TetGen 1.5 crashes on some
+// PLCs (an assertion in its facet recovery, fillcavity); the PLC is then rebuilt with wider
+// snapping (0.1, then 0.2 of an edge), which removes the near-degenerate pieces it trips on.
 RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, const RefinementOptions& options = {},
   const ProgressCallback& progress = {});
 }

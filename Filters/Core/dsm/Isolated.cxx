@@ -90,7 +90,7 @@ std::vector<char> RunIsolated(const std::string& what, const std::function<std::
   {
   }
   if (WIFSIGNALED(status))
-    throw InputError(what + " crashed (signal " + std::to_string(WTERMSIG(status)) + ")");
+    throw ProcessCrashed(what + " crashed (signal " + std::to_string(WTERMSIG(status)) + ")");
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || bytes.empty())
     throw InputError(what + " failed (exit status " + std::to_string(WEXITSTATUS(status)) + ")");
   if (bytes[0] == 1)

@@ -10,8 +10,16 @@
 
 namespace dsm
 {
+// A child that died by a signal: the caller may retry with other input.
+class ProcessCrashed : public InputError
+{
+public:
+  using InputError::InputError;
+};
+
 // `work` fills a byte buffer (its result); InputError thrown inside is rethrown here with its
-// message, and a child that dies by a signal is reported as "<what> crashed (signal N)".
+// message, and a child that dies by a signal is reported as ProcessCrashed, "<what> crashed
+// (signal N)".
 std::vector<char> RunIsolated(const std::string& what, const std::function<std::vector<char>()>& work);
 
 // Flat serialization of numeric arrays for RunIsolated's buffer.
