@@ -7,6 +7,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
@@ -61,6 +62,16 @@ int vtkHexLayoutPreview::RequestData(vtkInformation*, vtkInformationVector** inp
     for (int s : preview.QuadSheet)
       sheet->InsertNextValue(s);
     quads->GetCellData()->AddArray(sheet);
+    // Each quad colored by its layout cell: the boundary's and each sheet's front side.
+    if (vtkDataArray* layoutCell = input->GetCellData()->GetArray("LayoutCellId"))
+    {
+      vtkNew<vtkIntArray> cell;
+      cell->SetName("LayoutCellId");
+      for (int h : preview.QuadHex)
+        cell->InsertNextValue(static_cast<int>(layoutCell->GetTuple1(h)));
+      quads->GetCellData()->AddArray(cell);
+      quads->GetCellData()->SetActiveScalars("LayoutCellId");
+    }
 
     vtkNew<vtkPoints> loopPoints;
     loopPoints->SetDataTypeToDouble();

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Layout preview (paper section 4.2) of a hex mesh from Harmonic Primalize. Output 0: the quads
-// on the dual sheets and on the boundary (cell array Sheet: the sheet's position in the codes,
-// -1 for the boundary); shown with edges, they are the final hex edges on the sheets. Output 1:
+// on the dual sheets and on the boundary (cell arrays Sheet: the sheet's position in the codes,
+// -1 for the boundary; LayoutCellId: the layout cell behind the quad, for coloring); shown with
+// edges, they are the final hex edges on the sheets. Output 1:
 // the selected sheet's boundary loop twice, offset to its front and its back (cell array Side:
 // +1 front, -1 back), to see which side a front/back subdivision count applies to.
 #ifndef vtkHexLayoutPreview_h

@@ -218,6 +218,16 @@ TEST(LayoutPreview, SheetQuadsAndTheSelectedSheetsTwoSides)
   EXPECT_EQ(quadsOn[0], 3 * 4);                      // the x = 0 plane: y x z quads
   EXPECT_EQ(quadsOn[1], 5 * 4);
   EXPECT_EQ(quadsOn[2], 5 * 3);
+  // Each quad's hex has the quad as a face; a sheet quad's hex lies in front of the sheet.
+  ASSERT_EQ(preview.QuadHex.size(), preview.Quads.size());
+  for (size_t q = 0; q < preview.Quads.size(); ++q)
+  {
+    const auto& hex = p.Mesh.Hexes[preview.QuadHex[q]];
+    for (int v : preview.Quads[q])
+      EXPECT_NE(std::find(hex.begin(), hex.end(), v), hex.end());
+    if (preview.QuadSheet[q] >= 0)
+      EXPECT_EQ(p.Mesh.HexDualCell[preview.QuadHex[q]][preview.QuadSheet[q]], '+');
+  }
   // Sheet 0's loop runs around the square x = 0 (2 * (3 + 4) edges), once in front and once behind.
   ASSERT_EQ(preview.LoopSegments.size(), 2u * 2 * (3 + 4));
   for (size_t e = 0; e < preview.LoopSegments.size(); ++e)

@@ -40,6 +40,11 @@ for i in range(on.GetNumberOfTuples()):
     counts[int(on.GetValue(i))] = counts.get(int(on.GetValue(i)), 0) + 1
 check(counts == {-1: 2 * (64 + 40 + 40), 0: 40, 1: 40, 2: 64},
       "preview: the boundary's and each sheet's quads (got %s)" % counts)
+layout = quads.GetCellData().GetArray("LayoutCellId")
+in_mesh = fetch(cube_mesh).GetCellData().GetArray("LayoutCellId")
+check(layout is not None and {int(layout.GetValue(i)) for i in range(layout.GetNumberOfTuples())}
+      == {int(in_mesh.GetTuple1(i)) for i in range(in_mesh.GetNumberOfTuples())},
+      "preview quads colored by layout cell: every layout cell shows")
 loops = fetch(preview, 1)
 sides = loops.GetCellData().GetArray("Side")
 check(loops.GetNumberOfCells() == 2 * 32 and sorted(set(sides.GetValue(i) for i in range(sides.GetNumberOfTuples()))) == [-1, 1],

@@ -31,6 +31,7 @@ LayoutPreview PreviewLayout(const std::vector<Vec3>& points, const std::vector<s
     {
       preview.Quads.push_back(quad);
       preview.QuadSheet.push_back(-1);
+      preview.QuadHex.push_back(uses[0].Hex);
       for (int k = 0; k < 4; ++k)
         boundaryEdges.insert({ std::min(quad[k], quad[(k + 1) % 4]), std::max(quad[k], quad[(k + 1) % 4]) });
       continue;
@@ -45,11 +46,12 @@ LayoutPreview PreviewLayout(const std::vector<Vec3>& points, const std::vector<s
         on = int(s);
     if (on < 0)
       continue; // inside one dual cell
+    const bool firstInFront = a[on] == '+';
     preview.Quads.push_back(quad);
     preview.QuadSheet.push_back(on);
+    preview.QuadHex.push_back(uses[firstInFront ? 0 : 1].Hex);
     if (on == sheet)
     {
-      const bool firstInFront = a[on] == '+';
       const Vec3 d = centroid(uses[firstInFront ? 0 : 1].Hex) - centroid(uses[firstInFront ? 1 : 0].Hex);
       sheetQuads.push_back({ quad, d.normalized() });
     }

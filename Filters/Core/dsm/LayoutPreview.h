@@ -14,6 +14,7 @@ struct LayoutPreview
 {
   std::vector<std::array<int, 4>> Quads; // point IDs of the hex mesh
   std::vector<int> QuadSheet;            // the sheet (code position) a quad lies on; -1: the boundary
+  std::vector<int> QuadHex;              // the hex it bounds (for a sheet quad, the one in front): colors the layout cells
   std::vector<Vec3> LoopPoints;
   std::vector<std::array<int, 2>> LoopSegments; // into LoopPoints
   std::vector<int> LoopSide;                    // per segment: +1 the front copy, -1 the back copy
