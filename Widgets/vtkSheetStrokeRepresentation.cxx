@@ -402,8 +402,11 @@ bool vtkSheetStrokeRepresentation::SelectHandle(const double display[2])
       bestDistance = distance;
     }
   }
-  this->SelectedHandle = best;
-  this->Modified();
+  if (best != this->SelectedHandle)
+  {
+    this->SelectedHandle = best;
+    this->Modified();
+  }
   return best >= 0;
 }
 
