@@ -69,3 +69,35 @@ TEST(ConformingRefinement, SphereWithOffsetSheet)
     R"({"type": "offset", "distance": 0.15},)" + CenterPlanes(), R"("target_edge_length": 0.05,)"));
   ExpectConforming(r, dsm::RefineConforming(r.Domain.Tets, r.Values));
 }
+
+// CGAL's fandisk with twelve sheets (fan-axis planes and cylinders, a back plane, a plane along a
+// crease, ...) that pass C1-C4 and D1-D4.
+const char* const FandiskSheets = R"(
+  {"type": "plane", "name": "h=-0.13", "origin": [0.457, -0.2726, -0.128], "normal": [0, 0.174, 0.985]},
+  {"type": "plane", "name": "h=0.03", "origin": [0.457, -0.2448, 0.0295], "normal": [0, 0.174, 0.985]},
+  {"type": "plane", "name": "h=0.14", "origin": [0.457, -0.2256, 0.1379], "normal": [0, 0.174, 0.985]},
+  {"type": "plane", "name": "h=0.3", "origin": [0.457, -0.1978, 0.2955], "normal": [0, 0.174, 0.985]},
+  {"type": "cylinder", "name": "r=0.355", "center": [0.457, -0.25, 0.0], "axis": [0, 0.174, 0.985], "radius": 0.355},
+  {"type": "cylinder", "name": "r=0.425", "center": [0.457, -0.25, 0.0], "axis": [0, 0.174, 0.985], "radius": 0.425},
+  {"type": "plane", "name": "theta=125", "origin": [0.457, -0.25, 0.0], "normal": [-0.8192, -0.565, 0.0998]},
+  {"type": "plane", "name": "y=-0.05", "origin": [0, -0.05, 0], "normal": [0, 1, 0]},
+  {"type": "plane", "name": "back", "origin": [0.0, 0.256, 0.07], "normal": [0.0, 1.0, -0.12]},
+  {"type": "plane", "name": "x=0.36", "origin": [0.36, 0, 0], "normal": [1, 0, 0]},
+  {"type": "plane", "name": "x=-0.42", "origin": [-0.42, 0, 0], "normal": [1, 0, 0]},
+  {"type": "plane", "name": "crease19", "origin": [0.261, 0.133, -0.362], "normal": [0.494, 0.0, 0.869]})";
+
+TEST(ConformingRefinement, RegionsWithoutASeedGetTheirCodeFromThePlc)
+{
+  // Some dual cells get no seed (no tet lies wholly inside them) and TetGen numbers those regions
+  // itself, past the seeds' attributes: they used to index past the dual-cell codes (and
+  // primalization crashed).
+  const ChainRun r = RunConfiguration(Configuration("external/fandisk.off", FandiskSheets, R"("target_edge_length": 0.04,)"));
+  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  const dsm::RefinedMesh refined = dsm::RefineConforming(r.Domain.Tets, r.Values);
+  for (int cell : refined.TetDualCell)
+  {
+    ASSERT_GE(cell, 0);
+    ASSERT_LT(cell, int(refined.DualCellCodes.size()));
+  }
+  ExpectConforming(r, refined);
+}

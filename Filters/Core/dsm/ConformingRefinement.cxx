@@ -387,6 +387,33 @@ ConformingPlc BuildConformingPlc(const TetMesh& mesh, const SheetValues& values,
 
 namespace
 {
+// The dual cell code at x: the sheet values (at the tet mesh's vertices, as the PLC has them)
+// interpolated in the tet that contains x.
+ElementCode CodeAt(const TetMesh& mesh, const SheetValues& values, const Vec3& x)
+{
+  const size_t nSheets = values.size();
+  for (const auto& t : mesh.Tets)
+  {
+    Eigen::Matrix3d m;
+    for (int k = 0; k < 3; ++k)
+      m.col(k) = mesh.Points[t[k + 1]] - mesh.Points[t[0]];
+    const Vec3 b = m.partialPivLu().solve(x - mesh.Points[t[0]]);
+    const double eps = -1e-9;
+    if (!(b.minCoeff() >= eps && b.sum() <= 1 - eps))
+      continue;
+    ElementCode code(nSheets, '+');
+    for (size_t s = 0; s < nSheets; ++s)
+    {
+      const double v = (1 - b.sum()) * values[s][t[0]] + b[0] * values[s][t[1]] + b[1] * values[s][t[2]] +
+        b[2] * values[s][t[3]];
+      code[s] = SignOf(v);
+    }
+    return code;
+  }
+  throw InputError("refining the tet mesh: a refined tet lies outside the tet mesh (at " +
+    std::to_string(x[0]) + ", " + std::to_string(x[1]) + ", " + std::to_string(x[2]) + ")");
+}
+
 RefinedMesh RefineOnce(const TetMesh& mesh, const SheetValues& values, const RefinementOptions& options,
   const ProgressCallback& progress)
 {
@@ -442,28 +469,66 @@ RefinedMesh RefineOnce(const TetMesh& mesh, const SheetValues& values, const Ref
   tets.Tets = std::move(out.Tets);
   OrientAndFindBoundary(tets);
   refined.TetDualCell.resize(tets.Tets.size());
-  const int nPlc = int(plc.Points.size());
+  // Regions without a seed (dual cells thinner than one tet) come back with TetGen's own numbers
+  // (0, or past the seeds' attributes). Each such region (its tets joined across faces that are on
+  // no facet) gets the code of the sheet values at the centroid of its largest tet, interpolated
+  // in the tet mesh the PLC was cut from.
+  std::vector<int> unseeded;
   for (size_t t = 0; t < tets.Tets.size(); ++t)
   {
-    const auto& tet = tets.Tets[t];
-    int cell = out.TetAttributes.empty() ? -1 : int(out.TetAttributes[t]) - 1;
-    if (cell < 0)
+    const int cell = out.TetAttributes.empty() ? -1 : int(out.TetAttributes[t]) - 1;
+    if (cell >= 0 && cell < int(seeds.size()))
+      refined.TetDualCell[t] = cell;
+    else
+      unseeded.push_back(int(t));
+  }
+  std::set<std::array<int, 3>> onFacet;
+  for (const auto& f : out.Faces)
+    onFacet.insert(SortedFace(f));
+  std::map<std::array<int, 3>, std::vector<int>> unseededFaces;
+  for (int t : unseeded)
+    for (const auto& f : TetFaces)
     {
-      // A dual cell thinner than one tet got no seed: its code from the PLC vertices' values.
-      ElementCode code(nSheets, '+');
-      for (size_t s = 0; s < nSheets; ++s)
-      {
-        double sum = 0;
-        for (int v : tet)
-          sum += v < nPlc ? plc.Values[s][v] : 0;
-        code[s] = SignOf(sum);
-      }
-      auto [it, inserted] = cellOfCode.emplace(code, int(refined.DualCellCodes.size()));
-      if (inserted)
-        refined.DualCellCodes.push_back(code);
-      cell = it->second;
+      const auto key = SortedFace({ tets.Tets[t][f[0]], tets.Tets[t][f[1]], tets.Tets[t][f[2]] });
+      if (!onFacet.count(key))
+        unseededFaces[key].push_back(t);
     }
-    refined.TetDualCell[t] = cell;
+  std::map<int, std::vector<int>> regions; // first tet -> the region's tets
+  std::map<int, int> regionOf;
+  for (int start : unseeded)
+  {
+    if (regionOf.count(start))
+      continue;
+    std::vector<int>& members = regions[start];
+    std::vector<int> stack{ start };
+    regionOf[start] = start;
+    while (!stack.empty())
+    {
+      const int t = stack.back();
+      stack.pop_back();
+      members.push_back(t);
+      for (const auto& f : TetFaces)
+        for (int n : unseededFaces[SortedFace({ tets.Tets[t][f[0]], tets.Tets[t][f[1]], tets.Tets[t][f[2]] })])
+          if (regionOf.emplace(n, start).second)
+            stack.push_back(n);
+    }
+  }
+  const auto volume = [&](const std::array<int, 4>& t) {
+    const auto& p = tets.Points;
+    return std::abs((p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]).dot(p[t[3]] - p[t[0]]));
+  };
+  for (const auto& [first, members] : regions)
+  {
+    const int largest = *std::max_element(members.begin(), members.end(),
+      [&](int a, int b) { return volume(tets.Tets[a]) < volume(tets.Tets[b]); });
+    const auto& lt = tets.Tets[largest];
+    const Vec3 c = (tets.Points[lt[0]] + tets.Points[lt[1]] + tets.Points[lt[2]] + tets.Points[lt[3]]) / 4;
+    const ElementCode code = CodeAt(mesh, plc.Values, c);
+    auto [it, inserted] = cellOfCode.emplace(code, int(refined.DualCellCodes.size()));
+    if (inserted)
+      refined.DualCellCodes.push_back(code);
+    for (int t : members)
+      refined.TetDualCell[t] = it->second;
   }
   for (size_t f = 0; f < out.Faces.size(); ++f)
   {

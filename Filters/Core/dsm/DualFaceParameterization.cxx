@@ -21,13 +21,6 @@ EdgeKey Undirected(int a, int b)
   return { std::min(a, b), std::max(a, b) };
 }
 
-std::array<int, 3> SortedFace(const std::array<int, 3>& t)
-{
-  std::array<int, 3> k = t;
-  std::sort(k.begin(), k.end());
-  return k;
-}
-
 struct FaceKeyHash
 {
   size_t operator()(const std::array<int, 3>& k) const

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <array>
 #include <functional>
 #include <stdexcept>
@@ -23,6 +24,13 @@ class InputError : public std::runtime_error
 public:
   using std::runtime_error::runtime_error;
 };
+
+// A triangle's vertex IDs in increasing order: the same key from either side.
+inline std::array<int, 3> SortedFace(std::array<int, 3> t)
+{
+  std::sort(t.begin(), t.end());
+  return t;
+}
 
 // Called with a fraction in [0, 1]; may be empty.
 using ProgressCallback = std::function<void(double)>;
