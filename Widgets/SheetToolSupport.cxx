@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "SheetToolSupport.h"
 
+#include <pqInteractivePropertyWidget.h>
 #include <pqView.h>
 #include <vtkAlgorithm.h>
 #include <vtkPointData.h>
@@ -10,18 +11,35 @@
 #include <vtkSMSourceProxy.h>
 #include <vtkSMViewProxy.h>
 
-namespace
-{
-vtkSMProxy* Upstream(vtkSMProxy* proxy)
-{
-  return proxy && proxy->GetProperty("Input") ? vtkSMPropertyHelper(proxy, "Input", true).GetAsProxy() : nullptr;
-}
-}
+#include <QCheckBox>
+#include <QLabel>
+#include <QVBoxLayout>
 
 namespace dsm
 {
 namespace gui
 {
+QVBoxLayout* ToolPanel(pqInteractivePropertyWidget* panel, const QString& show, bool visible, const QString& help)
+{
+  auto* layout = new QVBoxLayout(panel);
+  layout->setMargin(0);
+  auto* box = new QCheckBox(show, panel);
+  box->setObjectName("ShowWidget");
+  box->setChecked(visible);
+  layout->addWidget(box);
+  auto* text = new QLabel(help, panel);
+  text->setWordWrap(true);
+  layout->addWidget(text);
+  QObject::connect(box, &QCheckBox::toggled, panel, &pqInteractivePropertyWidget::setWidgetVisible);
+  panel->setWidgetVisible(visible);
+  return layout;
+}
+
+vtkSMProxy* Upstream(vtkSMProxy* proxy)
+{
+  return proxy && proxy->GetProperty("Input") ? vtkSMPropertyHelper(proxy, "Input", true).GetAsProxy() : nullptr;
+}
+
 vtkPolyData* DomainBoundary(vtkSMProxy* source)
 {
   for (vtkSMProxy* p = source; p; p = Upstream(p))

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// What the sheet-tool panels share: the domain a sheet is built on, and showing or hiding it.
+// What the sheet-tool panels and the diagnostic picking share: the pipeline upstream of a sheet,
+// the domain it is built on, and showing or hiding it.
 // The widgets read the boundary from the pipeline's objects in this process (the built-in
 // session, ParaView's default); see Widgets/README.md.
 #ifndef SheetToolSupport_h
@@ -10,6 +11,9 @@
 #include <QObject>
 #include <QVariant>
 
+class QString;
+class QVBoxLayout;
+class pqInteractivePropertyWidget;
 class pqView;
 class vtkPolyData;
 class vtkSMProxy;
@@ -18,6 +22,13 @@ namespace dsm
 {
 namespace gui
 {
+// A tool panel's top: a "Show ..." check box (object name ShowWidget) that shows the 3D widget,
+// and the tool's help. Returns the panel's layout, for what follows.
+QVBoxLayout* ToolPanel(pqInteractivePropertyWidget* panel, const QString& show, bool visible, const QString& help);
+
+// The proxy connected to `proxy`'s Input, or null.
+vtkSMProxy* Upstream(vtkSMProxy* proxy);
+
 // The boundary with its 4-RoSy field (the third output of a Dual Sheet Domain or a configuration
 // reader) upstream of `source`, or null.
 vtkPolyData* DomainBoundary(vtkSMProxy* source);

@@ -4,6 +4,8 @@
 #include <vtkGenericCell.h>
 #include <vtkInteractorObserver.h>
 
+#include <cmath>
+
 namespace dsm
 {
 namespace widgets
@@ -14,6 +16,25 @@ std::pair<Vec3, Vec3> RayAt(vtkRenderer* renderer, const double display[2])
   vtkInteractorObserver::ComputeDisplayToWorld(renderer, display[0], display[1], 0.0, nearPoint);
   vtkInteractorObserver::ComputeDisplayToWorld(renderer, display[0], display[1], 1.0, farPoint);
   return { Vec3(nearPoint[0], nearPoint[1], nearPoint[2]), Vec3(farPoint[0], farPoint[1], farPoint[2]) };
+}
+
+int NearestOnScreen(vtkRenderer* renderer, const std::vector<Vec3>& points, const double display[2],
+  double tolerance)
+{
+  int best = -1;
+  double bestDistance = tolerance;
+  for (size_t i = 0; renderer && i < points.size(); ++i)
+  {
+    double d[3];
+    vtkInteractorObserver::ComputeWorldToDisplay(renderer, points[i][0], points[i][1], points[i][2], d);
+    const double distance = std::hypot(d[0] - display[0], d[1] - display[1]);
+    if (distance < bestDistance)
+    {
+      best = static_cast<int>(i);
+      bestDistance = distance;
+    }
+  }
+  return best;
 }
 
 void SurfacePicker::SetSurface(vtkPolyData* surface)

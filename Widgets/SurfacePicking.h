@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Picking on the boundary surface from a display position, shared by the tools that click on it
-// (Freeform, feature graph).
+// Picking from a display position, shared by the tools: on the boundary surface (Freeform, feature
+// graph) and among handles (Freeform constraints, stroke handles).
 #pragma once
 
 #include "dsm/Types.h"
@@ -20,6 +20,10 @@ namespace widgets
 {
 // The pick ray through a display point, from the near to the far clipping plane.
 std::pair<Vec3, Vec3> RayAt(vtkRenderer* renderer, const double display[2]);
+
+// The index of the point nearest to `display` on the screen, within `tolerance` pixels, or -1.
+int NearestOnScreen(vtkRenderer* renderer, const std::vector<Vec3>& points, const double display[2],
+  double tolerance = 12.0);
 
 struct SurfaceHit
 {

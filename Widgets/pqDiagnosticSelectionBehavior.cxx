@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "pqDiagnosticSelectionBehavior.h"
 
+#include "SheetToolSupport.h"
 #include "vtkDualSheet.h"
 
 #include <pqActiveObjects.h>
@@ -18,7 +19,6 @@
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
-#include <vtkSMPropertyHelper.h>
 #include <vtkSMSourceProxy.h>
 #include <vtkSelection.h>
 
@@ -78,8 +78,7 @@ void pqDiagnosticSelectionBehavior::selectSheets(pqOutputPort* port)
   // The sheet sources upstream whose sheet (second output's SheetId) is named.
   pqProxySelection sheets;
   auto* model = pqApplicationCore::instance()->getServerManagerModel();
-  for (vtkSMProxy* p = vtkSMPropertyHelper(intersect->getProxy(), "Input").GetAsProxy(); p;
-       p = p->GetProperty("Input") ? vtkSMPropertyHelper(p, "Input", true).GetAsProxy() : nullptr)
+  for (vtkSMProxy* p = dsm::gui::Upstream(intersect->getProxy()); p; p = dsm::gui::Upstream(p))
   {
     auto* sheet = vtkDualSheet::SafeDownCast(p->GetClientSideObject());
     auto* surface = sheet ? sheet->GetOutputDataObject(1) : nullptr;

@@ -10,9 +10,7 @@
 #include <vtkSMProperty.h>
 #include <vtkSMPropertyGroup.h>
 
-#include <QCheckBox>
 #include <QComboBox>
-#include <QLabel>
 #include <QVBoxLayout>
 
 namespace
@@ -25,23 +23,14 @@ pqFeatureGraphEditPropertyWidget::pqFeatureGraphEditPropertyWidget(
   vtkSMProxy* proxy, vtkSMPropertyGroup* group, QWidget* parent)
   : Superclass("representations", "FeatureGraphEditWidgetRepresentation", proxy, group, parent)
 {
-  auto* layout = new QVBoxLayout(this);
-  layout->setMargin(0);
-  auto* show = new QCheckBox(tr("Show feature graph tool"), this);
-  show->setObjectName("ShowWidget");
-  show->setChecked(false);
-  layout->addWidget(show);
+  auto* layout = dsm::gui::ToolPanel(this, tr("Show feature graph tool"), false,
+    tr("<b>Shift+click</b> the boundary: the nearest surface edge or vertex gets the chosen edit; "
+       "Shift+click it again to take it back. Apply rebuilds the feature graph and checks the edits."));
   auto* mode = new QComboBox(this);
   mode->setObjectName("EditMode");
   mode->addItems({ tr("Edge becomes arc"), tr("Vertex becomes node (splits its arc)"),
     tr("Remove node of two arcs"), tr("Isolated node") });
   layout->addWidget(mode);
-  auto* help = new QLabel(tr("<b>Shift+click</b> the boundary: the nearest surface edge or vertex gets "
-                             "the chosen edit; Shift+click it again to take it back. Apply rebuilds "
-                             "the feature graph and checks the edits."),
-    this);
-  help->setWordWrap(true);
-  layout->addWidget(help);
 
   for (int k = 0; k < 4; ++k)
     if (vtkSMProperty* property = group->GetProperty(EditProperties[k]))
@@ -55,12 +44,10 @@ pqFeatureGraphEditPropertyWidget::pqFeatureGraphEditPropertyWidget(
       representation->SetEditMode(index);
   });
   this->connect(this, SIGNAL(endInteraction()), SLOT(editsToProperties()));
-  this->connect(show, SIGNAL(toggled(bool)), SLOT(setWidgetVisible(bool)));
   // The surface is the domain's own output: there once the domain has run.
   auto* model = pqApplicationCore::instance()->getServerManagerModel();
   if (auto* source = model->findItem<pqPipelineSource*>(proxy))
     this->connect(source, SIGNAL(dataUpdated(pqPipelineSource*)), SLOT(placeWidget()));
-  this->setWidgetVisible(false);
   this->placeWidget();
   this->editsFromProperties();
 }

@@ -11,7 +11,6 @@
 #include <vtkSMPropertyGroup.h>
 #include <vtkSMPropertyHelper.h>
 
-#include <QCheckBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -21,20 +20,12 @@ pqFreeformSheetPropertyWidget::pqFreeformSheetPropertyWidget(
   vtkSMProxy* proxy, vtkSMPropertyGroup* group, QWidget* parent)
   : Superclass("representations", "FreeformSheetWidgetRepresentation", proxy, group, parent)
 {
-  auto* layout = new QVBoxLayout(this);
-  layout->setMargin(0);
-  auto* show = new QCheckBox(tr("Show Freeform tool"), this);
-  show->setObjectName("ShowWidget");
-  show->setChecked(true);
-  layout->addWidget(show);
-  auto* help = new QLabel(tr("<b>Shift+click</b> the boundary: a constraint along the 4-RoSy field "
-                             "(the first one makes the sheet). <b>Drag</b> one along the surface, "
-                             "<b>Ctrl+drag</b> to turn it, <b>R</b> turns it 90°, <b>Delete</b> removes "
-                             "it. <b>Space</b> hides the boundary; then Shift+click the sheet for an "
-                             "interior constraint along its normal."),
-    this);
-  help->setWordWrap(true);
-  layout->addWidget(help);
+  auto* layout = dsm::gui::ToolPanel(this, tr("Show Freeform tool"), true,
+    tr("<b>Shift+click</b> the boundary: a constraint along the 4-RoSy field "
+       "(the first one makes the sheet). <b>Drag</b> one along the surface, "
+       "<b>Ctrl+drag</b> to turn it, <b>R</b> turns it 90°, <b>Delete</b> removes "
+       "it. <b>Space</b> hides the boundary; then Shift+click the sheet for an "
+       "interior constraint along its normal."));
   auto* buttons = new QHBoxLayout();
   auto* turn = new QPushButton(tr("Turn 90° (R)"), this);
   turn->setObjectName("QuarterTurn");
@@ -56,7 +47,6 @@ pqFreeformSheetPropertyWidget::pqFreeformSheetPropertyWidget(
     this->addPropertyLink(values, "value", SIGNAL(valueChanged()), constraints);
     this->connect(values, SIGNAL(valueChanged()), SLOT(updateSummary()));
   }
-  this->connect(show, SIGNAL(toggled(bool)), SLOT(setWidgetVisible(bool)));
   this->connect(this, SIGNAL(interaction()), SLOT(updateSummary()));
   this->connect(this, SIGNAL(endInteraction()), SLOT(updateSummary()));
   QObject::connect(this, &pqFreeformSheetPropertyWidget::interaction, [this]() { this->showPreview(true); });
@@ -68,7 +58,6 @@ pqFreeformSheetPropertyWidget::pqFreeformSheetPropertyWidget(
     QObject::connect(hide, &QPushButton::clicked, [widget]() { widget->ToggleBoundary(); });
   }
   this->Hide = hide;
-  this->setWidgetVisible(true);
   this->placeWidget();
   this->updateSummary();
 }

@@ -10,8 +10,6 @@
 #include <vtkSMPropertyGroup.h>
 #include <vtkSMPropertyHelper.h>
 
-#include <QCheckBox>
-#include <QLabel>
 #include <QPushButton>
 #include <QVBoxLayout>
 
@@ -32,23 +30,15 @@ pqSheetStrokePropertyWidget::pqSheetStrokePropertyWidget(
 {
   auto* representation = dsm::gui::WidgetRepresentation<vtkSheetStrokeRepresentation>(this->widgetProxy());
   const bool sketch = representation && representation->GetMode() == vtkSheetStrokeRepresentation::Sketch;
-  auto* layout = new QVBoxLayout(this);
-  layout->setMargin(0);
-  auto* show = new QCheckBox(sketch ? tr("Show 2D Sketch tool") : tr("Show Cylinder tool"), this);
-  show->setObjectName("ShowWidget");
-  show->setChecked(true);
-  layout->addWidget(show);
-  auto* help = new QLabel(sketch
+  auto* layout = dsm::gui::ToolPanel(this, sketch ? tr("Show 2D Sketch tool") : tr("Show Cylinder tool"), true,
+    sketch
       ? tr("<b>Shift+drag</b> a stroke on the screen: it is projected onto a canvas parallel to the "
            "screen and becomes 2D Hermite constraints. <b>Drag</b> a constraint on the canvas, "
            "<b>Ctrl+drag</b> it to turn it, <b>Delete</b> removes it. Drag the center handle to move "
            "the canvas, <b>Ctrl+drag</b> elsewhere to turn it.")
       : tr("<b>Shift+drag</b> a circle-like stroke on the screen: its best-fit circle on a canvas "
            "parallel to the screen gives the cylinder (axis along the view). <b>Drag</b> the radius "
-           "handle to change the radius, the center handle to move it; <b>Ctrl+drag</b> turns the axis."),
-    this);
-  help->setWordWrap(true);
-  layout->addWidget(help);
+           "handle to change the radius, the center handle to move it; <b>Ctrl+drag</b> turns the axis."));
   if (sketch)
   {
     auto* remove = new QPushButton(tr("Delete constraint (Del)"), this);
@@ -65,8 +55,6 @@ pqSheetStrokePropertyWidget::pqSheetStrokePropertyWidget(
     auto* values = new dsm::gui::LinkedValue(this);
     this->addPropertyLink(values, "value", SIGNAL(valueChanged()), property);
   }
-  this->connect(show, SIGNAL(toggled(bool)), SLOT(setWidgetVisible(bool)));
-  this->setWidgetVisible(true);
   this->placeWidget();
 }
 

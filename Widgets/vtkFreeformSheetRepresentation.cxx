@@ -106,23 +106,38 @@ struct vtkFreeformSheetRepresentation::Internals
 
   double Diagonal() { return std::max(vtkBoundingBox(this->ModelBounds()).GetDiagonalLength(), 1e-12); }
 
-  // The sheet through the current constraints, or nothing while they do not define one.
-  std::optional<dsm::HermiteRBFSheet> Sheet() const
+  // The sheet through the current constraints, or nothing while they do not define one. Solved
+  // again only when a constraint changed: selecting, hovering and redrawing reuse it.
+  const std::optional<dsm::HermiteRBFSheet>& Sheet()
   {
-    if (this->Constraints.empty())
-      return std::nullopt;
     std::vector<dsm::HermiteRBF<3>::Constraint> c;
     for (const auto& k : this->Constraints)
       c.push_back({ k.Position, k.Gradient });
-    try
-    {
-      return dsm::HermiteRBFSheet(std::move(c));
-    }
-    catch (const dsm::InputError&)
-    {
-      return std::nullopt;
-    }
+    const auto same = [](const dsm::HermiteRBF<3>::Constraint& a, const dsm::HermiteRBF<3>::Constraint& b) {
+      return a.Position == b.Position && a.Gradient == b.Gradient;
+    };
+    if (this->Generation > 0 && std::equal(c.begin(), c.end(), this->SheetOf.begin(), this->SheetOf.end(), same))
+      return this->Solved;
+    ++this->Generation;
+    this->SheetOf = c;
+    this->Solved.reset();
+    if (!c.empty())
+      try
+      {
+        this->Solved.emplace(std::move(c));
+      }
+      catch (const dsm::InputError&)
+      {
+        // Not a sheet yet (e.g. two constraints at one place): nothing to preview or follow.
+      }
+    return this->Solved;
   }
+  std::optional<dsm::HermiteRBFSheet> Solved;
+  std::vector<dsm::HermiteRBF<3>::Constraint> SheetOf;
+  int Generation = 0; // counts the solves
+  // What the preview grid was last sampled for: the solve and the box.
+  int SampledGeneration = -1;
+  std::array<double, 6> SampledBounds{};
 
   // The corners' field of a boundary triangle and the barycentric weights of `x` in it.
   void Corners(vtkIdType cell, const Vec3& x, std::array<Vec3, 3>& directions,
@@ -159,6 +174,14 @@ struct vtkFreeformSheetRepresentation::Internals
   }
 
   vtkIdType Attach(const Vec3& x) { return this->Boundary.Attach(x, 1e-6 * this->Diagonal()); }
+
+  std::vector<Vec3> Positions() const
+  {
+    std::vector<Vec3> p;
+    for (const auto& c : this->Constraints)
+      p.push_back(c.Position);
+    return p;
+  }
 };
 
 vtkFreeformSheetRepresentation::vtkFreeformSheetRepresentation()
@@ -241,7 +264,7 @@ bool vtkFreeformSheetRepresentation::AddConstraint(const double display[2])
   if (!this->Renderer)
     return false;
   const auto [from, to] = dsm::widgets::RayAt(this->Renderer, display);
-  const auto sheet = in.Sheet();
+  const auto& sheet = in.Sheet();
   Constraint added;
   if (!this->BoundaryHidden)
   {
@@ -281,21 +304,7 @@ bool vtkFreeformSheetRepresentation::AddConstraint(const double display[2])
 
 bool vtkFreeformSheetRepresentation::SelectConstraint(const double display[2])
 {
-  auto& in = *this->Internal;
-  int best = -1;
-  double bestDistance = 12.0; // pixels
-  for (size_t i = 0; this->Renderer && i < in.Constraints.size(); ++i)
-  {
-    double d[3];
-    const Vec3& p = in.Constraints[i].Position;
-    vtkInteractorObserver::ComputeWorldToDisplay(this->Renderer, p[0], p[1], p[2], d);
-    const double distance = std::hypot(d[0] - display[0], d[1] - display[1]);
-    if (distance < bestDistance)
-    {
-      best = static_cast<int>(i);
-      bestDistance = distance;
-    }
-  }
+  const int best = dsm::widgets::NearestOnScreen(this->Renderer, this->Internal->Positions(), display);
   if (best != this->SelectedConstraint)
   {
     this->SelectedConstraint = best;
@@ -371,17 +380,9 @@ void vtkFreeformSheetRepresentation::PlaceWidget(double bounds[6])
 
 int vtkFreeformSheetRepresentation::ComputeInteractionState(int x, int y, int)
 {
-  auto& in = *this->Internal;
-  this->InteractionState = Outside;
-  for (size_t i = 0; this->Renderer && i < in.Constraints.size(); ++i)
-  {
-    double d[3];
-    const Vec3& p = in.Constraints[i].Position;
-    vtkInteractorObserver::ComputeWorldToDisplay(this->Renderer, p[0], p[1], p[2], d);
-    if (std::hypot(d[0] - x, d[1] - y) < 12.0)
-      this->InteractionState = OnConstraint;
-  }
-  return this->InteractionState;
+  const double display[2] = { double(x), double(y) };
+  const bool on = dsm::widgets::NearestOnScreen(this->Renderer, this->Internal->Positions(), display) >= 0;
+  return this->InteractionState = on ? OnConstraint : Outside;
 }
 
 void vtkFreeformSheetRepresentation::BuildRepresentation()
@@ -413,11 +414,17 @@ void vtkFreeformSheetRepresentation::BuildRepresentation()
   in.Arrows.Glyph->SetScaleFactor(2 * size);
   in.Balls.Glyph->SetScaleFactor(0.5 * size);
 
-  // The sheet preview, sampled over the model's box while it is shown.
+  // The sheet preview, sampled over the model's box while it is shown, again only for a new sheet
+  // or box.
   if (!this->GetPreviewVisible())
     return;
-  const auto sheet = in.Sheet();
-  const double* b = in.ModelBounds();
+  const auto& sheet = in.Sheet();
+  std::array<double, 6> b;
+  std::copy(in.ModelBounds(), in.ModelBounds() + 6, b.begin());
+  if (in.SampledGeneration == in.Generation && in.SampledBounds == b)
+    return;
+  in.SampledGeneration = in.Generation;
+  in.SampledBounds = b;
   const int n = 40;
   in.Grid->SetDimensions(n, n, n);
   in.Grid->SetOrigin(b[0], b[2], b[4]);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "vtkSheetStrokeRepresentation.h"
 
+#include "SurfacePicking.h"
 #include "dsm/HermiteRBF.h"
 #include "dsm/SheetEditingTools.h"
 
@@ -130,6 +131,7 @@ struct vtkSheetStrokeRepresentation::Internals
   GlyphActor Handles{ this->Ball, 0.9, 0.2, 0.15 };
   GlyphActor Arrows{ this->Arrow, 0.9, 0.2, 0.15 };
   vtkMTimeType BuiltAt = 0;
+  std::vector<double> CurveKey; // what the sketch curve was sampled for
 
   Internals()
   {
@@ -387,21 +389,8 @@ bool vtkSheetStrokeRepresentation::EndStroke()
 
 bool vtkSheetStrokeRepresentation::SelectHandle(const double display[2])
 {
-  auto& in = *this->Internal;
-  int best = -1;
-  double bestDistance = 12.0; // pixels
-  const auto handles = in.HandlePositions(this->Mode);
-  for (size_t i = 0; this->Renderer && i < handles.size(); ++i)
-  {
-    double d[3];
-    vtkInteractorObserver::ComputeWorldToDisplay(this->Renderer, handles[i][0], handles[i][1], handles[i][2], d);
-    const double distance = std::hypot(d[0] - display[0], d[1] - display[1]);
-    if (distance < bestDistance)
-    {
-      best = static_cast<int>(i);
-      bestDistance = distance;
-    }
-  }
+  const int best =
+    dsm::widgets::NearestOnScreen(this->Renderer, this->Internal->HandlePositions(this->Mode), display);
   if (best != this->SelectedHandle)
   {
     this->SelectedHandle = best;
@@ -511,6 +500,7 @@ void vtkSheetStrokeRepresentation::BuildRepresentation()
       circle.push_back(in.FromCanvas(in.Radius * Vec2(std::cos(a), std::sin(a))));
     }
     in.Curve.SetPolyline(circle, true);
+    in.CurveKey.clear();
     in.Arrows.Set({}, {});
     return;
   }
@@ -524,7 +514,17 @@ void vtkSheetStrokeRepresentation::BuildRepresentation()
   }
   in.Arrows.Set(arrows, directions);
   in.Arrows.Glyph->SetScaleFactor(3 * size);
-  // The sketch curve: the 2D RBF's zero set on the canvas.
+  // The sketch curve: the 2D RBF's zero set on the canvas, sampled again only when the sketch or
+  // its canvas changed (not while a stroke is drawn or a handle selected).
+  std::vector<double> key(in.Origin.data(), in.Origin.data() + 3);
+  key.insert(key.end(), in.Normal.data(), in.Normal.data() + 3);
+  key.insert(key.end(), in.Up.data(), in.Up.data() + 3);
+  key.push_back(half);
+  for (const auto& c : in.Constraints)
+    key.insert(key.end(), { c.Position.x(), c.Position.y(), c.Gradient.x(), c.Gradient.y() });
+  if (key == in.CurveKey)
+    return;
+  in.CurveKey = key;
   in.Curve.Lines->Initialize();
   try
   {
