@@ -136,7 +136,8 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     }
     dsm::HexMeshReport report = dsm::ValidateHexMesh(hexes.Points, hexes.Hexes);
     if (!report.Valid())
-      throw dsm::InputError("the hex mesh is not valid, so it is not output:\n" + report.Describe());
+      throw dsm::InputError("the hex mesh is not valid, so it is not output:\n" + report.Describe() + "\n" +
+        dsm::DescribeInvertedHexes(hexes, cache.Cells));
     dsm::CheckAgainstSurface(report, hexes.Points, hexes.Hexes, boundary, features);
     if (report.FeatureNodesMissing + report.FeatureArcsMissing > 0)
       vtkWarningMacro("The mesh misses features of the input:\n" << report.Describe());

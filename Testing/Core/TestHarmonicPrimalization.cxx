@@ -157,6 +157,39 @@ TEST(HexSmoothing, ImprovesTheOGridAndKeepsItValidAndOnItsFeatures)
   EXPECT_LT(after.BoundaryDistance, 1e-6);
 }
 
+TEST(HexSmoothing, UntanglesFoldedHexesAndSaysWhereTheyWere)
+{
+  // Fold the mesh as a non-injective 3D map would: interior vertices pushed through the
+  // opposite faces of their hexes.
+  const ChainRun r = RunConfiguration(Configuration("cube.off", TwoPlanesPerAxis()));
+  Primalized p = Primalize(r, std::vector<std::array<int, 2>>(6, { 2, 2 }));
+  ASSERT_TRUE(p.Report.Valid());
+  const double edge = 1.0 / 8;
+  int folded = 0;
+  for (auto& x : p.Mesh.Points)
+    if (x.cwiseAbs().maxCoeff() < 0.5 - 1e-6 && std::abs(x.x() - x.y()) < 1e-6 && ++folded % 2)
+      x += dsm::Vec3(1.3 * edge, -0.6 * edge, 0.4 * edge);
+  const dsm::HexMeshReport tangled = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
+  ASSERT_GT(tangled.InvertedCells, 0);
+  const std::string where = dsm::DescribeInvertedHexes(p.Mesh, p.Cells, 2);
+  std::cout << tangled.InvertedCells << " inverted hexes:\n" << where;
+  EXPECT_NE(where.find(") in layout cell "), std::string::npos);
+  EXPECT_NE(where.find(" at ("), std::string::npos);
+  EXPECT_NE(where.find("and " + std::to_string(tangled.InvertedCells - 2) + " more"), std::string::npos);
+
+  const auto result = dsm::SmoothHexMesh(p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features, 1);
+  dsm::HexMeshReport after = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
+  dsm::CheckAgainstSurface(after, p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features);
+  std::cout << "untangling: min scaled Jacobian " << result.MinScaledJacobianBefore << " -> "
+            << result.MinScaledJacobianAfter << std::endl;
+  EXPECT_LT(result.MinScaledJacobianBefore, 0);
+  EXPECT_TRUE(after.Valid()) << after.Describe();
+  EXPECT_GT(after.MinScaledJacobian, 0.3);
+  EXPECT_LT(after.BoundaryDistance, 1e-6);
+  EXPECT_EQ(after.FeatureNodesMissing + after.FeatureArcsMissing, 0);
+  EXPECT_TRUE(dsm::DescribeInvertedHexes(p.Mesh, p.Cells).empty());
+}
+
 TEST(HexSmoothing, DraggedVertexStaysOnItsPlaceAndKeepsTheMeshValid)
 {
   const ChainRun r = RunConfiguration(Configuration("cube.off", TwoPlanesPerAxis()));

@@ -2,6 +2,7 @@
 #include "dsm/HarmonicPrimalization.h"
 
 #include "dsm/DirichletSystem.h"
+#include "dsm/HexMeshValidator.h"
 
 #include <Eigen/LU>
 
@@ -9,6 +10,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <sstream>
 #include <unordered_map>
 
 namespace dsm
@@ -445,5 +447,37 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
   if (progress)
     progress(1.0);
   return mesh;
+}
+
+std::string DescribeInvertedHexes(const HexMesh& mesh, const std::vector<DualCellMap>& cells, int count)
+{
+  std::vector<std::pair<double, int>> inverted;
+  for (size_t h = 0; h < mesh.Hexes.size(); ++h)
+  {
+    std::array<Vec3, 8> corners;
+    for (int k = 0; k < 8; ++k)
+      corners[k] = mesh.Points[mesh.Hexes[h][k]];
+    const double q = HexScaledJacobian(corners);
+    if (q <= 0)
+      inverted.emplace_back(q, int(h));
+  }
+  std::sort(inverted.begin(), inverted.end());
+  std::map<ElementCode, int> invertedTets;
+  for (const auto& cell : cells)
+    invertedTets[cell.Code] = cell.InvertedTets;
+  std::ostringstream text;
+  for (int i = 0; i < std::min(count, int(inverted.size())); ++i)
+  {
+    const int h = inverted[i].second;
+    Vec3 center = Vec3::Zero();
+    for (int v : mesh.Hexes[h])
+      center += mesh.Points[v] / 8;
+    text << "  hex " << h << " (scaled Jacobian " << inverted[i].first << ") at (" << center.x() << ", " << center.y()
+         << ", " << center.z() << ") in layout cell " << mesh.HexLayoutCell[h] << ", dual cell " << mesh.HexDualCell[h]
+         << " (its map has " << invertedTets[mesh.HexDualCell[h]] << " inverted tets)\n";
+  }
+  if (int(inverted.size()) > count)
+    text << "  and " << inverted.size() - count << " more\n";
+  return text.str();
 }
 }

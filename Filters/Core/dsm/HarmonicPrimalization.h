@@ -51,4 +51,8 @@ std::vector<std::array<int, 2>> SubdivisionsForEdgeLength(const RefinedMesh& ref
 // Subdivisions per sheet (front, back), indexed like the sheets.
 HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCellMap>& cells,
   const std::vector<std::array<int, 2>>& subdivisions, const ProgressCallback& progress = {});
+
+// Where a mesh is not valid: the worst `count` hexes with a scaled Jacobian <= 0, each with its
+// layout cell, dual cell, center and that dual cell's inverted map tets (empty when none).
+std::string DescribeInvertedHexes(const HexMesh& mesh, const std::vector<DualCellMap>& cells, int count = 5);
 }

@@ -12,6 +12,9 @@ namespace dsm
 {
 namespace
 {
+// Hexes below this scaled Jacobian get their vertices optimized after the Laplacian sweeps.
+constexpr double WorstHexTarget = 0.3;
+
 enum class Kind
 {
   Interior,
@@ -36,6 +39,14 @@ Vec3 OnPolyline(const std::vector<Vec3>& line, const Vec3& x)
 }
 
 // Where each hex-mesh vertex may go: anywhere, on the surface, along one arc, or nowhere.
+double Quality(int h, const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes)
+{
+  std::array<Vec3, 8> c;
+  for (int k = 0; k < 8; ++k)
+    c[k] = points[hexes[h][k]];
+  return HexScaledJacobian(c);
+}
+
 struct VertexPlaces
 {
   std::vector<std::set<int>> Neighbors, BoundaryNeighbors;
@@ -108,12 +119,7 @@ struct VertexPlaces
   {
     double q = 1;
     for (int h : HexesOf[v])
-    {
-      std::array<Vec3, 8> c;
-      for (int k = 0; k < 8; ++k)
-        c[k] = points[hexes[h][k]];
-      q = std::min(q, HexScaledJacobian(c));
-    }
+      q = std::min(q, Quality(h, points, hexes));
     return q;
   }
 };
@@ -124,14 +130,94 @@ namespace
 double MinScaledJacobian(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes)
 {
   double q = 1;
-  for (const auto& hex : hexes)
-  {
-    std::array<Vec3, 8> c;
-    for (int k = 0; k < 8; ++k)
-      c[k] = points[hex[k]];
-    q = std::min(q, HexScaledJacobian(c));
-  }
+  for (size_t h = 0; h < hexes.size(); ++h)
+    q = std::min(q, Quality(int(h), points, hexes));
   return q;
+}
+
+// Untangling and worst-element improvement after the Laplacian sweeps, which cannot repair a
+// folded map (harmonic maps in 3D need not be injective, paper section 8): each vertex of a
+// hex below `target` moves by a compass search (Freitag and Plassmann's local optimization) to
+// raise the worst scaled Jacobian around it, staying on its place. A move is taken only if that
+// worst value rises and no hex around the vertex that was valid becomes invalid.
+void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
+  const VertexPlaces& places, const SurfaceDistance& distance, const std::vector<char>& movable, double target,
+  SmoothingResult& result)
+{
+  const int passes = 30;
+  std::vector<double> before;
+  for (int pass = 0; pass < passes; ++pass)
+  {
+    std::set<int> candidates;
+    for (size_t h = 0; h < hexes.size(); ++h)
+      if (Quality(int(h), points, hexes) < target)
+        for (int v : hexes[h])
+          if (movable[v] && places.Places[v] != Kind::Fixed)
+            candidates.insert(v);
+    int moved = 0;
+    for (int v : candidates)
+    {
+      const auto& around = places.HexesOf[v];
+      auto qualities = [&](std::vector<double>& q) {
+        q.resize(around.size());
+        for (size_t i = 0; i < around.size(); ++i)
+          q[i] = Quality(around[i], points, hexes);
+      };
+      // Worst value first, the mean breaks ties on flat (zero-Jacobian) plateaus.
+      auto score = [](const std::vector<double>& q) {
+        double worst = 1, sum = 0;
+        for (double x : q)
+        {
+          worst = std::min(worst, x);
+          sum += x;
+        }
+        return worst + 1e-3 * sum / double(q.size());
+      };
+      qualities(before);
+      double best = score(before);
+      double step = 0;
+      for (int w : places.Neighbors[v])
+        step += (points[w] - points[v]).norm() / double(places.Neighbors[v].size());
+      step *= 0.5;
+      const Vec3 start = points[v];
+      std::vector<double> after;
+      for (int shrink = 0, tries = 0; shrink < 12 && tries < 100; ++tries)
+      {
+        bool improved = false;
+        for (int d = 0; d < 6; ++d)
+        {
+          const Vec3 old = points[v];
+          Vec3 x = old;
+          x[d / 2] += d % 2 ? -step : step;
+          points[v] = places.Constrain(v, x, distance);
+          qualities(after);
+          bool keepsValid = true;
+          for (size_t i = 0; i < after.size(); ++i)
+            keepsValid &= !(before[i] > 0 && after[i] <= 0);
+          const double s = score(after);
+          if (keepsValid && s > best + 1e-12)
+          {
+            best = s;
+            improved = true;
+          }
+          else
+            points[v] = old;
+        }
+        if (!improved)
+        {
+          step *= 0.5;
+          ++shrink;
+        }
+      }
+      if (points[v] != start)
+      {
+        ++moved;
+        ++result.AcceptedMoves;
+      }
+    }
+    if (moved == 0)
+      break;
+  }
 }
 
 SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
@@ -174,6 +260,7 @@ SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<i
       else
         ++result.AcceptedMoves;
     }
+  OptimizeWorstHexes(points, hexes, places, distance, movable, WorstHexTarget, result);
   result.MinScaledJacobianAfter = MinScaledJacobian(points, hexes);
   return result;
 }

@@ -2,7 +2,8 @@
 // Final adjustment (paper section 4.3): Laplacian smoothing of the hex mesh that keeps boundary
 // vertices on the input surface, feature-arc vertices on their arcs and feature nodes fixed,
 // and takes a move only if the worst scaled Jacobian of the hexes around the vertex does not
-// drop, so a valid element never becomes invalid.
+// drop, so a valid element never becomes invalid. Then the vertices of hexes that stay poor or
+// inverted (a folded 3D map) are optimized one by one for the worst scaled Jacobian around them.
 #pragma once
 
 #include "dsm/FeatureGraph.h"
