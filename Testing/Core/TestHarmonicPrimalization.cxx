@@ -51,6 +51,7 @@ TEST(HarmonicPrimalization, CubeThreePlanesWithSubdivisions)
   EXPECT_EQ(p.Report.FeatureNodesMissing, 0);
   EXPECT_EQ(p.Report.FeatureArcsMissing, 0);
   EXPECT_LT(p.Report.BoundaryDistance, 1e-9);
+  EXPECT_LT(p.Report.SurfaceCoverage, 1e-9);
 }
 
 TEST(HarmonicPrimalization, CubeTwoPlanesPerAxis)
@@ -73,6 +74,7 @@ TEST(HarmonicPrimalization, CylinderOGrid)
   EXPECT_TRUE(p.Report.Valid()) << p.Report.Describe();
   EXPECT_EQ(p.Report.FeatureArcsMissing, 0); // the two rims
   EXPECT_LT(p.Report.BoundaryDistance, 0.005);
+  EXPECT_LT(p.Report.SurfaceCoverage, 0.05); // the rims' chords
   std::cout << "cylinder O-grid: min scaled Jacobian " << p.Report.MinScaledJacobian << ", mean "
             << p.Report.MeanScaledJacobian << std::endl;
 }
@@ -85,6 +87,7 @@ TEST(HarmonicPrimalization, SphereWithOffsetSheet)
   EXPECT_EQ(p.Mesh.Hexes.size(), 7u * 64);
   EXPECT_TRUE(p.Report.Valid()) << p.Report.Describe();
   EXPECT_LT(p.Report.BoundaryDistance, 0.005);
+  EXPECT_LT(p.Report.SurfaceCoverage, 0.05); // the sphere's chords
   std::cout << "sphere: min scaled Jacobian " << p.Report.MinScaledJacobian << ", mean "
             << p.Report.MeanScaledJacobian << std::endl;
 }
@@ -118,6 +121,7 @@ TEST_P(MechanicalParts, ValidMeshesThatKeepEveryFeature)
   EXPECT_EQ(p.Report.FeatureArcs, c.FeatureArcs);
   EXPECT_EQ(p.Report.FeatureNodesMissing + p.Report.FeatureArcsMissing, 0);
   EXPECT_LT(p.Report.BoundaryDistance, 0.005);
+  EXPECT_LT(p.Report.SurfaceCoverage, 0.01);
   EXPECT_GT(p.Report.MinScaledJacobian, 0.5);
 }
 
@@ -155,6 +159,7 @@ TEST(HexSmoothing, ImprovesTheOGridAndKeepsItValidAndOnItsFeatures)
   EXPECT_GE(after.MinScaledJacobian, p.Report.MinScaledJacobian);
   EXPECT_EQ(after.FeatureArcsMissing, 0);
   EXPECT_LT(after.BoundaryDistance, 1e-6);
+  EXPECT_LT(after.SurfaceCoverage, 0.05); // chords of the cylinder's rims
 }
 
 TEST(HexSmoothing, UntanglesFoldedHexesAndSaysWhereTheyWere)
@@ -186,6 +191,7 @@ TEST(HexSmoothing, UntanglesFoldedHexesAndSaysWhereTheyWere)
   EXPECT_TRUE(after.Valid()) << after.Describe();
   EXPECT_GT(after.MinScaledJacobian, 0.3);
   EXPECT_LT(after.BoundaryDistance, 1e-6);
+  EXPECT_LT(after.SurfaceCoverage, 1e-6);
   EXPECT_EQ(after.FeatureNodesMissing + after.FeatureArcsMissing, 0);
   EXPECT_TRUE(dsm::DescribeInvertedHexes(p.Mesh, p.Cells).empty());
 }
@@ -208,6 +214,7 @@ TEST(HexSmoothing, DraggedVertexStaysOnItsPlaceAndKeepsTheMeshValid)
     EXPECT_TRUE(report.Valid()) << what << ": " << report.Describe();
     EXPECT_GE(report.MinScaledJacobian, 0.05) << what;
     EXPECT_LT(report.BoundaryDistance, 1e-6) << what;
+    EXPECT_LT(report.SurfaceCoverage, 1e-6) << what;
     EXPECT_EQ(report.FeatureNodesMissing + report.FeatureArcsMissing, 0) << what;
   };
   // An interior vertex dragged far: it stops before any hex around it degenerates.

@@ -105,6 +105,8 @@ TEST_P(ReferencePolyhedra, FaceParallelSheetsGiveOneInteriorVertexOfTheSignature
   EXPECT_TRUE(report.Valid()) << report.Describe();
   EXPECT_EQ(mesh.Hexes.size(), c.Corners * 64);
   EXPECT_EQ(report.FeatureNodesMissing + report.FeatureArcsMissing, 0);
+  EXPECT_LT(report.BoundaryDistance, 1e-6); // planar faces: the hex boundary lies on them and covers them
+  EXPECT_LT(report.SurfaceCoverage, 1e-6);
   // The one dual cell behind every sheet is the interior vertex.
   int interior = 0;
   for (const auto& cell : cells)

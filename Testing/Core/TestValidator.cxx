@@ -87,3 +87,29 @@ TEST(Validator, ScaledJacobianOfASkewedHex)
     Vec3(2, 1, 1), Vec3(1, 1, 1) };
   EXPECT_NEAR(dsm::HexScaledJacobian(c), std::sqrt(0.5), 1e-12);
 }
+
+TEST(Validator, SurfaceCoverageSeesAPartTheMeshLeavesOut)
+{
+  // Two unit hexes in the 3 x 1 x 1 box: every hex boundary point is on the box's surface, so
+  // only the distance from the surface to the mesh shows the missing third.
+  dsm::SurfaceMesh box;
+  for (int k = 0; k < 8; ++k)
+    box.Points.push_back(Vec3(k & 1 ? 3 : 0, k & 2 ? 1 : 0, k & 4 ? 1 : 0));
+  box.Triangles = { { 0, 2, 3 }, { 0, 3, 1 }, { 4, 5, 7 }, { 4, 7, 6 }, { 0, 1, 5 }, { 0, 5, 4 }, { 2, 6, 7 },
+    { 2, 7, 3 }, { 0, 4, 6 }, { 0, 6, 2 }, { 1, 3, 7 }, { 1, 7, 5 } };
+  std::vector<Vec3> p;
+  std::vector<std::array<int, 8>> h;
+  Row(2, p, h);
+  auto r = dsm::ValidateHexMesh(p, h);
+  dsm::CheckAgainstSurface(r, p, h, box, {});
+  const double diagonal = std::sqrt(11.0);
+  EXPECT_TRUE(r.Valid());
+  EXPECT_NEAR(r.BoundaryDistance, 0, 1e-12);
+  EXPECT_NEAR(r.SurfaceCoverage, 1 / diagonal, 1e-9);
+  p.clear();
+  h.clear();
+  Row(3, p, h);
+  r = dsm::ValidateHexMesh(p, h);
+  dsm::CheckAgainstSurface(r, p, h, box, {});
+  EXPECT_NEAR(r.SurfaceCoverage, 0, 1e-12);
+}

@@ -70,7 +70,8 @@ std::string HexMeshReport::Describe() const
   for (const auto& [v, c] : BoundaryEdgeValences)
     s << " " << v << ":" << c;
   if (BoundaryDistance >= 0)
-    s << "\n  boundary distance / diagonal " << BoundaryDistance << ", feature nodes missing " << FeatureNodesMissing
+    s << "\n  boundary distance / diagonal " << BoundaryDistance << " (surface to hex boundary " << SurfaceCoverage
+      << "), feature nodes missing " << FeatureNodesMissing
       << " of " << FeatureNodes << ", feature arcs missing " << FeatureArcsMissing << " of " << FeatureArcs;
   return s.str();
 }
@@ -179,11 +180,27 @@ void CheckAgainstSurface(HexMeshReport& report, const std::vector<Vec3>& points,
       boundaryEdges.push_back({ std::min(a, b), std::max(a, b) });
     }
   std::sort(boundaryEdges.begin(), boundaryEdges.end());
+  SurfaceMesh hexBoundary{ points, {} };
+  for (const auto& q : BoundaryQuads(hexes))
+  {
+    hexBoundary.Triangles.push_back({ q[0], q[1], q[2] });
+    hexBoundary.Triangles.push_back({ q[0], q[2], q[3] });
+  }
   boundaryEdges.erase(std::unique(boundaryEdges.begin(), boundaryEdges.end()), boundaryEdges.end());
   const SurfaceDistance distance(surface);
   report.BoundaryDistance = 0;
   for (int p : boundaryPoints)
     report.BoundaryDistance = std::max(report.BoundaryDistance, distance.Distance(points[p]) / diagonal);
+  report.SurfaceCoverage = 0;
+  if (!hexBoundary.Triangles.empty())
+  {
+    const SurfaceDistance toHexes(hexBoundary);
+    auto cover = [&](const Vec3& x) { report.SurfaceCoverage = std::max(report.SurfaceCoverage, toHexes.Distance(x) / diagonal); };
+    for (const auto& x : surface.Points)
+      cover(x);
+    for (const auto& t : surface.Triangles)
+      cover((surface.Points[t[0]] + surface.Points[t[1]] + surface.Points[t[2]]) / 3);
+  }
 
   report.FeatureNodes = int(features.Nodes.size());
   report.FeatureNodesMissing = 0;

@@ -26,6 +26,8 @@ struct HexMeshReport
   std::map<int, int> InteriorEdgeValences; // valence -> count
   std::map<int, int> BoundaryEdgeValences;
   double BoundaryDistance = -1; // max distance of hex boundary points to the input surface / its diagonal; -1: not measured
+  double SurfaceCoverage = -1;  // the other way: max distance of the input's vertices and triangle centers to the
+                                // hex boundary / the diagonal (a part of the volume the mesh leaves out shows here)
   int FeatureNodes = 0, FeatureNodesMissing = 0; // nodes that are not a hex vertex
   int FeatureArcs = 0, FeatureArcsMissing = 0;   // arcs not covered by hex boundary edges
 
