@@ -196,10 +196,18 @@ void CheckAgainstSurface(HexMeshReport& report, const std::vector<Vec3>& points,
   {
     const SurfaceDistance toHexes(hexBoundary);
     auto cover = [&](const Vec3& x) { report.SurfaceCoverage = std::max(report.SurfaceCoverage, toHexes.Distance(x) / diagonal); };
-    for (const auto& x : surface.Points)
-      cover(x);
+    // Triangle corners and centers only: the surface may share its points with a tet mesh.
+    std::vector<char> covered(surface.Points.size(), 0);
     for (const auto& t : surface.Triangles)
+    {
+      for (int v : t)
+        if (!covered[v])
+        {
+          covered[v] = 1;
+          cover(surface.Points[v]);
+        }
       cover((surface.Points[t[0]] + surface.Points[t[1]] + surface.Points[t[2]]) / 3);
+    }
   }
 
   report.FeatureNodes = int(features.Nodes.size());

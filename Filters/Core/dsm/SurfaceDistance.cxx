@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/SurfaceDistance.h"
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Side_of_triangle_mesh.h>
@@ -16,9 +16,13 @@ struct SurfaceDistance::Tree
 {
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
-  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  // Distances over the triangles as a soup: a non-manifold surface (a broken hex boundary the
+  // validator measures) would lose faces in a Surface_mesh. The mesh is only for inside tests.
+  using Triangles = std::vector<Kernel::Triangle_3>;
+  using Primitive = CGAL::AABB_triangle_primitive<Kernel, Triangles::const_iterator>;
   using AabbTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
   Mesh Surface;
+  Triangles Soup;
   AabbTree Aabb;
   std::unique_ptr<CGAL::Side_of_triangle_mesh<Mesh, Kernel>> Side;
 };
@@ -29,11 +33,15 @@ SurfaceDistance::SurfaceDistance(const SurfaceMesh& surface)
   std::vector<Tree::Mesh::Vertex_index> vertices;
   for (const Vec3& p : surface.Points)
     vertices.push_back(Tree_->Surface.add_vertex({ p[0], p[1], p[2] }));
+  auto point = [&](int v) { return Tree::Kernel::Point_3(surface.Points[v][0], surface.Points[v][1], surface.Points[v][2]); };
   for (const auto& t : surface.Triangles)
+  {
     Tree_->Surface.add_face(vertices[t[0]], vertices[t[1]], vertices[t[2]]);
-  Tree_->Aabb.insert(faces(Tree_->Surface).first, faces(Tree_->Surface).second, Tree_->Surface);
+    Tree_->Soup.emplace_back(point(t[0]), point(t[1]), point(t[2]));
+  }
+  Tree_->Aabb.insert(Tree_->Soup.begin(), Tree_->Soup.end());
   Tree_->Aabb.accelerate_distance_queries();
-  Tree_->Side = std::make_unique<CGAL::Side_of_triangle_mesh<Tree::Mesh, Tree::Kernel>>(Tree_->Aabb);
+  Tree_->Side = std::make_unique<CGAL::Side_of_triangle_mesh<Tree::Mesh, Tree::Kernel>>(Tree_->Surface);
   // CGAL builds its trees on the first query; do it here so that queries are thread-safe.
   if (!surface.Points.empty())
   {
