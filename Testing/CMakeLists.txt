@@ -11,6 +11,7 @@ add_executable(dsm-core-tests
   Core/TestHarmonicPrimalization.cxx
   Core/TestHexLayout.cxx
   Core/TestIsolated.cxx
+  Core/TestMapUntangling.cxx
   Core/TestReferencePolyhedra.cxx
   Core/TestSheetEditingTools.cxx
   Core/TestSheets.cxx

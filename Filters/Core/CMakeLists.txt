@@ -17,6 +17,7 @@ add_library(DualSheetCore STATIC
   dsm/HexMeshTopology.cxx
   dsm/HexSmoothing.cxx
   dsm/LayoutPreview.cxx
+  dsm/MapUntangling.cxx
   dsm/HexMeshValidator.cxx
   dsm/Isolated.cxx
   dsm/OrientationField.cxx

@@ -196,6 +196,42 @@ TEST(HexSmoothing, UntanglesFoldedHexesAndSaysWhereTheyWere)
   EXPECT_TRUE(dsm::DescribeInvertedHexes(p.Mesh, p.Cells).empty());
 }
 
+TEST(HexSmoothing, PutsBackFeaturesAndBoundaryVerticesAFoldMovedOff)
+{
+  // What a fold near a feature does to the lattice: a corner node and the vertices along one
+  // cube edge slid onto a face, and a face vertex pushed inside.
+  const ChainRun r = RunConfiguration(Configuration("cube.off", TwoPlanesPerAxis()));
+  Primalized p = Primalize(r, std::vector<std::array<int, 2>>(6, { 2, 2 }));
+  ASSERT_TRUE(p.Report.Valid());
+  const double edge = 1.0 / 8;
+  int inside = -1;
+  for (int v = 0; v < int(p.Mesh.Points.size()); ++v)
+  {
+    dsm::Vec3& x = p.Mesh.Points[v];
+    if (std::abs(x.x() - 0.5) < 1e-9 && std::abs(x.y() - 0.5) < 1e-9)
+      x.y() -= (std::abs(std::abs(x.z()) - 0.5) < 1e-9 ? 0.4 : 0.3) * edge; // the edge and its corners
+    else if (inside < 0 && std::abs(x.x() + 0.5) < 1e-9 && std::abs(x.y()) < 0.4 && std::abs(x.z()) < 0.4)
+      inside = v;
+  }
+  ASSERT_GE(inside, 0);
+  p.Mesh.Points[inside].x() += 0.3 * edge;
+  dsm::HexMeshReport moved = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
+  dsm::CheckAgainstSurface(moved, p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features);
+  std::cout << "moved off: " << moved.Describe() << std::endl;
+  ASSERT_EQ(moved.FeatureNodesMissing, 2);
+  ASSERT_GE(moved.FeatureArcsMissing, 1);
+  ASSERT_GT(moved.BoundaryDistance, 0.01);
+
+  dsm::SmoothHexMesh(p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features, 3);
+  dsm::HexMeshReport after = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
+  dsm::CheckAgainstSurface(after, p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features);
+  EXPECT_TRUE(after.Valid()) << after.Describe();
+  EXPECT_EQ(after.FeatureNodesMissing + after.FeatureArcsMissing, 0) << after.Describe();
+  EXPECT_LT(after.BoundaryDistance, 1e-9);
+  EXPECT_LT(after.SurfaceCoverage, 1e-6);
+  EXPECT_GT(after.MinScaledJacobian, 0.9);
+}
+
 TEST(HexSmoothing, DraggedVertexStaysOnItsPlaceAndKeepsTheMeshValid)
 {
   const ChainRun r = RunConfiguration(Configuration("cube.off", TwoPlanesPerAxis()));

@@ -2,6 +2,7 @@
 #include "dsm/DualFaceParameterization.h"
 
 #include "dsm/DirichletSystem.h"
+#include "dsm/MapUntangling.h"
 
 
 #include <cmath>
@@ -91,6 +92,21 @@ int SolveHarmonic(const std::vector<Vec3>& points, const std::unordered_map<int,
     flipped += (b - a)[0] * (c - a)[1] - (b - a)[1] * (c - a)[0] < -1e-14 ? 1 : 0;
   }
   return flipped;
+}
+
+int UntangleFace(DualFaceMap& face, const std::unordered_map<int, Vec2>& fixed)
+{
+  std::unordered_map<int, int> local;
+  std::vector<char> isFixed(face.Points.size());
+  for (size_t i = 0; i < face.Points.size(); ++i)
+  {
+    local.emplace(face.Points[i], int(i));
+    isFixed[i] = fixed.count(face.Points[i]) ? 1 : 0;
+  }
+  std::vector<std::array<int, 3>> triangles;
+  for (const auto& t : face.Triangles)
+    triangles.push_back({ local.at(t[0]), local.at(t[1]), local.at(t[2]) });
+  return UntangleMap<2>(face.UV, triangles, isFixed);
 }
 }
 
@@ -452,6 +468,10 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
       face.FlippedTriangles = SolveHarmonic(points, fixed, face, Weights::MeanValue);
       face.MeanValueWeights = true;
     }
+    // The pieces between feature arcs need not be convex (an arc through the face bends at
+    // its center): what folds there is untangled.
+    if (face.FlippedTriangles > 0)
+      face.FlippedTriangles = UntangleFace(face, fixed);
     return true;
   };
   // Dual faces are independent: both cores (vtkSMPTools through dsm::ParallelFor).

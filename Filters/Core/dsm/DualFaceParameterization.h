@@ -25,7 +25,7 @@ struct DualFaceMap
   // has P_0 and P_1 cut off (paper Fig. 13); they stand for the boundary dual vertices at the
   // ends of its boundary dual edge, which map to mid(P_N-1 P_0) and mid(P_1 P_2).
   std::vector<int> CornerPoints;
-  int FlippedTriangles = 0;       // UV triangles with the wrong orientation
+  int FlippedTriangles = 0;       // UV triangles with the wrong orientation (after untangling)
   bool MeanValueWeights = false;  // cotangent weights folded the map; mean-value weights used
   // Primal edge valence: the number of regular subregions.
   int Valence() const { return TouchesBoundary ? Sides - 2 : Sides; }

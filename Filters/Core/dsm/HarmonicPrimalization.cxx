@@ -3,6 +3,7 @@
 
 #include "dsm/DirichletSystem.h"
 #include "dsm/HexMeshValidator.h"
+#include "dsm/MapUntangling.h"
 
 #include <Eigen/LU>
 
@@ -229,6 +230,13 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
     {
       const Vec3& a = cell.UVW[t[0]];
       cell.InvertedTets += (cell.UVW[t[1]] - a).cross(cell.UVW[t[2]] - a).dot(cell.UVW[t[3]] - a) <= 0 ? 1 : 0;
+    }
+    if (cell.InvertedTets > 0)
+    {
+      std::vector<char> isFixed(cell.Points.size());
+      for (size_t i = 0; i < cell.Points.size(); ++i)
+        isFixed[i] = fixed.count(cell.Points[i]) ? 1 : 0;
+      cell.InvertedTets = UntangleMap<3>(cell.UVW, cell.Tets, isFixed);
     }
     cell.Locator = std::make_shared<ParameterLocator>(cell.UVW, cell.Tets, cell.Points, "dual cell " + cell.Code);
   };

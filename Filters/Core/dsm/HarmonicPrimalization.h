@@ -24,7 +24,7 @@ struct DualCellMap
   std::vector<int> Points;           // refined point IDs of the cell's tets
   std::vector<Vec3> UVW;             // per entry of Points
   std::vector<std::array<int, 4>> Tets; // indices into Points
-  int InvertedTets = 0;              // tets whose UVW image is inverted
+  int InvertedTets = 0;              // tets with a free vertex whose UVW image stays inverted after untangling
   std::shared_ptr<const ParameterLocator> Locator; // UVW -> XYZ, built with the map
 };
 

@@ -73,6 +73,17 @@ std::string HexMeshReport::Describe() const
     s << "\n  boundary distance / diagonal " << BoundaryDistance << " (surface to hex boundary " << SurfaceCoverage
       << "), feature nodes missing " << FeatureNodesMissing
       << " of " << FeatureNodes << ", feature arcs missing " << FeatureArcsMissing << " of " << FeatureArcs;
+  auto list = [&](const char* what, const std::vector<int>& ids) {
+    if (ids.empty())
+      return;
+    s << "\n  missing " << what << ":";
+    for (size_t i = 0; i < ids.size() && i < 20; ++i)
+      s << " " << ids[i];
+    if (ids.size() > 20)
+      s << " ...";
+  };
+  list("feature nodes (surface vertex IDs)", MissingFeatureNodes);
+  list("feature arcs (IDs in the feature graph)", MissingFeatureArcs);
   return s.str();
 }
 
@@ -211,14 +222,17 @@ void CheckAgainstSurface(HexMeshReport& report, const std::vector<Vec3>& points,
   }
 
   report.FeatureNodes = int(features.Nodes.size());
-  report.FeatureNodesMissing = 0;
+  report.MissingFeatureNodes.clear();
+  report.MissingFeatureArcs.clear();
   for (int node : features.Nodes)
   {
     bool found = false;
     for (int p : boundaryPoints)
       found |= (points[p] - surface.Points[node]).norm() <= tolerance;
-    report.FeatureNodesMissing += found ? 0 : 1;
+    if (!found)
+      report.MissingFeatureNodes.push_back(node);
   }
+  report.FeatureNodesMissing = int(report.MissingFeatureNodes.size());
   // An arc is present when hex boundary edges join points on it all along its length (curved
   // arcs: the edges are chords between points on the arc).
   auto arcParameter = [&](const std::vector<int>& arc, const Vec3& x) {
@@ -234,9 +248,9 @@ void CheckAgainstSurface(HexMeshReport& report, const std::vector<Vec3>& points,
     return -1.0;
   };
   report.FeatureArcs = int(features.Arcs.size());
-  report.FeatureArcsMissing = 0;
-  for (const auto& arc : features.Arcs)
+  for (size_t arcId = 0; arcId < features.Arcs.size(); ++arcId)
   {
+    const auto& arc = features.Arcs[arcId];
     double length = 0;
     for (size_t i = 0; i + 1 < arc.size(); ++i)
       length += (surface.Points[arc[i + 1]] - surface.Points[arc[i]]).norm();
@@ -264,7 +278,9 @@ void CheckAgainstSurface(HexMeshReport& report, const std::vector<Vec3>& points,
       covered += std::max(0.0, to - std::max(from, reach));
       reach = std::max(reach, to);
     }
-    report.FeatureArcsMissing += covered >= (1 - 1e-6) * length ? 0 : 1;
+    if (covered < (1 - 1e-6) * length)
+      report.MissingFeatureArcs.push_back(int(arcId));
   }
+  report.FeatureArcsMissing = int(report.MissingFeatureArcs.size());
 }
 }

@@ -30,6 +30,7 @@ struct HexMeshReport
                                 // hex boundary / the diagonal (a part of the volume the mesh leaves out shows here)
   int FeatureNodes = 0, FeatureNodesMissing = 0; // nodes that are not a hex vertex
   int FeatureArcs = 0, FeatureArcsMissing = 0;   // arcs not covered by hex boundary edges
+  std::vector<int> MissingFeatureNodes, MissingFeatureArcs; // which (surface vertex IDs; arc IDs)
 
   bool Conforming() const
   {

@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/HexSmoothing.h"
 
+#include "dsm/CompassSearch.h"
 #include "dsm/HexMeshTopology.h"
 #include "dsm/HexMeshValidator.h"
 #include "dsm/SurfaceDistance.h"
 #include "dsm/Tetrahedralize.h"
 
+#include <algorithm>
+#include <limits>
+#include <map>
 #include <set>
 
 namespace dsm
@@ -137,7 +141,7 @@ double MinScaledJacobian(const std::vector<Vec3>& points, const std::vector<std:
 
 // Untangling and worst-element improvement after the Laplacian sweeps, which cannot repair a
 // folded map (harmonic maps in 3D need not be injective, paper section 8): each vertex of a
-// hex below `target` moves by a compass search (Freitag and Plassmann's local optimization) to
+// hex below `target` moves by a compass search to
 // raise the worst scaled Jacobian around it, staying on its place. A move is taken only if that
 // worst value rises and no hex around the vertex that was valid becomes invalid.
 void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
@@ -145,7 +149,6 @@ void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<
   SmoothingResult& result)
 {
   const int passes = 30;
-  std::vector<double> before;
   for (int pass = 0; pass < passes; ++pass)
   {
     std::set<int> candidates;
@@ -158,65 +161,176 @@ void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<
     for (int v : candidates)
     {
       const auto& around = places.HexesOf[v];
-      auto qualities = [&](std::vector<double>& q) {
-        q.resize(around.size());
-        for (size_t i = 0; i < around.size(); ++i)
-          q[i] = Quality(around[i], points, hexes);
-      };
-      // Worst value first, the mean breaks ties on flat (zero-Jacobian) plateaus.
-      auto score = [](const std::vector<double>& q) {
+      std::vector<double> before(around.size());
+      for (size_t i = 0; i < around.size(); ++i)
+        before[i] = Quality(around[i], points, hexes);
+      // Worst value first, the mean breaks ties on flat (zero-Jacobian) plateaus; a position that
+      // makes a valid hex invalid scores nothing.
+      auto score = [&](const Vec3& x) {
+        const Vec3 old = points[v];
+        points[v] = x;
         double worst = 1, sum = 0;
-        for (double x : q)
+        for (size_t i = 0; i < around.size(); ++i)
         {
-          worst = std::min(worst, x);
-          sum += x;
+          const double q = Quality(around[i], points, hexes);
+          if (before[i] > 0 && q <= 0)
+            worst = -std::numeric_limits<double>::infinity();
+          worst = std::min(worst, q);
+          sum += q;
         }
-        return worst + 1e-3 * sum / double(q.size());
+        points[v] = old;
+        return worst + 1e-3 * sum / double(around.size());
       };
-      qualities(before);
-      double best = score(before);
       double step = 0;
       for (int w : places.Neighbors[v])
         step += (points[w] - points[v]).norm() / double(places.Neighbors[v].size());
-      step *= 0.5;
-      const Vec3 start = points[v];
-      std::vector<double> after;
-      for (int shrink = 0, tries = 0; shrink < 12 && tries < 100; ++tries)
+      Vec3 x = points[v];
+      if (CompassSearch(x, 0.5 * step, score, [&](const Vec3& y) { return places.Constrain(v, y, distance); }))
       {
-        bool improved = false;
-        for (int d = 0; d < 6; ++d)
-        {
-          const Vec3 old = points[v];
-          Vec3 x = old;
-          x[d / 2] += d % 2 ? -step : step;
-          points[v] = places.Constrain(v, x, distance);
-          qualities(after);
-          bool keepsValid = true;
-          for (size_t i = 0; i < after.size(); ++i)
-            keepsValid &= !(before[i] > 0 && after[i] <= 0);
-          const double s = score(after);
-          if (keepsValid && s > best + 1e-12)
-          {
-            best = s;
-            improved = true;
-          }
-          else
-            points[v] = old;
-        }
-        if (!improved)
-        {
-          step *= 0.5;
-          ++shrink;
-        }
-      }
-      if (points[v] != start)
-      {
+        points[v] = x;
         ++moved;
         ++result.AcceptedMoves;
       }
     }
     if (moved == 0)
       break;
+  }
+}
+
+// Boundary and feature recovery: section 6.4 puts every feature node on a lattice vertex and every arc on
+// lattice edges, but a fold of a map near a feature moves them off (by a fraction of an edge).
+// Each missing node takes its nearest hex boundary vertex; each missing arc between two nodes
+// takes the cheapest run of hex boundary edges between their vertices (length plus distance to
+// the arc), spread over the arc by length. A vertex further than half its edges' length, on
+// another node, or (for an arc) on another feature is left alone (the validator then reports
+// the feature missing).
+void RecoverFeatures(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
+  const SurfaceMesh& surface, const FeatureGraph& features)
+{
+  std::map<int, std::set<int>> neighbors; // boundary vertices and their boundary edges
+  for (const auto& q : BoundaryQuads(hexes))
+    for (int k = 0; k < 4; ++k)
+    {
+      neighbors[q[k]].insert(q[(k + 1) % 4]);
+      neighbors[q[(k + 1) % 4]].insert(q[k]);
+    }
+  // The same fold can leave a boundary vertex inside: every one goes onto the surface.
+  const SurfaceDistance distance(surface);
+  for (const auto& [v, ns] : neighbors)
+    points[v] = distance.Closest(points[v]);
+  HexMeshReport report = ValidateHexMesh(points, hexes);
+  CheckAgainstSurface(report, points, hexes, surface, features);
+  if (report.MissingFeatureNodes.empty() && report.MissingFeatureArcs.empty())
+    return;
+  const double tolerance = 1e-7 * BoundingBoxDiagonal(surface.Points);
+  std::map<int, double> spacing;
+  for (const auto& [v, ns] : neighbors)
+  {
+    for (int w : ns)
+      spacing[v] += (points[w] - points[v]).norm() / double(ns.size());
+  }
+  std::vector<std::vector<Vec3>> arcs;
+  for (const auto& arc : features.Arcs)
+  {
+    arcs.emplace_back();
+    for (int v : arc)
+      arcs.back().push_back(surface.Points[v]);
+  }
+  // Boundary vertices on a feature (exactly), and which node each node vertex holds.
+  std::map<int, int> vertexOfNode;
+  std::set<int> onFeature;
+  auto classify = [&]() {
+    vertexOfNode.clear();
+    onFeature.clear();
+    for (const auto& [v, ns] : neighbors)
+    {
+      for (int node : features.Nodes)
+        if ((points[v] - surface.Points[node]).norm() <= tolerance)
+        {
+          vertexOfNode[node] = v;
+          onFeature.insert(v);
+        }
+      for (const auto& arc : arcs)
+        if ((OnPolyline(arc, points[v]) - points[v]).norm() <= tolerance)
+          onFeature.insert(v);
+    }
+  };
+  classify();
+  for (int node : report.MissingFeatureNodes)
+  {
+    const Vec3& x = surface.Points[node];
+    std::set<int> nodeVertices;
+    for (const auto& [n, v] : vertexOfNode)
+      nodeVertices.insert(v);
+    int best = -1;
+    for (const auto& [v, ns] : neighbors)
+      if (!nodeVertices.count(v) && (best < 0 || (points[v] - x).norm() < (points[best] - x).norm()))
+        best = v;
+    if (best >= 0 && (points[best] - x).norm() < 0.5 * spacing[best])
+    {
+      points[best] = x;
+      vertexOfNode[node] = best;
+      onFeature.insert(best);
+    }
+  }
+  for (int a : report.MissingFeatureArcs)
+  {
+    if (features.IsClosedLoop(size_t(a)))
+      continue;
+    const auto from = vertexOfNode.find(features.Arcs[a].front()), to = vertexOfNode.find(features.Arcs[a].back());
+    if (from == vertexOfNode.end() || to == vertexOfNode.end())
+      continue;
+    const auto& arc = arcs[a];
+    auto off = [&](int v) { return (OnPolyline(arc, points[v]) - points[v]).norm(); };
+    // Dijkstra over the boundary edges, through vertices on no other feature.
+    std::map<int, double> cost{ { from->second, 0.0 } };
+    std::map<int, int> previous;
+    std::set<std::pair<double, int>> queue{ { 0.0, from->second } };
+    while (!queue.empty())
+    {
+      const auto [d, v] = *queue.begin();
+      queue.erase(queue.begin());
+      if (v == to->second)
+        break;
+      for (int w : neighbors[v])
+      {
+        if (w != to->second && onFeature.count(w) && (OnPolyline(arc, points[w]) - points[w]).norm() > tolerance)
+          continue;
+        const double c = d + (points[w] - points[v]).norm() + 4 * (off(v) + off(w));
+        auto it = cost.find(w);
+        if (it != cost.end() && it->second <= c)
+          continue;
+        if (it != cost.end())
+          queue.erase({ it->second, w });
+        cost[w] = c;
+        previous[w] = v;
+        queue.insert({ c, w });
+      }
+    }
+    if (!previous.count(to->second))
+      continue;
+    std::vector<int> path{ to->second };
+    while (path.back() != from->second)
+      path.push_back(previous[path.back()]);
+    std::reverse(path.begin(), path.end());
+    bool near = true;
+    for (int v : path)
+      near &= off(v) < 0.5 * spacing[v];
+    if (!near)
+      continue;
+    std::vector<double> along{ 0 }, arcLength{ 0 };
+    for (size_t i = 1; i < path.size(); ++i)
+      along.push_back(along.back() + (points[path[i]] - points[path[i - 1]]).norm());
+    for (size_t i = 1; i < arc.size(); ++i)
+      arcLength.push_back(arcLength.back() + (arc[i] - arc[i - 1]).norm());
+    for (size_t i = 1; i + 1 < path.size(); ++i)
+    {
+      const double s = arcLength.back() * along[i] / along.back();
+      const size_t seg = std::min(size_t(std::upper_bound(arcLength.begin(), arcLength.end(), s) - arcLength.begin()), arc.size() - 1);
+      const double t = (s - arcLength[seg - 1]) / std::max(arcLength[seg] - arcLength[seg - 1], 1e-300);
+      points[path[i]] = arc[seg - 1] + std::clamp(t, 0.0, 1.0) * (arc[seg] - arc[seg - 1]);
+      onFeature.insert(path[i]);
+    }
   }
 }
 
@@ -269,6 +383,8 @@ SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<i
 SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const SurfaceMesh& surface, const FeatureGraph& features, int iterations, const std::vector<int>& only)
 {
+  if (only.empty())
+    RecoverFeatures(points, hexes, surface, features);
   return Smooth(points, hexes, VertexPlaces(points, hexes, surface, features), SurfaceDistance(surface), iterations, only);
 }
 VertexMove MoveHexVertex(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, int vertex,

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Final adjustment (paper section 4.3): Laplacian smoothing of the hex mesh that keeps boundary
+// Final adjustment (paper section 4.3): feature nodes and arcs the lattice missed are put back
+// on the nearest hex boundary vertices and edges (see RecoverFeatures); then Laplacian smoothing of the hex mesh that keeps boundary
 // vertices on the input surface, feature-arc vertices on their arcs and feature nodes fixed,
 // and takes a move only if the worst scaled Jacobian of the hexes around the vertex does not
 // drop, so a valid element never becomes invalid. Then the vertices of hexes that stay poor or
