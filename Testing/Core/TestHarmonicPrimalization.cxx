@@ -129,6 +129,31 @@ INSTANTIATE_TEST_SUITE_P(Data, MechanicalParts,
   ::testing::Values(PartCase{ "cross-plate.json", 5, 24, 7, 24, 36 }, PartCase{ "pipe-ring.json", 4, 16, 4, 0, 4 }),
   [](const ::testing::TestParamInfo<PartCase>& info) { return TestNameOf(info.param.Configuration); });
 
+// CGAL's fandisk with the shipped feature-preserving design (Data/fandisk.json): the lattice
+// has folds where thin layers meet the creases, and the final adjustment (as the filter runs
+// it) must give a valid mesh with every feature.
+TEST(HarmonicPrimalization, FandiskKeepsEveryFeatureAfterTheFinalAdjustment)
+{
+  const ChainRun r = RunDataConfiguration("fandisk.json");
+  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  EXPECT_EQ(r.Layout.Hexes.size(), 39u);
+  EXPECT_EQ(r.Layout.Points.size(), 101u);
+  ASSERT_EQ(r.Sheets.size(), 14u);
+  Primalized p = Primalize(r, std::vector<std::array<int, 2>>(14, { 2, 2 }));
+  EXPECT_EQ(p.Mesh.Hexes.size(), 39u * 64);
+  const auto smoothing = dsm::SmoothHexMesh(p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features, 10);
+  dsm::HexMeshReport after = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
+  dsm::CheckAgainstSurface(after, p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features);
+  std::cout << "fandisk: min scaled Jacobian " << smoothing.MinScaledJacobianBefore << " -> "
+            << after.MinScaledJacobian << ", mean " << after.MeanScaledJacobian << "\n" << after.Describe() << std::endl;
+  EXPECT_TRUE(after.Valid()) << after.Describe();
+  EXPECT_EQ(after.FeatureNodes, 24);
+  EXPECT_EQ(after.FeatureArcs, 34);
+  EXPECT_EQ(after.FeatureNodesMissing + after.FeatureArcsMissing, 0) << after.Describe();
+  EXPECT_LT(after.BoundaryDistance, 0.005);
+  EXPECT_LT(after.SurfaceCoverage, 0.03); // chords of the curved faces
+}
+
 TEST(HarmonicPrimalization, SubdivisionsFromATargetEdgeLength)
 {
   // Planes through the center of the unit cube: each side spans 0.5, so h = 0.125 -> 4.
