@@ -134,6 +134,7 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
       lap("smoothing (4.3)");
       timings << "min scaled Jacobian " << smoothing.MinScaledJacobianBefore << " -> " << smoothing.MinScaledJacobianAfter << "\n";
     }
+    cache.Timings = timings.str(); // also when the mesh turns out invalid
     dsm::HexMeshReport report = dsm::ValidateHexMesh(hexes.Points, hexes.Hexes);
     if (!report.Valid())
       throw dsm::InputError("the hex mesh is not valid, so it is not output:\n" + report.Describe() + "\n" +
@@ -172,7 +173,6 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     reused->SetName("ReusedMaps");
     reused->InsertNextValue(this->ReusedMaps ? 1 : 0);
     output->GetFieldData()->AddArray(reused);
-    cache.Timings = timings.str();
   }
   catch (const dsm::InputError& e)
   {

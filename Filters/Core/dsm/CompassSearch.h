@@ -2,13 +2,14 @@
 // Derivative-free local maximization for the local mesh optimizations (worst hexes, folded
 // maps), after Freitag and Plassmann's optimization-based untangling: steps of `step` along
 // each axis are taken, through `project` (onto the place the point must stay on), while they
-// raise `score`; the step halves when none does.
+// raise `score`; the step halves when none does. Once the score is positive (nothing
+// inverted around the point), a step must gain `positiveGain` (polishing stops early).
 #pragma once
 
 namespace dsm
 {
 template <class Vec, class Score, class Project>
-bool CompassSearch(Vec& x, double step, const Score& score, const Project& project)
+bool CompassSearch(Vec& x, double step, const Score& score, const Project& project, double positiveGain = 0)
 {
   double best = score(x);
   bool moved = false;
@@ -21,7 +22,7 @@ bool CompassSearch(Vec& x, double step, const Score& score, const Project& proje
       y[d / 2] += d % 2 ? -step : step;
       y = project(y);
       const double s = score(y);
-      if (s > best + 1e-12)
+      if (s > best + (best > 0 ? positiveGain : 1e-12))
       {
         best = s;
         x = y;

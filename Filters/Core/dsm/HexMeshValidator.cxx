@@ -176,11 +176,10 @@ HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector
 
 namespace dsm
 {
-void CheckAgainstSurface(HexMeshReport& report, const std::vector<Vec3>& points,
-  const std::vector<std::array<int, 8>>& hexes, const SurfaceMesh& surface, const FeatureGraph& features)
+void CheckFeatures(HexMeshReport& report, const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
+  const SurfaceMesh& surface, const FeatureGraph& features)
 {
-  const double diagonal = BoundingBoxDiagonal(surface.Points);
-  const double tolerance = 1e-7 * diagonal;
+  const double tolerance = 1e-7 * BoundingBoxDiagonal(surface.Points);
   std::vector<EdgeKey> boundaryEdges;
   std::set<int> boundaryPoints;
   for (const auto& q : BoundaryQuads(hexes))
@@ -191,36 +190,7 @@ void CheckAgainstSurface(HexMeshReport& report, const std::vector<Vec3>& points,
       boundaryEdges.push_back({ std::min(a, b), std::max(a, b) });
     }
   std::sort(boundaryEdges.begin(), boundaryEdges.end());
-  SurfaceMesh hexBoundary{ points, {} };
-  for (const auto& q : BoundaryQuads(hexes))
-  {
-    hexBoundary.Triangles.push_back({ q[0], q[1], q[2] });
-    hexBoundary.Triangles.push_back({ q[0], q[2], q[3] });
-  }
   boundaryEdges.erase(std::unique(boundaryEdges.begin(), boundaryEdges.end()), boundaryEdges.end());
-  const SurfaceDistance distance(surface);
-  report.BoundaryDistance = 0;
-  for (int p : boundaryPoints)
-    report.BoundaryDistance = std::max(report.BoundaryDistance, distance.Distance(points[p]) / diagonal);
-  report.SurfaceCoverage = 0;
-  if (!hexBoundary.Triangles.empty())
-  {
-    const SurfaceDistance toHexes(hexBoundary);
-    auto cover = [&](const Vec3& x) { report.SurfaceCoverage = std::max(report.SurfaceCoverage, toHexes.Distance(x) / diagonal); };
-    // Triangle corners and centers only: the surface may share its points with a tet mesh.
-    std::vector<char> covered(surface.Points.size(), 0);
-    for (const auto& t : surface.Triangles)
-    {
-      for (int v : t)
-        if (!covered[v])
-        {
-          covered[v] = 1;
-          cover(surface.Points[v]);
-        }
-      cover((surface.Points[t[0]] + surface.Points[t[1]] + surface.Points[t[2]]) / 3);
-    }
-  }
-
   report.FeatureNodes = int(features.Nodes.size());
   report.MissingFeatureNodes.clear();
   report.MissingFeatureArcs.clear();
@@ -282,5 +252,42 @@ void CheckAgainstSurface(HexMeshReport& report, const std::vector<Vec3>& points,
       report.MissingFeatureArcs.push_back(int(arcId));
   }
   report.FeatureArcsMissing = int(report.MissingFeatureArcs.size());
+}
+
+void CheckAgainstSurface(HexMeshReport& report, const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 8>>& hexes, const SurfaceMesh& surface, const FeatureGraph& features)
+{
+  const double diagonal = BoundingBoxDiagonal(surface.Points);
+  std::set<int> boundaryPoints;
+  SurfaceMesh hexBoundary{ points, {} };
+  for (const auto& q : BoundaryQuads(hexes))
+  {
+    boundaryPoints.insert(q.begin(), q.end());
+    hexBoundary.Triangles.push_back({ q[0], q[1], q[2] });
+    hexBoundary.Triangles.push_back({ q[0], q[2], q[3] });
+  }
+  const SurfaceDistance distance(surface);
+  report.BoundaryDistance = 0;
+  for (int p : boundaryPoints)
+    report.BoundaryDistance = std::max(report.BoundaryDistance, distance.Distance(points[p]) / diagonal);
+  report.SurfaceCoverage = 0;
+  if (!hexBoundary.Triangles.empty())
+  {
+    const SurfaceDistance toHexes(hexBoundary);
+    auto cover = [&](const Vec3& x) { report.SurfaceCoverage = std::max(report.SurfaceCoverage, toHexes.Distance(x) / diagonal); };
+    // Triangle corners and centers only: the surface may share its points with a tet mesh.
+    std::vector<char> covered(surface.Points.size(), 0);
+    for (const auto& t : surface.Triangles)
+    {
+      for (int v : t)
+        if (!covered[v])
+        {
+          covered[v] = 1;
+          cover(surface.Points[v]);
+        }
+      cover((surface.Points[t[0]] + surface.Points[t[1]] + surface.Points[t[2]]) / 3);
+    }
+  }
+  CheckFeatures(report, points, hexes, surface, features);
 }
 }

@@ -49,7 +49,11 @@ double HexScaledJacobian(const std::array<Vec3, 8>& corners);
 
 HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes);
 
-// Adds the comparison with the input: boundary distance, feature nodes and arcs present.
+// Adds the comparison with the input: boundary distance, surface coverage and CheckFeatures.
 void CheckAgainstSurface(HexMeshReport& report, const std::vector<Vec3>& points,
   const std::vector<std::array<int, 8>>& hexes, const SurfaceMesh& surface, const FeatureGraph& features);
+
+// Only the feature part: which feature nodes are no hex vertex and which arcs no run of edges.
+void CheckFeatures(HexMeshReport& report, const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
+  const SurfaceMesh& surface, const FeatureGraph& features);
 }

@@ -148,15 +148,26 @@ void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<
   const VertexPlaces& places, const SurfaceDistance& distance, const std::vector<char>& movable, double target,
   SmoothingResult& result)
 {
-  const int passes = 30;
-  for (int pass = 0; pass < passes; ++pass)
+  // Later passes revisit only vertices with a hex around them that changed in the pass before
+  // (for the others the search would find what it found).
+  std::vector<char> changed(points.size(), 1);
+  for (int pass = 0; pass < 30; ++pass)
   {
     std::set<int> candidates;
     for (size_t h = 0; h < hexes.size(); ++h)
       if (Quality(int(h), points, hexes) < target)
         for (int v : hexes[h])
-          if (movable[v] && places.Places[v] != Kind::Fixed)
+        {
+          if (!movable[v] || places.Places[v] == Kind::Fixed || candidates.count(v))
+            continue;
+          bool touched = false;
+          for (int around : places.HexesOf[v])
+            for (int w : hexes[around])
+              touched |= changed[w] != 0;
+          if (touched)
             candidates.insert(v);
+        }
+    std::fill(changed.begin(), changed.end(), 0);
     int moved = 0;
     for (int v : candidates)
     {
@@ -185,9 +196,10 @@ void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<
       for (int w : places.Neighbors[v])
         step += (points[w] - points[v]).norm() / double(places.Neighbors[v].size());
       Vec3 x = points[v];
-      if (CompassSearch(x, 0.5 * step, score, [&](const Vec3& y) { return places.Constrain(v, y, distance); }))
+      if (CompassSearch(x, 0.5 * step, score, [&](const Vec3& y) { return places.Constrain(v, y, distance); }, 1e-4))
       {
         points[v] = x;
+        changed[v] = 1;
         ++moved;
         ++result.AcceptedMoves;
       }
@@ -205,7 +217,7 @@ void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<
 // another node, or (for an arc) on another feature is left alone (the validator then reports
 // the feature missing).
 void RecoverFeatures(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
-  const SurfaceMesh& surface, const FeatureGraph& features)
+  const SurfaceMesh& surface, const FeatureGraph& features, const SurfaceDistance& distance)
 {
   std::map<int, std::set<int>> neighbors; // boundary vertices and their boundary edges
   for (const auto& q : BoundaryQuads(hexes))
@@ -215,11 +227,10 @@ void RecoverFeatures(std::vector<Vec3>& points, const std::vector<std::array<int
       neighbors[q[(k + 1) % 4]].insert(q[k]);
     }
   // The same fold can leave a boundary vertex inside: every one goes onto the surface.
-  const SurfaceDistance distance(surface);
   for (const auto& [v, ns] : neighbors)
     points[v] = distance.Closest(points[v]);
-  HexMeshReport report = ValidateHexMesh(points, hexes);
-  CheckAgainstSurface(report, points, hexes, surface, features);
+  HexMeshReport report;
+  CheckFeatures(report, points, hexes, surface, features);
   if (report.MissingFeatureNodes.empty() && report.MissingFeatureArcs.empty())
     return;
   const double tolerance = 1e-7 * BoundingBoxDiagonal(surface.Points);
@@ -383,9 +394,10 @@ SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<i
 SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const SurfaceMesh& surface, const FeatureGraph& features, int iterations, const std::vector<int>& only)
 {
+  const SurfaceDistance distance(surface);
   if (only.empty())
-    RecoverFeatures(points, hexes, surface, features);
-  return Smooth(points, hexes, VertexPlaces(points, hexes, surface, features), SurfaceDistance(surface), iterations, only);
+    RecoverFeatures(points, hexes, surface, features, distance);
+  return Smooth(points, hexes, VertexPlaces(points, hexes, surface, features), distance, iterations, only);
 }
 VertexMove MoveHexVertex(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, int vertex,
   const Vec3& target, const SurfaceMesh& surface, const FeatureGraph& features, double minimumScaledJacobian,
