@@ -1,0 +1,50 @@
+# SPDX-License-Identifier: AGPL-3.0-or-later
+"""CGAL's fandisk through the whole chain from its shipped design: a valid hex mesh with every
+sharp feature, and an image baseline of it colored by scaled Jacobian."""
+from paraview.simple import *
+import dsmtest
+from dsmtest import check, compare_image, data, fetch, field, validate
+
+dsmtest.load_plugin(globals())
+
+config = DualSheetConfigurationReader(FileName=data("fandisk.json"))
+intersect = DualSheetIntersect(Input=OutputPort(config, 0), FeatureGraph=OutputPort(config, 1))
+layout = HexLayoutExtract(Input=OutputPort(intersect, 0))
+check(fetch(intersect, 1).GetNumberOfPoints() == 0, "the design passes C1-C4 and D1-D4")
+check(fetch(layout).GetNumberOfCells() == 39, "39 layout hexes (got %d)" % fetch(layout).GetNumberOfCells())
+
+mesh = HarmonicPrimalize(Input=OutputPort(config, 0), FeatureGraph=OutputPort(config, 1), SubdivisionOverride=2)
+grid = fetch(mesh)
+check(grid.GetNumberOfCells() == 39 * 64, "2 subdivisions per side: 2496 hexes (got %d)" % grid.GetNumberOfCells())
+valid, min_sj, _ = validate(mesh)
+check(valid and min_sj > 0, "the fandisk mesh is valid (min scaled Jacobian %.3f)" % min_sj)
+report = field(grid, "Report")
+check("feature nodes missing 0 of 24, feature arcs missing 0 of 34" in report,
+      "every feature node is a hex vertex and every arc a run of hex edges")
+distance = float(report.split("boundary distance / diagonal ")[1].split()[0])
+check(distance < 0.005, "hex boundary within 0.5%% of the diagonal from the surface (%.2g)" % distance)
+
+view = CreateView("RenderView")
+view.ViewSize = [600, 450]
+view.OrientationAxesVisibility = 0
+view.Background = [1, 1, 1]
+view.UseColorPaletteForBackground = 0
+display = Show(mesh, view)
+display.SetRepresentationType("Surface With Edges")
+ColorBy(display, ("CELLS", "ScaledJacobian"))
+display.LookupTable = GetColorTransferFunction("ScaledJacobian")
+display.LookupTable.ApplyPreset("Viridis (matplotlib)", True)
+display.LookupTable.RescaleTransferFunction(0.0, 1.0)
+features = Show(OutputPort(config, 1), view)
+features.SetRepresentationType("Wireframe")
+features.LineWidth = 3
+features.AmbientColor = features.DiffuseColor = [0.9, 0.1, 0.1]
+features.ColorArrayName = ["POINTS", ""]
+view.CameraPosition = [1.8, 1.6, 2.2]
+view.CameraFocalPoint = [0, 0, 0]
+view.CameraViewUp = [0, 1, 0]
+ResetCamera(view)
+view.GetActiveCamera().Dolly(1.2)
+compare_image(view, "FandiskHexMesh.png")
+
+dsmtest.finish()
