@@ -3,7 +3,7 @@
 sharp feature, and an image baseline of it colored by scaled Jacobian."""
 from paraview.simple import *
 import dsmtest
-from dsmtest import check, compare_image, data, fetch, field, validate
+from dsmtest import check, compare_image, data, fetch, field, scaled_jacobian_view, validate
 
 dsmtest.load_plugin(globals())
 
@@ -24,17 +24,7 @@ check("feature nodes missing 0 of 24, feature arcs missing 0 of 34" in report,
 distance = float(report.split("boundary distance / diagonal ")[1].split()[0])
 check(distance < 0.005, "hex boundary within 0.5%% of the diagonal from the surface (%.2g)" % distance)
 
-view = CreateView("RenderView")
-view.ViewSize = [600, 450]
-view.OrientationAxesVisibility = 0
-view.Background = [1, 1, 1]
-view.UseColorPaletteForBackground = 0
-display = Show(mesh, view)
-display.SetRepresentationType("Surface With Edges")
-ColorBy(display, ("CELLS", "ScaledJacobian"))
-display.LookupTable = GetColorTransferFunction("ScaledJacobian")
-display.LookupTable.ApplyPreset("Viridis (matplotlib)", True)
-display.LookupTable.RescaleTransferFunction(0.0, 1.0)
+view = scaled_jacobian_view(mesh, 0.0)
 features = Show(OutputPort(config, 1), view)
 features.SetRepresentationType("Wireframe")
 features.LineWidth = 3

@@ -2,7 +2,7 @@
 """Harmonic Primalize in pvpython: valid hex meshes, subdivisions reuse the maps, an image baseline."""
 from paraview.simple import *
 import dsmtest
-from dsmtest import check, compare_image, data, fetch, field, validate, watch
+from dsmtest import check, compare_image, data, fetch, field, scaled_jacobian_view, validate, watch
 
 dsmtest.load_plugin(globals())
 
@@ -83,21 +83,11 @@ messages = watch(bad)
 check(fetch(bad).GetNumberOfCells() == 0 and any("C4" in m for m in messages), "C4 configuration: an error, no mesh")
 
 # The final mesh colored by scaled Jacobian, cut open.
-view = CreateView("RenderView")
-view.ViewSize = [600, 450]
-view.OrientationAxesVisibility = 0
-view.Background = [1, 1, 1]
-view.UseColorPaletteForBackground = 0
 cut = Clip(Input=mesh)
 cut.ClipType = "Plane"
 cut.ClipType.Normal = [1, 1, 0]
 cut.Crinkleclip = 1
-display = Show(cut, view)
-display.SetRepresentationType("Surface With Edges")
-ColorBy(display, ("CELLS", "ScaledJacobian"))
-display.LookupTable = GetColorTransferFunction("ScaledJacobian")
-display.LookupTable.ApplyPreset("Viridis (matplotlib)", True)
-display.LookupTable.RescaleTransferFunction(0.5, 1.0)
+view = scaled_jacobian_view(cut, 0.5)
 view.CameraPosition = [1.6, -2.2, 1.4]
 view.CameraFocalPoint = [0, 0, 0]
 view.CameraViewUp = [0, 0, 1]

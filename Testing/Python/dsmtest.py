@@ -74,6 +74,24 @@ def validate(proxy, port=0):
     return field(grid, "Valid") == 1, field(grid, "MinScaledJacobian"), report
 
 
+def scaled_jacobian_view(source, lowest):
+    """A white 600 x 450 render view showing `source` with its edges, colored by ScaledJacobian
+    from `lowest` to 1; returns the view."""
+    from paraview.simple import ColorBy, CreateView, GetColorTransferFunction, Show
+    view = CreateView("RenderView")
+    view.ViewSize = [600, 450]
+    view.OrientationAxesVisibility = 0
+    view.Background = [1, 1, 1]
+    view.UseColorPaletteForBackground = 0
+    display = Show(source, view)
+    display.SetRepresentationType("Surface With Edges")
+    ColorBy(display, ("CELLS", "ScaledJacobian"))
+    display.LookupTable = GetColorTransferFunction("ScaledJacobian")
+    display.LookupTable.ApplyPreset("Viridis (matplotlib)", True)
+    display.LookupTable.RescaleTransferFunction(lowest, 1.0)
+    return view
+
+
 def compare_image(view, baseline_name, threshold=10):
     """Saves a screenshot and compares it with Testing/Baselines/<name>; DSM_UPDATE_BASELINES=1 rewrites it."""
     from paraview.simple import SaveScreenshot
