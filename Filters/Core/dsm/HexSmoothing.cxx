@@ -42,7 +42,6 @@ Vec3 OnPolyline(const std::vector<Vec3>& line, const Vec3& x)
   return best;
 }
 
-// Where each hex-mesh vertex may go: anywhere, on the surface, along one arc, or nowhere.
 double Quality(int h, const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes)
 {
   std::array<Vec3, 8> c;
@@ -51,6 +50,7 @@ double Quality(int h, const std::vector<Vec3>& points, const std::vector<std::ar
   return HexScaledJacobian(c);
 }
 
+// Where each hex-mesh vertex may go: anywhere, on the surface, along one arc, or nowhere.
 struct VertexPlaces
 {
   std::vector<std::set<int>> Neighbors, BoundaryNeighbors;
@@ -140,10 +140,10 @@ double MinScaledJacobian(const std::vector<Vec3>& points, const std::vector<std:
 }
 
 // Untangling and worst-element improvement after the Laplacian sweeps, which cannot repair a
-// folded map (harmonic maps in 3D need not be injective, paper section 8): each vertex of a
-// hex below `target` moves by a compass search to
-// raise the worst scaled Jacobian around it, staying on its place. A move is taken only if that
-// worst value rises and no hex around the vertex that was valid becomes invalid.
+// folded map (harmonic maps in 3D need not be injective, paper section 8): each vertex of a hex
+// below `target` moves by a compass search to raise the worst scaled Jacobian around it, staying
+// on its place. A move is taken only if that worst value rises and no hex around the vertex that
+// was valid becomes invalid.
 void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const VertexPlaces& places, const SurfaceDistance& distance, const std::vector<char>& movable, double target,
   SmoothingResult& result)
@@ -209,8 +209,9 @@ void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<
   }
 }
 
-// Boundary and feature recovery: section 6.4 puts every feature node on a lattice vertex and every arc on
-// lattice edges, but a fold of a map near a feature moves them off (by a fraction of an edge).
+// Boundary and feature recovery: section 6.4 puts every feature node on a lattice vertex and
+// every arc on lattice edges, but a fold of a map near a feature moves them off (by a fraction
+// of an edge), and can leave boundary vertices off the surface.
 // Each missing node takes its nearest hex boundary vertex; each missing arc between two nodes
 // takes the cheapest run of hex boundary edges between their vertices (length plus distance to
 // the arc), spread over the arc by length. A vertex further than half its edges' length, on
@@ -226,7 +227,7 @@ void RecoverFeatures(std::vector<Vec3>& points, const std::vector<std::array<int
       neighbors[q[k]].insert(q[(k + 1) % 4]);
       neighbors[q[(k + 1) % 4]].insert(q[k]);
     }
-  // The same fold can leave a boundary vertex inside: every one goes onto the surface.
+  // Every boundary vertex onto the surface (the smoothing after this repairs what that bends).
   for (const auto& [v, ns] : neighbors)
     points[v] = distance.Closest(points[v]);
   HexMeshReport report;
@@ -236,10 +237,8 @@ void RecoverFeatures(std::vector<Vec3>& points, const std::vector<std::array<int
   const double tolerance = 1e-7 * BoundingBoxDiagonal(surface.Points);
   std::map<int, double> spacing;
   for (const auto& [v, ns] : neighbors)
-  {
     for (int w : ns)
       spacing[v] += (points[w] - points[v]).norm() / double(ns.size());
-  }
   std::vector<std::vector<Vec3>> arcs;
   for (const auto& arc : features.Arcs)
   {
@@ -247,26 +246,21 @@ void RecoverFeatures(std::vector<Vec3>& points, const std::vector<std::array<int
     for (int v : arc)
       arcs.back().push_back(surface.Points[v]);
   }
-  // Boundary vertices on a feature (exactly), and which node each node vertex holds.
+  // Boundary vertices on a feature (exactly), and which vertex holds each node.
   std::map<int, int> vertexOfNode;
   std::set<int> onFeature;
-  auto classify = [&]() {
-    vertexOfNode.clear();
-    onFeature.clear();
-    for (const auto& [v, ns] : neighbors)
-    {
-      for (int node : features.Nodes)
-        if ((points[v] - surface.Points[node]).norm() <= tolerance)
-        {
-          vertexOfNode[node] = v;
-          onFeature.insert(v);
-        }
-      for (const auto& arc : arcs)
-        if ((OnPolyline(arc, points[v]) - points[v]).norm() <= tolerance)
-          onFeature.insert(v);
-    }
-  };
-  classify();
+  for (const auto& [v, ns] : neighbors)
+  {
+    for (int node : features.Nodes)
+      if ((points[v] - surface.Points[node]).norm() <= tolerance)
+      {
+        vertexOfNode[node] = v;
+        onFeature.insert(v);
+      }
+    for (const auto& arc : arcs)
+      if ((OnPolyline(arc, points[v]) - points[v]).norm() <= tolerance)
+        onFeature.insert(v);
+  }
   for (int node : report.MissingFeatureNodes)
   {
     const Vec3& x = surface.Points[node];
@@ -337,7 +331,8 @@ void RecoverFeatures(std::vector<Vec3>& points, const std::vector<std::array<int
     for (size_t i = 1; i + 1 < path.size(); ++i)
     {
       const double s = arcLength.back() * along[i] / along.back();
-      const size_t seg = std::min(size_t(std::upper_bound(arcLength.begin(), arcLength.end(), s) - arcLength.begin()), arc.size() - 1);
+      const size_t seg =
+        std::min(size_t(std::upper_bound(arcLength.begin(), arcLength.end(), s) - arcLength.begin()), arc.size() - 1);
       const double t = (s - arcLength[seg - 1]) / std::max(arcLength[seg] - arcLength[seg - 1], 1e-300);
       points[path[i]] = arc[seg - 1] + std::clamp(t, 0.0, 1.0) * (arc[seg] - arc[seg - 1]);
       onFeature.insert(path[i]);
