@@ -462,10 +462,7 @@ std::string DescribeInvertedHexes(const HexMesh& mesh, const std::vector<DualCel
   std::vector<std::pair<double, int>> inverted;
   for (size_t h = 0; h < mesh.Hexes.size(); ++h)
   {
-    std::array<Vec3, 8> corners;
-    for (int k = 0; k < 8; ++k)
-      corners[k] = mesh.Points[mesh.Hexes[h][k]];
-    const double q = HexScaledJacobian(corners);
+    const double q = HexScaledJacobian(mesh.Points, mesh.Hexes[h]);
     if (q <= 0)
       inverted.emplace_back(q, int(h));
   }

@@ -37,6 +37,14 @@ double HexScaledJacobian(const std::array<Vec3, 8>& p)
   return result;
 }
 
+double HexScaledJacobian(const std::vector<Vec3>& points, const std::array<int, 8>& hex)
+{
+  std::array<Vec3, 8> corners;
+  for (int k = 0; k < 8; ++k)
+    corners[k] = points[hex[k]];
+  return HexScaledJacobian(corners);
+}
+
 int HexMeshReport::SingularInteriorEdges() const
 {
   int n = 0;

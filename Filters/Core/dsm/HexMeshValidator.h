@@ -46,6 +46,8 @@ struct HexMeshReport
 // Verdict's hex scaled Jacobian: the minimum over the 8 corners and the center of the
 // determinant of the normalized Jacobian.
 double HexScaledJacobian(const std::array<Vec3, 8>& corners);
+// The same for the hex `hex` of a mesh's `points`.
+double HexScaledJacobian(const std::vector<Vec3>& points, const std::array<int, 8>& hex);
 
 HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes);
 

@@ -42,28 +42,23 @@ Vec3 OnPolyline(const std::vector<Vec3>& line, const Vec3& x)
   return best;
 }
 
-double Quality(int h, const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes)
-{
-  std::array<Vec3, 8> c;
-  for (int k = 0; k < 8; ++k)
-    c[k] = points[hexes[h][k]];
-  return HexScaledJacobian(c);
-}
-
 // Where each hex-mesh vertex may go: anywhere, on the surface, along one arc, or nowhere.
 struct VertexPlaces
 {
   std::vector<std::set<int>> Neighbors, BoundaryNeighbors;
   std::vector<std::vector<int>> HexesOf;
+  std::vector<char> OnBoundary;
   std::vector<Kind> Places;
   std::vector<std::vector<Vec3>> Arcs;
-  std::vector<int> ArcOf;
+  std::vector<int> ArcOf;  // for Kind::Arc
+  std::vector<int> NodeOf; // for Kind::Fixed: the node's surface vertex
+  double Tolerance = 0;
 
   VertexPlaces(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, const SurfaceMesh& surface,
     const FeatureGraph& features)
   {
     const size_t n = points.size();
-    const double tolerance = 1e-7 * BoundingBoxDiagonal(surface.Points);
+    Tolerance = 1e-7 * BoundingBoxDiagonal(surface.Points);
     Neighbors.resize(n);
     BoundaryNeighbors.resize(n);
     HexesOf.resize(n);
@@ -77,11 +72,11 @@ struct VertexPlaces
         Neighbors[hexes[h][e[1]]].insert(hexes[h][e[0]]);
       }
     }
-    Places.assign(n, Kind::Interior);
+    OnBoundary.assign(n, 0);
     for (const auto& q : BoundaryQuads(hexes))
       for (int k = 0; k < 4; ++k)
       {
-        Places[q[k]] = Kind::Surface;
+        OnBoundary[q[k]] = 1;
         BoundaryNeighbors[q[k]].insert(q[(k + 1) % 4]);
         BoundaryNeighbors[q[(k + 1) % 4]].insert(q[k]);
       }
@@ -91,16 +86,30 @@ struct VertexPlaces
       for (int v : arc)
         Arcs.back().push_back(surface.Points[v]);
     }
+    Classify(points, surface, features);
+  }
+
+  // The places from the positions: a boundary vertex at a node is fixed, one on an arc slides
+  // along it.
+  void Classify(const std::vector<Vec3>& points, const SurfaceMesh& surface, const FeatureGraph& features)
+  {
+    const size_t n = points.size();
+    Places.assign(n, Kind::Interior);
     ArcOf.assign(n, -1);
+    NodeOf.assign(n, -1);
     for (size_t v = 0; v < n; ++v)
     {
-      if (Places[v] != Kind::Surface)
+      if (!OnBoundary[v])
         continue;
+      Places[v] = Kind::Surface;
       for (int node : features.Nodes)
-        if ((points[v] - surface.Points[node]).norm() <= tolerance)
+        if ((points[v] - surface.Points[node]).norm() <= Tolerance)
+        {
           Places[v] = Kind::Fixed;
+          NodeOf[v] = node;
+        }
       for (size_t a = 0; a < Arcs.size() && Places[v] == Kind::Surface; ++a)
-        if ((OnPolyline(Arcs[a], points[v]) - points[v]).norm() <= tolerance)
+        if ((OnPolyline(Arcs[a], points[v]) - points[v]).norm() <= Tolerance)
         {
           Places[v] = Kind::Arc;
           ArcOf[v] = int(a);
@@ -123,7 +132,7 @@ struct VertexPlaces
   {
     double q = 1;
     for (int h : HexesOf[v])
-      q = std::min(q, Quality(h, points, hexes));
+      q = std::min(q, HexScaledJacobian(points, hexes[h]));
     return q;
   }
 };
@@ -135,7 +144,7 @@ double MinScaledJacobian(const std::vector<Vec3>& points, const std::vector<std:
 {
   double q = 1;
   for (size_t h = 0; h < hexes.size(); ++h)
-    q = std::min(q, Quality(int(h), points, hexes));
+    q = std::min(q, HexScaledJacobian(points, hexes[h]));
   return q;
 }
 
@@ -155,7 +164,7 @@ void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<
   {
     std::set<int> candidates;
     for (size_t h = 0; h < hexes.size(); ++h)
-      if (Quality(int(h), points, hexes) < target)
+      if (HexScaledJacobian(points, hexes[h]) < target)
         for (int v : hexes[h])
         {
           if (!movable[v] || places.Places[v] == Kind::Fixed || candidates.count(v))
@@ -174,7 +183,7 @@ void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<
       const auto& around = places.HexesOf[v];
       std::vector<double> before(around.size());
       for (size_t i = 0; i < around.size(); ++i)
-        before[i] = Quality(around[i], points, hexes);
+        before[i] = HexScaledJacobian(points, hexes[around[i]]);
       // Worst value first, the mean breaks ties on flat (zero-Jacobian) plateaus; a position that
       // makes a valid hex invalid scores nothing.
       auto score = [&](const Vec3& x) {
@@ -183,7 +192,7 @@ void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<
         double worst = 1, sum = 0;
         for (size_t i = 0; i < around.size(); ++i)
         {
-          const double q = Quality(around[i], points, hexes);
+          const double q = HexScaledJacobian(points, hexes[around[i]]);
           if (before[i] > 0 && q <= 0)
             worst = -std::numeric_limits<double>::infinity();
           worst = std::min(worst, q);
@@ -217,67 +226,43 @@ void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<
 // the arc), spread over the arc by length. A vertex further than half its edges' length, on
 // another node, or (for an arc) on another feature is left alone (the validator then reports
 // the feature missing).
-void RecoverFeatures(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
+void RecoverFeatures(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, VertexPlaces& places,
   const SurfaceMesh& surface, const FeatureGraph& features, const SurfaceDistance& distance)
 {
-  std::map<int, std::set<int>> neighbors; // boundary vertices and their boundary edges
-  for (const auto& q : BoundaryQuads(hexes))
-    for (int k = 0; k < 4; ++k)
-    {
-      neighbors[q[k]].insert(q[(k + 1) % 4]);
-      neighbors[q[(k + 1) % 4]].insert(q[k]);
-    }
+  const size_t n = points.size();
   // Every boundary vertex onto the surface (the smoothing after this repairs what that bends).
-  for (const auto& [v, ns] : neighbors)
-    points[v] = distance.Closest(points[v]);
+  for (size_t v = 0; v < n; ++v)
+    if (places.OnBoundary[v])
+      points[v] = distance.Closest(points[v]);
   HexMeshReport report;
   CheckFeatures(report, points, hexes, surface, features);
   if (report.MissingFeatureNodes.empty() && report.MissingFeatureArcs.empty())
     return;
-  const double tolerance = 1e-7 * BoundingBoxDiagonal(surface.Points);
-  std::map<int, double> spacing;
-  for (const auto& [v, ns] : neighbors)
-    for (int w : ns)
-      spacing[v] += (points[w] - points[v]).norm() / double(ns.size());
-  std::vector<std::vector<Vec3>> arcs;
-  for (const auto& arc : features.Arcs)
-  {
-    arcs.emplace_back();
-    for (int v : arc)
-      arcs.back().push_back(surface.Points[v]);
-  }
-  // Boundary vertices on a feature (exactly), and which vertex holds each node.
-  std::map<int, int> vertexOfNode;
-  std::set<int> onFeature;
-  for (const auto& [v, ns] : neighbors)
-  {
-    for (int node : features.Nodes)
-      if ((points[v] - surface.Points[node]).norm() <= tolerance)
-      {
-        vertexOfNode[node] = v;
-        onFeature.insert(v);
-      }
-    for (const auto& arc : arcs)
-      if ((OnPolyline(arc, points[v]) - points[v]).norm() <= tolerance)
-        onFeature.insert(v);
-  }
+  places.Classify(points, surface, features);
+  const auto& boundaryNeighbors = places.BoundaryNeighbors;
+  std::vector<double> spacing(n, 0);
+  for (size_t v = 0; v < n; ++v)
+    for (int w : boundaryNeighbors[v])
+      spacing[v] += (points[w] - points[v]).norm() / double(boundaryNeighbors[v].size());
   for (int node : report.MissingFeatureNodes)
   {
     const Vec3& x = surface.Points[node];
-    std::set<int> nodeVertices;
-    for (const auto& [n, v] : vertexOfNode)
-      nodeVertices.insert(v);
     int best = -1;
-    for (const auto& [v, ns] : neighbors)
-      if (!nodeVertices.count(v) && (best < 0 || (points[v] - x).norm() < (points[best] - x).norm()))
-        best = v;
+    for (size_t v = 0; v < n; ++v)
+      if (places.OnBoundary[v] && places.Places[v] != Kind::Fixed &&
+        (best < 0 || (points[v] - x).norm() < (points[best] - x).norm()))
+        best = int(v);
     if (best >= 0 && (points[best] - x).norm() < 0.5 * spacing[best])
     {
       points[best] = x;
-      vertexOfNode[node] = best;
-      onFeature.insert(best);
+      places.Places[best] = Kind::Fixed;
+      places.NodeOf[best] = node;
     }
   }
+  std::map<int, int> vertexOfNode;
+  for (size_t v = 0; v < n; ++v)
+    if (places.NodeOf[v] >= 0)
+      vertexOfNode[places.NodeOf[v]] = int(v);
   for (int a : report.MissingFeatureArcs)
   {
     if (features.IsClosedLoop(size_t(a)))
@@ -285,7 +270,7 @@ void RecoverFeatures(std::vector<Vec3>& points, const std::vector<std::array<int
     const auto from = vertexOfNode.find(features.Arcs[a].front()), to = vertexOfNode.find(features.Arcs[a].back());
     if (from == vertexOfNode.end() || to == vertexOfNode.end())
       continue;
-    const auto& arc = arcs[a];
+    const auto& arc = places.Arcs[a];
     auto off = [&](int v) { return (OnPolyline(arc, points[v]) - points[v]).norm(); };
     // Dijkstra over the boundary edges, through vertices on no other feature.
     std::map<int, double> cost{ { from->second, 0.0 } };
@@ -297,9 +282,10 @@ void RecoverFeatures(std::vector<Vec3>& points, const std::vector<std::array<int
       queue.erase(queue.begin());
       if (v == to->second)
         break;
-      for (int w : neighbors[v])
+      for (int w : boundaryNeighbors[v])
       {
-        if (w != to->second && onFeature.count(w) && (OnPolyline(arc, points[w]) - points[w]).norm() > tolerance)
+        const Kind place = places.Places[w];
+        if (w != to->second && (place == Kind::Fixed || (place == Kind::Arc && places.ArcOf[w] != a)))
           continue;
         const double c = d + (points[w] - points[v]).norm() + 4 * (off(v) + off(w));
         auto it = cost.find(w);
@@ -335,7 +321,8 @@ void RecoverFeatures(std::vector<Vec3>& points, const std::vector<std::array<int
         std::min(size_t(std::upper_bound(arcLength.begin(), arcLength.end(), s) - arcLength.begin()), arc.size() - 1);
       const double t = (s - arcLength[seg - 1]) / std::max(arcLength[seg] - arcLength[seg - 1], 1e-300);
       points[path[i]] = arc[seg - 1] + std::clamp(t, 0.0, 1.0) * (arc[seg] - arc[seg - 1]);
-      onFeature.insert(path[i]);
+      places.Places[path[i]] = Kind::Arc;
+      places.ArcOf[path[i]] = a;
     }
   }
 }
@@ -390,9 +377,13 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
   const SurfaceMesh& surface, const FeatureGraph& features, int iterations, const std::vector<int>& only)
 {
   const SurfaceDistance distance(surface);
+  VertexPlaces places(points, hexes, surface, features);
   if (only.empty())
-    RecoverFeatures(points, hexes, surface, features, distance);
-  return Smooth(points, hexes, VertexPlaces(points, hexes, surface, features), distance, iterations, only);
+  {
+    RecoverFeatures(points, hexes, places, surface, features, distance);
+    places.Classify(points, surface, features);
+  }
+  return Smooth(points, hexes, places, distance, iterations, only);
 }
 VertexMove MoveHexVertex(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, int vertex,
   const Vec3& target, const SurfaceMesh& surface, const FeatureGraph& features, double minimumScaledJacobian,

@@ -89,7 +89,7 @@ Vec3 SketchSheet::FromCanvas(const Vec2& uv) const
 }
 
 BoundaryOffsetSheet::BoundaryOffsetSheet(const SurfaceMesh& boundary, double distance)
-  : Boundary_(std::make_unique<SurfaceDistance>(boundary))
+  : Boundary_(std::make_unique<SurfaceDistance>(boundary, SurfaceDistance::Queries::DistanceAndInside))
   , Distance_(distance)
 {
   if (!(distance > 0))

@@ -9,6 +9,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace dsm
 {
@@ -27,26 +28,29 @@ struct SurfaceDistance::Tree
   std::unique_ptr<CGAL::Side_of_triangle_mesh<Mesh, Kernel>> Side;
 };
 
-SurfaceDistance::SurfaceDistance(const SurfaceMesh& surface)
+SurfaceDistance::SurfaceDistance(const SurfaceMesh& surface, Queries queries)
   : Tree_(std::make_unique<Tree>())
 {
-  std::vector<Tree::Mesh::Vertex_index> vertices;
-  for (const Vec3& p : surface.Points)
-    vertices.push_back(Tree_->Surface.add_vertex({ p[0], p[1], p[2] }));
   auto point = [&](int v) { return Tree::Kernel::Point_3(surface.Points[v][0], surface.Points[v][1], surface.Points[v][2]); };
   for (const auto& t : surface.Triangles)
-  {
-    Tree_->Surface.add_face(vertices[t[0]], vertices[t[1]], vertices[t[2]]);
     Tree_->Soup.emplace_back(point(t[0]), point(t[1]), point(t[2]));
-  }
   Tree_->Aabb.insert(Tree_->Soup.begin(), Tree_->Soup.end());
   Tree_->Aabb.accelerate_distance_queries();
-  Tree_->Side = std::make_unique<CGAL::Side_of_triangle_mesh<Tree::Mesh, Tree::Kernel>>(Tree_->Surface);
+  if (queries == Queries::DistanceAndInside)
+  {
+    std::vector<Tree::Mesh::Vertex_index> vertices;
+    for (size_t v = 0; v < surface.Points.size(); ++v)
+      vertices.push_back(Tree_->Surface.add_vertex(point(int(v))));
+    for (const auto& t : surface.Triangles)
+      Tree_->Surface.add_face(vertices[t[0]], vertices[t[1]], vertices[t[2]]);
+    Tree_->Side = std::make_unique<CGAL::Side_of_triangle_mesh<Tree::Mesh, Tree::Kernel>>(Tree_->Surface);
+  }
   // CGAL builds its trees on the first query; do it here so that queries are thread-safe.
   if (!surface.Points.empty())
   {
     Distance(surface.Points[0]);
-    Inside(surface.Points[0]);
+    if (Tree_->Side)
+      Inside(surface.Points[0]);
   }
 }
 
@@ -65,6 +69,8 @@ Vec3 SurfaceDistance::Closest(const Vec3& p) const
 
 bool SurfaceDistance::Inside(const Vec3& p) const
 {
+  if (!Tree_->Side)
+    throw std::logic_error("SurfaceDistance::Inside without Queries::DistanceAndInside");
   return (*Tree_->Side)(Tree::Kernel::Point_3(p[0], p[1], p[2])) != CGAL::ON_UNBOUNDED_SIDE;
 }
 }

@@ -12,12 +12,18 @@ namespace dsm
 class SurfaceDistance
 {
 public:
-  explicit SurfaceDistance(const SurfaceMesh& surface);
+  // Inside tests need a second tree (over a closed mesh): built only when asked for.
+  enum class Queries
+  {
+    Distance,
+    DistanceAndInside
+  };
+  explicit SurfaceDistance(const SurfaceMesh& surface, Queries queries = Queries::Distance);
   ~SurfaceDistance();
   // Thread-safe once constructed.
   double Distance(const Vec3& p) const;
   Vec3 Closest(const Vec3& p) const;
-  bool Inside(const Vec3& p) const;
+  bool Inside(const Vec3& p) const; // only with Queries::DistanceAndInside
 
 private:
   struct Tree;
