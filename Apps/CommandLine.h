@@ -12,8 +12,13 @@
 #include <vtkNew.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <system_error>
+#include <unistd.h>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -76,19 +81,23 @@ inline int ReadAndCheck(const std::string& config, double tetEdgeLength, vtkDual
   return 0;
 }
 
-// Parses "CONFIG -o OUTPUT [--option value ...]" with the options in `values` (each fills its
-// string). Returns -1 to go on, else the exit code: 0 after --help, 1 for a bad command line.
+// Parses "CONFIG -o OUTPUT [--option value ...] [--flag ...]" with the options in `values`
+// (each fills its string) and the `flags` (each set when given). Returns -1 to go on, else the
+// exit code: 0 after --help, 1 for a bad command line.
 inline int ParseArguments(int argc, char* argv[], std::string& config, std::string& output,
-  const std::map<std::string, std::string*>& values, void (*usage)())
+  const std::map<std::string, std::string*>& values, void (*usage)(), const std::map<std::string, bool*>& flags = {})
 {
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
     const auto option = values.find(a);
+    const auto flag = flags.find(a);
     if ((a == "-o" || a == "--output") && i + 1 < argc)
       output = argv[++i];
     else if (option != values.end() && i + 1 < argc)
       *option->second = argv[++i];
+    else if (flag != flags.end())
+      *flag->second = true;
     else if (a == "-h" || a == "--help")
     {
       usage();
@@ -128,5 +137,67 @@ bool ParseNumber(const std::string& text, const char* option, T& value)
   }
   std::fprintf(stderr, "%s: '%s' is not a number\n", option, text.c_str());
   return false;
+}
+
+// Writes `bytes` to `name` and says whether every byte reached the disk.
+inline bool WriteBytes(const std::string& name, const std::string& bytes)
+{
+  FILE* file = std::fopen(name.c_str(), "wb");
+  if (!file)
+    return false;
+  bool ok = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size() && std::fflush(file) == 0;
+  ok = ok && (fsync(fileno(file)) == 0 || errno == EINVAL); // EINVAL: a device such as /dev/full
+  return std::fclose(file) == 0 && ok;
+}
+
+// Writes a VTK XML file through memory: this VTK's XML writers crash on their own error path
+// (a full disk, a file-size limit), so they write a string and WriteBytes checks the file.
+template <class Writer>
+bool WriteXML(Writer* writer, const std::string& name)
+{
+  writer->WriteToOutputStringOn();
+  return writer->Write() != 0 && writer->GetErrorCode() == 0 && WriteBytes(name, writer->GetOutputString());
+}
+
+// Writes a file the way a user's earlier result survives a failure: `write(name)` (which sets
+// the writer's file name, writes, and says whether the writer reported success) goes to a
+// temporary file beside `path`, which is renamed into place only when it is complete. A target
+// that exists and is not a regular file (a device, a pipe) is written directly. On failure the
+// reason is printed, the temporary file removed, and false returned.
+inline bool WriteFile(const std::string& path, const std::function<bool(const std::string&)>& write)
+{
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::path target(path);
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  if (!fs::is_directory(folder, error))
+  {
+    std::fprintf(stderr, "cannot write %s: the folder %s does not exist\n", path.c_str(), folder.c_str());
+    return false;
+  }
+  const bool direct = fs::exists(target, error) && !fs::is_regular_file(target, error);
+  const std::string name =
+    direct ? path : (folder / ("." + target.filename().string() + ".part-" + std::to_string(getpid()))).string();
+  bool written = write(name);
+  if (!direct)
+    written = written && fs::is_regular_file(name, error) && fs::file_size(name, error) > 0 && !error;
+  if (!written)
+  {
+    if (!direct)
+      fs::remove(name, error);
+    std::fprintf(stderr, "cannot write %s (the writer failed: no space, no permission, or a cut-off write)\n", path.c_str());
+    return false;
+  }
+  if (!direct)
+  {
+    fs::rename(name, target, error);
+    if (error)
+    {
+      fs::remove(name, error);
+      std::fprintf(stderr, "cannot write %s: %s\n", path.c_str(), error.message().c_str());
+      return false;
+    }
+  }
+  return true;
 }
 }

@@ -48,11 +48,14 @@ int main(int argc, char* argv[])
   const int checked = dsmcli::ReadAndCheck(config, edgeLength, reader, intersect);
   if (!diagnosticsFile.empty() && checked != 1)
   {
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetInputConnection(intersect->GetOutputPort(1));
-    writer->SetFileName(diagnosticsFile.c_str());
-    writer->SetDataModeToBinary();
-    writer->Write();
+    const bool written = dsmcli::WriteFile(diagnosticsFile, [&](const std::string& name) {
+      vtkNew<vtkXMLPolyDataWriter> writer;
+      writer->SetInputConnection(intersect->GetOutputPort(1));
+      writer->SetDataModeToBinary();
+      return dsmcli::WriteXML(writer.GetPointer(), name);
+    });
+    if (!written)
+      return 1;
   }
   if (checked != 0)
     return checked;
@@ -69,16 +72,15 @@ int main(int argc, char* argv[])
     static_cast<long long>(grid->GetNumberOfPoints()), static_cast<long long>(edges->GetNumberOfCells()));
   std::printf("%s\n", validator->GetReport());
 
-  vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  writer->SetInputConnection(validator->GetOutputPort());
-  writer->SetFileName(output.c_str());
-  // Appended (zlib) mode cannot be read back by this ParaView for larger grids.
-  writer->SetDataModeToBinary();
-  if (!writer->Write())
-  {
-    std::fprintf(stderr, "cannot write %s\n", output.c_str());
+  const bool written = dsmcli::WriteFile(output, [&](const std::string& name) {
+    vtkNew<vtkXMLUnstructuredGridWriter> writer;
+    writer->SetInputConnection(validator->GetOutputPort());
+    // Appended (zlib) mode cannot be read back by this ParaView for larger grids.
+    writer->SetDataModeToBinary();
+    return dsmcli::WriteXML(writer.GetPointer(), name);
+  });
+  if (!written)
     return 1;
-  }
   std::printf("wrote %s\n", output.c_str());
   return 0;
 }

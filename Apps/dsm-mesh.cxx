@@ -3,6 +3,7 @@
 // chain the ParaView plugin runs. Exit codes: 0 mesh written, 1 bad input or no valid mesh,
 // 2 invalid sheet configuration.
 #include "CommandLine.h"
+#include "dsm/HexMeshValidator.h"
 #include "vtkDualSheetConfigurationReader.h"
 #include "vtkDualSheetIntersect.h"
 #include "vtkHarmonicPrimalize.h"
@@ -33,7 +34,9 @@ void Usage()
                "  --edge-length H      subdivide every sheet side for hex edges of about H\n"
                "  --subdivisions N     N subdivisions on both sides of every sheet (default: the file's)\n"
                "  --tet-edge-length T  tet edge length of the domain (default: the file's)\n"
-               "  --smooth S           S sweeps of feature-preserving smoothing (default 10; 0: none)\n";
+               "  --smooth S           S sweeps of feature-preserving smoothing (default 10; 0: none)\n"
+               "  --min-scaled-jacobian F  hexes below F are degenerate: no mesh is written (default 0.001)\n"
+               "  --allow-missing-features  write a mesh that misses feature nodes or arcs (with a warning)\n";
 }
 
 bool EndsWith(const std::string& s, const std::string& suffix)
@@ -44,20 +47,27 @@ bool EndsWith(const std::string& s, const std::string& suffix)
 
 int main(int argc, char* argv[])
 {
-  std::string config, output, edgeText, tetEdgeText, smoothText, subdivisionText;
+  std::string config, output, edgeText, tetEdgeText, smoothText, subdivisionText, floorText;
+  bool allowMissingFeatures = false;
   if (const int code = dsmcli::ParseArguments(argc, argv, config, output,
         { { "--edge-length", &edgeText }, { "--tet-edge-length", &tetEdgeText }, { "--smooth", &smoothText },
-          { "--subdivisions", &subdivisionText } },
-        Usage);
+          { "--subdivisions", &subdivisionText }, { "--min-scaled-jacobian", &floorText } },
+        Usage, { { "--allow-missing-features", &allowMissingFeatures } });
       code >= 0)
     return code;
-  double edgeLength = 0, tetEdgeLength = 0;
+  double edgeLength = 0, tetEdgeLength = 0, floor = dsm::DefaultScaledJacobianFloor;
   int subdivisions = 0, smoothing = 10;
   if (!dsmcli::ParseNumber(edgeText, "--edge-length", edgeLength) ||
     !dsmcli::ParseNumber(tetEdgeText, "--tet-edge-length", tetEdgeLength) ||
     !dsmcli::ParseNumber(smoothText, "--smooth", smoothing) ||
-    !dsmcli::ParseNumber(subdivisionText, "--subdivisions", subdivisions))
+    !dsmcli::ParseNumber(subdivisionText, "--subdivisions", subdivisions) ||
+    !dsmcli::ParseNumber(floorText, "--min-scaled-jacobian", floor))
     return 1;
+  if (!(floor >= 0 && floor < 1))
+  {
+    std::fprintf(stderr, "--min-scaled-jacobian: %s is not in [0, 1)\n", floorText.c_str());
+    return 1;
+  }
   vtkOutputWindow::GetInstance()->PromptUserOff();
 
   vtkNew<vtkDualSheetConfigurationReader> reader;
@@ -79,7 +89,10 @@ int main(int argc, char* argv[])
   primalize->SetSubdivisionOverride(subdivisions);
   primalize->SetTargetEdgeLength(edgeLength);
   primalize->SetSmoothingIterations(smoothing);
+  primalize->SetMinimumScaledJacobian(floor);
+  primalize->SetAllowMissingFeatures(allowMissingFeatures);
   vtkNew<vtkHexMeshValidator> validator;
+  validator->SetMinimumScaledJacobian(floor);
   validator->SetInputConnection(primalize->GetOutputPort());
   if (!dsmcli::Stage("primalization", primalize))
     return 1;
@@ -90,6 +103,7 @@ int main(int argc, char* argv[])
   auto* primal = vtkUnstructuredGrid::SafeDownCast(primalize->GetOutputDataObject(0));
   auto* report = vtkStringArray::SafeDownCast(primal->GetFieldData()->GetAbstractArray("Report"));
   std::printf("%s\n", report ? report->GetValue(0).c_str() : validator->GetReport());
+  // The validator sees the file alone; the primalization also checked it against the input.
   if (!validator->GetValid())
     return 1;
 
@@ -105,26 +119,24 @@ int main(int argc, char* argv[])
         if (!attributes->GetArray(a))
           attributes->RemoveArray(a);
     numeric->GetFieldData()->Initialize();
-    vtkNew<vtkExodusIIWriter> writer;
-    writer->SetInputData(numeric);
-    writer->SetFileName(output.c_str());
-    writer->WriteAllTimeStepsOff();
-    written = writer->Write() != 0;
+    written = dsmcli::WriteFile(output, [&](const std::string& name) {
+      vtkNew<vtkExodusIIWriter> writer;
+      writer->SetInputData(numeric);
+      writer->SetFileName(name.c_str());
+      writer->WriteAllTimeStepsOff();
+      return writer->Write() != 0 && writer->GetErrorCode() == 0;
+    });
   }
   else
-  {
-    vtkNew<vtkXMLUnstructuredGridWriter> writer;
-    writer->SetInputConnection(validator->GetOutputPort());
-    writer->SetFileName(output.c_str());
-    // Appended (zlib) mode cannot be read back by this ParaView for larger grids.
-    writer->SetDataModeToBinary();
-    written = writer->Write() != 0;
-  }
+    written = dsmcli::WriteFile(output, [&](const std::string& name) {
+      vtkNew<vtkXMLUnstructuredGridWriter> writer;
+      writer->SetInputConnection(validator->GetOutputPort());
+      // Appended (zlib) mode cannot be read back by this ParaView for larger grids.
+      writer->SetDataModeToBinary();
+      return dsmcli::WriteXML(writer.GetPointer(), name);
+    });
   if (!written)
-  {
-    std::fprintf(stderr, "cannot write %s\n", output.c_str());
     return 1;
-  }
   std::printf("wrote %s\n", output.c_str());
   return 0;
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // dsm-validate: the hex-mesh validator on a .vtu or Exodus II file. Exit code 0 when the mesh
-// is valid (all hex, conforming, closed boundary, positive scaled Jacobians), 1 otherwise.
+// is valid (all hex, conforming, closed boundary, scaled Jacobians at least the floor), 1 otherwise.
+#include "dsm/HexMeshValidator.h"
 #include "vtkHexMeshValidator.h"
 
 #include <vtkCompositeDataIterator.h>
@@ -11,17 +12,40 @@
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 int main(int argc, char* argv[])
 {
-  if (argc != 2 || std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help")
+  std::string path;
+  double floor = dsm::DefaultScaledJacobianFloor;
+  bool usage = false;
+  for (int i = 1; i < argc; ++i)
   {
-    std::fprintf(stderr, "usage: dsm-validate MESH.vtu|MESH.exo\n"
-                         "  Checks that the file is a valid all-hex mesh for a solver and prints the report.\n");
-    return argc == 2 ? 0 : 1;
+    const std::string a = argv[i];
+    if (a == "--min-scaled-jacobian" && i + 1 < argc)
+    {
+      const std::string text = argv[++i];
+      char* end = nullptr;
+      floor = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end != 0 || !(floor >= 0 && floor < 1))
+      {
+        std::fprintf(stderr, "--min-scaled-jacobian: '%s' is not a number in [0, 1)\n", text.c_str());
+        return 1;
+      }
+    }
+    else if (path.empty() && !a.empty() && a[0] != '-')
+      path = a;
+    else
+      usage = true;
   }
-  const std::string path = argv[1];
+  if (usage || path.empty())
+  {
+    std::fprintf(stderr, "usage: dsm-validate MESH.vtu|MESH.exo [--min-scaled-jacobian F]\n"
+                         "  Checks that the file is a valid all-hex mesh for a solver and prints the report.\n"
+                         "  Hexes with a scaled Jacobian below F (default 0.001) are degenerate: not valid.\n");
+    return argc == 2 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help") ? 0 : 1;
+  }
   vtkSmartPointer<vtkUnstructuredGrid> grid;
   if (path.size() > 4 && (path.substr(path.size() - 4) == ".exo" || path.substr(path.size() - 2) == ".e"))
   {
@@ -57,6 +81,7 @@ int main(int argc, char* argv[])
     return 1;
   }
   vtkNew<vtkHexMeshValidator> validator;
+  validator->SetMinimumScaledJacobian(floor);
   validator->SetInputData(grid);
   validator->Update();
   std::printf("%s\n", validator->GetReport());

@@ -521,6 +521,14 @@
         <IntRangeDomain name="range" min="0" max="1000" />
         <Documentation>Final adjustment (section 4.3): sweeps of smoothing that keep boundary vertices on the surface and feature vertices on their arcs, and never lower the worst scaled Jacobian around a vertex.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MinimumScaledJacobian" command="SetMinimumScaledJacobian" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.999" />
+        <Documentation>Hexes whose scaled Jacobian is below this are degenerate: the mesh is not valid and not output.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="AllowMissingFeatures" command="SetAllowMissingFeatures" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>A mesh that misses feature nodes or arcs is not output unless this is on (then a warning names them by node and arc ID).</Documentation>
+      </IntVectorProperty>
       <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
     </SourceProxy>
 
@@ -596,13 +604,17 @@
     <SourceProxy name="HexMeshValidator" class="vtkHexMeshValidator" label="Hex Mesh Validator">
       <Documentation short_help="Checks that a grid is a valid all-hex mesh.">
         All cells hexahedra, conforming, closed 2-manifold boundary, no duplicate points, scaled Jacobians
-        (as Verdict computes them) positive. Adds ScaledJacobian and the report as field data.
+        (as Verdict computes them) at least Minimum Scaled Jacobian. Adds ScaledJacobian and the report as field data.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid" /></DataTypeDomain>
         <Documentation>A hex mesh.</Documentation>
       </InputProperty>
+      <DoubleVectorProperty name="MinimumScaledJacobian" command="SetMinimumScaledJacobian" number_of_elements="1" default_values="0.001">
+        <DoubleRangeDomain name="range" min="0" max="0.999" />
+        <Documentation>Hexes whose scaled Jacobian is below this are degenerate: the mesh is not valid.</Documentation>
+      </DoubleVectorProperty>
       <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -715,11 +715,11 @@ std::vector<std::array<int, 8>> HexCells(vtkUnstructuredGrid* grid, int* otherCe
   return hexes;
 }
 
-HexMeshReport ValidateGrid(vtkUnstructuredGrid* grid)
+HexMeshReport ValidateGrid(vtkUnstructuredGrid* grid, double scaledJacobianFloor)
 {
   int nonHex = 0;
   const std::vector<std::array<int, 8>> hexes = HexCells(grid, &nonHex);
-  HexMeshReport report = ValidateHexMesh(FromPoints(grid->GetPoints()), hexes);
+  HexMeshReport report = ValidateHexMesh(FromPoints(grid->GetPoints()), hexes, scaledJacobianFloor);
   report.NonHexCells = nonHex;
   report.Cells += nonHex;
   return report;

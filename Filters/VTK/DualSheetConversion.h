@@ -81,6 +81,6 @@ vtkSmartPointer<vtkDoubleArray> ScaledJacobianArray(vtkUnstructuredGrid* grid);
 // VTK_HEXAHEDRON cells with their ScaledJacobian.
 vtkSmartPointer<vtkUnstructuredGrid> FromHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes);
 // Hex cells of a grid (VTK_HEXAHEDRON); other cell types are counted in the report.
-HexMeshReport ValidateGrid(vtkUnstructuredGrid* grid);
+HexMeshReport ValidateGrid(vtkUnstructuredGrid* grid, double scaledJacobianFloor = DefaultScaledJacobianFloor);
 }
 }

@@ -135,13 +135,19 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
       timings << "min scaled Jacobian " << smoothing.MinScaledJacobianBefore << " -> " << smoothing.MinScaledJacobianAfter << "\n";
     }
     cache.Timings = timings.str(); // also when the mesh turns out invalid
-    dsm::HexMeshReport report = dsm::ValidateHexMesh(hexes.Points, hexes.Hexes);
+    dsm::HexMeshReport report = dsm::ValidateHexMesh(hexes.Points, hexes.Hexes, this->MinimumScaledJacobian);
     if (!report.Valid())
       throw dsm::InputError("the hex mesh is not valid, so it is not output:\n" + report.Describe() + "\n" +
         dsm::DescribeInvertedHexes(hexes, cache.Cells));
     dsm::CheckAgainstSurface(report, hexes.Points, hexes.Hexes, boundary, features);
-    if (report.FeatureNodesMissing + report.FeatureArcsMissing > 0)
-      vtkWarningMacro("The mesh misses features of the input:\n" << report.Describe());
+    if (!report.FeaturesKept())
+    {
+      if (!this->AllowMissingFeatures)
+        throw dsm::InputError("the hex mesh misses features of the input, so it is not output (Allow Missing Features "
+                              "lets it through):\n" + report.Describe());
+      report.FeaturesRequired = false;
+      vtkWarningMacro("The mesh misses features of the input (let through):\n" << report.Describe());
+    }
 
     output->ShallowCopy(dsm::vtk::FromHexMesh(hexes.Points, hexes.Hexes));
     vtkNew<vtkStringArray> layoutCell;

@@ -32,6 +32,15 @@ public:
   vtkSetClampMacro(SmoothingIterations, int, 0, 1000);
   vtkGetMacro(SmoothingIterations, int);
 
+  // Strict validity: hexes with a scaled Jacobian below MinimumScaledJacobian are degenerate and
+  // the mesh is not output; nor is a mesh that misses feature nodes or arcs unless
+  // AllowMissingFeatures (then with a warning that names them).
+  vtkSetClampMacro(MinimumScaledJacobian, double, 0.0, 0.999);
+  vtkGetMacro(MinimumScaledJacobian, double);
+  vtkSetMacro(AllowMissingFeatures, bool);
+  vtkGetMacro(AllowMissingFeatures, bool);
+  vtkBooleanMacro(AllowMissingFeatures, bool);
+
   // After an update: whether the last run reused the cached maps, and its stage timings.
   vtkGetMacro(ReusedMaps, bool);
   const char* GetTimings() const;
@@ -45,6 +54,8 @@ protected:
   int SubdivisionOverride = 0;
   double TargetEdgeLength = 0;
   int SmoothingIterations = 10;
+  double MinimumScaledJacobian = 1e-3; // dsm::DefaultScaledJacobianFloor
+  bool AllowMissingFeatures = false;
   bool ReusedMaps = false;
 
 private:

@@ -22,7 +22,7 @@ int vtkHexMeshValidator::RequestData(vtkInformation*, vtkInformationVector** inp
   dsm::HexMeshReport report;
   try
   {
-    report = dsm::vtk::ValidateGrid(input);
+    report = dsm::vtk::ValidateGrid(input, this->MinimumScaledJacobian);
   }
   catch (const dsm::InputError& e)
   {
@@ -46,6 +46,7 @@ int vtkHexMeshValidator::RequestData(vtkInformation*, vtkInformationVector** inp
   addNumber("MeanScaledJacobian", report.MeanScaledJacobian);
   addNumber("Percentile1ScaledJacobian", report.Percentile1ScaledJacobian);
   addNumber("InvertedCells", report.InvertedCells);
+  addNumber("BelowFloorCells", report.BelowFloorCells);
   addNumber("NonHexCells", report.NonHexCells);
   addNumber("SingularInteriorEdges", report.SingularInteriorEdges());
   vtkNew<vtkStringArray> text;

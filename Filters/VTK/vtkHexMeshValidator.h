@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Checks that a grid is a valid all-hex mesh for a solver: all cells VTK_HEXAHEDRON,
 // conforming, closed 2-manifold boundary, no duplicate points, positive scaled Jacobians
-// (Verdict's definition). Passes the input through with a ScaledJacobian cell array and the
+// (Verdict's definition) of at least MinimumScaledJacobian. Passes the input through with a ScaledJacobian cell array and the
 // report as field data (Valid, MinScaledJacobian, MeanScaledJacobian, ..., Report).
 #ifndef vtkHexMeshValidator_h
 #define vtkHexMeshValidator_h
@@ -17,6 +17,10 @@ public:
   static vtkHexMeshValidator* New();
   vtkTypeMacro(vtkHexMeshValidator, vtkUnstructuredGridAlgorithm);
 
+  // Hexes with a positive scaled Jacobian below this are degenerate: the mesh is not valid.
+  vtkSetClampMacro(MinimumScaledJacobian, double, 0.0, 0.999);
+  vtkGetMacro(MinimumScaledJacobian, double);
+
   // After an update.
   vtkGetMacro(Valid, bool);
   vtkGetMacro(MinScaledJacobian, double);
@@ -27,6 +31,7 @@ protected:
   ~vtkHexMeshValidator() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  double MinimumScaledJacobian = 1e-3; // dsm::DefaultScaledJacobianFloor
   bool Valid = false;
   double MinScaledJacobian = 0;
   std::string Report;

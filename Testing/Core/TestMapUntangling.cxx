@@ -2,7 +2,11 @@
 // Untangling folded piecewise-linear maps (2D dual faces, 3D dual cells).
 #include "TestSupport.h"
 
+#include "dsm/DirichletSystem.h"
 #include "dsm/MapUntangling.h"
+
+#include <numeric>
+#include <unordered_map>
 
 using dsm::Vec2;
 using dsm::Vec3;
@@ -20,7 +24,7 @@ TEST(MapUntangling, AFanWhoseCenterLeftItsConvexBoundary)
   std::vector<char> fixed(7, 1);
   fixed[0] = 0;
   const std::vector<Vec2> boundary(uv.begin() + 1, uv.end());
-  EXPECT_EQ(dsm::UntangleMap<2>(uv, triangles, fixed), 0);
+  EXPECT_EQ(dsm::UntangleMap<2>(uv, triangles, fixed).Folded, 0);
   for (const auto& t : triangles)
   {
     const Vec2 a = uv[t[1]] - uv[t[0]], b = uv[t[2]] - uv[t[0]];
@@ -48,7 +52,7 @@ TEST(MapUntangling, ATetStarWhoseCenterLeftTheOctahedron)
       }
   std::vector<char> fixed(7, 1);
   fixed[0] = 0;
-  EXPECT_EQ(dsm::UntangleMap<3>(uvw, tets, fixed), 0);
+  EXPECT_EQ(dsm::UntangleMap<3>(uvw, tets, fixed).Folded, 0);
   for (const auto& t : tets)
     EXPECT_GT((uvw[t[1]] - uvw[t[0]]).cross(uvw[t[2]] - uvw[t[0]]).dot(uvw[t[3]] - uvw[t[0]]), 0);
   EXPECT_LT(uvw[0].lpNorm<1>(), 1.0);
@@ -58,5 +62,147 @@ TEST(MapUntangling, SimplicesWithOnlyFixedCornersAreNotCounted)
 {
   // A flat (boundary) triangle cannot be moved and is no fold of the map.
   std::vector<Vec2> uv{ Vec2(0, 0), Vec2(1, 0), Vec2(2, 0) };
-  EXPECT_EQ(dsm::UntangleMap<2>(uv, { { 0, 1, 2 } }, { 1, 1, 1 }), 0);
+  EXPECT_EQ(dsm::UntangleMap<2>(uv, { { 0, 1, 2 } }, { 1, 1, 1 }).Folded, 0);
+}
+
+namespace
+{
+// The harmonic map (uniform weights) of a mesh with the given boundary values.
+template <int D, size_t K>
+std::vector<Eigen::Matrix<double, D, 1>> HarmonicMap(size_t n, const std::vector<std::array<int, K>>& simplices,
+  const std::unordered_map<int, Eigen::Matrix<double, D, 1>>& boundary)
+{
+  std::vector<int> ids(n);
+  std::iota(ids.begin(), ids.end(), 0);
+  dsm::DirichletSystem<D> system(ids, boundary);
+  for (const auto& s : simplices)
+    for (int a : s)
+      for (int b : s)
+        if (a != b)
+          system.Add(a, b, 1.0);
+  return system.Solve("test map");
+}
+
+template <int D, size_t K>
+double MinimumMeasure(const std::vector<Eigen::Matrix<double, D, 1>>& x, const std::vector<std::array<int, K>>& simplices)
+{
+  double worst = 1e300;
+  for (const auto& s : simplices)
+  {
+    Eigen::Matrix<double, D, D> e;
+    for (int k = 1; k <= D; ++k)
+      e.col(k - 1) = x[s[k]] - x[s[0]];
+    worst = std::min(worst, e.determinant());
+  }
+  return worst;
+}
+}
+
+TEST(MapUntangling, AGridOntoAConcavePolygonWhoseHarmonicMapFolds)
+{
+  // A 16 x 16 triangulated square; its boundary onto a C-shaped polygon (a notch 1 wide and 2
+  // deep) by arc length, the square's corners onto the C's outer corners.
+  const int n = 16;
+  auto id = [&](int i, int j) { return i * (n + 1) + j; };
+  std::vector<Vec3> rest;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      rest.push_back(Vec3(double(i) / n, double(j) / n, 0));
+  std::vector<std::array<int, 3>> triangles;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+    {
+      triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+    }
+  // The right side of the square goes along the notch: (3,0) (3,1) (1,1) (1,2) (3,2) (3,3).
+  const std::vector<Vec2> notch{ Vec2(3, 0), Vec2(3, 1), Vec2(1, 1), Vec2(1, 2), Vec2(3, 2), Vec2(3, 3) };
+  auto alongNotch = [&](double t) { // t in [0, 1] of the chain's length 7
+    double s = 7 * t;
+    for (size_t k = 0; k + 1 < notch.size(); ++k)
+    {
+      const double l = (notch[k + 1] - notch[k]).norm();
+      if (s <= l || k + 2 == notch.size())
+        return Vec2(notch[k] + std::min(s / l, 1.0) * (notch[k + 1] - notch[k]));
+      s -= l;
+    }
+    return notch.back();
+  };
+  std::unordered_map<int, Vec2> boundary;
+  for (int k = 0; k <= n; ++k)
+  {
+    const double t = double(k) / n;
+    boundary[id(k, 0)] = Vec2(3 * t, 0);
+    boundary[id(n, k)] = alongNotch(t);
+    boundary[id(k, n)] = Vec2(3 * t, 3);
+    boundary[id(0, k)] = Vec2(0, 3 * t);
+  }
+  std::vector<Vec2> uv = HarmonicMap<2>(rest.size(), triangles, boundary);
+  std::vector<char> fixed(rest.size(), 0);
+  for (const auto& [p, value] : boundary)
+    fixed[p] = 1;
+  const int before = dsm::CountFolded<2>(uv, triangles, fixed);
+  ASSERT_GT(before, 0) << "the case is meant to fold";
+  std::vector<Vec2> repaired = uv;
+  EXPECT_GT(dsm::UntangleMap<2>(repaired, triangles, fixed, {}, dsm::PrimalizationUntangling()).Folded, 0)
+    << "moving single vertices does not untangle it";
+  const auto result = dsm::UntangleMap<2>(uv, triangles, fixed, dsm::TriangleShapes(rest, triangles));
+  EXPECT_EQ(result.FoldedBefore, before);
+  EXPECT_EQ(result.Folded, 0);
+  EXPECT_GT(MinimumMeasure<2>(uv, triangles), 0);
+  for (const auto& [p, value] : boundary)
+    EXPECT_EQ(uv[p], value);
+}
+
+TEST(MapUntangling, AThinDentedCellWhoseHarmonicMapFolds)
+{
+  // A 6 x 6 x 6 grid of cubes, six tets each (Kuhn); its top face pressed down to 0.1 above the
+  // bottom in the middle: a thin cell, and the harmonic map of the interior folds through it.
+  const int n = 6;
+  auto id = [&](int i, int j, int k) { return (i * (n + 1) + j) * (n + 1) + k; };
+  std::vector<Vec3> rest;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      for (int k = 0; k <= n; ++k)
+        rest.push_back(Vec3(i, j, k) / n);
+  static const int kuhn[6][4] = { { 0, 1, 3, 7 }, { 0, 3, 2, 7 }, { 0, 2, 6, 7 }, { 0, 6, 4, 7 }, { 0, 4, 5, 7 },
+    { 0, 5, 1, 7 } };
+  std::vector<std::array<int, 4>> tets;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k)
+        for (const auto& t : kuhn)
+        {
+          std::array<int, 4> tet;
+          for (int c = 0; c < 4; ++c)
+            tet[c] = id(i + (t[c] & 1), j + ((t[c] >> 1) & 1), k + ((t[c] >> 2) & 1));
+          if ((rest[tet[1]] - rest[tet[0]]).cross(rest[tet[2]] - rest[tet[0]]).dot(rest[tet[3]] - rest[tet[0]]) < 0)
+            std::swap(tet[2], tet[3]);
+          tets.push_back(tet);
+        }
+  std::unordered_map<int, Vec3> boundary;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      for (int k = 0; k <= n; ++k)
+        if (i == 0 || j == 0 || k == 0 || i == n || j == n || k == n)
+        {
+          Vec3 p = rest[id(i, j, k)];
+          const double r2 = (p.x() - 0.5) * (p.x() - 0.5) + (p.y() - 0.5) * (p.y() - 0.5);
+          p.z() *= 1 - 0.9 * std::exp(-r2 / 0.02); // the dent, 0.1 deep at its bottom
+          boundary[id(i, j, k)] = p;
+        }
+  std::vector<Vec3> uvw = HarmonicMap<3>(rest.size(), tets, boundary);
+  std::vector<char> fixed(rest.size(), 0);
+  for (const auto& [p, value] : boundary)
+    fixed[p] = 1;
+  const int before = dsm::CountFolded<3>(uvw, tets, fixed);
+  ASSERT_GT(before, 0) << "the case is meant to fold";
+  std::vector<Vec3> repaired = uvw;
+  EXPECT_GT(dsm::UntangleMap<3>(repaired, tets, fixed, {}, dsm::PrimalizationUntangling()).Folded, 0)
+    << "moving single vertices does not untangle it";
+  const auto result = dsm::UntangleMap<3>(uvw, tets, fixed, dsm::TetShapes(rest, tets));
+  EXPECT_EQ(result.Folded, 0);
+  EXPECT_GT(MinimumMeasure<3>(uvw, tets), 0);
+  for (const auto& [p, value] : boundary)
+    EXPECT_EQ(uvw[p], value);
 }

@@ -113,3 +113,47 @@ TEST(Validator, SurfaceCoverageSeesAPartTheMeshLeavesOut)
   dsm::CheckAgainstSurface(r, p, h, box, {});
   EXPECT_NEAR(r.SurfaceCoverage, 0, 1e-12);
 }
+
+TEST(Validator, AFlatHexIsDegenerateBelowTheFloor)
+{
+  // A parallelepiped whose third edge is 5e-4 off the first: scaled Jacobian 5e-4 at every
+  // corner, positive but below the default floor of 1e-3.
+  const Vec3 a(1, 0, 0), b(0, 1, 0), c(1, 0, 5e-4);
+  const std::vector<Vec3> p{ Vec3::Zero(), a, a + b, b, c, a + c, a + b + c, b + c };
+  const std::vector<std::array<int, 8>> h{ { 0, 1, 2, 3, 4, 5, 6, 7 } };
+  const auto strict = dsm::ValidateHexMesh(p, h);
+  EXPECT_NEAR(strict.MinScaledJacobian, 5e-4, 1e-6);
+  EXPECT_EQ(strict.InvertedCells, 0);
+  EXPECT_EQ(strict.BelowFloorCells, 1);
+  EXPECT_FALSE(strict.Valid());
+  EXPECT_NE(strict.Describe().find("INVALID"), std::string::npos);
+  EXPECT_NE(strict.Describe().find("below the floor 0.001 1"), std::string::npos) << strict.Describe();
+  const auto lenient = dsm::ValidateHexMesh(p, h, 1e-4);
+  EXPECT_TRUE(lenient.Valid()) << lenient.Describe();
+  EXPECT_THROW(dsm::ValidateHexMesh(p, h, 1.0), dsm::InputError);
+  EXPECT_THROW(dsm::ValidateHexMesh(p, h, -0.1), dsm::InputError);
+  EXPECT_THROW(dsm::ValidateHexMesh(p, h, std::nan("")), dsm::InputError);
+}
+
+TEST(Validator, MissingFeaturesMakeAMeshInvalidUnlessLetThrough)
+{
+  std::vector<Vec3> p;
+  std::vector<std::array<int, 8>> h;
+  Row(1, p, h);
+  dsm::HexMeshReport r = dsm::ValidateHexMesh(p, h);
+  ASSERT_TRUE(r.Valid());
+  // A feature node in the middle of a face is no hex vertex.
+  dsm::SurfaceMesh surface;
+  surface.Points = p;
+  surface.Points.push_back(Vec3(0.5, 0.5, 0));
+  dsm::FeatureGraph features;
+  features.Nodes = { 0, int(surface.Points.size()) - 1 };
+  dsm::CheckFeatures(r, p, h, surface, features);
+  EXPECT_EQ(r.FeatureNodesMissing, 1);
+  EXPECT_EQ(r.MissingFeatureNodeIds, std::vector<int>{ 1 });
+  EXPECT_FALSE(r.Valid());
+  EXPECT_NE(r.Describe().find("missing feature nodes (node ID: surface vertex ID): 1:8"), std::string::npos)
+    << r.Describe();
+  r.FeaturesRequired = false;
+  EXPECT_TRUE(r.Valid());
+}

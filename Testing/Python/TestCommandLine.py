@@ -65,6 +65,17 @@ validate_tool = os.path.join(ARGS.bin, "dsm-validate")
 for path in (temp("ogrid-mesh.vtu"), temp("ogrid-mesh.exo")):
     result = subprocess.run([validate_tool, path], capture_output=True, text=True)
     check(result.returncode == 0 and "VALID hex mesh" in result.stdout, "dsm-validate accepts %s" % os.path.basename(path))
+# Strict validity: hexes below the scaled-Jacobian floor are degenerate (the O-grid's min is 0.81).
+result = subprocess.run([validate_tool, temp("ogrid-mesh.vtu"), "--min-scaled-jacobian", "0.9"], capture_output=True, text=True)
+check(result.returncode == 1 and "INVALID hex mesh" in result.stdout and "below the floor 0.9" in result.stdout,
+      "dsm-validate: a floor above the worst hex makes the mesh invalid")
+result = subprocess.run([validate_tool, temp("ogrid-mesh.vtu"), "--min-scaled-jacobian", "1.5"], capture_output=True, text=True)
+check(result.returncode == 1 and "not a number in [0, 1)" in result.stderr, "dsm-validate: a floor out of range exits 1")
+code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("floor.vtu"), "--subdivisions", "2", "--min-scaled-jacobian", "0.9")
+check(code == 1 and "not valid, so it is not output" in out and not os.path.exists(temp("floor.vtu")),
+      "dsm-mesh: a mesh with hexes below the floor is refused, nothing written")
+code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("floor.vtu"), "--min-scaled-jacobian", "-1")
+check(code == 1 and "--min-scaled-jacobian" in out, "dsm-mesh: a negative floor exits 1 and names the option")
 result = subprocess.run([validate_tool, temp("ogrid.vtu").replace("ogrid.vtu", "no-such.vtu")], capture_output=True, text=True)
 check(result.returncode == 1 and "not a readable" in result.stderr, "dsm-validate: a missing file exits 1")
 code, out = run_mesher(data("sphere-offset.json"), "-o", temp("sphere-mesh.vtu"), "--edge-length", "0.08")
@@ -73,6 +84,37 @@ code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("x.vtu"), "--subd
 check(code == 1 and "'two' is not a number" in out, "dsm-mesh: a bad number exits 1 and names it")
 code, out = run_mesher(data("cylinder-c4.json"), "-o", temp("c4-mesh.vtu"))
 check(code == 2 and "C4" in out and not os.path.exists(temp("c4-mesh.vtu")), "dsm-mesh: invalid configuration exits 2, no file")
+
+# A failed write is an error, and it leaves an earlier file as it was (temporary file + rename).
+import resource
+import signal
+for tool_run, name in ((run_mesher, "mesh"), (run, "layout")):
+    code, out = tool_run(data("cylinder-ogrid.json"), "-o", os.path.join(temp("no-such-folder"), "x.vtu"))
+    check(code == 1 and "the folder" in out and "does not exist" in out, "dsm-%s: a missing folder exits 1 and says so" % name)
+    code, out = tool_run(data("cylinder-ogrid.json"), "-o", "/dev/full")
+    check(code == 1 and "cannot write /dev/full" in out and "wrote" not in out, "dsm-%s: a full device exits 1" % name)
+code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("kept.vtu"), "--subdivisions", "1")
+check(code == 0, "a first mesh is written")
+with open(temp("kept.vtu"), "rb") as f:
+    earlier = f.read()
+
+
+folder = os.path.dirname(temp("kept.vtu"))
+for stale in [n for n in os.listdir(folder) if ".part-" in n]:  # left by a killed run
+    os.remove(os.path.join(folder, stale))
+
+
+def limited():
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # the write fails with EFBIG instead
+    resource.setrlimit(resource.RLIMIT_FSIZE, (4096, 4096))
+
+
+result = subprocess.run([mesher, data("cylinder-ogrid.json"), "-o", temp("kept.vtu"), "--subdivisions", "3"],
+                        capture_output=True, text=True, preexec_fn=limited)
+print(result.stdout[-1000:], result.stderr[-1000:])
+with open(temp("kept.vtu"), "rb") as f:
+    check(result.returncode == 1 and f.read() == earlier, "a write cut off by a file-size limit exits 1, the earlier file intact")
+check(not [n for n in os.listdir(folder) if ".part-" in n], "and leaves no temporary file")
 
 # pvbatch loads the plugin and runs the chain too.
 script = temp("batch.py")

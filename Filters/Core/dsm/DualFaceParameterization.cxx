@@ -4,7 +4,6 @@
 #include "dsm/DirichletSystem.h"
 #include "dsm/MapUntangling.h"
 
-
 #include <cmath>
 #include <map>
 #include <set>
@@ -94,7 +93,8 @@ int SolveHarmonic(const std::vector<Vec3>& points, const std::unordered_map<int,
   return flipped;
 }
 
-int UntangleFace(DualFaceMap& face, const std::unordered_map<int, Vec2>& fixed)
+int UntangleFace(const std::vector<Vec3>& points, DualFaceMap& face, const std::unordered_map<int, Vec2>& fixed,
+  const UntanglingOptions& options)
 {
   std::unordered_map<int, int> local;
   std::vector<char> isFixed(face.Points.size());
@@ -106,7 +106,9 @@ int UntangleFace(DualFaceMap& face, const std::unordered_map<int, Vec2>& fixed)
   std::vector<std::array<int, 3>> triangles;
   for (const auto& t : face.Triangles)
     triangles.push_back({ local.at(t[0]), local.at(t[1]), local.at(t[2]) });
-  return UntangleMap<2>(face.UV, triangles, isFixed);
+  // The rest shapes are the triangles as they lie on the sheet: the map keeps their shapes
+  // where it can.
+  return UntangleMap<2>(face.UV, triangles, isFixed, TriangleShapes(points, face.Triangles), options).Folded;
 }
 }
 
@@ -165,7 +167,7 @@ std::vector<std::vector<int>> RefinedFeatureArcs(const RefinedMesh& refined, con
 }
 
 std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const FeatureGraph& features,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress, const UntanglingOptions& untangling)
 {
   const std::vector<std::vector<int>> arcs = RefinedFeatureArcs(refined, features);
   const auto& points = refined.Tets.Points;
@@ -471,7 +473,7 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
     // The pieces between feature arcs need not be convex (an arc through the face bends at
     // its center): what folds there is untangled.
     if (face.FlippedTriangles > 0)
-      face.FlippedTriangles = UntangleFace(face, fixed);
+      face.FlippedTriangles = UntangleFace(points, face, fixed, untangling);
     return true;
   };
   // Dual faces are independent: both cores (vtkSMPTools through dsm::ParallelFor).

@@ -69,7 +69,7 @@ double TetCotangent(const Vec3& pi, const Vec3& pj, const Vec3& pk, const Vec3& 
 }
 
 std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const std::vector<DualFaceMap>& faces,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress, const UntanglingOptions& untangling)
 {
   const auto& points = refined.Tets.Points;
   std::map<ElementCode, int> cellOfCode;
@@ -236,7 +236,14 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
       std::vector<char> isFixed(cell.Points.size());
       for (size_t i = 0; i < cell.Points.size(); ++i)
         isFixed[i] = fixed.count(cell.Points[i]) ? 1 : 0;
-      cell.InvertedTets = UntangleMap<3>(cell.UVW, cell.Tets, isFixed);
+      std::vector<Vec3> xyz;
+      for (int p : cell.Points)
+        xyz.push_back(points[p]);
+      // Folded face maps make the boundary values no embedding: no injective map to look for.
+      UntanglingOptions options = untangling;
+      for (const auto& [f, reversed] : cellFaces[c])
+        options.Feasible = options.Feasible && faces[f].FlippedTriangles == 0;
+      cell.InvertedTets = UntangleMap<3>(cell.UVW, cell.Tets, isFixed, TetShapes(xyz, cell.Tets), options).Folded;
     }
     cell.Locator = std::make_shared<ParameterLocator>(cell.UVW, cell.Tets, cell.Points, "dual cell " + cell.Code);
   };

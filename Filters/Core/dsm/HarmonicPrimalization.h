@@ -7,6 +7,7 @@
 #pragma once
 
 #include "dsm/DualFaceParameterization.h"
+#include "dsm/MapUntangling.h"
 #include "dsm/ParameterLocator.h"
 #include "dsm/ReferencePolyhedron.h"
 
@@ -30,7 +31,7 @@ struct DualCellMap
 
 // Throws InputError for a dual cell whose faces do not close up into a polyhedron.
 std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const std::vector<DualFaceMap>& faces,
-  const ProgressCallback& progress = {});
+  const ProgressCallback& progress = {}, const UntanglingOptions& untangling = PrimalizationUntangling());
 
 struct HexMesh
 {

@@ -70,7 +70,8 @@ std::string HexMeshReport::Describe() const
   s << "  faces shared by >2 cells " << OverSharedFaces << ", misoriented shared faces " << MisorientedFaces
     << ", boundary faces " << BoundaryFaces << ", non-manifold boundary edges " << NonManifoldBoundaryEdges << "\n";
   s << "  scaled Jacobian min " << MinScaledJacobian << ", mean " << MeanScaledJacobian << ", 1st percentile "
-    << Percentile1ScaledJacobian << ", inverted " << InvertedCells << "\n";
+    << Percentile1ScaledJacobian << ", inverted " << InvertedCells << ", below the floor " << ScaledJacobianFloor
+    << " " << BelowFloorCells << "\n";
   s << "  interior edge valences:";
   for (const auto& [v, c] : InteriorEdgeValences)
     s << " " << v << ":" << c;
@@ -90,14 +91,25 @@ std::string HexMeshReport::Describe() const
     if (ids.size() > 20)
       s << " ...";
   };
-  list("feature nodes (surface vertex IDs)", MissingFeatureNodes);
+  if (!MissingFeatureNodes.empty())
+  {
+    s << "\n  missing feature nodes (node ID: surface vertex ID):";
+    for (size_t i = 0; i < MissingFeatureNodes.size() && i < 20; ++i)
+      s << " " << (i < MissingFeatureNodeIds.size() ? MissingFeatureNodeIds[i] : -1) << ":" << MissingFeatureNodes[i];
+    if (MissingFeatureNodes.size() > 20)
+      s << " ...";
+  }
   list("feature arcs (IDs in the feature graph)", MissingFeatureArcs);
   return s.str();
 }
 
-HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes)
+HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
+  double scaledJacobianFloor)
 {
+  if (!(scaledJacobianFloor >= 0 && scaledJacobianFloor < 1))
+    throw InputError("the minimum scaled Jacobian must be in [0, 1), not " + std::to_string(scaledJacobianFloor));
   HexMeshReport r;
+  r.ScaledJacobianFloor = scaledJacobianFloor;
   r.Cells = int(hexes.size());
   r.Points = int(points.size());
   std::vector<char> used(points.size(), 0);
@@ -118,6 +130,7 @@ HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector
     r.DegenerateCells += distinct.size() != 8 ? 1 : 0;
     quality.push_back(HexScaledJacobian(corners));
     r.InvertedCells += quality.back() <= 0 ? 1 : 0;
+    r.BelowFloorCells += quality.back() > 0 && quality.back() < scaledJacobianFloor ? 1 : 0;
   }
   r.UnusedPoints = int(std::count(used.begin(), used.end(), 0));
   if (!quality.empty())
@@ -201,14 +214,19 @@ void CheckFeatures(HexMeshReport& report, const std::vector<Vec3>& points, const
   boundaryEdges.erase(std::unique(boundaryEdges.begin(), boundaryEdges.end()), boundaryEdges.end());
   report.FeatureNodes = int(features.Nodes.size());
   report.MissingFeatureNodes.clear();
+  report.MissingFeatureNodeIds.clear();
   report.MissingFeatureArcs.clear();
-  for (int node : features.Nodes)
+  for (size_t id = 0; id < features.Nodes.size(); ++id)
   {
+    const int node = features.Nodes[id];
     bool found = false;
     for (int p : boundaryPoints)
       found |= (points[p] - surface.Points[node]).norm() <= tolerance;
     if (!found)
+    {
       report.MissingFeatureNodes.push_back(node);
+      report.MissingFeatureNodeIds.push_back(int(id));
+    }
   }
   report.FeatureNodesMissing = int(report.MissingFeatureNodes.size());
   // An arc is present when hex boundary edges join points on it all along its length (curved

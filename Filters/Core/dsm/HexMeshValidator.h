@@ -9,6 +9,11 @@
 
 namespace dsm
 {
+// A hex whose scaled Jacobian is below this is degenerate: positive, but too flat for a solver
+// (its Jacobian matrix is near singular at some corner), so the mesh is not valid. An option of
+// the validator, the primalization filter and the command-line tools (--min-scaled-jacobian).
+constexpr double DefaultScaledJacobianFloor = 1e-3;
+
 struct HexMeshReport
 {
   int Cells = 0;
@@ -22,6 +27,8 @@ struct HexMeshReport
   int BoundaryFaces = 0;
   int NonManifoldBoundaryEdges = 0; // boundary edges not in exactly two boundary quads
   int InvertedCells = 0;      // scaled Jacobian <= 0
+  int BelowFloorCells = 0;    // 0 < scaled Jacobian < ScaledJacobianFloor
+  double ScaledJacobianFloor = DefaultScaledJacobianFloor;
   double MinScaledJacobian = 0, MeanScaledJacobian = 0, Percentile1ScaledJacobian = 0;
   std::map<int, int> InteriorEdgeValences; // valence -> count
   std::map<int, int> BoundaryEdgeValences;
@@ -31,13 +38,22 @@ struct HexMeshReport
   int FeatureNodes = 0, FeatureNodesMissing = 0; // nodes that are not a hex vertex
   int FeatureArcs = 0, FeatureArcsMissing = 0;   // arcs not covered by hex boundary edges
   std::vector<int> MissingFeatureNodes, MissingFeatureArcs; // which (surface vertex IDs; arc IDs)
+  std::vector<int> MissingFeatureNodeIds;                   // the missing nodes' IDs in the feature graph
+  // A mesh that misses feature nodes or arcs is not valid unless this is false (the user let
+  // it through: AllowMissingFeatures, --allow-missing-features).
+  bool FeaturesRequired = true;
 
   bool Conforming() const
   {
     return NonHexCells == 0 && DuplicatePoints == 0 && DegenerateCells == 0 && OverSharedFaces == 0 &&
       MisorientedFaces == 0 && NonManifoldBoundaryEdges == 0 && Cells > 0;
   }
-  bool Valid() const { return Conforming() && InvertedCells == 0 && MinScaledJacobian > 0; }
+  bool FeaturesKept() const { return FeatureNodesMissing + FeatureArcsMissing == 0; }
+  bool Valid() const
+  {
+    return Conforming() && InvertedCells == 0 && BelowFloorCells == 0 && MinScaledJacobian > 0 &&
+      (FeaturesKept() || !FeaturesRequired);
+  }
   int SingularInteriorEdges() const;
   int SingularBoundaryEdges() const;
   std::string Describe() const;
@@ -49,7 +65,9 @@ double HexScaledJacobian(const std::array<Vec3, 8>& corners);
 // The same for the hex `hex` of a mesh's `points`.
 double HexScaledJacobian(const std::vector<Vec3>& points, const std::array<int, 8>& hex);
 
-HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes);
+// Throws InputError for a floor outside [0, 1).
+HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
+  double scaledJacobianFloor = DefaultScaledJacobianFloor);
 
 // Adds the comparison with the input: boundary distance, surface coverage and CheckFeatures.
 void CheckAgainstSurface(HexMeshReport& report, const std::vector<Vec3>& points,

@@ -19,6 +19,8 @@ void ByteReader::Read(void* data, size_t size)
 {
   if (Offset + size > Bytes.size())
     throw InputError("isolated computation: truncated result");
+  if (size == 0) // an empty payload: data may be null, which memcpy must not get
+    return;
   std::memcpy(data, Bytes.data() + Offset, size);
   Offset += size;
 }

@@ -1,84 +1,329 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/MapUntangling.h"
 
+#include <Eigen/LU>
+#include <LBFGS.h>
+
 #include "dsm/CompassSearch.h"
 
 #include <cmath>
 #include <limits>
-#include <set>
 
 namespace dsm
 {
 namespace
 {
-// Signed measure (times D!): positive when oriented like the input. Untangling maximizes the
-// worst one around a vertex; a scale-free quality would instead improve as a folded vertex runs
-// off to infinity (its simplices become needles of quality -> 0).
 template <int D>
-double SignedMeasure(const std::vector<Eigen::Matrix<double, D, 1>>& x, const std::array<int, D + 1>& s)
+using Vec = Eigen::Matrix<double, D, 1>;
+template <int D>
+using Mat = Eigen::Matrix<double, D, D>;
+
+template <int D>
+Mat<D> ImageEdges(const std::vector<Vec<D>>& x, const std::array<int, D + 1>& s)
 {
-  Eigen::Matrix<double, D, D> edges;
+  Mat<D> edges;
   for (int k = 1; k <= D; ++k)
     edges.col(k - 1) = x[s[k]] - x[s[0]];
-  return edges.determinant();
+  return edges;
 }
+
+// d det(J) / dJ.
+Mat<2> Cofactor(const Mat<2>& j)
+{
+  Mat<2> c;
+  c << j(1, 1), -j(1, 0), -j(0, 1), j(0, 0);
+  return c;
+}
+
+Mat<3> Cofactor(const Mat<3>& j)
+{
+  Mat<3> c;
+  c.col(0) = j.col(1).cross(j.col(2));
+  c.col(1) = j.col(2).cross(j.col(0));
+  c.col(2) = j.col(0).cross(j.col(1));
+  return c;
 }
 
 template <int D>
-int UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector<std::array<int, D + 1>>& simplices,
-  const std::vector<char>& fixed)
+Mat<D> RegularSimplex()
 {
-  using Vec = Eigen::Matrix<double, D, 1>;
-  std::vector<std::vector<int>> around(image.size());
-  for (size_t s = 0; s < simplices.size(); ++s)
-    for (int v : simplices[s])
-      around[v].push_back(int(s));
-  auto folded = [&](const std::array<int, D + 1>& s) {
+  Mat<D> shape;
+  if constexpr (D == 2)
+    shape << 1, 0.5, 0, std::sqrt(3.0) / 2;
+  else
+    shape << 1, 0.5, 0.5, 0, std::sqrt(3.0) / 2, std::sqrt(3.0) / 6, 0, 0, std::sqrt(2.0 / 3.0);
+  return shape;
+}
+
+// The article's regularized determinant: chi(d, eps) -> d for d >> eps, > 0 for every d.
+double Chi(double det, double eps)
+{
+  const double r = std::sqrt(eps * eps + det * det);
+  return det > 0 ? 0.5 * (det + r) : 0.5 * eps * eps / (r - det);
+}
+
+double ChiDerivative(double det, double eps)
+{
+  return 0.5 + det / (2 * std::sqrt(eps * eps + det * det));
+}
+
+// The energy of the free vertices of one region; the others stay where they are.
+template <int D>
+class RegionEnergy
+{
+public:
+  RegionEnergy(std::vector<Vec<D>>& image, const std::vector<std::array<int, D + 1>>& simplices,
+    const std::vector<int>& region, const std::vector<int>& variableOf, const std::vector<int>& involved,
+    const std::vector<SimplexShape<D>>& shapes, double volumeWeight)
+    : Image(image)
+    , Simplices(simplices)
+    , Region(region)
+    , VariableOf(variableOf)
+    , Involved(involved)
+    , Theta(volumeWeight)
+  {
+    // Rest shapes scaled so that their total measure is the image's: det J is 1 on average.
+    double restTotal = 0, imageSigned = 0, imageAbsolute = 0;
+    std::vector<Mat<D>> rest(involved.size());
+    for (size_t i = 0; i < involved.size(); ++i)
+    {
+      const int s = involved[i];
+      rest[i] = shapes.empty() ? RegularSimplex<D>() : shapes[s];
+      const double size = rest[i].colwise().norm().mean();
+      if (!(rest[i].determinant() > 1e-15 * std::pow(size, D))) // a flat shape has no inverse
+        rest[i] = size * RegularSimplex<D>();
+      restTotal += rest[i].determinant();
+      const double m = ImageEdges<D>(Image, Simplices[s]).determinant();
+      imageSigned += m;
+      imageAbsolute += std::abs(m);
+    }
+    const double target = imageSigned > 0 ? imageSigned : imageAbsolute;
+    const double scale = restTotal > 0 && target > 0 ? std::pow(target / restTotal, 1.0 / D) : 1.0;
+    for (size_t i = 0; i < involved.size(); ++i)
+    {
+      Weight.push_back(rest[i].determinant() / restTotal);
+      InverseRest.push_back((scale * rest[i]).inverse());
+    }
+  }
+
+  Eigen::VectorXd Variables() const
+  {
+    Eigen::VectorXd x(D * Region.size());
+    for (size_t i = 0; i < Region.size(); ++i)
+      x.template segment<D>(D * i) = Image[Region[i]];
+    return x;
+  }
+
+  void Apply(const Eigen::VectorXd& x)
+  {
+    for (size_t i = 0; i < Region.size(); ++i)
+      Image[Region[i]] = x.template segment<D>(D * i);
+  }
+
+  int Folded() const
+  {
+    int folded = 0;
+    for (int s : Involved)
+      folded += ImageEdges<D>(Image, Simplices[s]).determinant() <= 0 ? 1 : 0;
+    return folded;
+  }
+
+  // The smallest det J over the region's simplices.
+  double MinimumDeterminant() const
+  {
+    double worst = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < Involved.size(); ++i)
+      worst = std::min(worst, (ImageEdges<D>(Image, Simplices[Involved[i]]) * InverseRest[i]).determinant());
+    return worst;
+  }
+
+  double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& gradient)
+  {
+    Apply(x);
+    gradient.setZero(x.size());
+    double energy = 0;
+    for (size_t i = 0; i < Involved.size(); ++i)
+    {
+      const auto& s = Simplices[Involved[i]];
+      const Mat<D> j = ImageEdges<D>(Image, s) * InverseRest[i];
+      const double det = j.determinant(), chi = Chi(det, Eps), dchi = ChiDerivative(det, Eps);
+      const double frobenius = j.squaredNorm(), chiPower = std::pow(chi, 2.0 / D);
+      const double shape = frobenius / chiPower, volume = (det * det + 1) / chi;
+      energy += Weight[i] * ((1 - Theta) * shape + Theta * volume);
+      const Mat<D> cofactor = Cofactor(j);
+      const Mat<D> dShape = 2 * j / chiPower - (2.0 / D) * shape / chi * dchi * cofactor;
+      const Mat<D> dVolume = (2 * det / chi - volume / chi * dchi) * cofactor;
+      const Mat<D> dEdges = Weight[i] * ((1 - Theta) * dShape + Theta * dVolume) * InverseRest[i].transpose();
+      const Vec<D> sum = dEdges.rowwise().sum();
+      if (VariableOf[s[0]] >= 0)
+        gradient.template segment<D>(D * VariableOf[s[0]]) -= sum;
+      for (int k = 1; k <= D; ++k)
+        if (VariableOf[s[k]] >= 0)
+          gradient.template segment<D>(D * VariableOf[s[k]]) += dEdges.col(k - 1);
+    }
+    if (energy < Best)
+    {
+      Best = energy;
+      BestX = x;
+    }
+    return energy;
+  }
+
+  double Eps = 1e-6;
+  double Best = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd BestX;
+
+private:
+  std::vector<Vec<D>>& Image;
+  const std::vector<std::array<int, D + 1>>& Simplices;
+  const std::vector<int>& Region;
+  const std::vector<int>& VariableOf;
+  const std::vector<int>& Involved;
+  double Theta;
+  std::vector<double> Weight;
+  std::vector<Mat<D>> InverseRest;
+};
+
+// Minimizes the region's energy with the article's decreasing regularization; returns the steps.
+// Stops when the map is injective and the energy settles (the article's test), or when the
+// number of folded simplices has not dropped nor the worst det J risen by 2% for
+// `options.StallSteps` steps: boundary values
+// that admit no injective map (a rim through a fold) would otherwise run every step.
+template <int D>
+int OptimizeRegion(RegionEnergy<D>& energy, const UntanglingOptions& options, int maximumSteps)
+{
+  LBFGSpp::LBFGSParam<double> param;
+  param.epsilon = 1e-10;
+  param.epsilon_rel = 0;
+  param.past = 1;
+  param.delta = 1e-12;
+  param.max_iterations = options.MaximumIterationsPerStep;
+  LBFGSpp::LBFGSSolver<double> solver(param);
+  Eigen::VectorXd x = energy.Variables(), gradient;
+  double minDet = energy.MinimumDeterminant();
+  energy.Eps = std::sqrt(1e-12 + 0.04 * std::pow(std::min(minDet, 0.0), 2));
+  int fewestFolded = energy.Folded(), stalled = 0, step = 0;
+  double worstDet = minDet;
+  while (step < maximumSteps)
+  {
+    ++step;
+    const double before = energy(x, gradient);
+    energy.Best = before;
+    energy.BestX = x;
+    double fx = before;
+    try
+    {
+      solver.minimize(energy, x, fx);
+    }
+    catch (const std::exception&)
+    {
+      // The line search gave up (a flat or a steep valley): keep the best point it evaluated.
+    }
+    x = energy.BestX;
+    const double after = energy(x, gradient);
+    minDet = energy.MinimumDeterminant();
+    if (minDet > 0 && std::abs(before - after) <= 1e-5 * after)
+      break;
+    const int folded = energy.Folded();
+    const bool progress = folded < fewestFolded || minDet > worstDet + 0.02 * std::abs(worstDet);
+    stalled = progress ? 0 : stalled + 1;
+    fewestFolded = std::min(fewestFolded, folded);
+    worstDet = std::max(worstDet, minDet);
+    if (stalled >= options.StallSteps)
+      break;
+    const double sigma = std::max(1 - after / before, 0.1);
+    const double mu = (1 - sigma) * Chi(minDet, energy.Eps);
+    energy.Eps = minDet < mu ? 2 * std::sqrt(mu * (mu - minDet)) : 1e-10;
+  }
+  energy.Apply(x);
+  return step;
+}
+
+// Free vertices within `rings` simplex rings of the folded simplices.
+template <int D>
+std::vector<int> GrowRegion(const std::vector<Vec<D>>& image, const std::vector<std::array<int, D + 1>>& simplices,
+  const std::vector<char>& fixed, const std::vector<std::vector<int>>& around, int rings)
+{
+  std::vector<char> in(image.size(), 0);
+  std::vector<int> front;
+  for (const auto& s : simplices)
+  {
     bool free = false;
     for (int v : s)
       free |= !fixed[v];
-    return free && SignedMeasure<D>(image, s) <= 0;
-  };
+    if (free && ImageEdges<D>(image, s).determinant() <= 0)
+      for (int v : s)
+        if (!in[v])
+        {
+          in[v] = 1;
+          front.push_back(v);
+        }
+  }
+  for (int r = 0; r < rings && !front.empty(); ++r)
+  {
+    std::vector<int> next;
+    for (int v : front)
+      for (int s : around[v])
+        for (int w : simplices[s])
+          if (!in[w])
+          {
+            in[w] = 1;
+            next.push_back(w);
+          }
+    front.swap(next);
+  }
+  std::vector<int> region;
+  for (size_t v = 0; v < image.size(); ++v)
+    if (in[v] && !fixed[v])
+      region.push_back(int(v));
+  return region;
+}
+
+// Vertex by vertex: each free vertex of a folded simplex moves (compass search) to raise the
+// worst signed measure around it, never folding a simplex that was not.
+template <int D>
+void RepairFoldsLocally(std::vector<Vec<D>>& image, const std::vector<std::array<int, D + 1>>& simplices,
+  const std::vector<char>& fixed, const std::vector<std::vector<int>>& around)
+{
   for (int pass = 0; pass < 20; ++pass)
   {
-    std::set<int> candidates;
+    std::vector<char> candidate(image.size(), 0);
     for (const auto& s : simplices)
-      if (folded(s))
+      if (ImageEdges<D>(image, s).determinant() <= 0)
         for (int v : s)
-          if (!fixed[v])
-            candidates.insert(v);
-    if (candidates.empty())
-      break;
+          candidate[v] = !fixed[v];
     int moved = 0;
-    for (int v : candidates)
+    for (size_t v = 0; v < image.size(); ++v)
     {
+      if (!candidate[v])
+        continue;
       std::vector<double> before;
       double step = 0;
       int edges = 0;
       for (int s : around[v])
       {
-        before.push_back(SignedMeasure<D>(image, simplices[s]));
+        before.push_back(ImageEdges<D>(image, simplices[s]).determinant());
         for (int w : simplices[s])
-          if (w != v)
+          if (w != int(v))
           {
             step += (image[w] - image[v]).norm();
             ++edges;
           }
       }
-      auto score = [&](const Vec& x) {
-        const Vec old = image[v];
+      auto score = [&](const Vec<D>& x) {
+        const Vec<D> old = image[v];
         image[v] = x;
         double worst = std::numeric_limits<double>::infinity();
         for (size_t i = 0; i < around[v].size(); ++i)
         {
-          const double q = SignedMeasure<D>(image, simplices[around[v][i]]);
+          const double q = ImageEdges<D>(image, simplices[around[v][i]]).determinant();
           worst = std::min(worst, before[i] > 0 && q <= 0 ? -std::numeric_limits<double>::infinity() : q);
         }
         image[v] = old;
         return worst;
       };
-      Vec x = image[v];
-      if (edges > 0 && CompassSearch(x, 0.5 * step / edges, score, [](const Vec& y) { return y; }))
+      Vec<D> x = image[v];
+      if (edges > 0 && CompassSearch(x, 0.5 * step / edges, score, [](const Vec<D>& y) { return y; }))
       {
         image[v] = x;
         ++moved;
@@ -87,12 +332,134 @@ int UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vect
     if (moved == 0)
       break;
   }
-  int remaining = 0;
-  for (const auto& s : simplices)
-    remaining += folded(s) ? 1 : 0;
-  return remaining;
+}
 }
 
-template int UntangleMap<2>(std::vector<Vec2>&, const std::vector<std::array<int, 3>>&, const std::vector<char>&);
-template int UntangleMap<3>(std::vector<Vec3>&, const std::vector<std::array<int, 4>>&, const std::vector<char>&);
+std::vector<SimplexShape<3>> TetShapes(const std::vector<Vec3>& points, const std::vector<std::array<int, 4>>& tets)
+{
+  std::vector<SimplexShape<3>> shapes;
+  shapes.reserve(tets.size());
+  for (const auto& t : tets)
+  {
+    SimplexShape<3> m = ImageEdges<3>(points, t);
+    if (m.determinant() < 0) // the mirror image: the map is to keep the simplices' vertex order
+      m.row(0) *= -1;
+    shapes.push_back(m);
+  }
+  return shapes;
+}
+
+std::vector<SimplexShape<2>> TriangleShapes(
+  const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& triangles)
+{
+  std::vector<SimplexShape<2>> shapes;
+  shapes.reserve(triangles.size());
+  for (const auto& t : triangles)
+  {
+    const Vec3 a = points[t[1]] - points[t[0]], b = points[t[2]] - points[t[0]];
+    const double la = a.norm();
+    SimplexShape<2> m;
+    if (la > 0)
+    {
+      const Vec3 x = a / la, n = a.cross(b), y = n.cross(a).normalized();
+      m << la, b.dot(x), 0, n.norm() > 0 ? b.dot(y) : 0;
+    }
+    else
+      m.setZero();
+    shapes.push_back(m);
+  }
+  return shapes;
+}
+
+UntanglingOptions PrimalizationUntangling()
+{
+  UntanglingOptions options;
+  options.Optimize = false;
+  return options;
+}
+
+template <int D>
+int CountFolded(const std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector<std::array<int, D + 1>>& simplices,
+  const std::vector<char>& fixed)
+{
+  int folded = 0;
+  for (const auto& s : simplices)
+  {
+    bool free = false;
+    for (int v : s)
+      free |= !fixed[v];
+    folded += free && ImageEdges<D>(image, s).determinant() <= 0 ? 1 : 0;
+  }
+  return folded;
+}
+
+template <int D>
+UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
+  const std::vector<std::array<int, D + 1>>& simplices, const std::vector<char>& fixed,
+  const std::vector<SimplexShape<D>>& shapes, const UntanglingOptions& options)
+{
+  UntanglingResult result;
+  result.Folded = result.FoldedBefore = CountFolded<D>(image, simplices, fixed);
+  if (result.Folded == 0)
+    return result;
+  std::vector<std::vector<int>> around(image.size());
+  for (size_t s = 0; s < simplices.size(); ++s)
+    for (int v : simplices[s])
+      around[v].push_back(int(s));
+  // Mild folds (a vertex or two past a neighbour) go by moving single vertices, which leaves the
+  // harmonic map as it is everywhere else.
+  RepairFoldsLocally<D>(image, simplices, fixed, around);
+  result.Folded = CountFolded<D>(image, simplices, fixed);
+  if (result.Folded == 0 || !options.Optimize || !options.Feasible)
+    return result;
+  size_t freeVertices = 0;
+  for (char f : fixed)
+    freeVertices += f ? 0 : 1;
+  // A region's result is kept when it has fewer folds, and the whole map's only when it has
+  // none: partial attempts change the map near its folds only, where a failed whole-map
+  // attempt would have distorted all of it.
+  std::vector<Vec<D>> best = image;
+  size_t previous = 0;
+  for (int rings = std::max(1, options.InitialRings);; rings *= 3)
+  {
+    const std::vector<int> region = GrowRegion<D>(image, simplices, fixed, around, rings);
+    if (region.empty() || region.size() == previous) // the folds' component is all in
+      break;
+    previous = region.size();
+    const bool whole = region.size() == freeVertices;
+    std::vector<int> variableOf(image.size(), -1), involved;
+    std::vector<char> seen(simplices.size(), 0);
+    for (size_t i = 0; i < region.size(); ++i)
+    {
+      variableOf[region[i]] = int(i);
+      for (int s : around[region[i]])
+        if (!seen[s])
+        {
+          seen[s] = 1;
+          involved.push_back(s);
+        }
+    }
+    RegionEnergy<D> energy(image, simplices, region, variableOf, involved, shapes, options.VolumeWeight);
+    result.Steps += OptimizeRegion<D>(energy, options, whole ? options.MaximumSteps : options.StepsPerPartialRegion);
+    result.Moved = int(region.size());
+    const int folded = CountFolded<D>(image, simplices, fixed);
+    if (folded < result.Folded && (!whole || folded == 0))
+    {
+      result.Folded = folded;
+      best = image;
+    }
+    else
+      image = best;
+    if (result.Folded == 0 || whole)
+      break;
+  }
+  return result;
+}
+
+template UntanglingResult UntangleMap<2>(std::vector<Vec2>&, const std::vector<std::array<int, 3>>&,
+  const std::vector<char>&, const std::vector<SimplexShape<2>>&, const UntanglingOptions&);
+template UntanglingResult UntangleMap<3>(std::vector<Vec3>&, const std::vector<std::array<int, 4>>&,
+  const std::vector<char>&, const std::vector<SimplexShape<3>>&, const UntanglingOptions&);
+template int CountFolded<2>(const std::vector<Vec2>&, const std::vector<std::array<int, 3>>&, const std::vector<char>&);
+template int CountFolded<3>(const std::vector<Vec3>&, const std::vector<std::array<int, 4>>&, const std::vector<char>&);
 }

@@ -2,17 +2,79 @@
 // Folds of the piecewise-linear harmonic maps. In 3D a harmonic map need not be bijective (the
 // paper's section 8 leaves the fix to future work), and in 2D neither is the map of a boundary
 // dual face whose feature arcs (section 6.4) cut the polygon into pieces that are not convex.
-// Each free vertex of a folded simplex moves in the parameter domain (compass search) to raise
-// the worst signed volume (area) of the simplices around it, never folding one that was not.
+// A folded map is untangled with its boundary fixed by the method of Garanzha, Kaporin,
+// Kudryavtseva, Protais, Ray, Sokolov, "Foldover-free maps in 50 lines of code" (2021): a
+// Winslow-type energy of each simplex's Jacobian (relative to its rest shape), whose determinant
+// is regularized by a parameter that decreases as the worst determinant rises, minimized by
+// L-BFGS. The harmonic map is the starting point: folds that moving single vertices removes
+// are removed so (the rest of the map stays harmonic); for the others a neighbourhood of the
+// folds is optimized, grown until the map is injective, at last the whole map.
 #pragma once
 
 #include "dsm/Types.h"
 
 namespace dsm
 {
-// `image`: the map's values per vertex; `fixed`: vertices with boundary values. Returns the
-// number of simplices still folded (signed measure <= 0 with at least one free vertex).
+struct UntanglingOptions
+{
+  // Weight of the area/volume term (det^2 + 1) / det against the shape term |J|^2 / det^(2/D);
+  // the article's value. More weight keeps the sizes of the rest shapes, less their angles.
+  double VolumeWeight = 1.0 / 128;
+  // Decreasing-regularization steps, and L-BFGS iterations within each. Where the energy
+  // stalls, a step lowers the regularization by 5% (the article's rule), so a fold with det J
+  // of -3.5 (regularization 0.7) needs about 70 steps to reach the 0.02 at which it opens.
+  int MaximumSteps = 100;
+  int MaximumIterationsPerStep = 400;
+  // Rings of simplices around the folds that move in the first attempt, tripled on failure, with
+  // at most this many steps each (a region whose fixed rim admits no injective map would use
+  // them all); the whole map gets MaximumSteps.
+  int InitialRings = 3;
+  int StepsPerPartialRegion = 10;
+  // Steps without progress (fewer folds, a better worst det J) after which an attempt stops.
+  int StallSteps = 8;
+  // False when the caller knows that the boundary values admit no injective map (a dual
+  // cell whose faces' maps fold): the optimization is not tried.
+  bool Feasible = true;
+  // False: the vertex-by-vertex repair only (see PrimalizationUntangling).
+  bool Optimize = true;
+};
+
+// What primalization uses for its 2D and 3D maps by default: the vertex-by-vertex repair only.
+// The optimization makes more maps injective (on fandisk at 2 per side: 3 more dual cells,
+// and boundary dual faces the repair leaves folded), but the final adjustment then takes
+// another path and leaves 2 hexes inverted in a cell whose map it did not change. Whether the
+// mesh is valid depends on the hex-level stage; the optimization becomes the default with it.
+UntanglingOptions PrimalizationUntangling();
+
+struct UntanglingResult
+{
+  int Folded = 0;        // simplices with a free vertex and signed measure <= 0 after untangling
+  int FoldedBefore = 0;  // the same, before
+  int Moved = 0;         // free vertices in the last region optimized
+  int Steps = 0;         // regularization steps run in all
+};
+
+// Rest shape of a simplex: the matrix of its edge vectors from corner 0 (columns), with a
+// positive determinant. The Jacobian of the map on the simplex is (image edges) * shape^-1.
 template <int D>
-int UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector<std::array<int, D + 1>>& simplices,
+using SimplexShape = Eigen::Matrix<double, D, D>;
+
+// Tets as they lie in space (a negatively oriented one as its mirror image); triangles
+// in their own plane, in a frame whose normal is their own (so their shape is positive).
+std::vector<SimplexShape<3>> TetShapes(const std::vector<Vec3>& points, const std::vector<std::array<int, 4>>& tets);
+std::vector<SimplexShape<2>> TriangleShapes(
+  const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& triangles);
+
+// `image`: the map's values per vertex; `fixed`: vertices with boundary values, which do not
+// move; `shapes`: per simplex, or empty for regular simplices (the article's choice). A simplex
+// whose corners are all fixed is not counted: nothing can move it.
+template <int D>
+UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
+  const std::vector<std::array<int, D + 1>>& simplices, const std::vector<char>& fixed,
+  const std::vector<SimplexShape<D>>& shapes = {}, const UntanglingOptions& options = {});
+
+// Simplices with a free vertex and a signed measure <= 0.
+template <int D>
+int CountFolded(const std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector<std::array<int, D + 1>>& simplices,
   const std::vector<char>& fixed);
 }
