@@ -13,6 +13,8 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <cerrno>
+#include <cmath>
+#include <initializer_list>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -128,14 +130,69 @@ bool ParseNumber(const std::string& text, const char* option, T& value)
   try
   {
     size_t used = 0;
-    value = static_cast<T>(std::stod(text, &used));
-    if (used == text.size())
+    const double parsed = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(parsed))
+    {
+      value = static_cast<T>(parsed);
       return true;
+    }
   }
   catch (const std::exception&)
   {
   }
   std::fprintf(stderr, "%s: '%s' is not a number\n", option, text.c_str());
+  return false;
+}
+
+// An integer option in [lowest, highest]; empty text leaves `value` as it is.
+inline bool ParseInteger(const std::string& text, const char* option, int& value, int lowest, int highest)
+{
+  double parsed = 0;
+  if (text.empty())
+    return true;
+  if (!ParseNumber(text, option, parsed))
+    return false;
+  if (parsed != std::floor(parsed) || parsed < lowest || parsed > highest)
+  {
+    std::fprintf(stderr, "%s: '%s' must be an integer in [%d, %d]\n", option, text.c_str(), lowest, highest);
+    return false;
+  }
+  value = static_cast<int>(parsed);
+  return true;
+}
+
+// A length option: a positive number; empty text leaves `value` as it is.
+inline bool ParseLength(const std::string& text, const char* option, double& value)
+{
+  if (!ParseNumber(text, option, value))
+    return false;
+  if (!text.empty() && !(value > 0))
+  {
+    std::fprintf(stderr, "%s: '%s' must be a positive length\n", option, text.c_str());
+    return false;
+  }
+  return true;
+}
+
+// The output's extension is one of `extensions` (".vtu", ...): a name the tool does not write
+// is an error, not a file of another format under that name. A device or a pipe (no name to
+// go by) gets the first format.
+inline bool HasExtension(const std::string& path, std::initializer_list<const char*> extensions)
+{
+  std::error_code error;
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error) &&
+    !std::filesystem::is_directory(path, error))
+    return true;
+  for (const char* e : extensions)
+  {
+    const std::string x(e);
+    if (path.size() > x.size() && path.compare(path.size() - x.size(), x.size(), x) == 0)
+      return true;
+  }
+  std::string list;
+  for (const char* e : extensions)
+    list += (list.empty() ? "" : ", ") + std::string(e);
+  std::fprintf(stderr, "%s: this tool writes %s files only\n", path.c_str(), list.c_str());
   return false;
 }
 

@@ -39,7 +39,9 @@ int main(int argc, char* argv[])
       code >= 0)
     return code;
   double edgeLength = 0;
-  if (!dsmcli::ParseNumber(tetEdgeLengthText, "--tet-edge-length", edgeLength))
+  if (!dsmcli::ParseLength(tetEdgeLengthText, "--tet-edge-length", edgeLength) ||
+    !dsmcli::HasExtension(output, { ".vtu" }) ||
+    (!diagnosticsFile.empty() && !dsmcli::HasExtension(diagnosticsFile, { ".vtp" })))
     return 1;
   vtkOutputWindow::GetInstance()->PromptUserOff();
 

@@ -57,11 +57,12 @@ int main(int argc, char* argv[])
     return code;
   double edgeLength = 0, tetEdgeLength = 0, floor = dsm::DefaultScaledJacobianFloor;
   int subdivisions = 0, smoothing = 10;
-  if (!dsmcli::ParseNumber(edgeText, "--edge-length", edgeLength) ||
-    !dsmcli::ParseNumber(tetEdgeText, "--tet-edge-length", tetEdgeLength) ||
-    !dsmcli::ParseNumber(smoothText, "--smooth", smoothing) ||
-    !dsmcli::ParseNumber(subdivisionText, "--subdivisions", subdivisions) ||
-    !dsmcli::ParseNumber(floorText, "--min-scaled-jacobian", floor))
+  if (!dsmcli::ParseLength(edgeText, "--edge-length", edgeLength) ||
+    !dsmcli::ParseLength(tetEdgeText, "--tet-edge-length", tetEdgeLength) ||
+    !dsmcli::ParseInteger(smoothText, "--smooth", smoothing, 0, 1000) ||
+    !dsmcli::ParseInteger(subdivisionText, "--subdivisions", subdivisions, 1, dsm::MaximumSubdivisions) ||
+    !dsmcli::ParseNumber(floorText, "--min-scaled-jacobian", floor) ||
+    !dsmcli::HasExtension(output, { ".vtu", ".exo", ".e" }))
     return 1;
   if (!(floor >= 0 && floor < 1))
   {

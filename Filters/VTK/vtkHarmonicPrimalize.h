@@ -21,7 +21,7 @@ public:
   vtkTypeMacro(vtkHarmonicPrimalize, vtkUnstructuredGridAlgorithm);
 
   // > 0: this many subdivisions on both sides of every sheet instead of each sheet's own.
-  vtkSetClampMacro(SubdivisionOverride, int, 0, 64);
+  vtkSetClampMacro(SubdivisionOverride, int, 0, 64); // dsm::MaximumSubdivisions
   vtkGetMacro(SubdivisionOverride, int);
   // > 0 (and no override): subdivisions chosen for hex edges of about this length (section 4.2).
   vtkSetClampMacro(TargetEdgeLength, double, 0.0, VTK_DOUBLE_MAX);

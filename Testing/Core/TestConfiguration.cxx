@@ -106,3 +106,20 @@ TEST(Configuration, ShippedExamplesParse)
   for (const char* name : { "cube-3-planes.json", "cylinder-ogrid.json", "sphere-offset.json" })
     EXPECT_NO_THROW(dsm::ReadSheetConfiguration(DataPath(name))) << name;
 }
+
+TEST(Configuration, IntegersOutOfRangeAreErrorsNotWrappedValues)
+{
+  auto withSheet = [](const std::string& keys) {
+    return R"({"format": "dual-sheets", "version": 1, "surface": "cube.off", "sheets": [
+      {"type": "plane", "origin": [0,0,0], "normal": [1,0,0], )" + keys + "}]}";
+  };
+  // 4294967297 = 2^32 + 1 became 1 through get<int>; 10^9 subdivisions ran into bad_alloc.
+  ExpectError(withSheet(R"("subdivisions": 4294967297)"), { "sheet 0", "'subdivisions'", "[1, 64]", "4294967297" });
+  ExpectError(withSheet(R"("subdivisions": 1000000000)"), { "'subdivisions'", "[1, 64]", "1000000000" });
+  ExpectError(withSheet(R"("subdivisions": [2, 65])"), { "'subdivisions'", "[1, 64]", "[2,65]" });
+  ExpectError(withSheet(R"("subdivisions": [2, 4294967297])"), { "'subdivisions'", "integers" });
+  ExpectError(withSheet(R"("subdivisions": 0)"), { "'subdivisions'", "[1, 64]" });
+  ExpectError(withSheet(R"("id": 1099511627776)"), { "sheet 0", "'id'", "1099511627776" });
+  ExpectError(withSheet(R"("id": -3)"), { "'id'", "-3" });
+  EXPECT_EQ(ErrorOf(withSheet(R"("subdivisions": 64, "id": 2147483647)")), "no error");
+}

@@ -164,6 +164,19 @@ TEST(HarmonicPrimalization, SubdivisionsFromATargetEdgeLength)
   const auto subdivisions = dsm::SubdivisionsForEdgeLength(refined, cells, 3, 0.125);
   for (const auto& s : subdivisions)
     EXPECT_EQ(s, (std::array<int, 2>{ 4, 4 }));
+  // 0.5 / 64 is the finest length a side takes; finer is an error that names the count.
+  EXPECT_NO_THROW(dsm::SubdivisionsForEdgeLength(refined, cells, 3, 0.5 / 64));
+  try
+  {
+    dsm::SubdivisionsForEdgeLength(refined, cells, 3, 1e-300);
+    ADD_FAILURE() << "1e-300 accepted";
+  }
+  catch (const dsm::InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("needs 5e+299 subdivisions"), std::string::npos) << e.what();
+  }
+  for (double bad : { 0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity() })
+    EXPECT_THROW(dsm::SubdivisionsForEdgeLength(refined, cells, 3, bad), dsm::InputError) << bad;
   const dsm::HexMesh mesh = dsm::GenerateHexLattice(refined, cells, subdivisions);
   EXPECT_EQ(mesh.Hexes.size(), 512u);
   EXPECT_TRUE(dsm::ValidateHexMesh(mesh.Points, mesh.Hexes).Valid());

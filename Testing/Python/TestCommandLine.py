@@ -85,6 +85,25 @@ check(code == 1 and "'two' is not a number" in out, "dsm-mesh: a bad number exit
 code, out = run_mesher(data("cylinder-c4.json"), "-o", temp("c4-mesh.vtu"))
 check(code == 2 and "C4" in out and not os.path.exists(temp("c4-mesh.vtu")), "dsm-mesh: invalid configuration exits 2, no file")
 
+# Bad option values and output names are errors that name the option (they were ignored).
+for option, value in (("--subdivisions", "0"), ("--subdivisions", "-1"), ("--subdivisions", "1e12"),
+                      ("--subdivisions", "nan"), ("--subdivisions", "2.5"), ("--tet-edge-length", "-1"),
+                      ("--tet-edge-length", "nan"), ("--smooth", "-5"), ("--edge-length", "-1"),
+                      ("--edge-length", "inf"), ("--min-scaled-jacobian", "nan")):
+    code, out = run_mesher(data("cube-3-planes.json"), "-o", temp("bad-option.vtu"), option, value)
+    check(code == 1 and option in out and value in out and not os.path.exists(temp("bad-option.vtu")),
+          "dsm-mesh %s %s exits 1 and names the option and the value" % (option, value))
+code, out = run_mesher(data("cube-3-planes.json"), "-o", temp("bad-option.vtu"), "--edge-length", "1e-300")
+check(code == 1 and "needs 5e+299 subdivisions" in out and "at most 64" in out, "dsm-mesh --edge-length 1e-300: the estimate, refused")
+code, out = run(data("cube-3-planes.json"), "-o", temp("layout.vtu"), "--tet-edge-length", "-1")
+check(code == 1 and "--tet-edge-length" in out, "dsm-layout --tet-edge-length -1 exits 1")
+for name in ("x.msh", "x.inp", "x"):
+    code, out = run_mesher(data("cube-3-planes.json"), "-o", temp(name))
+    check(code == 1 and "writes .vtu, .exo, .e files only" in out and not os.path.exists(temp(name)),
+          "dsm-mesh -o %s: an output it does not write is an error" % name)
+code, out = run(data("cube-3-planes.json"), "-o", temp("layout.exo"))
+check(code == 1 and "writes .vtu files only" in out, "dsm-layout writes .vtu only")
+
 # A failed write is an error, and it leaves an earlier file as it was (temporary file + rename).
 import resource
 import signal

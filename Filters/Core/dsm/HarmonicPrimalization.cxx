@@ -284,8 +284,8 @@ long long Gcd(long long a, long long b)
 std::vector<std::array<int, 2>> SubdivisionsForEdgeLength(const RefinedMesh& refined,
   const std::vector<DualCellMap>& cells, int numberOfSheets, double edgeLength)
 {
-  if (!(edgeLength > 0))
-    throw InputError("the target hex edge length must be positive");
+  if (!(edgeLength > 0 && std::isfinite(edgeLength)))
+    throw InputError("the target hex edge length must be a positive number, not " + std::to_string(edgeLength));
   std::vector<std::array<double, 2>> sum(numberOfSheets, { 0, 0 });
   std::vector<std::array<int, 2>> count(numberOfSheets, { 0, 0 });
   for (const DualCellMap& cell : cells)
@@ -327,7 +327,17 @@ std::vector<std::array<int, 2>> SubdivisionsForEdgeLength(const RefinedMesh& ref
   for (int s = 0; s < numberOfSheets; ++s)
     for (int side = 0; side < 2; ++side)
       if (count[s][side] > 0)
-        subdivisions[s][side] = std::max(1, int(std::lround(sum[s][side] / count[s][side] / edgeLength)));
+      {
+        const double needed = sum[s][side] / count[s][side] / edgeLength;
+        if (!(needed <= MaximumSubdivisions + 0.5))
+        {
+          std::ostringstream text;
+          text << "a hex edge length of " << edgeLength << " needs " << needed << " subdivisions on the "
+               << (side == 0 ? "front" : "back") << " of sheet " << s << "; at most " << MaximumSubdivisions;
+          throw InputError(text.str());
+        }
+        subdivisions[s][side] = std::max(1, int(std::lround(needed)));
+      }
   return subdivisions;
 }
 

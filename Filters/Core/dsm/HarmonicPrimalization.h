@@ -45,7 +45,8 @@ struct HexMesh
 
 // Subdivisions per sheet side (front, back) for hex edges of about `edgeLength` (paper section
 // 4.2: "initialized according to a given target edge length"): each side's lattice blocks
-// are measured along their dual edges and averaged.
+// are measured along their dual edges and averaged. Throws InputError for a length that is not
+// positive or needs more than MaximumSubdivisions on a side (naming the sheet and the count).
 std::vector<std::array<int, 2>> SubdivisionsForEdgeLength(const RefinedMesh& refined,
   const std::vector<DualCellMap>& cells, int numberOfSheets, double edgeLength);
 

@@ -16,11 +16,8 @@ namespace dsm
 {
 double HexScaledJacobian(const std::array<Vec3, 8>& p)
 {
-  // Corner k's three edges, ordered so that a positive hex gives a positive determinant.
-  static const int corner[8][4] = { { 0, 1, 3, 4 }, { 1, 2, 0, 5 }, { 2, 3, 1, 6 }, { 3, 0, 2, 7 },
-    { 4, 7, 5, 0 }, { 5, 4, 6, 1 }, { 6, 5, 7, 2 }, { 7, 6, 4, 3 } };
   double result = std::numeric_limits<double>::max();
-  for (const auto& c : corner)
+  for (const auto& c : HexCorners)
   {
     Vec3 a = p[c[1]] - p[c[0]], b = p[c[2]] - p[c[0]], d = p[c[3]] - p[c[0]];
     if (a.norm() == 0 || b.norm() == 0 || d.norm() == 0)

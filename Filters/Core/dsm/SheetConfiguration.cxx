@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -13,6 +14,16 @@ namespace dsm
 namespace
 {
 using Json = nlohmann::json;
+
+// A JSON integer that an int holds (nlohmann's get<int> wraps larger ones silently).
+bool FitsInt(const Json& x)
+{
+  if (!x.is_number_integer())
+    return false;
+  if (x.is_number_unsigned())
+    return x.get<unsigned long long>() <= static_cast<unsigned long long>(std::numeric_limits<int>::max());
+  return x.get<long long>() >= std::numeric_limits<int>::min() && x.get<long long>() <= std::numeric_limits<int>::max();
+}
 
 // Reads values out of one JSON object, naming the object in every error.
 class Reader
@@ -83,8 +94,8 @@ public:
     std::vector<int> out;
     for (const Json& x : v)
     {
-      if (!x.is_number_integer())
-        Fail("key '" + key + "' must be an array of integers");
+      if (!FitsInt(x))
+        Fail("key '" + key + "' must be an array of integers (of magnitude below 2^31)");
       out.push_back(x.get<int>());
     }
     return out;
@@ -113,8 +124,8 @@ SheetSpec ReadSheet(const Json& json, size_t index)
 {
   Reader r(json, "sheet " + std::to_string(index));
   SheetSpec s;
-  if (r.Has("id") && !json.at("id").is_number_integer())
-    r.Fail("key 'id' must be an integer");
+  if (r.Has("id") && (!FitsInt(json.at("id")) || json.at("id").get<long long>() < 0))
+    r.Fail("key 'id' must be an integer in [0, 2^31), not " + json.at("id").dump());
   s.Id = r.Has("id") ? json.at("id").get<int>() : int(index);
   if (r.Has("name"))
     s.Name = r.String("name");
@@ -124,7 +135,11 @@ SheetSpec ReadSheet(const Json& json, size_t index)
   {
     const Json& sub = r.Object.at("subdivisions");
     if (sub.is_number_integer())
+    {
+      if (!FitsInt(sub) || sub.get<long long>() < 1 || sub.get<long long>() > MaximumSubdivisions)
+        r.Fail("key 'subdivisions' must be in [1, " + std::to_string(MaximumSubdivisions) + "], not " + sub.dump());
       s.FrontSubdivisions = s.BackSubdivisions = sub.get<int>();
+    }
     else
     {
       const auto v = r.Integers(sub, "subdivisions");
@@ -133,8 +148,9 @@ SheetSpec ReadSheet(const Json& json, size_t index)
       s.FrontSubdivisions = v[0];
       s.BackSubdivisions = v[1];
     }
-    if (s.FrontSubdivisions < 1 || s.BackSubdivisions < 1)
-      r.Fail("key 'subdivisions' must be at least 1");
+    if (s.FrontSubdivisions < 1 || s.BackSubdivisions < 1 || s.FrontSubdivisions > MaximumSubdivisions ||
+      s.BackSubdivisions > MaximumSubdivisions)
+      r.Fail("key 'subdivisions' must be in [1, " + std::to_string(MaximumSubdivisions) + "], not " + sub.dump());
   }
   if (s.Type == "plane")
   {

@@ -32,6 +32,11 @@ inline std::array<int, 3> SortedFace(std::array<int, 3> t)
   return t;
 }
 
+// The most subdivisions of a sheet side: 64 per side gives up to 64^3 hexes per regular
+// subregion, beyond any mesh this tool is for (the filter's Subdivision Override has the same
+// range, the configuration's "subdivisions" key too).
+constexpr int MaximumSubdivisions = 64;
+
 // Called with a fraction in [0, 1]; may be empty.
 using ProgressCallback = std::function<void(double)>;
 
