@@ -139,8 +139,7 @@ void UseSMPTools()
 
 SurfaceMesh ReadSurfaceFile(const std::string& path)
 {
-  if (!std::filesystem::is_regular_file(path))
-    throw InputError(path + ": no such file");
+  CheckReadableFile(path);
   std::string extension = std::filesystem::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
   if (extension == ".off")
@@ -713,6 +712,22 @@ std::vector<std::array<int, 8>> HexCells(vtkUnstructuredGrid* grid, int* otherCe
   if (otherCells)
     *otherCells = others;
   return hexes;
+}
+
+std::string ErrorMessage(const std::exception& e)
+{
+  if (dynamic_cast<const InputError*>(&e))
+    return e.what();
+  if (dynamic_cast<const std::bad_alloc*>(&e))
+    return "out of memory: try a coarser tet edge length or fewer subdivisions";
+  return std::string("internal error (a defect of the plugin; please report it with its input): ") + e.what();
+}
+
+void ClearOutputs(vtkAlgorithm* algorithm)
+{
+  for (int port = 0; port < algorithm->GetNumberOfOutputPorts(); ++port)
+    if (vtkDataObject* output = algorithm->GetOutputDataObject(port))
+      output->Initialize();
 }
 
 HexMeshReport ValidateGrid(vtkUnstructuredGrid* grid, double scaledJacobianFloor)

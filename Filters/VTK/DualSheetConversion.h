@@ -13,6 +13,7 @@
 #include "dsm/HexMeshValidator.h"
 #include "dsm/OrientationField.h"
 
+#include <vtkAlgorithm.h>
 #include <vtkSmartPointer.h>
 
 class vtkDataSet;
@@ -81,6 +82,12 @@ vtkSmartPointer<vtkDoubleArray> ScaledJacobianArray(vtkUnstructuredGrid* grid);
 // VTK_HEXAHEDRON cells with their ScaledJacobian.
 vtkSmartPointer<vtkUnstructuredGrid> FromHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes);
 // Hex cells of a grid (VTK_HEXAHEDRON); other cell types are counted in the report.
+// What a filter's RequestData says for any exception that reaches it: an InputError as it is,
+// running out of memory as such, anything else as an internal error (a defect of ours).
+std::string ErrorMessage(const std::exception& e);
+// Every output of `algorithm` emptied: a failed filter shows nothing rather than stale data.
+void ClearOutputs(vtkAlgorithm* algorithm);
+
 HexMeshReport ValidateGrid(vtkUnstructuredGrid* grid, double scaledJacobianFloor = DefaultScaledJacobianFloor);
 }
 }

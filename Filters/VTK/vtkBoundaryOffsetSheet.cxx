@@ -20,9 +20,9 @@ bool vtkBoundaryOffsetSheet::EvaluateSheet(vtkUnstructuredGrid* domain, vtkDoubl
     values->SetNumberOfValues(static_cast<vtkIdType>(v.size()));
     std::copy(v.begin(), v.end(), values->GetPointer(0));
   }
-  catch (const dsm::InputError& e)
+  catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
+    vtkErrorMacro(<< dsm::vtk::ErrorMessage(e));
     return false;
   }
   return true;

@@ -186,10 +186,10 @@ int vtkDualSheet::RequestData(vtkInformation*, vtkInformationVector** inputVecto
     id->InsertNextValue(sheet.Id);
     isosurface->GetFieldData()->AddArray(id);
   }
-  catch (const dsm::InputError& e)
+  catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
-    output->Initialize();
+    vtkErrorMacro(<< dsm::vtk::ErrorMessage(e));
+    dsm::vtk::ClearOutputs(this);
     return 0;
   }
   return 1;

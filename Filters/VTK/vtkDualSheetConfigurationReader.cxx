@@ -62,11 +62,10 @@ int vtkDualSheetConfigurationReader::RequestData(vtkInformation*, vtkInformation
     thresholds->InsertNextValue(config.Thresholds.C2Distance);
     output->GetFieldData()->AddArray(thresholds);
   }
-  catch (const dsm::InputError& e)
+  catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
-    for (int port = 0; port < 3; ++port)
-      this->GetOutputDataObject(port)->Initialize();
+    vtkErrorMacro(<< dsm::vtk::ErrorMessage(e));
+    dsm::vtk::ClearOutputs(this);
     return 0;
   }
   return 1;

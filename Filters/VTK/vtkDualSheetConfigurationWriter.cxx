@@ -67,9 +67,10 @@ void vtkDualSheetConfigurationWriter::WriteData()
     if (!out)
       throw dsm::InputError("cannot write " + json.string());
   }
-  catch (const dsm::InputError& e)
+  catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
+    vtkErrorMacro(<< dsm::vtk::ErrorMessage(e));
+    dsm::vtk::ClearOutputs(this);
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
   }
 }

@@ -93,9 +93,10 @@ int vtkDualSheetDomain::RequestData(vtkInformation*, vtkInformationVector** inpu
       [this](double p) { this->UpdateProgress(p); });
     dsm::vtk::SetDomainOutputs(domain, options, outputVector);
   }
-  catch (const dsm::InputError& e)
+  catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
+    vtkErrorMacro(<< dsm::vtk::ErrorMessage(e));
+    dsm::vtk::ClearOutputs(this);
     return 0;
   }
   return 1;

@@ -82,11 +82,10 @@ int vtkDualSheetIntersect::RequestData(vtkInformation*, vtkInformationVector** i
       vtkErrorMacro("The sheet configuration is invalid (" << diagnostics.size() << " violation(s)):\n"
                                                           << dsm::Describe(diagnostics));
   }
-  catch (const dsm::InputError& e)
+  catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
-    output->Initialize();
-    diagnosticsOutput->Initialize();
+    vtkErrorMacro(<< dsm::vtk::ErrorMessage(e));
+    dsm::vtk::ClearOutputs(this);
     return 0;
   }
   return 1;

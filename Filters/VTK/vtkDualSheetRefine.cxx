@@ -79,11 +79,10 @@ int vtkDualSheetRefine::RequestData(vtkInformation*, vtkInformationVector** inpu
     facets->GetCellData()->AddArray(sheet);
     facets->GetCellData()->AddArray(facetCode);
   }
-  catch (const dsm::InputError& e)
+  catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
-    output->Initialize();
-    facets->Initialize();
+    vtkErrorMacro(<< dsm::vtk::ErrorMessage(e));
+    dsm::vtk::ClearOutputs(this);
     return 0;
   }
   return 1;

@@ -180,10 +180,10 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     reused->InsertNextValue(this->ReusedMaps ? 1 : 0);
     output->GetFieldData()->AddArray(reused);
   }
-  catch (const dsm::InputError& e)
+  catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
-    output->Initialize();
+    vtkErrorMacro(<< dsm::vtk::ErrorMessage(e));
+    dsm::vtk::ClearOutputs(this);
     return 0;
   }
   return 1;

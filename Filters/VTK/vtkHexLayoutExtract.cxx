@@ -60,11 +60,10 @@ int vtkHexLayoutExtract::RequestData(vtkInformation*, vtkInformationVector** inp
       vtkWarningMacro("The layout preview has inverted cells at its dual-cell centroids "
         "(the topology is valid; primalization places the vertices):\n" << report.Describe());
   }
-  catch (const dsm::InputError& e)
+  catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
-    output->Initialize();
-    edges->Initialize();
+    vtkErrorMacro(<< dsm::vtk::ErrorMessage(e));
+    dsm::vtk::ClearOutputs(this);
     return 0;
   }
   return 1;

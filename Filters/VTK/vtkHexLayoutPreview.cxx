@@ -91,9 +91,10 @@ int vtkHexLayoutPreview::RequestData(vtkInformation*, vtkInformationVector** inp
       side->InsertNextValue(s);
     loops->GetCellData()->AddArray(side);
   }
-  catch (const dsm::InputError& e)
+  catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
+    vtkErrorMacro(<< dsm::vtk::ErrorMessage(e));
+    dsm::vtk::ClearOutputs(this);
     return 0;
   }
   return 1;

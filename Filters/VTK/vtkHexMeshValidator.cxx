@@ -24,9 +24,10 @@ int vtkHexMeshValidator::RequestData(vtkInformation*, vtkInformationVector** inp
   {
     report = dsm::vtk::ValidateGrid(input, this->MinimumScaledJacobian);
   }
-  catch (const dsm::InputError& e)
+  catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
+    vtkErrorMacro(<< dsm::vtk::ErrorMessage(e));
+    dsm::vtk::ClearOutputs(this);
     return 0;
   }
   this->Valid = report.Valid();

@@ -78,10 +78,10 @@ int vtkHexVertexMove::RequestData(vtkInformation*, vtkInformationVector** inputV
     fraction->InsertNextValue(move.Fraction);
     output->GetFieldData()->AddArray(fraction);
   }
-  catch (const dsm::InputError& e)
+  catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
-    output->Initialize();
+    vtkErrorMacro(<< dsm::vtk::ErrorMessage(e));
+    dsm::vtk::ClearOutputs(this);
     return 0;
   }
   return 1;

@@ -30,9 +30,10 @@ int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
   {
     vtkPolyData::GetData(outputVector)->ShallowCopy(dsm::vtk::FromSurface(dsm::ReadOFF(this->FileName)));
   }
-  catch (const dsm::InputError& e)
+  catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what());
+    vtkErrorMacro(<< dsm::vtk::ErrorMessage(e));
+    dsm::vtk::ClearOutputs(this);
     return 0;
   }
   return 1;

@@ -4,7 +4,9 @@
 
 #include "dsm/SurfaceCheck.h"
 
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 using namespace dsmtest;
@@ -304,4 +306,45 @@ TEST(OrientationField, FollowsArcsAndIsSmooth)
   const int v = VertexAt("cube.off", Vec3(0, 0, 0.5));
   EXPECT_GT(field.ClosestDirection(v, Vec3(1, 0.2, 0)).dot(Vec3(1, 0, 0)), 0.99);
   EXPECT_GT(field.ClosestDirection(v, Vec3(-0.1, -1, 0)).dot(Vec3(0, -1, 0)), 0.99);
+}
+
+namespace
+{
+std::string ReadError(const std::function<void()>& read)
+{
+  try
+  {
+    read();
+  }
+  catch (const dsm::InputError& e)
+  {
+    return e.what();
+  }
+  return "no error";
+}
+}
+
+TEST(SurfaceIO, HeadersAndPathsThatLieAreErrorsNotCrashes)
+{
+  // A header that claims 2e9 vertices threw bad_alloc (an abort) before reading any of them.
+  std::istringstream huge("OFF\n2000000000 1 0\n0 0 0\n");
+  EXPECT_NE(ReadError([&] { dsm::ReadOFF(huge, "huge.off"); }).find("file ends after 1 of 2000000000 vertices"),
+    std::string::npos);
+  std::istringstream tooMany("OFF\n3000000000 1 0\n");
+  EXPECT_NE(ReadError([&] { dsm::ReadOFF(tooMany, "many.off"); }).find("more than 2^31"), std::string::npos);
+  std::istringstream corners("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2000000000 0 1 2\n");
+  EXPECT_NE(ReadError([&] { dsm::ReadOFF(corners, "corners.off"); }).find("claims 2000000000 corners"),
+    std::string::npos);
+  // A folder, a loop of symbolic links, a missing file: each named as what it is.
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "dsm-surface-io-test";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder / "a.off");
+  std::filesystem::create_symlink(folder / "loop2.off", folder / "loop1.off");
+  std::filesystem::create_symlink(folder / "loop1.off", folder / "loop2.off");
+  EXPECT_NE(ReadError([&] { dsm::ReadOFF((folder / "a.off").string()); }).find("a folder, not a surface file"),
+    std::string::npos);
+  EXPECT_NE(ReadError([&] { dsm::ReadOFF((folder / "loop1.off").string()); }).find("a loop of symbolic links"),
+    std::string::npos);
+  EXPECT_NE(ReadError([&] { dsm::ReadOFF((folder / "none.off").string()); }).find("no such file"), std::string::npos);
+  std::filesystem::remove_all(folder);
 }

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/Types.h"
 
+#include <exception>
+#include <mutex>
+
 namespace dsm
 {
 namespace
@@ -23,13 +26,28 @@ void ParallelFor(long long begin, long long end, const std::function<void(long l
   {
     return;
   }
-  if (Installed())
-  {
-    Installed()(begin, end, body);
-  }
-  else
+  if (!Installed())
   {
     body(begin, end);
+    return;
   }
+  // An exception must not leave a chunk: on a worker thread it would reach std::terminate. The
+  // first one is kept and thrown again once every chunk is done.
+  std::mutex guard;
+  std::exception_ptr first;
+  Installed()(begin, end, [&](long long b, long long e) {
+    try
+    {
+      body(b, e);
+    }
+    catch (...)
+    {
+      std::lock_guard<std::mutex> lock(guard);
+      if (!first)
+        first = std::current_exception();
+    }
+  });
+  if (first)
+    std::rethrow_exception(first);
 }
 }

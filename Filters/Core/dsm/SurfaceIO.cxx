@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/SurfaceIO.h"
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace dsm
@@ -60,8 +63,14 @@ SurfaceMesh ReadOFF(std::istream& in, const std::string& name)
   {
     fail("malformed vertex and face counts");
   }
+  if (nv > std::numeric_limits<int>::max())
+  {
+    fail("claims " + std::to_string(nv) + " vertices, more than 2^31");
+  }
   SurfaceMesh mesh;
-  mesh.Points.reserve(static_cast<size_t>(nv));
+  // The header is not trusted with the memory: a file that claims billions of vertices ends
+  // with an error below instead of an allocation that fails.
+  mesh.Points.reserve(static_cast<size_t>(std::min<long long>(nv, 1 << 20)));
   for (long long i = 0; i < nv; ++i)
   {
     if (!NextDataLine(in, line, lineNumber))
@@ -88,6 +97,11 @@ SurfaceMesh ReadOFF(std::istream& in, const std::string& name)
     {
       fail("face " + std::to_string(f) + " does not start with a corner count of 3 or more");
     }
+    if (n > nv)
+    {
+      fail("face " + std::to_string(f) + " claims " + std::to_string(n) + " corners, more than the " +
+        std::to_string(nv) + " vertices");
+    }
     std::vector<int> corners(static_cast<size_t>(n));
     for (int& c : corners)
     {
@@ -104,8 +118,24 @@ SurfaceMesh ReadOFF(std::istream& in, const std::string& name)
   return mesh;
 }
 
+void CheckReadableFile(const std::string& path)
+{
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (error == std::errc::too_many_symbolic_link_levels)
+    throw InputError(path + ": a loop of symbolic links, not a file");
+  if (status.type() == fs::file_type::not_found)
+    throw InputError(path + ": no such file");
+  if (status.type() == fs::file_type::directory)
+    throw InputError(path + ": a folder, not a surface file");
+  if (error || status.type() != fs::file_type::regular)
+    throw InputError(path + ": not a regular file" + (error ? " (" + error.message() + ")" : std::string()));
+}
+
 SurfaceMesh ReadOFF(const std::string& path)
 {
+  CheckReadableFile(path);
   std::ifstream in(path);
   if (!in)
   {

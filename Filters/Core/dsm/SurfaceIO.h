@@ -10,6 +10,10 @@ namespace dsm
 {
 // Polygons with more than three corners are fan-triangulated. Throws InputError naming the
 // line that is malformed.
+// Throws InputError unless `path` is a regular file (naming a folder, a loop of symbolic links,
+// a missing file as such).
+void CheckReadableFile(const std::string& path);
+
 SurfaceMesh ReadOFF(const std::string& path);
 SurfaceMesh ReadOFF(std::istream& in, const std::string& name);
 void WriteOFF(const SurfaceMesh& mesh, const std::string& path);

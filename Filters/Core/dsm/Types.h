@@ -58,7 +58,8 @@ struct TetMesh
 };
 
 // Parallel loop over [begin, end). The VTK layer installs vtkSMPTools here so that the
-// algorithms follow ParaView's SMP backend; the default runs serially.
+// algorithms follow ParaView's SMP backend; the default runs serially. An exception thrown by
+// `body` in any chunk is thrown again by ParallelFor after all chunks ran.
 using ParallelForFunction =
   std::function<void(long long begin, long long end, const std::function<void(long long, long long)>&)>;
 void SetParallelFor(ParallelForFunction function);
