@@ -22,7 +22,7 @@ def expect_error(proxy, words, what, port=0):
 expect_error(DualSheetDomain(Input=OFFSurfaceReader(FileName=data("external/cube-ouvert.off"))),
              ["open surface", "vertices ["], "open cube")
 expect_error(OFFSurfaceReader(FileName=data("cube-3-planes.json")), ["not an OFF mesh"], "a JSON file read as OFF")
-expect_error(OFFSurfaceReader(FileName=data("no-such-file.off")), ["cannot open"], "a missing file")
+expect_error(OFFSurfaceReader(FileName=data("no-such-file.off")), ["no-such-file.off: no such file"], "a missing file")
 
 cube = [l.split() for l in open(data("cube.off")).read().splitlines()[2:]]
 nv = 386

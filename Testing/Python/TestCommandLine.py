@@ -39,6 +39,22 @@ code, out = run(temp("bad.json"), "-o", temp("bad.vtu"))
 check(code == 1 and "nowhere.off: no such file" in out, "a missing surface exits 1 and names it")
 code, out = run("-o")
 check(code == 1 and "usage:" in out, "bad arguments print the usage")
+# Surface paths and headers that lie: errors that say what they are (they aborted the tool).
+for name in ("loop-a.off", "loop-b.off", "huge.off", "folder.off"):
+    path = temp(name)
+    if os.path.islink(path) or os.path.isfile(path):
+        os.remove(path)
+os.symlink(temp("loop-b.off"), temp("loop-a.off"))
+os.symlink(temp("loop-a.off"), temp("loop-b.off"))
+os.makedirs(temp("folder.off"), exist_ok=True)
+with open(temp("huge.off"), "w") as f:
+    f.write("OFF\n2000000000 1 0\n0 0 0\n")
+for surface, message in (("loop-a.off", "a loop of symbolic links"), ("folder.off", "a folder, not a surface file"),
+                         ("huge.off", "file ends after 1 of 2000000000 vertices")):
+    with open(temp("lying.json"), "w") as f:
+        f.write('{"format": "dual-sheets", "version": 1, "surface": "%s", "sheets": []}' % temp(surface))
+    code, out = run(temp("lying.json"), "-o", temp("lying.vtu"))
+    check(code == 1 and message in out, "dsm-layout: a surface that is %s exits 1 and says so" % message)
 
 # dsm-mesh: the whole job, to .vtu and Exodus II.
 mesher = os.path.join(ARGS.bin, "dsm-mesh")

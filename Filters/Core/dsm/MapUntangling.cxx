@@ -185,10 +185,10 @@ private:
 };
 
 // Minimizes the region's energy with the article's decreasing regularization; returns the steps.
-// Stops when the map is injective and the energy settles (the article's test), or when the
-// number of folded simplices has not dropped nor the worst det J risen by 2% for
-// `options.StallSteps` steps: boundary values
-// that admit no injective map (a rim through a fold) would otherwise run every step.
+// Stops when the map is injective and the energy settles (the article's test), or when for
+// `options.StallSteps` steps the folded simplices have not become fewer nor the worst det J
+// risen by 2%: boundary values that admit no injective map (a rim through a fold) would
+// otherwise run every step.
 template <int D>
 int OptimizeRegion(RegionEnergy<D>& energy, const UntanglingOptions& options, int maximumSteps)
 {
