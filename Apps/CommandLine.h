@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// What the command-line tools share: running a pipeline stage with progress lines and timing.
+// What the command-line tools share: running a pipeline stage with progress lines and timing,
+// parsing options with their ranges, and writing files so that a failure loses nothing.
 #pragma once
 
 #include "vtkDualSheetConfigurationReader.h"
@@ -12,18 +13,19 @@
 #include <vtkNew.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <unistd.h>
+
 #include <cerrno>
-#include <cmath>
-#include <initializer_list>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
-#include <system_error>
-#include <unistd.h>
+#include <initializer_list>
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 namespace dsmcli
 {
