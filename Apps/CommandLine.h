@@ -176,6 +176,24 @@ inline bool ParseLength(const std::string& text, const char* option, double& val
   return true;
 }
 
+inline bool EndsWith(const std::string& s, const std::string& suffix)
+{
+  return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// The scaled-Jacobian floor of --min-scaled-jacobian: a number in [0, 1).
+inline bool ParseScaledJacobianFloor(const std::string& text, double& value)
+{
+  if (!ParseNumber(text, "--min-scaled-jacobian", value))
+    return false;
+  if (!(value >= 0 && value < 1))
+  {
+    std::fprintf(stderr, "--min-scaled-jacobian: '%s' is not a number in [0, 1)\n", text.c_str());
+    return false;
+  }
+  return true;
+}
+
 // The output's extension is one of `extensions` (".vtu", ...): a name the tool does not write
 // is an error, not a file of another format under that name. A device or a pipe (no name to
 // go by) gets the first format.
@@ -186,11 +204,8 @@ inline bool HasExtension(const std::string& path, std::initializer_list<const ch
     !std::filesystem::is_directory(path, error))
     return true;
   for (const char* e : extensions)
-  {
-    const std::string x(e);
-    if (path.size() > x.size() && path.compare(path.size() - x.size(), x.size(), x) == 0)
+    if (EndsWith(path, e))
       return true;
-  }
   std::string list;
   for (const char* e : extensions)
     list += (list.empty() ? "" : ", ") + std::string(e);

@@ -38,11 +38,6 @@ void Usage()
                "  --min-scaled-jacobian F  hexes below F are degenerate: no mesh is written (default 0.001)\n"
                "  --allow-missing-features  write a mesh that misses feature nodes or arcs (with a warning)\n";
 }
-
-bool EndsWith(const std::string& s, const std::string& suffix)
-{
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 }
 
 int main(int argc, char* argv[])
@@ -61,14 +56,9 @@ int main(int argc, char* argv[])
     !dsmcli::ParseLength(tetEdgeText, "--tet-edge-length", tetEdgeLength) ||
     !dsmcli::ParseInteger(smoothText, "--smooth", smoothing, 0, 1000) ||
     !dsmcli::ParseInteger(subdivisionText, "--subdivisions", subdivisions, 1, dsm::MaximumSubdivisions) ||
-    !dsmcli::ParseNumber(floorText, "--min-scaled-jacobian", floor) ||
+    !dsmcli::ParseScaledJacobianFloor(floorText, floor) ||
     !dsmcli::HasExtension(output, { ".vtu", ".exo", ".e" }))
     return 1;
-  if (!(floor >= 0 && floor < 1))
-  {
-    std::fprintf(stderr, "--min-scaled-jacobian: %s is not in [0, 1)\n", floorText.c_str());
-    return 1;
-  }
   vtkOutputWindow::GetInstance()->PromptUserOff();
 
   vtkNew<vtkDualSheetConfigurationReader> reader;
@@ -109,7 +99,7 @@ int main(int argc, char* argv[])
     return 1;
 
   bool written = false;
-  if (EndsWith(output, ".exo") || EndsWith(output, ".e"))
+  if (dsmcli::EndsWith(output, ".exo") || dsmcli::EndsWith(output, ".e"))
   {
     // Exodus II holds numeric variables only: drop the code strings and the report.
     vtkNew<vtkUnstructuredGrid> numeric;

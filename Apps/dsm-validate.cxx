@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // dsm-validate: the hex-mesh validator on a .vtu or Exodus II file. Exit code 0 when the mesh
 // is valid (all hex, conforming, closed boundary, scaled Jacobians at least the floor), 1 otherwise.
+#include "CommandLine.h"
 #include "dsm/HexMeshValidator.h"
 #include "vtkHexMeshValidator.h"
 
@@ -12,7 +13,6 @@
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 int main(int argc, char* argv[])
@@ -25,14 +25,8 @@ int main(int argc, char* argv[])
     const std::string a = argv[i];
     if (a == "--min-scaled-jacobian" && i + 1 < argc)
     {
-      const std::string text = argv[++i];
-      char* end = nullptr;
-      floor = std::strtod(text.c_str(), &end);
-      if (text.empty() || *end != 0 || !(floor >= 0 && floor < 1))
-      {
-        std::fprintf(stderr, "--min-scaled-jacobian: '%s' is not a number in [0, 1)\n", text.c_str());
+      if (!dsmcli::ParseScaledJacobianFloor(argv[++i], floor))
         return 1;
-      }
     }
     else if (path.empty() && !a.empty() && a[0] != '-')
       path = a;

@@ -42,7 +42,8 @@ struct vtkHarmonicPrimalize::Cache
 };
 
 vtkHarmonicPrimalize::vtkHarmonicPrimalize()
-  : Maps(std::make_unique<Cache>())
+  : MinimumScaledJacobian(dsm::DefaultScaledJacobianFloor)
+  , Maps(std::make_unique<Cache>())
 {
   this->SetNumberOfInputPorts(2);
   dsm::vtk::UseSMPTools();

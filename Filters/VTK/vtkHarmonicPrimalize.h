@@ -54,7 +54,7 @@ protected:
   int SubdivisionOverride = 0;
   double TargetEdgeLength = 0;
   int SmoothingIterations = 10;
-  double MinimumScaledJacobian = 1e-3; // dsm::DefaultScaledJacobianFloor
+  double MinimumScaledJacobian; // dsm::DefaultScaledJacobianFloor, set in the constructor
   bool AllowMissingFeatures = false;
   bool ReusedMaps = false;
 

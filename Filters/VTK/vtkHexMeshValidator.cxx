@@ -14,6 +14,11 @@
 
 vtkStandardNewMacro(vtkHexMeshValidator);
 
+vtkHexMeshValidator::vtkHexMeshValidator()
+  : MinimumScaledJacobian(dsm::DefaultScaledJacobianFloor)
+{
+}
+
 int vtkHexMeshValidator::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);

@@ -27,11 +27,11 @@ public:
   const char* GetReport() const { return this->Report.c_str(); }
 
 protected:
-  vtkHexMeshValidator() = default;
+  vtkHexMeshValidator();
   ~vtkHexMeshValidator() override = default;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double MinimumScaledJacobian = 1e-3; // dsm::DefaultScaledJacobianFloor
+  double MinimumScaledJacobian;
   bool Valid = false;
   double MinScaledJacobian = 0;
   std::string Report;
