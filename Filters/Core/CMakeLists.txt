@@ -16,6 +16,7 @@ add_library(DualSheetCore STATIC
   dsm/HexLayout.cxx
   dsm/HexMeshTopology.cxx
   dsm/HexSmoothing.cxx
+  dsm/Primalization.cxx
   dsm/LayoutPreview.cxx
   dsm/MapUntangling.cxx
   dsm/HexMeshValidator.cxx

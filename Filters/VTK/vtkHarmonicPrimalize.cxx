@@ -2,8 +2,7 @@
 #include "vtkHarmonicPrimalize.h"
 
 #include "DualSheetConversion.h"
-#include "dsm/HarmonicPrimalization.h"
-#include "dsm/HexSmoothing.h"
+#include "dsm/Primalization.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -20,23 +19,18 @@
 #include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 
-#include <chrono>
 #include <map>
-#include <sstream>
 
 vtkStandardNewMacro(vtkHarmonicPrimalize);
 
-// The maps depend on the tets and the sheets' values only; subdivisions do not enter them.
+// The maps depend on the tets, the sheets' values and the features; subdivisions do not enter
+// them. The raw input arrays are kept to tell, cheaply, whether the input changed.
 struct vtkHarmonicPrimalize::Cache
 {
   std::vector<double> RawPoints;
   std::vector<long long> RawCells;
   dsm::SheetValues Values;
-  dsm::SurfaceMesh Boundary;
-  dsm::FeatureGraph Features;
-  dsm::RefinedMesh Refined;
-  std::vector<dsm::DualFaceMap> Faces;
-  std::vector<dsm::DualCellMap> Cells;
+  dsm::PrimalizationMaps Maps;
   bool Valid = false;
   std::string Timings;
 };
@@ -67,13 +61,6 @@ const char* vtkHarmonicPrimalize::GetTimings() const
 int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
-  std::ostringstream timings;
-  auto clock = std::chrono::steady_clock::now();
-  auto lap = [&](const char* stage) {
-    const auto now = std::chrono::steady_clock::now();
-    timings << stage << " " << std::chrono::duration<double>(now - clock).count() << " s\n";
-    clock = now;
-  };
   try
   {
     vtkUnstructuredGrid* domain = vtkUnstructuredGrid::GetData(inputVector[0]);
@@ -93,62 +80,33 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     const dsm::FeatureGraph features = dsm::vtk::ToFeatureGraph(vtkPolyData::GetData(inputVector[1]));
     Cache& cache = *this->Maps;
     this->ReusedMaps = cache.Valid && cache.RawPoints == rawPoints && cache.RawCells == rawCells &&
-      cache.Values == sheets.Values && cache.Features.Nodes == features.Nodes && cache.Features.Arcs == features.Arcs;
-    lap("input");
+      cache.Values == sheets.Values && cache.Maps.Features.Nodes == features.Nodes &&
+      cache.Maps.Features.Arcs == features.Arcs;
     if (!this->ReusedMaps)
     {
       cache.Valid = false;
-      const dsm::TetMesh mesh = dsm::vtk::ToTetMesh(domain);
-      // Only a valid configuration is primalized (paper section 4.1.1).
-      const dsm::DualStructure dual = dsm::ExtractDualStructure(mesh, sheets.Values, { false, false });
-      const auto diagnostics = dsm::CheckConfiguration(mesh, sheets.Values, sheets.Ids, dual, features, {});
-      if (!diagnostics.empty())
-        throw dsm::InputError("the sheet configuration is invalid:\n" + dsm::Describe(diagnostics));
-      lap("topology check");
-      cache.Refined = dsm::RefineConforming(mesh, sheets.Values, {}, [this](double p) { this->UpdateProgress(0.4 * p); });
-      lap("refinement (7.1)");
-      timings << "refined mesh " << cache.Refined.Tets.Points.size() << " points, " << cache.Refined.Tets.Tets.size() << " tets\n";
-      cache.Faces = dsm::ParameterizeDualFaces(cache.Refined, features, [this](double p) { this->UpdateProgress(0.4 + 0.1 * p); });
-      lap("2D parameterization (6.1)");
-      cache.Cells = dsm::ParameterizeDualCells(cache.Refined, cache.Faces, [this](double p) { this->UpdateProgress(0.5 + 0.4 * p); });
-      lap("3D parameterization (6.2, 6.3)");
+      cache.Maps = dsm::ComputePrimalizationMaps(dsm::vtk::ToTetMesh(domain), sheets.Values, sheets.Ids, features,
+        [this](double p) { this->UpdateProgress(0.9 * p); });
       cache.RawPoints = std::move(rawPoints);
       cache.RawCells = std::move(rawCells);
-      cache.Boundary = dsm::vtk::BoundaryOf(mesh);
       cache.Values = sheets.Values;
-      cache.Features = features;
       cache.Valid = true;
     }
-    std::vector<std::array<int, 2>> subdivisions = sheets.Subdivisions;
-    if (this->TargetEdgeLength > 0)
-      subdivisions = dsm::SubdivisionsForEdgeLength(cache.Refined, cache.Cells, int(sheets.Ids.size()), this->TargetEdgeLength);
-    if (this->SubdivisionOverride > 0)
-      for (auto& s : subdivisions)
-        s = { this->SubdivisionOverride, this->SubdivisionOverride };
-    dsm::HexMesh hexes = dsm::GenerateHexLattice(cache.Refined, cache.Cells, subdivisions,
+    dsm::PrimalizationOptions options;
+    options.TargetEdgeLength = this->TargetEdgeLength;
+    options.SubdivisionOverride = this->SubdivisionOverride;
+    options.Adjustment.SmoothingIterations = this->SmoothingIterations;
+    options.Adjustment.ScaledJacobianFloor = this->MinimumScaledJacobian;
+    options.AllowMissingFeatures = this->AllowMissingFeatures;
+    const dsm::PrimalizationResult result = dsm::PrimalizeWithMaps(cache.Maps, sheets.Subdivisions, options,
       [this](double p) { this->UpdateProgress(0.9 + 0.1 * p); });
-    lap("lattice (6.3, 7.2)");
-    const dsm::SurfaceMesh& boundary = cache.Boundary;
-    if (this->SmoothingIterations > 0)
-    {
-      const auto smoothing = dsm::SmoothHexMesh(hexes.Points, hexes.Hexes, boundary, features, this->SmoothingIterations);
-      lap("smoothing (4.3)");
-      timings << "min scaled Jacobian " << smoothing.MinScaledJacobianBefore << " -> " << smoothing.MinScaledJacobianAfter << "\n";
-    }
-    cache.Timings = timings.str(); // also when the mesh turns out invalid
-    dsm::HexMeshReport report = dsm::ValidateHexMesh(hexes.Points, hexes.Hexes, this->MinimumScaledJacobian);
-    if (!report.Valid())
-      throw dsm::InputError("the hex mesh is not valid, so it is not output:\n" + report.Describe() + "\n" +
-        dsm::DescribeInvertedHexes(hexes, cache.Cells));
-    dsm::CheckAgainstSurface(report, hexes.Points, hexes.Hexes, boundary, features);
-    if (!report.FeaturesKept())
-    {
-      if (!this->AllowMissingFeatures)
-        throw dsm::InputError("the hex mesh misses features of the input, so it is not output (Allow Missing Features "
-                              "lets it through):\n" + report.Describe());
-      report.FeaturesRequired = false;
-      vtkWarningMacro("The mesh misses features of the input (let through):\n" << report.Describe());
-    }
+    cache.Timings = (this->ReusedMaps ? std::string("maps reused\n") : cache.Maps.Timings) + result.Timings;
+    if (!result.Accepted())
+      throw dsm::InputError(result.Refusal);
+    if (!result.Warning.empty())
+      vtkWarningMacro(<< result.Warning);
+    const dsm::HexMesh& hexes = result.Mesh;
+    const dsm::HexMeshReport& report = result.Report;
 
     output->ShallowCopy(dsm::vtk::FromHexMesh(hexes.Points, hexes.Hexes));
     vtkNew<vtkStringArray> layoutCell;

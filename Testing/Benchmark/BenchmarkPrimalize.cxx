@@ -54,9 +54,9 @@ int main(int argc, char* argv[])
     return 1;
   }
   if (argc > 4)
-    std::printf("| case | domain points | refined points | hexes | domain [s] | refine [s] | 2D [s] | 3D [s] | lattice [s] | "
+    std::printf("| case | domain points | refined points | hexes | domain [s] | refine [s] | 2D [s] | 3D [s] | lattice [s] | adjust [s] | "
                 "total [s] | one sheet re-subdivided [s] | hexes after | speed-up | peak MB (self / TetGen) |\n"
-                "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+                "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   const std::string config = argv[1];
   const double edge = std::stod(argv[2]);
   const int subdivisions = std::stoi(argv[3]);
@@ -98,10 +98,10 @@ int main(int argc, char* argv[])
   const auto at = timings.find("refined mesh ");
   if (at != std::string::npos)
     refined = timings.substr(at + 13, timings.find(' ', at + 13) - at - 13);
-  std::printf("| %s h=%g | %lld | %s | %lld | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.3f | %lld | %.0fx | %.0f / %.0f |\n",
+  std::printf("| %s h=%g | %lld | %s | %lld | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.3f | %lld | %.0fx | %.0f / %.0f |\n",
     name.c_str(), edge, static_cast<long long>(vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0))->GetNumberOfPoints()),
     refined.c_str(), hexes, domainSeconds, StageSeconds(timings, "refinement"), StageSeconds(timings, "2D"),
-    StageSeconds(timings, "3D"), StageSeconds(timings, "lattice"), total, resubdivide, hexesAfter, total / resubdivide,
+    StageSeconds(timings, "3D"), StageSeconds(timings, "lattice"), StageSeconds(timings, "final adjustment"), total, resubdivide, hexesAfter, total / resubdivide,
     PeakMegabytes(RUSAGE_SELF), PeakMegabytes(RUSAGE_CHILDREN));
   return 0;
 }

@@ -234,6 +234,63 @@ TEST(HexSmoothing, UntanglesFoldedHexesAndSaysWhereTheyWere)
   EXPECT_TRUE(dsm::DescribeInvertedHexes(p.Mesh, p.Cells).empty());
 }
 
+TEST(HexUntangling, OpensFoldsAllAtOnceWithoutSmoothing)
+{
+  // The interior mirrored (x -> -x): every hex in it inverted, and each vertex among mirrored
+  // neighbours, so that moving single vertices opens nothing. No Laplacian sweeps either.
+  const ChainRun r = RunConfiguration(Configuration("cube.off", TwoPlanesPerAxis()));
+  Primalized p = Primalize(r, std::vector<std::array<int, 2>>(6, { 2, 2 }));
+  ASSERT_TRUE(p.Report.Valid());
+  for (auto& x : p.Mesh.Points)
+    if (x.cwiseAbs().maxCoeff() < 0.5 - 1e-6)
+      x.x() = -x.x();
+  ASSERT_GT(dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes).InvertedCells, 100);
+  dsm::FinalAdjustmentOptions options;
+  options.SmoothingIterations = 0;
+  const auto result = dsm::SmoothHexMesh(p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features, options);
+  std::cout << "hexes below the floor " << result.BelowFloorBefore << " -> " << result.BelowFloorAfterUntangling << " in "
+            << result.UntanglingRounds << " rounds, " << result.UntangledVertices << " vertices" << std::endl;
+  EXPECT_GT(result.BelowFloorBefore, 10);
+  EXPECT_GT(result.UntangledVertices, 0); // the L-BFGS optimization ran, not only the local repair
+  EXPECT_EQ(result.BelowFloorAfterUntangling, 0);
+  dsm::HexMeshReport after = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
+  dsm::CheckAgainstSurface(after, p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features);
+  EXPECT_TRUE(after.Valid()) << after.Describe();
+  EXPECT_TRUE(after.FeaturesKept()) << after.Describe();
+  EXPECT_LT(after.BoundaryDistance, 1e-9);
+}
+
+TEST(HexUntangling, SlidesBoundaryVerticesOnTheSurface)
+{
+  // A face vertex moved within its face past its neighbour folds the boundary hexes; with the
+  // boundary fixed nothing could open them. The untangling slides it back, on the face.
+  const ChainRun r = RunConfiguration(Configuration("cube.off", TwoPlanesPerAxis()));
+  Primalized p = Primalize(r, std::vector<std::array<int, 2>>(6, { 2, 2 }));
+  ASSERT_TRUE(p.Report.Valid());
+  const double edge = 1.0 / 8;
+  int moved = -1;
+  for (int v = 0; v < int(p.Mesh.Points.size()) && moved < 0; ++v)
+  {
+    const dsm::Vec3& x = p.Mesh.Points[v];
+    if (std::abs(x.x() + 0.5) < 1e-9 && std::abs(x.y()) < 0.3 && std::abs(x.z()) < 0.3)
+      moved = v;
+  }
+  ASSERT_GE(moved, 0);
+  p.Mesh.Points[moved] += dsm::Vec3(0, 1.4 * edge, 0.6 * edge);
+  const dsm::HexMeshReport tangled = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
+  ASSERT_GT(tangled.InvertedCells, 0);
+  dsm::FinalAdjustmentOptions options;
+  options.SmoothingIterations = 0;
+  const auto result = dsm::SmoothHexMesh(p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features, options);
+  EXPECT_EQ(result.BelowFloorAfterUntangling, 0);
+  EXPECT_NEAR(p.Mesh.Points[moved].x(), -0.5, 1e-9);
+  dsm::HexMeshReport after = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
+  dsm::CheckAgainstSurface(after, p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features);
+  EXPECT_TRUE(after.Valid()) << after.Describe();
+  EXPECT_TRUE(after.FeaturesKept()) << after.Describe();
+  EXPECT_LT(after.BoundaryDistance, 1e-9);
+}
+
 TEST(HexSmoothing, PutsBackFeaturesAndBoundaryVerticesAFoldMovedOff)
 {
   // What a fold near a feature does to the lattice: a corner node and the vertices along one

@@ -16,9 +16,6 @@ namespace dsm
 {
 namespace
 {
-// Hexes below this scaled Jacobian get their vertices optimized after the Laplacian sweeps.
-constexpr double WorstHexTarget = 0.3;
-
 enum class Kind
 {
   Interior,
@@ -27,19 +24,51 @@ enum class Kind
   Fixed
 };
 
-// The closest point on a polyline.
-Vec3 OnPolyline(const std::vector<Vec3>& line, const Vec3& x)
+// The closest point on a polyline and the direction of its segment there.
+struct PolylinePoint
 {
-  Vec3 best = line.front();
+  Vec3 Point, Direction;
+};
+
+PolylinePoint ClosestOnPolyline(const std::vector<Vec3>& line, const Vec3& x)
+{
+  PolylinePoint best{ line.front(), Vec3::Zero() };
+  double bestDistance = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i + 1 < line.size(); ++i)
   {
     const Vec3 d = line[i + 1] - line[i];
-    const double t = std::clamp((x - line[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    const double length2 = d.squaredNorm();
+    if (length2 == 0)
+      continue;
+    const double t = std::clamp((x - line[i]).dot(d) / length2, 0.0, 1.0);
     const Vec3 p = line[i] + t * d;
-    if ((p - x).norm() < (best - x).norm())
-      best = p;
+    if ((p - x).norm() < bestDistance)
+    {
+      bestDistance = (p - x).norm();
+      best = { p, d / std::sqrt(length2) };
+    }
   }
   return best;
+}
+
+Vec3 OnPolyline(const std::vector<Vec3>& line, const Vec3& x)
+{
+  return ClosestOnPolyline(line, x).Point;
+}
+
+// The scaled Jacobian as the optimizations see it: a hex with a collapsed edge scores -1, not
+// the validator's 0, so that collapsing an edge never looks better than a slightly inverted
+// corner (the validator reports the collapse as a duplicate point and the hex as inverted).
+double MoveQuality(const std::vector<Vec3>& points, const std::array<int, 8>& hex)
+{
+  double total = 0, shortest = std::numeric_limits<double>::infinity();
+  for (const auto& e : HexEdges)
+  {
+    const double length = (points[hex[e[1]]] - points[hex[e[0]]]).norm();
+    total += length;
+    shortest = std::min(shortest, length);
+  }
+  return shortest <= 1e-9 * total ? -1 : HexScaledJacobian(points, hex);
 }
 
 // Where each hex-mesh vertex may go: anywhere, on the surface, along one arc, or nowhere.
@@ -132,7 +161,7 @@ struct VertexPlaces
   {
     double q = 1;
     for (int h : HexesOf[v])
-      q = std::min(q, HexScaledJacobian(points, hexes[h]));
+      q = std::min(q, MoveQuality(points, hexes[h]));
     return q;
   }
 };
@@ -146,6 +175,49 @@ double MinScaledJacobian(const std::vector<Vec3>& points, const std::vector<std:
   for (size_t h = 0; h < hexes.size(); ++h)
     q = std::min(q, HexScaledJacobian(points, hexes[h]));
   return q;
+}
+
+int CountBelow(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, double floor)
+{
+  int below = 0;
+  for (const auto& hex : hexes)
+    below += HexScaledJacobian(points, hex) < floor ? 1 : 0;
+  return below;
+}
+
+// Each hex as its eight corner tets (HexCorners), with the rest shape of a box whose edges have
+// the hex's mean lengths along its three directions: the energy then asks for right angles and
+// keeps thin layers thin instead of making every hex a cube.
+void CornerTets(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
+  std::vector<std::array<int, 4>>& tets, std::vector<SimplexShape<3>>& shapes)
+{
+  static const int unit[8][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 },
+    { 0, 1, 1 } };
+  tets.clear();
+  shapes.clear();
+  for (const auto& hex : hexes)
+  {
+    Vec3 length = Vec3::Zero();
+    for (const auto& e : HexEdges)
+    {
+      int axis = 0;
+      while (unit[e[0]][axis] == unit[e[1]][axis])
+        ++axis;
+      length[axis] += 0.25 * (points[hex[e[1]]] - points[hex[e[0]]]).norm();
+    }
+    const double mean = length.mean();
+    for (int a = 0; a < 3; ++a) // a collapsed direction would give a flat rest shape
+      length[a] = std::max(length[a], 0.05 * mean);
+    for (const auto& c : HexCorners)
+    {
+      tets.push_back({ hex[c[0]], hex[c[1]], hex[c[2]], hex[c[3]] });
+      SimplexShape<3> shape;
+      for (int k = 1; k <= 3; ++k)
+        for (int a = 0; a < 3; ++a)
+          shape(a, k - 1) = length[a] * (unit[c[k]][a] - unit[c[0]][a]);
+      shapes.push_back(shape);
+    }
+  }
 }
 
 // Untangling and worst-element improvement after the Laplacian sweeps, which cannot repair a
@@ -183,7 +255,7 @@ void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<
       const auto& around = places.HexesOf[v];
       std::vector<double> before(around.size());
       for (size_t i = 0; i < around.size(); ++i)
-        before[i] = HexScaledJacobian(points, hexes[around[i]]);
+        before[i] = MoveQuality(points, hexes[around[i]]);
       // Worst value first, the mean breaks ties on flat (zero-Jacobian) plateaus; a position that
       // makes a valid hex invalid scores nothing.
       auto score = [&](const Vec3& x) {
@@ -192,7 +264,7 @@ void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<
         double worst = 1, sum = 0;
         for (size_t i = 0; i < around.size(); ++i)
         {
-          const double q = HexScaledJacobian(points, hexes[around[i]]);
+          const double q = MoveQuality(points, hexes[around[i]]);
           if (before[i] > 0 && q <= 0)
             worst = -std::numeric_limits<double>::infinity();
           worst = std::min(worst, q);
@@ -304,12 +376,21 @@ void RecoverFeatures(std::vector<Vec3>& points, const std::vector<std::array<int
     while (path.back() != from->second)
       path.push_back(previous[path.back()]);
     std::reverse(path.begin(), path.end());
+    // Every path vertex within an edge of the arc, the edge measured as the path's median
+    // spacing: the folds being repaired squeeze the edges around single vertices, and the
+    // untangling after this repairs what the snap bends.
+    std::vector<double> along;
+    for (int v : path)
+      along.push_back(spacing[v]);
+    std::nth_element(along.begin(), along.begin() + along.size() / 2, along.end());
+    const double edge = along[along.size() / 2];
     bool near = true;
     for (int v : path)
-      near &= off(v) < 0.5 * spacing[v];
+      near &= off(v) < edge;
     if (!near)
       continue;
-    std::vector<double> along{ 0 }, arcLength{ 0 };
+    along.assign(1, 0);
+    std::vector<double> arcLength{ 0 };
     for (size_t i = 1; i < path.size(); ++i)
       along.push_back(along.back() + (points[path[i]] - points[path[i - 1]]).norm());
     for (size_t i = 1; i < arc.size(); ++i)
@@ -327,16 +408,107 @@ void RecoverFeatures(std::vector<Vec3>& points, const std::vector<std::array<int
   }
 }
 
+// A folded corner tet with every vertex on the boundary can lie flat on one face of the model
+// (a hex folded against the surface along an arc): in tangent planes it would stay flat. Its
+// vertices on the surface move freely for the round, and the projection after it can put them
+// on the face across the arc.
+void ReleaseFlatCorners(const std::vector<Vec3>& points, const std::vector<std::array<int, 4>>& tets,
+  const VertexPlaces& places, double minimumQuality, std::vector<Freedom<3>>& freedom)
+{
+  for (const auto& t : tets)
+  {
+    bool boundary = true;
+    for (int v : t)
+      boundary &= places.Places[v] != Kind::Interior;
+    if (!boundary)
+      continue;
+    Eigen::Matrix3d edges;
+    for (int k = 1; k <= 3; ++k)
+      edges.col(k - 1) = points[t[k]] - points[t[0]];
+    if (edges.determinant() > minimumQuality * edges.col(0).norm() * edges.col(1).norm() * edges.col(2).norm())
+      continue;
+    for (int v : t)
+      if (places.Places[v] == Kind::Surface)
+        freedom[v].setIdentity();
+  }
+}
+
+// Step 2 (see the header): global untangling of the hexes below the floor.
+std::vector<Freedom<3>> SlidingDirections(
+  const std::vector<Vec3>& points, const VertexPlaces& places, const SurfaceDistance& distance)
+{
+  std::vector<Freedom<3>> freedom(points.size());
+  for (size_t v = 0; v < points.size(); ++v)
+    switch (places.Places[v])
+    {
+      case Kind::Interior: freedom[v].setIdentity(); break;
+      case Kind::Fixed: freedom[v].setZero(); break;
+      case Kind::Surface:
+      {
+        const Vec3 normal = distance.Normal(points[v]);
+        freedom[v] = Freedom<3>::Identity() - normal * normal.transpose();
+        break;
+      }
+      case Kind::Arc:
+      {
+        const Vec3 t = ClosestOnPolyline(places.Arcs[places.ArcOf[v]], points[v]).Direction;
+        freedom[v] = t * t.transpose();
+        break;
+      }
+    }
+  return freedom;
+}
+
+void UntangleHexes(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, const VertexPlaces& places,
+  const SurfaceDistance& distance, const FinalAdjustmentOptions& options, SmoothingResult& result)
+{
+  result.BelowFloorBefore = result.BelowFloorAfterUntangling = CountBelow(points, hexes, options.ScaledJacobianFloor);
+  if (result.BelowFloorBefore == 0)
+    return;
+  std::vector<std::array<int, 4>> tets;
+  std::vector<SimplexShape<3>> shapes;
+  CornerTets(points, hexes, tets, shapes);
+  const size_t n = points.size();
+  std::vector<char> fixed(n, 0);
+  for (size_t v = 0; v < n; ++v)
+    fixed[v] = places.Places[v] == Kind::Fixed;
+  UntanglingOptions untangling = options.Untangling;
+  untangling.MinimumQuality = options.ScaledJacobianFloor;
+  // The best round is kept (fewest hexes below the floor, then the best worst one): putting the
+  // vertices back on curved places can undo a round.
+  std::vector<Vec3> best = points;
+  double bestMinimum = MinScaledJacobian(points, hexes);
+  for (int round = 0; round < options.UntanglingRounds && result.BelowFloorAfterUntangling > 0; ++round)
+  {
+    std::vector<Freedom<3>> freedom = SlidingDirections(points, places, distance);
+    ReleaseFlatCorners(points, tets, places, untangling.MinimumQuality, freedom);
+    const UntanglingResult untangled = UntangleMap<3>(points, tets, fixed, shapes, untangling, freedom);
+    result.UntangledVertices = std::max(result.UntangledVertices, untangled.Moved);
+    ++result.UntanglingRounds;
+    // Back onto the surface and arcs: the planes and lines are tangent only where they touch.
+    for (size_t v = 0; v < n; ++v)
+      points[v] = places.Constrain(int(v), points[v], distance);
+    const int below = CountBelow(points, hexes, options.ScaledJacobianFloor);
+    const double minimum = MinScaledJacobian(points, hexes);
+    if (below < result.BelowFloorAfterUntangling || (below == result.BelowFloorAfterUntangling && minimum > bestMinimum))
+    {
+      result.BelowFloorAfterUntangling = below;
+      bestMinimum = minimum;
+      best = points;
+    }
+  }
+  points = std::move(best);
+}
+
 SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
-  const VertexPlaces& places, const SurfaceDistance& distance, int iterations, const std::vector<int>& only)
+  const VertexPlaces& places, const SurfaceDistance& distance, int iterations, const std::vector<int>& only,
+  double worstHexTarget, SmoothingResult& result)
 {
   const size_t n = points.size();
   std::vector<char> movable(n, only.empty() ? 1 : 0);
   for (int v : only)
     movable[v] = 1;
   auto worst = [&](int v) { return places.Worst(v, points, hexes); };
-  SmoothingResult result;
-  result.MinScaledJacobianBefore = MinScaledJacobian(points, hexes);
   for (int it = 0; it < iterations; ++it)
     for (size_t v = 0; v < n; ++v)
     {
@@ -367,23 +539,48 @@ SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<i
       else
         ++result.AcceptedMoves;
     }
-  OptimizeWorstHexes(points, hexes, places, distance, movable, WorstHexTarget, result);
+  OptimizeWorstHexes(points, hexes, places, distance, movable, worstHexTarget, result);
   result.MinScaledJacobianAfter = MinScaledJacobian(points, hexes);
   return result;
 }
 }
 
+UntanglingOptions HexUntangling()
+{
+  UntanglingOptions options;
+  options.MaximumRings = 27;
+  return options;
+}
+
+SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
+  const SurfaceMesh& surface, const FeatureGraph& features, const FinalAdjustmentOptions& options)
+{
+  if (options.SmoothingIterations < 0 || options.UntanglingRounds < 0 || !(options.ScaledJacobianFloor >= 0) ||
+    !(options.ScaledJacobianFloor < 1))
+    throw InputError("final adjustment: smoothing iterations and untangling rounds must be >= 0 and the scaled "
+                     "Jacobian floor in [0, 1)");
+  const SurfaceDistance distance(surface);
+  VertexPlaces places(points, hexes, surface, features);
+  SmoothingResult result;
+  result.MinScaledJacobianBefore = MinScaledJacobian(points, hexes);
+  RecoverFeatures(points, hexes, places, surface, features, distance);
+  places.Classify(points, surface, features);
+  UntangleHexes(points, hexes, places, distance, options, result);
+  return Smooth(points, hexes, places, distance, options.SmoothingIterations, {}, options.WorstHexTarget, result);
+}
+
 SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const SurfaceMesh& surface, const FeatureGraph& features, int iterations, const std::vector<int>& only)
 {
-  const SurfaceDistance distance(surface);
-  VertexPlaces places(points, hexes, surface, features);
+  FinalAdjustmentOptions options;
+  options.SmoothingIterations = iterations;
   if (only.empty())
-  {
-    RecoverFeatures(points, hexes, places, surface, features, distance);
-    places.Classify(points, surface, features);
-  }
-  return Smooth(points, hexes, places, distance, iterations, only);
+    return SmoothHexMesh(points, hexes, surface, features, options);
+  const SurfaceDistance distance(surface);
+  const VertexPlaces places(points, hexes, surface, features);
+  SmoothingResult result;
+  result.MinScaledJacobianBefore = MinScaledJacobian(points, hexes);
+  return Smooth(points, hexes, places, distance, iterations, only, options.WorstHexTarget, result);
 }
 VertexMove MoveHexVertex(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, int vertex,
   const Vec3& target, const SurfaceMesh& surface, const FeatureGraph& features, double minimumScaledJacobian,
@@ -420,7 +617,8 @@ VertexMove MoveHexVertex(std::vector<Vec3>& points, const std::vector<std::array
   if (localSmoothing > 0 && good > 0)
   {
     std::vector<int> ring(places.Neighbors[vertex].begin(), places.Neighbors[vertex].end());
-    Smooth(points, hexes, places, distance, localSmoothing, ring);
+    SmoothingResult ignored;
+    Smooth(points, hexes, places, distance, localSmoothing, ring, FinalAdjustmentOptions().WorstHexTarget, ignored);
   }
   move.Reached = points[vertex];
   return move;

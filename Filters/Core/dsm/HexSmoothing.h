@@ -1,24 +1,54 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Final adjustment (paper section 4.3): feature nodes and arcs the lattice missed are put back
-// on the nearest hex boundary vertices and edges (see RecoverFeatures); then Laplacian smoothing of the hex mesh that keeps boundary
-// vertices on the input surface, feature-arc vertices on their arcs and feature nodes fixed,
-// and takes a move only if the worst scaled Jacobian of the hexes around the vertex does not
-// drop, so a valid element never becomes invalid. Then the vertices of hexes that stay poor or
-// inverted (a folded 3D map) are optimized one by one for the worst scaled Jacobian around them.
+// Final adjustment (paper section 4.3), in this order:
+// 1. feature nodes and arcs the lattice missed are put back on the nearest hex boundary
+//    vertices and edges (RecoverFeatures), and every boundary vertex onto the input surface;
+// 2. global untangling: the hexes below the scaled Jacobian floor, with everything around them,
+//    are untangled at once by the maps' energy (MapUntangling.h) on every hex's corner tets,
+//    boundary vertices sliding on the surface, arc vertices along their arcs, nodes fixed;
+// 3. Laplacian smoothing that keeps the same places and takes a move only if the worst scaled
+//    Jacobian around the vertex does not drop, so a valid element never becomes invalid;
+// 4. the vertices of hexes that stay poor are optimized one by one for the worst scaled
+//    Jacobian around them.
+// Steps 1, 2 and 4 run whatever the smoothing iterations (0 turns off step 3 only).
 #pragma once
 
 #include "dsm/FeatureGraph.h"
+#include "dsm/HexMeshValidator.h"
+#include "dsm/MapUntangling.h"
 #include "dsm/Types.h"
 
 namespace dsm
 {
+// The map untangler's options for hexes: regions of at most 27 rings around the folds.
+UntanglingOptions HexUntangling();
+
+struct FinalAdjustmentOptions
+{
+  int SmoothingIterations = 10; // Laplacian sweeps (step 3)
+  // Step 2's goal: every hex corner at or above this scaled Jacobian (the validator's floor).
+  double ScaledJacobianFloor = DefaultScaledJacobianFloor;
+  // Step 2 rounds: untangle in the tangent planes, put the sliding vertices back on the surface
+  // and arcs (which can fold a corner again), take the planes anew.
+  int UntanglingRounds = 8;
+  // Step 4 optimizes the vertices of hexes below this scaled Jacobian.
+  double WorstHexTarget = 0.3;
+  UntanglingOptions Untangling = HexUntangling(); // step 2's energy and stopping rules
+
+};
+
 struct SmoothingResult
 {
   double MinScaledJacobianBefore = 0, MinScaledJacobianAfter = 0;
   int AcceptedMoves = 0, RejectedMoves = 0;
+  // Hexes below the floor before and after step 2, its rounds and the vertices it moved.
+  int BelowFloorBefore = 0, BelowFloorAfterUntangling = 0, UntanglingRounds = 0, UntangledVertices = 0;
 };
 
-// `only`: if not empty, the vertices that may move (local smoothing); others stay.
+SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
+  const SurfaceMesh& surface, const FeatureGraph& features, const FinalAdjustmentOptions& options);
+
+// Steps 3 and 4 only, on the vertices `only` (local smoothing after a drag); the others stay.
+// With `only` empty, the whole final adjustment with `iterations` sweeps and default options.
 SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const SurfaceMesh& surface, const FeatureGraph& features, int iterations, const std::vector<int>& only = {});
 

@@ -27,6 +27,20 @@ Mat<D> ImageEdges(const std::vector<Vec<D>>& x, const std::array<int, D + 1>& s)
   return edges;
 }
 
+// Folded in the sense of UntanglingOptions::MinimumQuality.
+template <int D>
+bool IsFolded(const std::vector<Vec<D>>& x, const std::array<int, D + 1>& s, double minimumQuality)
+{
+  const Mat<D> edges = ImageEdges<D>(x, s);
+  const double det = edges.determinant();
+  if (minimumQuality <= 0)
+    return det <= 0;
+  double lengths = 1;
+  for (int k = 0; k < D; ++k)
+    lengths *= edges.col(k).norm();
+  return det <= minimumQuality * lengths;
+}
+
 // d det(J) / dJ.
 Mat<2> Cofactor(const Mat<2>& j)
 {
@@ -74,13 +88,15 @@ class RegionEnergy
 public:
   RegionEnergy(std::vector<Vec<D>>& image, const std::vector<std::array<int, D + 1>>& simplices,
     const std::vector<int>& region, const std::vector<int>& variableOf, const std::vector<int>& involved,
-    const std::vector<SimplexShape<D>>& shapes, double volumeWeight)
+    const std::vector<SimplexShape<D>>& shapes, const std::vector<Freedom<D>>& sliding, const UntanglingOptions& options)
     : Image(image)
     , Simplices(simplices)
     , Region(region)
     , VariableOf(variableOf)
     , Involved(involved)
-    , Theta(volumeWeight)
+    , Slide(sliding)
+    , Theta(options.VolumeWeight)
+    , MinimumQuality(options.MinimumQuality)
   {
     // Rest shapes scaled so that their total measure is the image's: det J is 1 on average.
     double restTotal = 0, imageSigned = 0, imageAbsolute = 0;
@@ -124,7 +140,7 @@ public:
   {
     int folded = 0;
     for (int s : Involved)
-      folded += ImageEdges<D>(Image, Simplices[s]).determinant() <= 0 ? 1 : 0;
+      folded += IsFolded<D>(Image, Simplices[s], MinimumQuality) ? 1 : 0;
     return folded;
   }
 
@@ -161,6 +177,9 @@ public:
         if (VariableOf[s[k]] >= 0)
           gradient.template segment<D>(D * VariableOf[s[k]]) += dEdges.col(k - 1);
     }
+    if (!Slide.empty())
+      for (size_t i = 0; i < Region.size(); ++i)
+        gradient.template segment<D>(D * i) = Slide[Region[i]] * gradient.template segment<D>(D * i);
     if (energy < Best)
     {
       Best = energy;
@@ -179,7 +198,8 @@ private:
   const std::vector<int>& Region;
   const std::vector<int>& VariableOf;
   const std::vector<int>& Involved;
-  double Theta;
+  const std::vector<Freedom<D>>& Slide;
+  double Theta, MinimumQuality;
   std::vector<double> Weight;
   std::vector<Mat<D>> InverseRest;
 };
@@ -242,7 +262,7 @@ int OptimizeRegion(RegionEnergy<D>& energy, const UntanglingOptions& options, in
 // Free vertices within `rings` simplex rings of the folded simplices.
 template <int D>
 std::vector<int> GrowRegion(const std::vector<Vec<D>>& image, const std::vector<std::array<int, D + 1>>& simplices,
-  const std::vector<char>& fixed, const std::vector<std::vector<int>>& around, int rings)
+  const std::vector<char>& fixed, const std::vector<std::vector<int>>& around, int rings, double minimumQuality)
 {
   std::vector<char> in(image.size(), 0);
   std::vector<int> front;
@@ -251,7 +271,7 @@ std::vector<int> GrowRegion(const std::vector<Vec<D>>& image, const std::vector<
     bool free = false;
     for (int v : s)
       free |= !fixed[v];
-    if (free && ImageEdges<D>(image, s).determinant() <= 0)
+    if (free && IsFolded<D>(image, s, minimumQuality))
       for (int v : s)
         if (!in[v])
         {
@@ -280,18 +300,19 @@ std::vector<int> GrowRegion(const std::vector<Vec<D>>& image, const std::vector<
 }
 
 // Vertex by vertex: each free vertex of a folded simplex moves (compass search) to raise the
-// worst signed measure around it, never folding a simplex that was not.
+// worst signed measure around it, never folding a simplex that was not, within its freedom.
 template <int D>
 void RepairFoldsLocally(std::vector<Vec<D>>& image, const std::vector<std::array<int, D + 1>>& simplices,
-  const std::vector<char>& fixed, const std::vector<std::vector<int>>& around)
+  const std::vector<char>& fixed, const std::vector<std::vector<int>>& around, const std::vector<Freedom<D>>& sliding,
+  double minimumQuality)
 {
   for (int pass = 0; pass < 20; ++pass)
   {
     std::vector<char> candidate(image.size(), 0);
     for (const auto& s : simplices)
-      if (ImageEdges<D>(image, s).determinant() <= 0)
+      if (IsFolded<D>(image, s, minimumQuality))
         for (int v : s)
-          candidate[v] = !fixed[v];
+          candidate[v] = candidate[v] || !fixed[v];
     int moved = 0;
     for (size_t v = 0; v < image.size(); ++v)
     {
@@ -322,8 +343,12 @@ void RepairFoldsLocally(std::vector<Vec<D>>& image, const std::vector<std::array
         image[v] = old;
         return worst;
       };
+      const Vec<D> start = image[v];
+      auto project = [&](const Vec<D>& y) -> Vec<D> {
+        return sliding.empty() ? y : Vec<D>(start + sliding[v] * (y - start));
+      };
       Vec<D> x = image[v];
-      if (edges > 0 && CompassSearch(x, 0.5 * step / edges, score, [](const Vec<D>& y) { return y; }))
+      if (edges > 0 && CompassSearch(x, 0.5 * step / edges, score, project))
       {
         image[v] = x;
         ++moved;
@@ -380,7 +405,7 @@ UntanglingOptions PrimalizationUntangling()
 
 template <int D>
 int CountFolded(const std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector<std::array<int, D + 1>>& simplices,
-  const std::vector<char>& fixed)
+  const std::vector<char>& fixed, double minimumQuality)
 {
   int folded = 0;
   for (const auto& s : simplices)
@@ -388,7 +413,7 @@ int CountFolded(const std::vector<Eigen::Matrix<double, D, 1>>& image, const std
     bool free = false;
     for (int v : s)
       free |= !fixed[v];
-    folded += free && ImageEdges<D>(image, s).determinant() <= 0 ? 1 : 0;
+    folded += free && IsFolded<D>(image, s, minimumQuality) ? 1 : 0;
   }
   return folded;
 }
@@ -396,10 +421,11 @@ int CountFolded(const std::vector<Eigen::Matrix<double, D, 1>>& image, const std
 template <int D>
 UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
   const std::vector<std::array<int, D + 1>>& simplices, const std::vector<char>& fixed,
-  const std::vector<SimplexShape<D>>& shapes, const UntanglingOptions& options)
+  const std::vector<SimplexShape<D>>& shapes, const UntanglingOptions& options, const std::vector<Freedom<D>>& sliding)
 {
+  const double quality = options.MinimumQuality;
   UntanglingResult result;
-  result.Folded = result.FoldedBefore = CountFolded<D>(image, simplices, fixed);
+  result.Folded = result.FoldedBefore = CountFolded<D>(image, simplices, fixed, quality);
   if (result.Folded == 0)
     return result;
   std::vector<std::vector<int>> around(image.size());
@@ -408,8 +434,8 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
       around[v].push_back(int(s));
   // Mild folds (a vertex or two past a neighbour) go by moving single vertices, which leaves the
   // harmonic map as it is everywhere else.
-  RepairFoldsLocally<D>(image, simplices, fixed, around);
-  result.Folded = CountFolded<D>(image, simplices, fixed);
+  RepairFoldsLocally<D>(image, simplices, fixed, around, sliding, quality);
+  result.Folded = CountFolded<D>(image, simplices, fixed, quality);
   if (result.Folded == 0 || !options.Optimize || !options.Feasible)
     return result;
   size_t freeVertices = 0;
@@ -422,7 +448,9 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
   size_t previous = 0;
   for (int rings = std::max(1, options.InitialRings);; rings *= 3)
   {
-    const std::vector<int> region = GrowRegion<D>(image, simplices, fixed, around, rings);
+    if (options.MaximumRings > 0 && rings > options.MaximumRings)
+      break;
+    const std::vector<int> region = GrowRegion<D>(image, simplices, fixed, around, rings, quality);
     if (region.empty() || region.size() == previous) // the folds' component is all in
       break;
     previous = region.size();
@@ -439,10 +467,10 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
           involved.push_back(s);
         }
     }
-    RegionEnergy<D> energy(image, simplices, region, variableOf, involved, shapes, options.VolumeWeight);
+    RegionEnergy<D> energy(image, simplices, region, variableOf, involved, shapes, sliding, options);
     result.Steps += OptimizeRegion<D>(energy, options, whole ? options.MaximumSteps : options.StepsPerPartialRegion);
     result.Moved = int(region.size());
-    const int folded = CountFolded<D>(image, simplices, fixed);
+    const int folded = CountFolded<D>(image, simplices, fixed, quality);
     if (folded < result.Folded && (!whole || folded == 0))
     {
       result.Folded = folded;
@@ -457,9 +485,9 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
 }
 
 template UntanglingResult UntangleMap<2>(std::vector<Vec2>&, const std::vector<std::array<int, 3>>&,
-  const std::vector<char>&, const std::vector<SimplexShape<2>>&, const UntanglingOptions&);
+  const std::vector<char>&, const std::vector<SimplexShape<2>>&, const UntanglingOptions&, const std::vector<Freedom<2>>&);
 template UntanglingResult UntangleMap<3>(std::vector<Vec3>&, const std::vector<std::array<int, 4>>&,
-  const std::vector<char>&, const std::vector<SimplexShape<3>>&, const UntanglingOptions&);
-template int CountFolded<2>(const std::vector<Vec2>&, const std::vector<std::array<int, 3>>&, const std::vector<char>&);
-template int CountFolded<3>(const std::vector<Vec3>&, const std::vector<std::array<int, 4>>&, const std::vector<char>&);
+  const std::vector<char>&, const std::vector<SimplexShape<3>>&, const UntanglingOptions&, const std::vector<Freedom<3>>&);
+template int CountFolded<2>(const std::vector<Vec2>&, const std::vector<std::array<int, 3>>&, const std::vector<char>&, double);
+template int CountFolded<3>(const std::vector<Vec3>&, const std::vector<std::array<int, 4>>&, const std::vector<char>&, double);
 }

@@ -30,6 +30,9 @@ struct UntanglingOptions
   // them all); the whole map gets MaximumSteps.
   int InitialRings = 3;
   int StepsPerPartialRegion = 10;
+  // The largest region tried, in rings; 0: no limit (at last the whole map). The hex stage
+  // stops early: folds that 27 rings of hexes cannot open are held by their constraints.
+  int MaximumRings = 0;
   // Steps without progress (fewer folds, a better worst det J) after which an attempt stops.
   int StallSteps = 8;
   // False when the caller knows that the boundary values admit no injective map (a dual
@@ -37,6 +40,10 @@ struct UntanglingOptions
   bool Feasible = true;
   // False: the vertex-by-vertex repair only (see PrimalizationUntangling).
   bool Optimize = true;
+  // A simplex counts as folded when its signed measure is at most this fraction of the product
+  // of its edge lengths from corner 0: 0 for the maps; the hex stage gives the scaled Jacobian
+  // floor, as a hex's corner tet is its scaled Jacobian at that corner.
+  double MinimumQuality = 0;
 };
 
 // What primalization uses for its 2D and 3D maps by default: the vertex-by-vertex repair only.
@@ -65,16 +72,25 @@ std::vector<SimplexShape<3>> TetShapes(const std::vector<Vec3>& points, const st
 std::vector<SimplexShape<2>> TriangleShapes(
   const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& triangles);
 
+// Per vertex, the orthogonal projector onto the directions it may move: the identity (anywhere),
+// I - n n^T (in the plane of normal n, a vertex sliding on a surface), t t^T (along a line).
+template <int D>
+using Freedom = Eigen::Matrix<double, D, D>;
+
 // `image`: the map's values per vertex; `fixed`: vertices with boundary values, which do not
-// move; `shapes`: per simplex, or empty for regular simplices (the article's choice). A simplex
-// whose corners are all fixed is not counted: nothing can move it.
+// move; `shapes`: per simplex, or empty for regular simplices (the article's choice);
+// `sliding`: per vertex its Freedom, or empty for every free vertex moving anywhere (the
+// gradient is projected, so L-BFGS stays in those planes and lines; a caller whose vertices
+// slide on curved places puts them back after). A simplex whose corners are all fixed is not
+// counted: nothing can move it.
 template <int D>
 UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
   const std::vector<std::array<int, D + 1>>& simplices, const std::vector<char>& fixed,
-  const std::vector<SimplexShape<D>>& shapes = {}, const UntanglingOptions& options = {});
+  const std::vector<SimplexShape<D>>& shapes = {}, const UntanglingOptions& options = {},
+  const std::vector<Freedom<D>>& sliding = {});
 
-// Simplices with a free vertex and a signed measure <= 0.
+// Simplices with a free vertex that are folded in the sense of UntanglingOptions::MinimumQuality.
 template <int D>
 int CountFolded(const std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector<std::array<int, D + 1>>& simplices,
-  const std::vector<char>& fixed);
+  const std::vector<char>& fixed, double minimumQuality = 0);
 }

@@ -67,6 +67,14 @@ Vec3 SurfaceDistance::Closest(const Vec3& p) const
   return { c.x(), c.y(), c.z() };
 }
 
+Vec3 SurfaceDistance::Normal(const Vec3& p) const
+{
+  const auto hit = Tree_->Aabb.closest_point_and_primitive(Tree::Kernel::Point_3(p[0], p[1], p[2]));
+  const auto n = hit.second->supporting_plane().orthogonal_vector();
+  const Vec3 normal(n.x(), n.y(), n.z());
+  return normal.norm() > 0 ? Vec3(normal.normalized()) : normal;
+}
+
 bool SurfaceDistance::Inside(const Vec3& p) const
 {
   if (!Tree_->Side)

@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "dsm/Primalization.h"
+
+#include "dsm/ConfigurationCheck.h"
+#include "dsm/ConformingRefinement.h"
+#include "dsm/TopologyExtraction.h"
+
+#include <chrono>
+#include <sstream>
+
+namespace dsm
+{
+namespace
+{
+// Appends "stage seconds" lines.
+class StageClock
+{
+public:
+  explicit StageClock(std::string& timings)
+    : Timings(timings)
+  {
+  }
+  void Lap(const char* stage)
+  {
+    const auto now = std::chrono::steady_clock::now();
+    std::ostringstream line;
+    line << stage << " " << std::chrono::duration<double>(now - Start).count() << " s\n";
+    Timings += line.str();
+    Start = now;
+  }
+
+private:
+  std::string& Timings;
+  std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
+};
+
+ProgressCallback Part(const ProgressCallback& progress, double from, double to)
+{
+  if (!progress)
+    return {};
+  return [progress, from, to](double p) { progress(from + (to - from) * p); };
+}
+}
+
+PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValues& values,
+  const std::vector<int>& sheetIds, const FeatureGraph& features, const ProgressCallback& progress)
+{
+  PrimalizationMaps maps;
+  StageClock clock(maps.Timings);
+  // Only a valid configuration is primalized (paper section 4.1.1).
+  const DualStructure dual = ExtractDualStructure(mesh, values, { false, false });
+  const auto diagnostics = CheckConfiguration(mesh, values, sheetIds, dual, features, {});
+  if (!diagnostics.empty())
+    throw InputError("the sheet configuration is invalid:\n" + Describe(diagnostics));
+  clock.Lap("topology check");
+  maps.Refined = RefineConforming(mesh, values, {}, Part(progress, 0, 0.45));
+  clock.Lap("refinement (7.1)");
+  maps.Timings += "refined mesh " + std::to_string(maps.Refined.Tets.Points.size()) + " points, " +
+    std::to_string(maps.Refined.Tets.Tets.size()) + " tets\n";
+  maps.Faces = ParameterizeDualFaces(maps.Refined, features, Part(progress, 0.45, 0.55));
+  clock.Lap("2D parameterization (6.1)");
+  maps.Cells = ParameterizeDualCells(maps.Refined, maps.Faces, Part(progress, 0.55, 1));
+  clock.Lap("3D parameterization (6.2, 6.3)");
+  maps.Boundary = { mesh.Points, mesh.BoundaryTriangles };
+  maps.Features = features;
+  return maps;
+}
+
+std::vector<std::array<int, 2>> ChooseSubdivisions(const PrimalizationMaps& maps,
+  const std::vector<std::array<int, 2>>& sheetSubdivisions, const PrimalizationOptions& options)
+{
+  if (options.SubdivisionOverride > MaximumSubdivisions)
+    throw InputError("subdivisions " + std::to_string(options.SubdivisionOverride) + " per side: at most " +
+      std::to_string(MaximumSubdivisions));
+  if (options.SubdivisionOverride > 0)
+    return std::vector<std::array<int, 2>>(
+      sheetSubdivisions.size(), { options.SubdivisionOverride, options.SubdivisionOverride });
+  if (options.TargetEdgeLength > 0)
+    return SubdivisionsForEdgeLength(maps.Refined, maps.Cells, int(sheetSubdivisions.size()), options.TargetEdgeLength);
+  return sheetSubdivisions;
+}
+
+PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
+  const std::vector<std::array<int, 2>>& sheetSubdivisions, const PrimalizationOptions& options,
+  const ProgressCallback& progress)
+{
+  PrimalizationResult result;
+  StageClock clock(result.Timings);
+  const auto subdivisions = ChooseSubdivisions(maps, sheetSubdivisions, options);
+  result.Mesh = GenerateHexLattice(maps.Refined, maps.Cells, subdivisions, Part(progress, 0, 0.5));
+  clock.Lap("lattice (6.3, 7.2)");
+  // The final adjustment runs with no smoothing too: it recovers features and untangles.
+  const FinalAdjustmentOptions& adjustment = options.Adjustment;
+  result.Adjustment = SmoothHexMesh(result.Mesh.Points, result.Mesh.Hexes, maps.Boundary, maps.Features, adjustment);
+  clock.Lap("final adjustment (4.3)");
+  const SmoothingResult& a = result.Adjustment;
+  std::ostringstream line;
+  line << "hexes below the floor " << a.BelowFloorBefore << " -> " << a.BelowFloorAfterUntangling << " after untangling ("
+       << a.UntanglingRounds << " rounds, " << a.UntangledVertices << " vertices)\nmin scaled Jacobian "
+       << a.MinScaledJacobianBefore << " -> " << a.MinScaledJacobianAfter << "\n";
+  result.Timings += line.str();
+  if (progress)
+    progress(0.9);
+  result.Report = ValidateHexMesh(result.Mesh.Points, result.Mesh.Hexes, adjustment.ScaledJacobianFloor);
+  if (!result.Report.Valid())
+  {
+    result.Refusal = "the hex mesh is not valid, so it is not output:\n" + result.Report.Describe() + "\n" +
+      DescribeInvertedHexes(result.Mesh, maps.Cells);
+    return result;
+  }
+  CheckAgainstSurface(result.Report, result.Mesh.Points, result.Mesh.Hexes, maps.Boundary, maps.Features);
+  clock.Lap("validation");
+  if (!result.Report.FeaturesKept())
+  {
+    if (!options.AllowMissingFeatures)
+    {
+      result.Refusal = "the hex mesh misses features of the input, so it is not output (Allow Missing Features "
+                       "lets it through):\n" + result.Report.Describe();
+      return result;
+    }
+    result.Report.FeaturesRequired = false;
+    result.Warning = "the mesh misses features of the input (let through):\n" + result.Report.Describe();
+  }
+  if (progress)
+    progress(1);
+  return result;
+}
+
+PrimalizationResult Primalize(const TetMesh& mesh, const SheetValues& values, const std::vector<int>& sheetIds,
+  const std::vector<std::array<int, 2>>& sheetSubdivisions, const FeatureGraph& features,
+  const PrimalizationOptions& options, const ProgressCallback& progress)
+{
+  const PrimalizationMaps maps = ComputePrimalizationMaps(mesh, values, sheetIds, features, Part(progress, 0, 0.9));
+  PrimalizationResult result = PrimalizeWithMaps(maps, sheetSubdivisions, options, Part(progress, 0.9, 1));
+  result.Timings = maps.Timings + result.Timings;
+  return result;
+}
+}

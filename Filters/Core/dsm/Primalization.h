@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The whole primalization as one entry point, which the Harmonic Primalize filter (and through
+// it the command-line tools) and the tests call: the configuration check (paper section
+// 4.1.1), conforming refinement (7.1), the 2D and 3D maps (6.1, 6.2), then for given
+// subdivisions the lattice (6.3, 7.2), the final adjustment (4.3) and validation. The maps do
+// not depend on the subdivisions: re-subdivision reuses them (section 4.3).
+#pragma once
+
+#include "dsm/HarmonicPrimalization.h"
+#include "dsm/HexMeshValidator.h"
+#include "dsm/HexSmoothing.h"
+
+namespace dsm
+{
+struct PrimalizationOptions
+{
+  // > 0: subdivisions per sheet side for hex edges of about this length (section 4.2) instead
+  // of the sheets' own.
+  double TargetEdgeLength = 0;
+  // > 0: this many subdivisions on every sheet side (before TargetEdgeLength and the sheets').
+  int SubdivisionOverride = 0;
+  // The final adjustment; its ScaledJacobianFloor is also the validity floor.
+  FinalAdjustmentOptions Adjustment;
+  // false: a mesh that misses feature nodes or arcs is refused; true: output with a warning.
+  bool AllowMissingFeatures = false;
+};
+
+// What re-subdivision reuses. The maps depend on the tets, the sheets' values and the features.
+struct PrimalizationMaps
+{
+  RefinedMesh Refined;
+  std::vector<DualFaceMap> Faces;
+  std::vector<DualCellMap> Cells;
+  SurfaceMesh Boundary; // the domain's boundary: the input surface
+  FeatureGraph Features;
+  std::string Timings;  // one line per stage
+};
+
+struct PrimalizationResult
+{
+  HexMesh Mesh;
+  HexMeshReport Report;
+  SmoothingResult Adjustment;
+  std::string Timings; // one line per stage
+  // Empty: the mesh may be output. Else why it is not: not valid (with its worst hexes, their
+  // layout and dual cells) or missing features (by node and arc ID).
+  std::string Refusal;
+  // Set when missing features were let through (AllowMissingFeatures).
+  std::string Warning;
+  bool Accepted() const { return Refusal.empty(); }
+};
+
+// Checks the configuration first (InputError listing the violations: only a valid one is
+// primalized), then refines and maps. `progress` goes from 0 to 1.
+PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValues& values,
+  const std::vector<int>& sheetIds, const FeatureGraph& features, const ProgressCallback& progress = {});
+
+// The sheets' subdivisions as `options` decide them (override, target edge length or the
+// sheets' own); throws InputError for a count past MaximumSubdivisions.
+std::vector<std::array<int, 2>> ChooseSubdivisions(const PrimalizationMaps& maps,
+  const std::vector<std::array<int, 2>>& sheetSubdivisions, const PrimalizationOptions& options);
+
+// Lattice, final adjustment, validation against the floor and the input's features.
+PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
+  const std::vector<std::array<int, 2>>& sheetSubdivisions, const PrimalizationOptions& options,
+  const ProgressCallback& progress = {});
+
+// Both steps.
+PrimalizationResult Primalize(const TetMesh& mesh, const SheetValues& values, const std::vector<int>& sheetIds,
+  const std::vector<std::array<int, 2>>& sheetSubdivisions, const FeatureGraph& features,
+  const PrimalizationOptions& options = {}, const ProgressCallback& progress = {});
+}
