@@ -5,6 +5,7 @@
 #include "dsm/HarmonicPrimalization.h"
 #include "dsm/HexSmoothing.h"
 #include "dsm/LayoutPreview.h"
+#include "dsm/Primalization.h"
 
 #include <map>
 
@@ -24,9 +25,11 @@ struct Primalized
 Primalized Primalize(const ChainRun& r, const std::vector<std::array<int, 2>>& subdivisions)
 {
   Primalized p;
-  p.Refined = dsm::RefineConforming(r.Domain.Tets, r.Values);
-  p.Faces = dsm::ParameterizeDualFaces(p.Refined, r.Domain.Features);
-  p.Cells = dsm::ParameterizeDualCells(p.Refined, p.Faces);
+  dsm::PrimalizationMaps maps =
+    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  p.Refined = std::move(maps.Refined);
+  p.Faces = std::move(maps.Faces);
+  p.Cells = std::move(maps.Cells);
   p.Mesh = dsm::GenerateHexLattice(p.Refined, p.Cells, subdivisions);
   p.Report = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
   dsm::CheckAgainstSurface(p.Report, p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features);
@@ -130,8 +133,8 @@ INSTANTIATE_TEST_SUITE_P(Data, MechanicalParts,
   [](const ::testing::TestParamInfo<PartCase>& info) { return TestNameOf(info.param.Configuration); });
 
 // CGAL's fandisk with the shipped feature-preserving design (Data/fandisk.json): the lattice
-// has folds where thin layers meet the creases, and the final adjustment (as the filter runs
-// it) must give a valid mesh with every feature.
+// has folds where thin layers meet the creases; the whole chain as the filter runs it
+// (dsm::Primalize, default options) must give a valid mesh with every feature.
 TEST(HarmonicPrimalization, FandiskKeepsEveryFeatureAfterTheFinalAdjustment)
 {
   const ChainRun r = RunDataConfiguration("fandisk.json");
@@ -139,19 +142,54 @@ TEST(HarmonicPrimalization, FandiskKeepsEveryFeatureAfterTheFinalAdjustment)
   EXPECT_EQ(r.Layout.Hexes.size(), 39u);
   EXPECT_EQ(r.Layout.Points.size(), 101u);
   ASSERT_EQ(r.Sheets.size(), 14u);
-  Primalized p = Primalize(r, std::vector<std::array<int, 2>>(14, { 2, 2 }));
+  const dsm::PrimalizationResult p = dsm::Primalize(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets),
+    std::vector<std::array<int, 2>>(14, { 2, 2 }), r.Domain.Features);
+  std::cout << p.Timings << p.Report.Describe() << std::endl;
+  ASSERT_TRUE(p.Accepted()) << p.Refusal;
   EXPECT_EQ(p.Mesh.Hexes.size(), 39u * 64);
-  const auto smoothing = dsm::SmoothHexMesh(p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features, 10);
-  dsm::HexMeshReport after = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
-  dsm::CheckAgainstSurface(after, p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features);
-  std::cout << "fandisk: min scaled Jacobian " << smoothing.MinScaledJacobianBefore << " -> "
-            << after.MinScaledJacobian << ", mean " << after.MeanScaledJacobian << "\n" << after.Describe() << std::endl;
+  EXPECT_GT(p.Adjustment.BelowFloorBefore, 0); // the lattice is not valid by itself
+  EXPECT_EQ(p.Adjustment.BelowFloorAfterUntangling, 0);
+  const dsm::HexMeshReport& after = p.Report;
   EXPECT_TRUE(after.Valid()) << after.Describe();
+  EXPECT_GT(after.MinScaledJacobian, 0.01); // the README's 0.017
+  EXPECT_GT(after.MeanScaledJacobian, 0.8);  // the README's 0.81
   EXPECT_EQ(after.FeatureNodes, 24);
   EXPECT_EQ(after.FeatureArcs, 34);
   EXPECT_EQ(after.FeatureNodesMissing + after.FeatureArcsMissing, 0) << after.Describe();
   EXPECT_LT(after.BoundaryDistance, 0.005);
   EXPECT_LT(after.SurfaceCoverage, 0.03); // chords of the curved faces
+}
+
+TEST(Primalization, RefusesAMeshBelowTheFloorAndReusesItsMaps)
+{
+  const ChainRun r = RunConfiguration(Configuration("cylinder.off", CylinderOGridSheets()));
+  const dsm::PrimalizationMaps maps =
+    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  const std::vector<std::array<int, 2>> subdivisions(5, { 2, 2 });
+  const dsm::PrimalizationResult accepted = dsm::PrimalizeWithMaps(maps, subdivisions, {});
+  ASSERT_TRUE(accepted.Accepted()) << accepted.Refusal;
+  EXPECT_EQ(accepted.Mesh.Hexes.size(), 640u);
+  EXPECT_NE(accepted.Timings.find("final adjustment (4.3)"), std::string::npos);
+  // The same maps again: the same mesh, point for point.
+  const dsm::PrimalizationResult again = dsm::PrimalizeWithMaps(maps, subdivisions, {});
+  ASSERT_EQ(again.Mesh.Points.size(), accepted.Mesh.Points.size());
+  for (size_t v = 0; v < again.Mesh.Points.size(); ++v)
+    ASSERT_EQ(again.Mesh.Points[v], accepted.Mesh.Points[v]) << v;
+  // A floor above the O-grid's worst hex (0.81): refused, saying how many are below it.
+  dsm::PrimalizationOptions strict;
+  strict.Adjustment.ScaledJacobianFloor = 0.95;
+  const dsm::PrimalizationResult refused = dsm::PrimalizeWithMaps(maps, subdivisions, strict);
+  EXPECT_FALSE(refused.Accepted());
+  EXPECT_NE(refused.Refusal.find("not valid"), std::string::npos) << refused.Refusal;
+  EXPECT_NE(refused.Refusal.find("below the floor 0.95 " + std::to_string(refused.Report.BelowFloorCells)),
+    std::string::npos) << refused.Refusal;
+  EXPECT_GT(refused.Report.BelowFloorCells, 0);
+  // The override wins over the sheets' subdivisions.
+  dsm::PrimalizationOptions one;
+  one.SubdivisionOverride = 1;
+  EXPECT_EQ(dsm::PrimalizeWithMaps(maps, subdivisions, one).Mesh.Hexes.size(), 80u);
+  one.SubdivisionOverride = dsm::MaximumSubdivisions + 1;
+  EXPECT_THROW(dsm::ChooseSubdivisions(maps, subdivisions, one), dsm::InputError);
 }
 
 TEST(HarmonicPrimalization, SubdivisionsFromATargetEdgeLength)
