@@ -222,9 +222,6 @@ private:
   std::vector<PointKey> Keys;
 };
 
-constexpr int TetEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
-constexpr int TetFaces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
-
 std::vector<int> StrictlyCutting(const SheetValues& values, const int* vertices, int n)
 {
   std::vector<int> cutting;

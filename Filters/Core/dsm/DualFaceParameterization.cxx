@@ -178,11 +178,10 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
   std::unordered_map<std::array<int, 3>, std::vector<int>, FaceKeyHash> tetsOfTriangle;
   for (const auto& t : triangles)
     tetsOfTriangle[SortedFace(t)];
-  static const int faceCorners[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
   for (size_t t = 0; t < refined.Tets.Tets.size(); ++t)
   {
     const auto& tet = refined.Tets.Tets[t];
-    for (const auto& fc : faceCorners)
+    for (const auto& fc : TetFaces)
     {
       auto it = tetsOfTriangle.find(SortedFace({ tet[fc[0]], tet[fc[1]], tet[fc[2]] }));
       if (it != tetsOfTriangle.end())

@@ -2,6 +2,7 @@
 #include "dsm/HexMeshValidator.h"
 
 #include "dsm/HexMeshTopology.h"
+#include "dsm/Polyline.h"
 #include "dsm/SurfaceDistance.h"
 #include "dsm/Tetrahedralize.h"
 
@@ -233,7 +234,7 @@ void CheckFeatures(HexMeshReport& report, const std::vector<Vec3>& points, const
     for (size_t i = 0; i + 1 < arc.size(); ++i)
     {
       const Vec3 a = surface.Points[arc[i]], d = surface.Points[arc[i + 1]] - a;
-      const double t = std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      const double t = ClosestOnSegment(a, Vec3(a + d), x);
       if ((a + t * d - x).norm() <= tolerance)
         return along + t * d.norm();
       along += d.norm();

@@ -4,6 +4,7 @@
 #include "dsm/CompassSearch.h"
 #include "dsm/HexMeshTopology.h"
 #include "dsm/HexMeshValidator.h"
+#include "dsm/Polyline.h"
 #include "dsm/SurfaceDistance.h"
 #include "dsm/Tetrahedralize.h"
 
@@ -23,33 +24,6 @@ enum class Kind
   Arc,
   Fixed
 };
-
-// The closest point on a polyline and the direction of its segment there.
-struct PolylinePoint
-{
-  Vec3 Point, Direction;
-};
-
-PolylinePoint ClosestOnPolyline(const std::vector<Vec3>& line, const Vec3& x)
-{
-  PolylinePoint best{ line.front(), Vec3::Zero() };
-  double bestDistance = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i + 1 < line.size(); ++i)
-  {
-    const Vec3 d = line[i + 1] - line[i];
-    const double length2 = d.squaredNorm();
-    if (length2 == 0)
-      continue;
-    const double t = std::clamp((x - line[i]).dot(d) / length2, 0.0, 1.0);
-    const Vec3 p = line[i] + t * d;
-    if ((p - x).norm() < bestDistance)
-    {
-      bestDistance = (p - x).norm();
-      best = { p, d / std::sqrt(length2) };
-    }
-  }
-  return best;
-}
 
 Vec3 OnPolyline(const std::vector<Vec3>& line, const Vec3& x)
 {
@@ -390,18 +364,12 @@ void RecoverFeatures(std::vector<Vec3>& points, const std::vector<std::array<int
     if (!near)
       continue;
     along.assign(1, 0);
-    std::vector<double> arcLength{ 0 };
     for (size_t i = 1; i < path.size(); ++i)
       along.push_back(along.back() + (points[path[i]] - points[path[i - 1]]).norm());
-    for (size_t i = 1; i < arc.size(); ++i)
-      arcLength.push_back(arcLength.back() + (arc[i] - arc[i - 1]).norm());
+    const ArcLength<Vec3> arcLength(arc);
     for (size_t i = 1; i + 1 < path.size(); ++i)
     {
-      const double s = arcLength.back() * along[i] / along.back();
-      const size_t seg =
-        std::min(size_t(std::upper_bound(arcLength.begin(), arcLength.end(), s) - arcLength.begin()), arc.size() - 1);
-      const double t = (s - arcLength[seg - 1]) / std::max(arcLength[seg] - arcLength[seg - 1], 1e-300);
-      points[path[i]] = arc[seg - 1] + std::clamp(t, 0.0, 1.0) * (arc[seg] - arc[seg - 1]);
+      points[path[i]] = arcLength.At(arcLength.Total() * along[i] / along.back());
       places.Places[path[i]] = Kind::Arc;
       places.ArcOf[path[i]] = a;
     }

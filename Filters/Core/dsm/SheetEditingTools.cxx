@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/SheetEditingTools.h"
 
+#include "dsm/Polyline.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -121,29 +123,18 @@ std::vector<StrokeConstraint> StrokeConstraints(const std::vector<Vec2>& stroke,
 {
   if (count < 2)
     throw InputError("a sketch needs at least 2 constraints; asked for " + std::to_string(count));
-  std::vector<double> length(1, 0.0);
-  for (size_t i = 1; i < stroke.size(); ++i)
-    length.push_back(length.back() + (stroke[i] - stroke[i - 1]).norm());
-  if (stroke.size() < 2 || !(length.back() > 0))
+  const ArcLength<Vec2> length(stroke);
+  if (stroke.size() < 2 || !(length.Total() > 0))
     throw InputError("the stroke has no length: draw a line, not a point");
-  const double total = length.back();
-  const auto pointAt = [&](double s) {
-    s = std::clamp(s, 0.0, total);
-    const size_t b = std::min<size_t>(
-      std::upper_bound(length.begin(), length.end(), s) - length.begin(), stroke.size() - 1);
-    const size_t a = b - 1;
-    const double span = length[b] - length[a];
-    const double t = span > 0 ? (s - length[a]) / span : 0.0;
-    return Vec2(stroke[a] + t * (stroke[b] - stroke[a]));
-  };
+  const double total = length.Total();
   // A hand-drawn stroke jitters: the tangent is taken over half the spacing on either side.
   const double h = 0.5 * total / (count - 1);
   std::vector<StrokeConstraint> constraints;
   for (int k = 0; k < count; ++k)
   {
     const double s = total * k / (count - 1);
-    const Vec2 tangent = (pointAt(s + h) - pointAt(s - h)).normalized();
-    constraints.push_back({ pointAt(s), Vec2(-tangent.y(), tangent.x()) });
+    const Vec2 tangent = (length.At(s + h) - length.At(s - h)).normalized();
+    constraints.push_back({ length.At(s), Vec2(-tangent.y(), tangent.x()) });
   }
   return constraints;
 }
@@ -161,9 +152,8 @@ int NearestEdge(const std::array<Vec3, 3>& corners, const Vec3& x)
 {
   const auto distance = [&](int k) {
     const Vec3& a = corners[k];
-    const Vec3 ab = corners[(k + 1) % 3] - a;
-    const double t = std::clamp((x - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-    return (a + t * ab - x).squaredNorm();
+    const Vec3& b = corners[(k + 1) % 3];
+    return (a + ClosestOnSegment(a, b, x) * (b - a) - x).squaredNorm();
   };
   int best = 0;
   for (int k = 1; k < 3; ++k)

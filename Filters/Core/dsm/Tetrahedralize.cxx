@@ -47,7 +47,6 @@ void OrientAndFindBoundary(TetMesh& mesh)
   // Faces used by one tet, oriented outward (opposite the tet's fourth vertex): bucketed by their
   // smallest vertex (a counting sort), a boundary face is one whose vertex set is alone in its
   // bucket.
-  static const int faceCorners[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
   struct Face
   {
     std::array<int, 2> Rest; // the two larger vertices, ascending
@@ -55,14 +54,14 @@ void OrientAndFindBoundary(TetMesh& mesh)
   };
   std::vector<int> start(mesh.Points.size() + 1, 0);
   for (const auto& tet : mesh.Tets)
-    for (const auto& fc : faceCorners)
+    for (const auto& fc : TetFaces)
       ++start[std::min({ tet[fc[0]], tet[fc[1]], tet[fc[2]] }) + 1];
   for (size_t i = 1; i < start.size(); ++i)
     start[i] += start[i - 1];
   std::vector<Face> faces(4 * mesh.Tets.size());
   std::vector<int> fill(start.begin(), start.end() - 1);
   for (const auto& tet : mesh.Tets)
-    for (const auto& fc : faceCorners)
+    for (const auto& fc : TetFaces)
     {
       std::array<int, 3> key{ tet[fc[0]], tet[fc[1]], tet[fc[2]] };
       std::sort(key.begin(), key.end());

@@ -91,9 +91,6 @@ int FindRoot(std::vector<int>& parent, int i)
   return i;
 }
 
-constexpr int TetEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
-constexpr int TetFaces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
-
 struct ChunkResult
 {
   std::vector<TriplePoint> TriplePoints;

@@ -49,6 +49,10 @@ struct SurfaceMesh
 
 // A tetrahedral mesh of the volume. Points [0, NumberOfSurfacePoints) are the input surface's
 // vertices in their input order, so feature-graph vertex IDs index the tet mesh directly.
+// Edges of a tet, and its faces, each outward for a positively oriented tet.
+constexpr int TetEdges[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+constexpr int TetFaces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+
 struct TetMesh
 {
   std::vector<Vec3> Points;
