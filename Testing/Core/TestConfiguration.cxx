@@ -107,6 +107,30 @@ TEST(Configuration, ShippedExamplesParse)
     EXPECT_NO_THROW(dsm::ReadSheetConfiguration(DataPath(name))) << name;
 }
 
+TEST(Configuration, MisspelledKeysAndBadThresholdsAreErrorsThatSayWhatWasMeant)
+{
+  const std::string plane = R"({"type": "plane", "origin": [0,0,0], "normal": [1,0,0]})";
+  auto config = [&](const std::string& top, const std::string& sheetKeys = "") {
+    std::string sheet = plane;
+    if (!sheetKeys.empty())
+      sheet.insert(sheet.size() - 1, ", " + sheetKeys);
+    return R"({"format": "dual-sheets", "version": 1, "surface": "cube.off", )" + top + R"("sheets": [)" + sheet + "]}";
+  };
+  // Ignored before: the key was read as absent.
+  ExpectError(config("", R"("subdivision": 3)"), { "sheet 0", "unknown key 'subdivision'", "did you mean 'subdivisions'" });
+  ExpectError(config(R"("target_edge_lenght": 0.05, )"), { "unknown key 'target_edge_lenght'", "'target_edge_length'" });
+  ExpectError(config(R"("thresholds": {"min_angel": 10}, )"), { "thresholds", "did you mean 'min_angle'" });
+  // A key the type does not use, far from any it does: the keys it has are listed.
+  ExpectError(config("", R"("radius": 0.3)"), { "sheet 0", "unknown key 'radius'", "origin, normal" });
+  // Zero or negative fell back to the default before.
+  ExpectError(config(R"("target_edge_length": 0, )"), { "'target_edge_length' must be positive", "not 0" });
+  ExpectError(config(R"("target_edge_length": -0.1, )"), { "'target_edge_length' must be positive", "-0.1" });
+  ExpectError(config(R"("thresholds": {"min_angle": -5}, )"), { "'min_angle'", "[0, 90]", "-5" });
+  ExpectError(config(R"("thresholds": {"c2_distance": -1}, )"), { "'c2_distance'", "0 or more", "-1" });
+  EXPECT_EQ(ErrorOf(config(R"("target_edge_length": 0.05, "thresholds": {"min_angle": 15, "c2_distance": 0}, )")),
+    "no error");
+}
+
 TEST(Configuration, IntegersOutOfRangeAreErrorsNotWrappedValues)
 {
   auto withSheet = [](const std::string& keys) {

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <limits>
 #include <fstream>
@@ -25,6 +26,26 @@ bool FitsInt(const Json& x)
   return x.get<long long>() >= std::numeric_limits<int>::min() && x.get<long long>() <= std::numeric_limits<int>::max();
 }
 
+// Edits (insertions, deletions, substitutions) from a to b.
+size_t EditDistance(const std::string& a, const std::string& b)
+{
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j)
+    row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i)
+  {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j)
+    {
+      const size_t above = row[j];
+      row[j] = std::min({ row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1) });
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
 // Reads values out of one JSON object, naming the object in every error.
 class Reader
 {
@@ -40,6 +61,46 @@ public:
   [[noreturn]] void Fail(const std::string& what) const { throw InputError(Where + ": " + what); }
 
   bool Has(const char* key) const { return Object.contains(key); }
+
+  // A key that is not one of `known` is an error (a misspelled key would otherwise be ignored
+  // silently), naming the known key it is closest to when that one is a few edits away.
+  void OnlyKeys(std::initializer_list<const char*> known) const
+  {
+    for (const auto& item : Object.items())
+    {
+      const std::string& key = item.key();
+      std::string nearest, all;
+      size_t best = std::numeric_limits<size_t>::max();
+      bool found = false;
+      for (const char* k : known)
+      {
+        found |= key == k;
+        const size_t d = EditDistance(key, k);
+        if (d < best)
+        {
+          best = d;
+          nearest = k;
+        }
+        all += std::string(all.empty() ? "" : ", ") + k;
+      }
+      if (found)
+        continue;
+      if (best <= std::max<size_t>(2, nearest.size() / 3))
+        Fail("unknown key '" + key + "' (did you mean '" + nearest + "'?)");
+      Fail("unknown key '" + key + "' (the keys here are " + all + ")");
+    }
+  }
+
+  // A number that must be positive when given; absent: the fallback.
+  double Positive(const char* key, double fallback) const
+  {
+    if (!Has(key))
+      return fallback;
+    const double v = Number(key);
+    if (!(v > 0))
+      Fail(std::string("key '") + key + "' must be positive (leave it out for the default), not " + Object.at(key).dump());
+    return v;
+  }
 
   const Json& Required(const char* key) const
   {
@@ -111,6 +172,7 @@ public:
     for (size_t i = 0; i < list.size(); ++i)
     {
       const Reader c(list[i], Where + ", constraint " + std::to_string(i));
+      c.OnlyKeys({ "position", "gradient" });
       out.push_back({ c.Vector<D>("position"), c.Vector<D>("gradient") });
     }
     return out;
@@ -124,6 +186,8 @@ SheetSpec ReadSheet(const Json& json, size_t index)
 {
   Reader r(json, "sheet " + std::to_string(index));
   SheetSpec s;
+  const Json* typeValue = json.contains("type") ? &json.at("type") : nullptr;
+  const std::string type = typeValue && typeValue->is_string() ? typeValue->get<std::string>() : "";
   if (r.Has("id") && (!FitsInt(json.at("id")) || json.at("id").get<long long>() < 0))
     r.Fail("key 'id' must be an integer in [0, 2^31), not " + json.at("id").dump());
   s.Id = r.Has("id") ? json.at("id").get<int>() : int(index);
@@ -152,6 +216,19 @@ SheetSpec ReadSheet(const Json& json, size_t index)
       s.BackSubdivisions > MaximumSubdivisions)
       r.Fail("key 'subdivisions' must be in [1, " + std::to_string(MaximumSubdivisions) + "], not " + sub.dump());
   }
+  // Keys the type does not use are errors too: a plane's "radius" is a mistake, not a comment.
+  if (type == "plane")
+    r.OnlyKeys({ "type", "id", "name", "subdivisions", "origin", "normal" });
+  else if (type == "sphere")
+    r.OnlyKeys({ "type", "id", "name", "subdivisions", "center", "radius" });
+  else if (type == "cylinder")
+    r.OnlyKeys({ "type", "id", "name", "subdivisions", "center", "axis", "radius" });
+  else if (type == "hrbf")
+    r.OnlyKeys({ "type", "id", "name", "subdivisions", "constraints" });
+  else if (type == "sketch")
+    r.OnlyKeys({ "type", "id", "name", "subdivisions", "origin", "normal", "up", "constraints" });
+  else if (type == "offset")
+    r.OnlyKeys({ "type", "id", "name", "subdivisions", "distance" });
   if (s.Type == "plane")
   {
     s.Origin = r.Vector<3>("origin");
@@ -212,6 +289,8 @@ SheetConfiguration ParseSheetConfiguration(const std::string& text, const std::s
     throw InputError(name + ": not valid JSON (" + std::string(e.what()) + ")");
   }
   Reader r(json, name);
+  r.OnlyKeys({ "format", "version", "surface", "feature_angle", "target_edge_length", "feature_edits", "thresholds",
+    "sheets" });
   if (r.String("format") != "dual-sheets")
     r.Fail("key 'format' must be \"dual-sheets\"");
   const double version = r.Number("version");
@@ -222,12 +301,13 @@ SheetConfiguration ParseSheetConfiguration(const std::string& text, const std::s
   const std::filesystem::path surface = r.String("surface");
   c.SurfacePath = surface.is_absolute() ? surface.string() : (std::filesystem::path(baseDirectory) / surface).string();
   c.FeatureAngle = r.Number("feature_angle", c.FeatureAngle);
-  c.TargetEdgeLength = r.Number("target_edge_length", c.TargetEdgeLength);
+  c.TargetEdgeLength = r.Positive("target_edge_length", c.TargetEdgeLength);
   if (!(c.FeatureAngle >= 0 && c.FeatureAngle <= 180))
     r.Fail("key 'feature_angle' must be in [0, 180] degrees");
   if (r.Has("feature_edits"))
   {
     const Reader e(json.at("feature_edits"), name + ", feature_edits");
+    e.OnlyKeys({ "arc_edges", "nodes", "removed_nodes", "isolated_nodes" });
     if (e.Has("arc_edges"))
     {
       const Json& edges = json.at("feature_edits").at("arc_edges");
@@ -248,8 +328,13 @@ SheetConfiguration ParseSheetConfiguration(const std::string& text, const std::s
   if (r.Has("thresholds"))
   {
     const Reader t(json.at("thresholds"), name + ", thresholds");
+    t.OnlyKeys({ "min_angle", "c2_distance" });
     c.Thresholds.MinimumAngleDegrees = t.Number("min_angle", c.Thresholds.MinimumAngleDegrees);
     c.Thresholds.C2Distance = t.Number("c2_distance", c.Thresholds.C2Distance);
+    if (!(c.Thresholds.MinimumAngleDegrees >= 0 && c.Thresholds.MinimumAngleDegrees <= 90))
+      t.Fail("key 'min_angle' must be in [0, 90] degrees, not " + json.at("thresholds").at("min_angle").dump());
+    if (!(c.Thresholds.C2Distance >= 0))
+      t.Fail("key 'c2_distance' must be 0 or more, not " + json.at("thresholds").at("c2_distance").dump());
   }
   const Json& sheets = r.Required("sheets");
   if (!sheets.is_array())
