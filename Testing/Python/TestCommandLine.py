@@ -94,6 +94,11 @@ code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("floor.vtu"), "--
 check(code == 1 and "--min-scaled-jacobian" in out, "dsm-mesh: a negative floor exits 1 and names the option")
 result = subprocess.run([validate_tool, temp("ogrid.vtu").replace("ogrid.vtu", "no-such.vtu")], capture_output=True, text=True)
 check(result.returncode == 1 and "not a readable" in result.stderr, "dsm-validate: a missing file exits 1")
+# --smooth 0 turns off the Laplacian sweeps only: feature recovery and the untangling still run
+# (fandisk's lattice has hexes below the floor and misses features without them).
+code, out = run_mesher(data("fandisk.json"), "-o", temp("fandisk-smooth0.vtu"), "--subdivisions", "2", "--smooth", "0")
+check(code == 0 and "VALID hex mesh: 2496 hexes" in out and "feature nodes missing 0 of 24, feature arcs missing 0 of 34" in out
+      and "-> 0 after untangling" in out, "dsm-mesh --smooth 0 on fandisk: valid, every feature, untangled")
 code, out = run_mesher(data("sphere-offset.json"), "-o", temp("sphere-mesh.vtu"), "--edge-length", "0.08")
 check(code == 0 and "VALID hex mesh" in out, "dsm-mesh --edge-length picks subdivisions and writes a valid mesh")
 code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("x.vtu"), "--subdivisions", "two")

@@ -533,8 +533,27 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
   result.MinScaledJacobianBefore = MinScaledJacobian(points, hexes);
   RecoverFeatures(points, hexes, places, surface, features, distance);
   places.Classify(points, surface, features);
+  const std::vector<Vec3> recovered = points;
   UntangleHexes(points, hexes, places, distance, options, result);
-  return Smooth(points, hexes, places, distance, options.SmoothingIterations, {}, options.WorstHexTarget, result);
+  Smooth(points, hexes, places, distance, options.SmoothingIterations, {}, options.WorstHexTarget, result);
+  const int below = CountBelow(points, hexes, options.ScaledJacobianFloor);
+  if (below == 0 || result.UntanglingRounds == 0)
+    return result;
+  // Where the untangling left hexes below the floor, steps 3 and 4 alone are tried from the
+  // recovered lattice too, and the better mesh is kept: the one-by-one moves go through the
+  // closest point on the surface, so they can take a vertex across an arc onto the next face,
+  // which the untangling's tangent planes cannot (a corner lying flat on one face).
+  std::vector<Vec3> alone = recovered;
+  SmoothingResult other = result;
+  Smooth(alone, hexes, places, distance, options.SmoothingIterations, {}, options.WorstHexTarget, other);
+  const int belowAlone = CountBelow(alone, hexes, options.ScaledJacobianFloor);
+  if (belowAlone < below || (belowAlone == below && other.MinScaledJacobianAfter > result.MinScaledJacobianAfter))
+  {
+    points = std::move(alone);
+    other.UntanglingKept = false;
+    return other;
+  }
+  return result;
 }
 
 SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,

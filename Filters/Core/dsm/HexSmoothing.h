@@ -9,7 +9,8 @@
 //    Jacobian around the vertex does not drop, so a valid element never becomes invalid;
 // 4. the vertices of hexes that stay poor are optimized one by one for the worst scaled
 //    Jacobian around them.
-// Steps 1, 2 and 4 run whatever the smoothing iterations (0 turns off step 3 only).
+// Steps 1, 2 and 4 run whatever the smoothing iterations (0 turns off step 3 only). Where step 2
+// leaves hexes below the floor, steps 3 and 4 alone are also tried and the better mesh kept.
 #pragma once
 
 #include "dsm/FeatureGraph.h"
@@ -42,6 +43,9 @@ struct SmoothingResult
   int AcceptedMoves = 0, RejectedMoves = 0;
   // Hexes below the floor before and after step 2, its rounds and the vertices it moved.
   int BelowFloorBefore = 0, BelowFloorAfterUntangling = 0, UntanglingRounds = 0, UntangledVertices = 0;
+  // False when the untangling left hexes below the floor and steps 3 and 4 alone, from the
+  // recovered lattice, did better: that mesh is the result.
+  bool UntanglingKept = true;
 };
 
 SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,

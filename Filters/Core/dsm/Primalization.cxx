@@ -96,7 +96,8 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
   const SmoothingResult& a = result.Adjustment;
   std::ostringstream line;
   line << "hexes below the floor " << a.BelowFloorBefore << " -> " << a.BelowFloorAfterUntangling << " after untangling ("
-       << a.UntanglingRounds << " rounds, " << a.UntangledVertices << " vertices)\nmin scaled Jacobian "
+       << a.UntanglingRounds << " rounds, " << a.UntangledVertices << " vertices"
+       << (a.UntanglingKept ? "" : "; not kept: the one-by-one moves alone did better") << ")\nmin scaled Jacobian "
        << a.MinScaledJacobianBefore << " -> " << a.MinScaledJacobianAfter << "\n";
   result.Timings += line.str();
   if (progress)
