@@ -2,10 +2,10 @@
 // dsm-layout: sheet configuration -> validated hex layout, the same filter chain the ParaView
 // plugin runs. Exit codes: 0 valid layout written, 1 bad input, 2 invalid sheet configuration.
 #include "CommandLine.h"
+#include "DualSheetConversion.h"
 #include "vtkDualSheetConfigurationReader.h"
 #include "vtkDualSheetIntersect.h"
 #include "vtkHexLayoutExtract.h"
-#include "vtkHexMeshValidator.h"
 
 #include <vtkFieldData.h>
 #include <vtkNew.h>
@@ -64,19 +64,25 @@ int main(int argc, char* argv[])
 
   vtkNew<vtkHexLayoutExtract> layout;
   layout->SetInputConnection(intersect->GetOutputPort(0));
-  vtkNew<vtkHexMeshValidator> validator;
-  validator->SetInputConnection(layout->GetOutputPort(0));
-  if (!dsmcli::Stage("hex layout", layout) || !dsmcli::Stage("validation", validator))
+  if (!dsmcli::Stage("hex layout", layout))
     return 1;
   auto grid = vtkUnstructuredGrid::SafeDownCast(layout->GetOutputDataObject(0));
   auto edges = vtkPolyData::SafeDownCast(layout->GetOutputDataObject(1));
   std::printf("layout: %lld hexes, %lld vertices, %lld edges\n", static_cast<long long>(grid->GetNumberOfCells()),
     static_cast<long long>(grid->GetNumberOfPoints()), static_cast<long long>(edges->GetNumberOfCells()));
-  std::printf("%s\n", validator->GetReport());
+  // The layout's hexes are straight-sided previews between the dual-cell centroids; where sheets
+  // curve some are inverted, which says nothing about the mesh (its hexes follow the maps).
+  const dsm::HexMeshReport report = dsm::vtk::ValidateGrid(grid);
+  if (report.Valid())
+    std::printf("%s\n", report.Describe().c_str());
+  else
+    std::printf("layout preview: %d of %d straight-sided hexes inverted or below the floor (min scaled Jacobian %g); "
+                "expected where sheets curve, not an error: the mesh's hexes follow the maps\n",
+      report.InvertedCells + report.BelowFloorCells, report.Cells, report.MinScaledJacobian);
 
   const bool written = dsmcli::WriteFile(output, [&](const std::string& name) {
     vtkNew<vtkXMLUnstructuredGridWriter> writer;
-    writer->SetInputConnection(validator->GetOutputPort());
+    writer->SetInputConnection(layout->GetOutputPort(0));
     // Appended (zlib) mode cannot be read back by this ParaView for larger grids.
     writer->SetDataModeToBinary();
     return dsmcli::WriteXML(writer.GetPointer(), name);

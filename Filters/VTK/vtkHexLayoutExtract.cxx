@@ -56,9 +56,13 @@ int vtkHexLayoutExtract::RequestData(vtkInformation*, vtkInformationVector** inp
     const dsm::HexMeshReport report = dsm::vtk::ValidateGrid(output);
     if (!report.Conforming())
       throw dsm::InputError("the hex layout is not conforming:\n" + report.Describe());
+    // Not the INVALID report: the topology is valid, only the straight-sided preview folds.
     if (!report.Valid())
-      vtkWarningMacro("The layout preview has inverted cells at its dual-cell centroids "
-        "(the topology is valid; primalization places the vertices):\n" << report.Describe());
+      vtkWarningMacro("The layout preview has " << report.InvertedCells + report.BelowFloorCells << " of "
+                                               << report.Cells << " straight-sided hexes inverted (min scaled Jacobian "
+                                               << report.MinScaledJacobian
+                                               << ") at its dual-cell centroids: expected where sheets curve; the "
+                                                  "topology is valid and primalization places the vertices");
   }
   catch (const std::exception& e)
   {

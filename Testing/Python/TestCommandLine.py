@@ -1,5 +1,7 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 """dsm-layout and pvbatch: the main job from the command line, its exit codes and messages."""
+import importlib.machinery
+import json
 import os
 import subprocess
 
@@ -32,6 +34,19 @@ check("C4" in out and "sheets 0, 1, 2" in out and "INVALID sheet configuration" 
 check(not os.path.exists(temp("c4.vtu")), "and writes no layout")
 diagnostics = XMLPolyDataReader(FileName=[temp("c4-diagnostics.vtp")])
 check(fetch(diagnostics).GetNumberOfPoints() == 1, "the diagnostics file holds the C4 marker")
+
+# A valid configuration whose straight-sided layout preview has an inverted hex (fandisk with its
+# sheets moved by the perturbation sweep's seed 0, tets of 0.03): not an INVALID report.
+sweep = importlib.machinery.SourceFileLoader(
+    "sweep", os.path.join(os.path.dirname(os.path.abspath(ARGS.data)), "scripts", "perturbation-sweep")).load_module()
+with open(data("fandisk.json")) as f:
+    fandisk = json.load(f)
+fandisk["surface"] = data(fandisk["surface"])
+with open(temp("fandisk-nudged.json"), "w") as f:
+    json.dump(sweep.perturb(fandisk, 0, 0.01), f)
+code, out = run(temp("fandisk-nudged.json"), "-o", temp("nudged-layout.vtu"), "--tet-edge-length", "0.03")
+check(code == 0 and "layout: 40 hexes" in out and "layout preview: 1 of 40 straight-sided hexes inverted" in out
+      and "INVALID" not in out, "dsm-layout: an inverted layout preview is said to be one, not an INVALID mesh")
 
 with open(temp("bad.json"), "w") as f:
     f.write('{"format": "dual-sheets", "version": 1, "surface": "nowhere.off", "sheets": []}')
