@@ -5,12 +5,16 @@
 
 #include "vtkDualSheetConfigurationReader.h"
 #include "vtkDualSheetIntersect.h"
+#include "vtkHexLayoutExtract.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
+#include <vtkLogger.h>
 #include <vtkNew.h>
+#include <vtkOutputWindow.h>
+#include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <unistd.h>
@@ -29,6 +33,61 @@
 
 namespace dsmcli
 {
+// VTK's errors and warnings as a person reads them: "error: <message>" on stderr, without the
+// source file and line, the object's class and address, or the executive's "returned failure
+// for request" dump that follows every filter error (the filter's own message says what
+// failed); red or yellow only on a terminal.
+class MessageWindow : public vtkOutputWindow
+{
+public:
+  static MessageWindow* New()
+  {
+    auto* window = new MessageWindow;
+    window->InitializeObjectBase();
+    return window;
+  }
+  vtkTypeMacro(MessageWindow, vtkOutputWindow);
+  void DisplayErrorText(const char* text) override { Show("error", text, "\033[31m"); }
+  void DisplayWarningText(const char* text) override { Show("warning", text, "\033[33m"); }
+  void DisplayGenericWarningText(const char* text) override { Show("warning", text, "\033[33m"); }
+
+  // "ERROR: In file.cxx, line 12\nvtkClass (0x55d2...): message\n\n" -> "message".
+  static std::string Clean(std::string text)
+  {
+    for (const char* prefix : { "ERROR: In ", "Warning: In ", "Generic Warning: In " })
+      if (text.rfind(prefix, 0) == 0 && text.find('\n') != std::string::npos)
+        text.erase(0, text.find('\n') + 1);
+    const size_t address = text.find(" (0x"), colon = text.find("): ");
+    if (text.rfind("vtk", 0) == 0 && address != std::string::npos && colon != std::string::npos &&
+      address < text.find('\n') && colon < text.find('\n'))
+      text.erase(0, colon + 3);
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+      text.pop_back();
+    return text;
+  }
+
+private:
+  static void Show(const char* kind, const char* text, const char* colour)
+  {
+    const std::string message = Clean(text);
+    if (message.find("returned failure for request") != std::string::npos)
+      return;
+    const bool terminal = isatty(STDERR_FILENO) != 0;
+    std::fprintf(stderr, "%s%s:%s %s\n", terminal ? colour : "", kind, terminal ? "\033[0m" : "", message.c_str());
+    std::fflush(stderr);
+  }
+};
+
+// Installs MessageWindow and silences VTK's logger on stderr (it would print every message a
+// second time, with a timestamp and thread name).
+inline void InstallMessages()
+{
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  vtkNew<MessageWindow> window;
+  window->PromptUserOff();
+  vtkOutputWindow::SetInstance(window);
+}
+
 // Progress lines for long stages: "  vtkDualSheetRefine 40%".
 inline void OnProgress(vtkObject* caller, unsigned long, void* clientData, void* callData)
 {
@@ -58,6 +117,19 @@ inline bool Stage(const char* name, vtkAlgorithm* algorithm)
   std::printf("%s: %.3f s%s\n", name, seconds, ok ? "" : " (failed)");
   algorithm->RemoveObserver(tag);
   return ok;
+}
+
+// The hex layout stage after `intersect`, with its summary line; null if it failed.
+inline vtkUnstructuredGrid* RunLayout(vtkHexLayoutExtract* layout, vtkAlgorithm* intersect)
+{
+  layout->SetInputConnection(intersect->GetOutputPort(0));
+  if (!Stage("hex layout", layout))
+    return nullptr;
+  auto* grid = vtkUnstructuredGrid::SafeDownCast(layout->GetOutputDataObject(0));
+  auto* edges = vtkPolyData::SafeDownCast(layout->GetOutputDataObject(1));
+  std::printf("layout: %lld hexes, %lld vertices, %lld edges\n", static_cast<long long>(grid->GetNumberOfCells()),
+    static_cast<long long>(grid->GetNumberOfPoints()), static_cast<long long>(edges->GetNumberOfCells()));
+  return grid;
 }
 
 // Reads the configuration into `reader` and runs `intersect` on it: 0 when the configuration

@@ -43,7 +43,7 @@ int main(int argc, char* argv[])
     !dsmcli::HasExtension(output, { ".vtu" }) ||
     (!diagnosticsFile.empty() && !dsmcli::HasExtension(diagnosticsFile, { ".vtp" })))
     return 1;
-  vtkOutputWindow::GetInstance()->PromptUserOff();
+  dsmcli::InstallMessages();
 
   vtkNew<vtkDualSheetConfigurationReader> reader;
   vtkNew<vtkDualSheetIntersect> intersect;
@@ -63,13 +63,9 @@ int main(int argc, char* argv[])
     return checked;
 
   vtkNew<vtkHexLayoutExtract> layout;
-  layout->SetInputConnection(intersect->GetOutputPort(0));
-  if (!dsmcli::Stage("hex layout", layout))
+  vtkUnstructuredGrid* grid = dsmcli::RunLayout(layout, intersect);
+  if (!grid)
     return 1;
-  auto grid = vtkUnstructuredGrid::SafeDownCast(layout->GetOutputDataObject(0));
-  auto edges = vtkPolyData::SafeDownCast(layout->GetOutputDataObject(1));
-  std::printf("layout: %lld hexes, %lld vertices, %lld edges\n", static_cast<long long>(grid->GetNumberOfCells()),
-    static_cast<long long>(grid->GetNumberOfPoints()), static_cast<long long>(edges->GetNumberOfCells()));
   // The layout's hexes are straight-sided previews between the dual-cell centroids; where sheets
   // curve some are inverted, which says nothing about the mesh (its hexes follow the maps).
   const dsm::HexMeshReport report = dsm::vtk::ValidateGrid(grid);

@@ -34,7 +34,8 @@ void Usage()
                "  --edge-length H      subdivide every sheet side for hex edges of about H\n"
                "  --subdivisions N     N subdivisions on both sides of every sheet (default: the file's)\n"
                "  --tet-edge-length T  tet edge length of the domain (default: the file's)\n"
-               "  --smooth S           S sweeps of feature-preserving smoothing (default 10; 0: none)\n"
+               "  --smooth S           S sweeps of feature-preserving smoothing (default 10; 0: none; feature\n"
+               "                       recovery and untangling run anyway)\n"
                "  --min-scaled-jacobian F  hexes below F are degenerate: no mesh is written (default 0.001)\n"
                "  --allow-missing-features  write a mesh that misses feature nodes or arcs (with a warning)\n";
 }
@@ -59,7 +60,7 @@ int main(int argc, char* argv[])
     !dsmcli::ParseScaledJacobianFloor(floorText, floor) ||
     !dsmcli::HasExtension(output, { ".vtu", ".exo", ".e" }))
     return 1;
-  vtkOutputWindow::GetInstance()->PromptUserOff();
+  dsmcli::InstallMessages();
 
   vtkNew<vtkDualSheetConfigurationReader> reader;
   vtkNew<vtkDualSheetIntersect> intersect;
@@ -67,12 +68,8 @@ int main(int argc, char* argv[])
   if (const int checked = dsmcli::ReadAndCheck(config, tetEdgeLength, reader, intersect))
     return checked;
   vtkNew<vtkHexLayoutExtract> layout;
-  layout->SetInputConnection(intersect->GetOutputPort(0));
-  if (!dsmcli::Stage("hex layout", layout))
+  if (!dsmcli::RunLayout(layout, intersect))
     return 1;
-  auto layoutGrid = vtkUnstructuredGrid::SafeDownCast(layout->GetOutputDataObject(0));
-  std::printf("layout: %lld hexes, %lld vertices\n", static_cast<long long>(layoutGrid->GetNumberOfCells()),
-    static_cast<long long>(layoutGrid->GetNumberOfPoints()));
 
   vtkNew<vtkHarmonicPrimalize> primalize;
   primalize->SetInputConnection(0, reader->GetOutputPort(0));

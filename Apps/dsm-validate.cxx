@@ -17,6 +17,7 @@
 
 int main(int argc, char* argv[])
 {
+  dsmcli::InstallMessages();
   std::string path;
   double floor = dsm::DefaultScaledJacobianFloor;
   bool usage = false;

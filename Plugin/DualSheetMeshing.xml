@@ -519,7 +519,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="SmoothingIterations" command="SetSmoothingIterations" number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="0" max="1000" />
-        <Documentation>Final adjustment (section 4.3): sweeps of smoothing that keep boundary vertices on the surface and feature vertices on their arcs, and never lower the worst scaled Jacobian around a vertex.</Documentation>
+        <Documentation>Final adjustment (section 4.3): sweeps of smoothing that keep boundary vertices on the surface and feature vertices on their arcs, and never lower the worst scaled Jacobian around a vertex. 0 turns off these sweeps only: feature recovery and the untangling of hexes below the Minimum Scaled Jacobian always run.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MinimumScaledJacobian" command="SetMinimumScaledJacobian" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.999" />

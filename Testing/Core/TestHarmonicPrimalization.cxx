@@ -40,6 +40,23 @@ Primalized Primalize(const ChainRun& r, const std::vector<std::array<int, 2>>& s
             << " tets inverted by the 3D maps" << std::endl;
   return p;
 }
+
+// The final adjustment with no Laplacian sweeps; the mesh must come out valid, with every
+// feature, on the surface.
+dsm::SmoothingResult AdjustWithoutSmoothing(Primalized& p, const ChainRun& r)
+{
+  dsm::FinalAdjustmentOptions options;
+  options.SmoothingIterations = 0;
+  const auto result = dsm::SmoothHexMesh(p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features, options);
+  std::cout << "hexes below the floor " << result.BelowFloorBefore << " -> " << result.BelowFloorAfterUntangling << " in "
+            << result.UntanglingRounds << " rounds, " << result.UntangledVertices << " vertices" << std::endl;
+  dsm::HexMeshReport after = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
+  dsm::CheckAgainstSurface(after, p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features);
+  EXPECT_TRUE(after.Valid()) << after.Describe();
+  EXPECT_TRUE(after.FeaturesKept()) << after.Describe();
+  EXPECT_LT(after.BoundaryDistance, 1e-9);
+  return result;
+}
 }
 
 TEST(HarmonicPrimalization, CubeThreePlanesWithSubdivisions)
@@ -283,19 +300,10 @@ TEST(HexUntangling, OpensFoldsAllAtOnceWithoutSmoothing)
     if (x.cwiseAbs().maxCoeff() < 0.5 - 1e-6)
       x.x() = -x.x();
   ASSERT_GT(dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes).InvertedCells, 100);
-  dsm::FinalAdjustmentOptions options;
-  options.SmoothingIterations = 0;
-  const auto result = dsm::SmoothHexMesh(p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features, options);
-  std::cout << "hexes below the floor " << result.BelowFloorBefore << " -> " << result.BelowFloorAfterUntangling << " in "
-            << result.UntanglingRounds << " rounds, " << result.UntangledVertices << " vertices" << std::endl;
+  const auto result = AdjustWithoutSmoothing(p, r);
   EXPECT_GT(result.BelowFloorBefore, 10);
   EXPECT_GT(result.UntangledVertices, 0); // the L-BFGS optimization ran, not only the local repair
   EXPECT_EQ(result.BelowFloorAfterUntangling, 0);
-  dsm::HexMeshReport after = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
-  dsm::CheckAgainstSurface(after, p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features);
-  EXPECT_TRUE(after.Valid()) << after.Describe();
-  EXPECT_TRUE(after.FeaturesKept()) << after.Describe();
-  EXPECT_LT(after.BoundaryDistance, 1e-9);
 }
 
 TEST(HexUntangling, SlidesBoundaryVerticesOnTheSurface)
@@ -317,16 +325,8 @@ TEST(HexUntangling, SlidesBoundaryVerticesOnTheSurface)
   p.Mesh.Points[moved] += dsm::Vec3(0, 1.4 * edge, 0.6 * edge);
   const dsm::HexMeshReport tangled = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
   ASSERT_GT(tangled.InvertedCells, 0);
-  dsm::FinalAdjustmentOptions options;
-  options.SmoothingIterations = 0;
-  const auto result = dsm::SmoothHexMesh(p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features, options);
-  EXPECT_EQ(result.BelowFloorAfterUntangling, 0);
+  EXPECT_EQ(AdjustWithoutSmoothing(p, r).BelowFloorAfterUntangling, 0);
   EXPECT_NEAR(p.Mesh.Points[moved].x(), -0.5, 1e-9);
-  dsm::HexMeshReport after = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
-  dsm::CheckAgainstSurface(after, p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features);
-  EXPECT_TRUE(after.Valid()) << after.Describe();
-  EXPECT_TRUE(after.FeaturesKept()) << after.Describe();
-  EXPECT_LT(after.BoundaryDistance, 1e-9);
 }
 
 TEST(HexSmoothing, PutsBackFeaturesAndBoundaryVerticesAFoldMovedOff)

@@ -105,6 +105,9 @@ check(result.returncode == 1 and "not a number in [0, 1)" in result.stderr, "dsm
 code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("floor.vtu"), "--subdivisions", "2", "--min-scaled-jacobian", "0.9")
 check(code == 1 and "not valid, so it is not output" in out and not os.path.exists(temp("floor.vtu")),
       "dsm-mesh: a mesh with hexes below the floor is refused, nothing written")
+check("error: the hex mesh is not valid" in out and "Debug: Off" not in out and "returned failure" not in out
+      and "\x1b[" not in out and "(0x" not in out,
+      "its error is one plain 'error:' message: no VTK executive dump, address or colour into a pipe")
 code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("floor.vtu"), "--min-scaled-jacobian", "-1")
 check(code == 1 and "--min-scaled-jacobian" in out, "dsm-mesh: a negative floor exits 1 and names the option")
 result = subprocess.run([validate_tool, temp("ogrid.vtu").replace("ogrid.vtu", "no-such.vtu")], capture_output=True, text=True)

@@ -446,6 +446,7 @@ void UntangleHexes(std::vector<Vec3>& points, const std::vector<std::array<int, 
   // vertices back on curved places can undo a round.
   std::vector<Vec3> best = points;
   double bestMinimum = MinScaledJacobian(points, hexes);
+  int stalled = 0; // rounds since the count below the floor last fell
   for (int round = 0; round < options.UntanglingRounds && result.BelowFloorAfterUntangling > 0; ++round)
   {
     std::vector<Freedom<3>> freedom = SlidingDirections(points, places, distance);
@@ -460,10 +461,15 @@ void UntangleHexes(std::vector<Vec3>& points, const std::vector<std::array<int, 
     const double minimum = MinScaledJacobian(points, hexes);
     if (below < result.BelowFloorAfterUntangling || (below == result.BelowFloorAfterUntangling && minimum > bestMinimum))
     {
+      stalled = below < result.BelowFloorAfterUntangling ? 0 : stalled + 1;
       result.BelowFloorAfterUntangling = below;
       bestMinimum = minimum;
       best = points;
     }
+    else
+      ++stalled;
+    if (stalled >= options.UntanglingStallRounds)
+      break;
   }
   points = std::move(best);
 }
@@ -516,16 +522,17 @@ SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<i
 UntanglingOptions HexUntangling()
 {
   UntanglingOptions options;
-  options.MaximumRings = 27;
+  options.MaximumRings = 9;
   return options;
 }
 
 SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const SurfaceMesh& surface, const FeatureGraph& features, const FinalAdjustmentOptions& options)
 {
-  if (options.SmoothingIterations < 0 || options.UntanglingRounds < 0 || !(options.ScaledJacobianFloor >= 0) ||
+  if (options.SmoothingIterations < 0 || options.UntanglingRounds < 0 || options.UntanglingStallRounds < 1 ||
+    !(options.ScaledJacobianFloor >= 0) ||
     !(options.ScaledJacobianFloor < 1))
-    throw InputError("final adjustment: smoothing iterations and untangling rounds must be >= 0 and the scaled "
+    throw InputError("final adjustment: smoothing iterations and untangling rounds must be >= 0, stall rounds >= 1 and the scaled "
                      "Jacobian floor in [0, 1)");
   const SurfaceDistance distance(surface);
   VertexPlaces places(points, hexes, surface, features);

@@ -20,7 +20,7 @@
 
 namespace dsm
 {
-// The map untangler's options for hexes: regions of at most 27 rings around the folds.
+// The map untangler's options for hexes: regions of at most 9 rings of corner tets around the folds.
 UntanglingOptions HexUntangling();
 
 struct FinalAdjustmentOptions
@@ -31,6 +31,9 @@ struct FinalAdjustmentOptions
   // Step 2 rounds: untangle in the tangent planes, put the sliding vertices back on the surface
   // and arcs (which can fold a corner again), take the planes anew.
   int UntanglingRounds = 8;
+  // Step 2 stops after this many rounds in a row without fewer hexes below the floor (a fold
+  // held by its constraints would otherwise take every round, each as long as the first).
+  int UntanglingStallRounds = 2;
   // Step 4 optimizes the vertices of hexes below this scaled Jacobian.
   double WorstHexTarget = 0.3;
   UntanglingOptions Untangling = HexUntangling(); // step 2's energy and stopping rules

@@ -31,7 +31,9 @@ struct UntanglingOptions
   int InitialRings = 3;
   int StepsPerPartialRegion = 10;
   // The largest region tried, in rings; 0: no limit (at last the whole map). The hex stage
-  // stops early: folds that 27 rings of hexes cannot open are held by their constraints.
+  // stops early (HexUntangling): what larger regions would open costs seconds a round, and the
+  // folds left are mostly held by their constraints (measured on fandisk, tets 0.03: 20.7 s -> 11.3 s
+  // for 27 -> 9 rings, the same verdicts).
   int MaximumRings = 0;
   // Steps without progress (fewer folds, a better worst det J) after which an attempt stops.
   int StallSteps = 8;
@@ -47,10 +49,9 @@ struct UntanglingOptions
 };
 
 // What primalization uses for its 2D and 3D maps by default: the vertex-by-vertex repair only.
-// The optimization makes more maps injective (on fandisk at 2 per side: 3 more dual cells,
-// and boundary dual faces the repair leaves folded), but the final adjustment then takes
-// another path and leaves 2 hexes inverted in a cell whose map it did not change. Whether the
-// mesh is valid depends on the hex-level stage; the optimization becomes the default with it.
+// The optimization makes more maps injective, but measured with the hex-level untangling after
+// it (HexSmoothing.h) it does not make more meshes valid: fandisk at 3 per side ends with 7 hexes
+// below the floor instead of 1, in 220 s instead of 25 s. The hexes get the same energy.
 UntanglingOptions PrimalizationUntangling();
 
 struct UntanglingResult
