@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// What the command-line tools share: running a pipeline stage with progress lines and timing,
-// parsing options with their ranges, and writing files so that a failure loses nothing.
+// What the command-line tools share: VTK's messages as plain lines, running a pipeline stage
+// with progress lines and timing, parsing options with their ranges, and writing files so that
+// a failure loses nothing.
 #pragma once
 
 #include "vtkDualSheetConfigurationReader.h"
@@ -16,6 +17,7 @@
 #include <vtkOutputWindow.h>
 #include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
 
 #include <unistd.h>
 
@@ -345,5 +347,20 @@ inline bool WriteFile(const std::string& path, const std::function<bool(const st
     }
   }
   return true;
+}
+
+// An unstructured grid to .vtu through WriteFile, saying "wrote PATH" when it did.
+inline bool WriteGrid(const std::string& path, vtkAlgorithmOutput* grid)
+{
+  const bool written = WriteFile(path, [&](const std::string& name) {
+    vtkNew<vtkXMLUnstructuredGridWriter> writer;
+    writer->SetInputConnection(grid);
+    // Appended (zlib) mode cannot be read back by this ParaView for larger grids.
+    writer->SetDataModeToBinary();
+    return WriteXML(writer.GetPointer(), name);
+  });
+  if (written)
+    std::printf("wrote %s\n", path.c_str());
+  return written;
 }
 }

@@ -76,15 +76,5 @@ int main(int argc, char* argv[])
                 "expected where sheets curve, not an error: the mesh's hexes follow the maps\n",
       report.InvertedCells + report.BelowFloorCells, report.Cells, report.MinScaledJacobian);
 
-  const bool written = dsmcli::WriteFile(output, [&](const std::string& name) {
-    vtkNew<vtkXMLUnstructuredGridWriter> writer;
-    writer->SetInputConnection(layout->GetOutputPort(0));
-    // Appended (zlib) mode cannot be read back by this ParaView for larger grids.
-    writer->SetDataModeToBinary();
-    return dsmcli::WriteXML(writer.GetPointer(), name);
-  });
-  if (!written)
-    return 1;
-  std::printf("wrote %s\n", output.c_str());
-  return 0;
+  return dsmcli::WriteGrid(output, layout->GetOutputPort(0)) ? 0 : 1;
 }

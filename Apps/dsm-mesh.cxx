@@ -116,13 +116,7 @@ int main(int argc, char* argv[])
     });
   }
   else
-    written = dsmcli::WriteFile(output, [&](const std::string& name) {
-      vtkNew<vtkXMLUnstructuredGridWriter> writer;
-      writer->SetInputConnection(validator->GetOutputPort());
-      // Appended (zlib) mode cannot be read back by this ParaView for larger grids.
-      writer->SetDataModeToBinary();
-      return dsmcli::WriteXML(writer.GetPointer(), name);
-    });
+    return dsmcli::WriteGrid(output, validator->GetOutputPort()) ? 0 : 1;
   if (!written)
     return 1;
   std::printf("wrote %s\n", output.c_str());

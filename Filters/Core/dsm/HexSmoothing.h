@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Final adjustment (paper section 4.3), in this order:
-// 1. feature nodes and arcs the lattice missed are put back on the nearest hex boundary
-//    vertices and edges (RecoverFeatures), and every boundary vertex onto the input surface;
+// 1. every boundary vertex onto the input surface, and feature nodes and arcs the lattice
+//    missed onto the nearest hex boundary vertices and edges (RecoverFeatures);
 // 2. global untangling: the hexes below the scaled Jacobian floor, with everything around them,
 //    are untangled at once by the maps' energy (MapUntangling.h) on every hex's corner tets,
-//    boundary vertices sliding on the surface, arc vertices along their arcs, nodes fixed;
+//    boundary vertices sliding on the surface, arc vertices along their arcs, nodes fixed
+//    (UntangleHexes; a robustness step beyond the paper, whose section 8 leaves folds open);
 // 3. Laplacian smoothing that keeps the same places and takes a move only if the worst scaled
 //    Jacobian around the vertex does not drop, so a valid element never becomes invalid;
 // 4. the vertices of hexes that stay poor are optimized one by one for the worst scaled
@@ -37,7 +38,6 @@ struct FinalAdjustmentOptions
   // Step 4 optimizes the vertices of hexes below this scaled Jacobian.
   double WorstHexTarget = 0.3;
   UntanglingOptions Untangling = HexUntangling(); // step 2's energy and stopping rules
-
 };
 
 struct SmoothingResult
