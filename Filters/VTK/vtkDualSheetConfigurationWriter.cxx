@@ -61,7 +61,7 @@ void vtkDualSheetConfigurationWriter::WriteData()
     std::filesystem::path surface = json;
     surface.replace_extension(".off");
     config.SurfacePath = std::filesystem::absolute(surface).string();
-    dsm::WriteOFF(dsm::vtk::BoundaryOf(dsm::vtk::ToTetMesh(domain)), config.SurfacePath);
+    dsm::WriteOFF(dsm::WithoutUnusedVertices(dsm::vtk::BoundaryOf(dsm::vtk::ToTetMesh(domain))), config.SurfacePath);
     std::ofstream out(json);
     out << dsm::WriteSheetConfiguration(config, directory.string()) << "\n";
     if (!out)

@@ -3,6 +3,7 @@
 #include "TestSupport.h"
 
 #include "dsm/SurfaceCheck.h"
+#include "dsm/SurfaceIO.h"
 
 #include <filesystem>
 #include <fstream>
@@ -347,4 +348,20 @@ TEST(SurfaceIO, HeadersAndPathsThatLieAreErrorsNotCrashes)
     std::string::npos);
   EXPECT_NE(ReadError([&] { dsm::ReadOFF((folder / "none.off").string()); }).find("no such file"), std::string::npos);
   std::filesystem::remove_all(folder);
+}
+
+TEST(SurfaceIO, UnusedVerticesAreDroppedAndTheOthersKeepTheirOrder)
+{
+  dsm::SurfaceMesh mesh;
+  for (int i = 0; i < 6; ++i)
+    mesh.Points.push_back(dsm::Vec3(i, 0, 0));
+  mesh.Triangles = { { 0, 1, 3 }, { 3, 1, 5 } }; // 2 and 4 unused, as interior tet points are
+  const dsm::SurfaceMesh compact = dsm::WithoutUnusedVertices(mesh);
+  ASSERT_EQ(compact.Points.size(), 4u);
+  EXPECT_EQ(compact.Points[0], mesh.Points[0]);
+  EXPECT_EQ(compact.Points[1], mesh.Points[1]);
+  EXPECT_EQ(compact.Points[2], mesh.Points[3]);
+  EXPECT_EQ(compact.Points[3], mesh.Points[5]);
+  EXPECT_EQ(compact.Triangles[0], (std::array<int, 3>{ 0, 1, 2 }));
+  EXPECT_EQ(compact.Triangles[1], (std::array<int, 3>{ 2, 1, 3 }));
 }

@@ -48,6 +48,11 @@ for stale in (path, temp("designed.off")):
 SaveData(path, proxy=OutputPort(across, 0))
 check(os.path.exists(path) and os.path.exists(temp("designed.off")), "File > Save Data writes designed.json and designed.off")
 saved = json.load(open(path))
+with open(temp("designed.off")) as f:
+    words = f.read().split()
+vertices, faces = int(words[1]), int(words[2])
+corners = set(int(w) for i in range(faces) for w in words[4 + 3 * vertices + 4 * i + 1: 4 + 3 * vertices + 4 * i + 4])
+check(corners == set(range(vertices)), "the saved .off holds only the boundary's vertices (%d, %d used)" % (vertices, len(corners)))
 check([s["type"] for s in saved["sheets"]] == ["hrbf", "sketch", "offset", "plane"], "every sheet's type is saved")
 check(saved["surface"] == "designed.off" and saved["feature_angle"] == 40 and saved["target_edge_length"] == 0.08,
       "the domain's surface and settings are saved (got %s, %s, %s)" % (saved["surface"], saved["feature_angle"],

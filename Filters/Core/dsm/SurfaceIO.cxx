@@ -162,4 +162,23 @@ void WriteOFF(const SurfaceMesh& mesh, const std::string& path)
     out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
   }
 }
+
+SurfaceMesh WithoutUnusedVertices(const SurfaceMesh& mesh)
+{
+  std::vector<int> newId(mesh.Points.size(), -1);
+  for (const auto& t : mesh.Triangles)
+    for (int v : t)
+      newId.at(size_t(v)) = 0;
+  SurfaceMesh compact;
+  for (size_t v = 0; v < mesh.Points.size(); ++v)
+    if (newId[v] == 0)
+    {
+      newId[v] = int(compact.Points.size());
+      compact.Points.push_back(mesh.Points[v]);
+    }
+  compact.Triangles.reserve(mesh.Triangles.size());
+  for (const auto& t : mesh.Triangles)
+    compact.Triangles.push_back({ newId[t[0]], newId[t[1]], newId[t[2]] });
+  return compact;
+}
 }

@@ -17,4 +17,9 @@ void CheckReadableFile(const std::string& path);
 SurfaceMesh ReadOFF(const std::string& path);
 SurfaceMesh ReadOFF(std::istream& in, const std::string& name);
 void WriteOFF(const SurfaceMesh& mesh, const std::string& path);
+
+// The surface without the vertices no triangle uses (a tet mesh's boundary holds every tet
+// point). The used vertices keep their order, so IDs below the first unused vertex (the input
+// surface's, which feature edits name) stay the same.
+SurfaceMesh WithoutUnusedVertices(const SurfaceMesh& mesh);
 }
