@@ -7,6 +7,7 @@
 #include "dsm/LayoutPreview.h"
 #include "dsm/Primalization.h"
 
+#include <algorithm>
 #include <map>
 
 using namespace dsmtest;
@@ -39,6 +40,13 @@ Primalized Primalize(const ChainRun& r, const std::vector<std::array<int, 2>>& s
   std::cout << "hex mesh " << p.Report.Describe() << "\n" << p.Cells.size() << " dual cells, " << inverted
             << " tets inverted by the 3D maps" << std::endl;
   return p;
+}
+
+// The unit cube with two planes per axis at 2 subdivisions per side: 512 hexes with edges of
+// 1/8, which the final-adjustment tests fold and move off their features.
+Primalized CubeLattice(const ChainRun& cube)
+{
+  return Primalize(cube, std::vector<std::array<int, 2>>(6, { 2, 2 }));
 }
 
 // The final adjustment with no Laplacian sweeps; the mesh must come out valid, with every
@@ -260,7 +268,7 @@ TEST(HexSmoothing, UntanglesFoldedHexesAndSaysWhereTheyWere)
   // Fold the mesh as a non-injective 3D map would: interior vertices pushed through the
   // opposite faces of their hexes.
   const ChainRun r = RunConfiguration(Configuration("cube.off", TwoPlanesPerAxis()));
-  Primalized p = Primalize(r, std::vector<std::array<int, 2>>(6, { 2, 2 }));
+  Primalized p = CubeLattice(r);
   ASSERT_TRUE(p.Report.Valid());
   const double edge = 1.0 / 8;
   int folded = 0;
@@ -294,7 +302,7 @@ TEST(HexUntangling, OpensFoldsAllAtOnceWithoutSmoothing)
   // The interior mirrored (x -> -x): every hex in it inverted, and each vertex among mirrored
   // neighbours, so that moving single vertices opens nothing. No Laplacian sweeps either.
   const ChainRun r = RunConfiguration(Configuration("cube.off", TwoPlanesPerAxis()));
-  Primalized p = Primalize(r, std::vector<std::array<int, 2>>(6, { 2, 2 }));
+  Primalized p = CubeLattice(r);
   ASSERT_TRUE(p.Report.Valid());
   for (auto& x : p.Mesh.Points)
     if (x.cwiseAbs().maxCoeff() < 0.5 - 1e-6)
@@ -311,17 +319,14 @@ TEST(HexUntangling, SlidesBoundaryVerticesOnTheSurface)
   // A face vertex moved within its face past its neighbour folds the boundary hexes; with the
   // boundary fixed nothing could open them. The untangling slides it back, on the face.
   const ChainRun r = RunConfiguration(Configuration("cube.off", TwoPlanesPerAxis()));
-  Primalized p = Primalize(r, std::vector<std::array<int, 2>>(6, { 2, 2 }));
+  Primalized p = CubeLattice(r);
   ASSERT_TRUE(p.Report.Valid());
   const double edge = 1.0 / 8;
-  int moved = -1;
-  for (int v = 0; v < int(p.Mesh.Points.size()) && moved < 0; ++v)
-  {
-    const dsm::Vec3& x = p.Mesh.Points[v];
-    if (std::abs(x.x() + 0.5) < 1e-9 && std::abs(x.y()) < 0.3 && std::abs(x.z()) < 0.3)
-      moved = v;
-  }
-  ASSERT_GE(moved, 0);
+  const auto& points = p.Mesh.Points;
+  const int moved = int(std::find_if(points.begin(), points.end(), [](const dsm::Vec3& x) {
+    return std::abs(x.x() + 0.5) < 1e-9 && std::abs(x.y()) < 0.3 && std::abs(x.z()) < 0.3;
+  }) - points.begin());
+  ASSERT_LT(moved, int(points.size())); // a vertex inside the face x = -0.5
   p.Mesh.Points[moved] += dsm::Vec3(0, 1.4 * edge, 0.6 * edge);
   const dsm::HexMeshReport tangled = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
   ASSERT_GT(tangled.InvertedCells, 0);
@@ -334,7 +339,7 @@ TEST(HexSmoothing, PutsBackFeaturesAndBoundaryVerticesAFoldMovedOff)
   // What a fold near a feature does to the lattice: a corner node and the vertices along one
   // cube edge slid onto a face, and a face vertex pushed inside.
   const ChainRun r = RunConfiguration(Configuration("cube.off", TwoPlanesPerAxis()));
-  Primalized p = Primalize(r, std::vector<std::array<int, 2>>(6, { 2, 2 }));
+  Primalized p = CubeLattice(r);
   ASSERT_TRUE(p.Report.Valid());
   const double edge = 1.0 / 8;
   int inside = -1;

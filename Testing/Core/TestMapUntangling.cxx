@@ -96,6 +96,28 @@ double MinimumMeasure(const std::vector<Eigen::Matrix<double, D, 1>>& x, const s
   }
   return worst;
 }
+
+// A harmonic map `image` that folds, which moving single vertices does not untangle and the
+// optimization does: no folded simplex after it, the boundary values unchanged.
+template <int D>
+void ExpectUntangled(std::vector<Eigen::Matrix<double, D, 1>> image, const std::vector<std::array<int, D + 1>>& simplices,
+  const std::unordered_map<int, Eigen::Matrix<double, D, 1>>& boundary, const std::vector<dsm::SimplexShape<D>>& shapes)
+{
+  std::vector<char> fixed(image.size(), 0);
+  for (const auto& [p, value] : boundary)
+    fixed[p] = 1;
+  const int before = dsm::CountFolded<D>(image, simplices, fixed);
+  ASSERT_GT(before, 0) << "the case is meant to fold";
+  auto repaired = image;
+  EXPECT_GT(dsm::UntangleMap<D>(repaired, simplices, fixed, {}, dsm::PrimalizationUntangling()).Folded, 0)
+    << "moving single vertices does not untangle it";
+  const auto result = dsm::UntangleMap<D>(image, simplices, fixed, shapes);
+  EXPECT_EQ(result.FoldedBefore, before);
+  EXPECT_EQ(result.Folded, 0);
+  EXPECT_GT(MinimumMeasure<D>(image, simplices), 0);
+  for (const auto& [p, value] : boundary)
+    EXPECT_EQ(image[p], value);
+}
 }
 
 TEST(MapUntangling, AGridOntoAConcavePolygonWhoseHarmonicMapFolds)
@@ -137,21 +159,8 @@ TEST(MapUntangling, AGridOntoAConcavePolygonWhoseHarmonicMapFolds)
     boundary[id(k, n)] = Vec2(3 * t, 3);
     boundary[id(0, k)] = Vec2(0, 3 * t);
   }
-  std::vector<Vec2> uv = HarmonicMap<2>(rest.size(), triangles, boundary);
-  std::vector<char> fixed(rest.size(), 0);
-  for (const auto& [p, value] : boundary)
-    fixed[p] = 1;
-  const int before = dsm::CountFolded<2>(uv, triangles, fixed);
-  ASSERT_GT(before, 0) << "the case is meant to fold";
-  std::vector<Vec2> repaired = uv;
-  EXPECT_GT(dsm::UntangleMap<2>(repaired, triangles, fixed, {}, dsm::PrimalizationUntangling()).Folded, 0)
-    << "moving single vertices does not untangle it";
-  const auto result = dsm::UntangleMap<2>(uv, triangles, fixed, dsm::TriangleShapes(rest, triangles));
-  EXPECT_EQ(result.FoldedBefore, before);
-  EXPECT_EQ(result.Folded, 0);
-  EXPECT_GT(MinimumMeasure<2>(uv, triangles), 0);
-  for (const auto& [p, value] : boundary)
-    EXPECT_EQ(uv[p], value);
+  ExpectUntangled<2>(HarmonicMap<2>(rest.size(), triangles, boundary), triangles, boundary,
+    dsm::TriangleShapes(rest, triangles));
 }
 
 TEST(MapUntangling, AThinDentedCellWhoseHarmonicMapFolds)
@@ -191,18 +200,5 @@ TEST(MapUntangling, AThinDentedCellWhoseHarmonicMapFolds)
           p.z() *= 1 - 0.9 * std::exp(-r2 / 0.02); // the dent, 0.1 deep at its bottom
           boundary[id(i, j, k)] = p;
         }
-  std::vector<Vec3> uvw = HarmonicMap<3>(rest.size(), tets, boundary);
-  std::vector<char> fixed(rest.size(), 0);
-  for (const auto& [p, value] : boundary)
-    fixed[p] = 1;
-  const int before = dsm::CountFolded<3>(uvw, tets, fixed);
-  ASSERT_GT(before, 0) << "the case is meant to fold";
-  std::vector<Vec3> repaired = uvw;
-  EXPECT_GT(dsm::UntangleMap<3>(repaired, tets, fixed, {}, dsm::PrimalizationUntangling()).Folded, 0)
-    << "moving single vertices does not untangle it";
-  const auto result = dsm::UntangleMap<3>(uvw, tets, fixed, dsm::TetShapes(rest, tets));
-  EXPECT_EQ(result.Folded, 0);
-  EXPECT_GT(MinimumMeasure<3>(uvw, tets), 0);
-  for (const auto& [p, value] : boundary)
-    EXPECT_EQ(uvw[p], value);
+  ExpectUntangled<3>(HarmonicMap<3>(rest.size(), tets, boundary), tets, boundary, dsm::TetShapes(rest, tets));
 }

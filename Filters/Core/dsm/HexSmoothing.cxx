@@ -151,12 +151,28 @@ double MinScaledJacobian(const std::vector<Vec3>& points, const std::vector<std:
   return q;
 }
 
-int CountBelow(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, double floor)
+// What the untangling and the choice between meshes compare: hexes below the floor first, then
+// the worst scaled Jacobian.
+struct MeshQuality
 {
-  int below = 0;
+  int Below = 0;
+  double Minimum = 1;
+  bool BetterThan(const MeshQuality& other) const
+  {
+    return Below < other.Below || (Below == other.Below && Minimum > other.Minimum);
+  }
+};
+
+MeshQuality QualityOf(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, double floor)
+{
+  MeshQuality quality;
   for (const auto& hex : hexes)
-    below += HexScaledJacobian(points, hex) < floor ? 1 : 0;
-  return below;
+  {
+    const double q = HexScaledJacobian(points, hex);
+    quality.Below += q < floor ? 1 : 0;
+    quality.Minimum = std::min(quality.Minimum, q);
+  }
+  return quality;
 }
 
 // Each hex as its eight corner tets (HexCorners), with the rest shape of a box whose edges have
@@ -353,17 +369,17 @@ void RecoverFeatures(std::vector<Vec3>& points, const std::vector<std::array<int
     // Every path vertex within an edge of the arc, the edge measured as the path's median
     // spacing: the folds being repaired squeeze the edges around single vertices, and the
     // untangling after this repairs what the snap bends.
-    std::vector<double> along;
+    std::vector<double> spacings;
     for (int v : path)
-      along.push_back(spacing[v]);
-    std::nth_element(along.begin(), along.begin() + along.size() / 2, along.end());
-    const double edge = along[along.size() / 2];
+      spacings.push_back(spacing[v]);
+    std::nth_element(spacings.begin(), spacings.begin() + spacings.size() / 2, spacings.end());
+    const double edge = spacings[spacings.size() / 2];
     bool near = true;
     for (int v : path)
       near &= off(v) < edge;
     if (!near)
       continue;
-    along.assign(1, 0);
+    std::vector<double> along{ 0 };
     for (size_t i = 1; i < path.size(); ++i)
       along.push_back(along.back() + (points[path[i]] - points[path[i - 1]]).norm());
     const ArcLength<Vec3> arcLength(arc);
@@ -390,10 +406,7 @@ void ReleaseFlatCorners(const std::vector<Vec3>& points, const std::vector<std::
       boundary &= places.Places[v] != Kind::Interior;
     if (!boundary)
       continue;
-    Eigen::Matrix3d edges;
-    for (int k = 1; k <= 3; ++k)
-      edges.col(k - 1) = points[t[k]] - points[t[0]];
-    if (edges.determinant() > minimumQuality * edges.col(0).norm() * edges.col(1).norm() * edges.col(2).norm())
+    if (!IsFolded<3>(points, t, minimumQuality))
       continue;
     for (int v : t)
       if (places.Places[v] == Kind::Surface)
@@ -430,8 +443,9 @@ std::vector<Freedom<3>> SlidingDirections(
 void UntangleHexes(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, const VertexPlaces& places,
   const SurfaceDistance& distance, const FinalAdjustmentOptions& options, SmoothingResult& result)
 {
-  result.BelowFloorBefore = result.BelowFloorAfterUntangling = CountBelow(points, hexes, options.ScaledJacobianFloor);
-  if (result.BelowFloorBefore == 0)
+  MeshQuality best = QualityOf(points, hexes, options.ScaledJacobianFloor);
+  result.BelowFloorBefore = result.BelowFloorAfterUntangling = best.Below;
+  if (best.Below == 0)
     return;
   std::vector<std::array<int, 4>> tets;
   std::vector<SimplexShape<3>> shapes;
@@ -444,10 +458,9 @@ void UntangleHexes(std::vector<Vec3>& points, const std::vector<std::array<int, 
   untangling.MinimumQuality = options.ScaledJacobianFloor;
   // The best round is kept (fewest hexes below the floor, then the best worst one): putting the
   // vertices back on curved places can undo a round.
-  std::vector<Vec3> best = points;
-  double bestMinimum = MinScaledJacobian(points, hexes);
+  std::vector<Vec3> bestPoints = points;
   int stalled = 0; // rounds since the count below the floor last fell
-  for (int round = 0; round < options.UntanglingRounds && result.BelowFloorAfterUntangling > 0; ++round)
+  for (int round = 0; round < options.UntanglingRounds && best.Below > 0; ++round)
   {
     std::vector<Freedom<3>> freedom = SlidingDirections(points, places, distance);
     ReleaseFlatCorners(points, tets, places, untangling.MinimumQuality, freedom);
@@ -457,21 +470,18 @@ void UntangleHexes(std::vector<Vec3>& points, const std::vector<std::array<int, 
     // Back onto the surface and arcs: the planes and lines are tangent only where they touch.
     for (size_t v = 0; v < n; ++v)
       points[v] = places.Constrain(int(v), points[v], distance);
-    const int below = CountBelow(points, hexes, options.ScaledJacobianFloor);
-    const double minimum = MinScaledJacobian(points, hexes);
-    if (below < result.BelowFloorAfterUntangling || (below == result.BelowFloorAfterUntangling && minimum > bestMinimum))
+    const MeshQuality quality = QualityOf(points, hexes, options.ScaledJacobianFloor);
+    stalled = quality.Below < best.Below ? 0 : stalled + 1;
+    if (quality.BetterThan(best))
     {
-      stalled = below < result.BelowFloorAfterUntangling ? 0 : stalled + 1;
-      result.BelowFloorAfterUntangling = below;
-      bestMinimum = minimum;
-      best = points;
+      best = quality;
+      bestPoints = points;
     }
-    else
-      ++stalled;
     if (stalled >= options.UntanglingStallRounds)
       break;
   }
-  points = std::move(best);
+  points = std::move(bestPoints);
+  result.BelowFloorAfterUntangling = best.Below;
 }
 
 SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
@@ -543,8 +553,8 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
   const std::vector<Vec3> recovered = points;
   UntangleHexes(points, hexes, places, distance, options, result);
   Smooth(points, hexes, places, distance, options.SmoothingIterations, {}, options.WorstHexTarget, result);
-  const int below = CountBelow(points, hexes, options.ScaledJacobianFloor);
-  if (below == 0 || result.UntanglingRounds == 0)
+  const MeshQuality untangled = QualityOf(points, hexes, options.ScaledJacobianFloor);
+  if (untangled.Below == 0 || result.UntanglingRounds == 0)
     return result;
   // Where the untangling left hexes below the floor, steps 3 and 4 alone are tried from the
   // recovered lattice too, and the better mesh is kept: the one-by-one moves go through the
@@ -553,8 +563,7 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
   std::vector<Vec3> alone = recovered;
   SmoothingResult other = result;
   Smooth(alone, hexes, places, distance, options.SmoothingIterations, {}, options.WorstHexTarget, other);
-  const int belowAlone = CountBelow(alone, hexes, options.ScaledJacobianFloor);
-  if (belowAlone < below || (belowAlone == below && other.MinScaledJacobianAfter > result.MinScaledJacobianAfter))
+  if (QualityOf(alone, hexes, options.ScaledJacobianFloor).BetterThan(untangled))
   {
     points = std::move(alone);
     other.UntanglingKept = false;

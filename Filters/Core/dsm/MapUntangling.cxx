@@ -27,20 +27,6 @@ Mat<D> ImageEdges(const std::vector<Vec<D>>& x, const std::array<int, D + 1>& s)
   return edges;
 }
 
-// Folded in the sense of UntanglingOptions::MinimumQuality.
-template <int D>
-bool IsFolded(const std::vector<Vec<D>>& x, const std::array<int, D + 1>& s, double minimumQuality)
-{
-  const Mat<D> edges = ImageEdges<D>(x, s);
-  const double det = edges.determinant();
-  if (minimumQuality <= 0)
-    return det <= 0;
-  double lengths = 1;
-  for (int k = 0; k < D; ++k)
-    lengths *= edges.col(k).norm();
-  return det <= minimumQuality * lengths;
-}
-
 // d det(J) / dJ.
 Mat<2> Cofactor(const Mat<2>& j)
 {
@@ -360,6 +346,19 @@ void RepairFoldsLocally(std::vector<Vec<D>>& image, const std::vector<std::array
 }
 }
 
+template <int D>
+bool IsFolded(const std::vector<Vec<D>>& x, const std::array<int, D + 1>& s, double minimumQuality)
+{
+  const Mat<D> edges = ImageEdges<D>(x, s);
+  const double det = edges.determinant();
+  if (minimumQuality <= 0)
+    return det <= 0;
+  double lengths = 1;
+  for (int k = 0; k < D; ++k)
+    lengths *= edges.col(k).norm();
+  return det <= minimumQuality * lengths;
+}
+
 std::vector<SimplexShape<3>> TetShapes(const std::vector<Vec3>& points, const std::vector<std::array<int, 4>>& tets)
 {
   std::vector<SimplexShape<3>> shapes;
@@ -490,4 +489,6 @@ template UntanglingResult UntangleMap<3>(std::vector<Vec3>&, const std::vector<s
   const std::vector<char>&, const std::vector<SimplexShape<3>>&, const UntanglingOptions&, const std::vector<Freedom<3>>&);
 template int CountFolded<2>(const std::vector<Vec2>&, const std::vector<std::array<int, 3>>&, const std::vector<char>&, double);
 template int CountFolded<3>(const std::vector<Vec3>&, const std::vector<std::array<int, 4>>&, const std::vector<char>&, double);
+template bool IsFolded<2>(const std::vector<Vec2>&, const std::array<int, 3>&, double);
+template bool IsFolded<3>(const std::vector<Vec3>&, const std::array<int, 4>&, double);
 }

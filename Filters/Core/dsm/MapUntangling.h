@@ -90,6 +90,11 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
   const std::vector<SimplexShape<D>>& shapes = {}, const UntanglingOptions& options = {},
   const std::vector<Freedom<D>>& sliding = {});
 
+// A simplex folded in the sense of UntanglingOptions::MinimumQuality.
+template <int D>
+bool IsFolded(const std::vector<Eigen::Matrix<double, D, 1>>& image, const std::array<int, D + 1>& simplex,
+  double minimumQuality);
+
 // Simplices with a free vertex that are folded in the sense of UntanglingOptions::MinimumQuality.
 template <int D>
 int CountFolded(const std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector<std::array<int, D + 1>>& simplices,

@@ -64,7 +64,7 @@ public:
 
   // A key that is not one of `known` is an error (a misspelled key would otherwise be ignored
   // silently), naming the known key it is closest to when that one is a few edits away.
-  void OnlyKeys(std::initializer_list<const char*> known) const
+  void OnlyKeys(const std::vector<const char*>& known) const
   {
     for (const auto& item : Object.items())
     {
@@ -186,8 +186,6 @@ SheetSpec ReadSheet(const Json& json, size_t index)
 {
   Reader r(json, "sheet " + std::to_string(index));
   SheetSpec s;
-  const Json* typeValue = json.contains("type") ? &json.at("type") : nullptr;
-  const std::string type = typeValue && typeValue->is_string() ? typeValue->get<std::string>() : "";
   if (r.Has("id") && (!FitsInt(json.at("id")) || json.at("id").get<long long>() < 0))
     r.Fail("key 'id' must be an integer in [0, 2^31), not " + json.at("id").dump());
   s.Id = r.Has("id") ? json.at("id").get<int>() : int(index);
@@ -217,45 +215,48 @@ SheetSpec ReadSheet(const Json& json, size_t index)
       r.Fail("key 'subdivisions' must be in [1, " + std::to_string(MaximumSubdivisions) + "], not " + sub.dump());
   }
   // Keys the type does not use are errors too: a plane's "radius" is a mistake, not a comment.
-  if (type == "plane")
-    r.OnlyKeys({ "type", "id", "name", "subdivisions", "origin", "normal" });
-  else if (type == "sphere")
-    r.OnlyKeys({ "type", "id", "name", "subdivisions", "center", "radius" });
-  else if (type == "cylinder")
-    r.OnlyKeys({ "type", "id", "name", "subdivisions", "center", "axis", "radius" });
-  else if (type == "hrbf")
-    r.OnlyKeys({ "type", "id", "name", "subdivisions", "constraints" });
-  else if (type == "sketch")
-    r.OnlyKeys({ "type", "id", "name", "subdivisions", "origin", "normal", "up", "constraints" });
-  else if (type == "offset")
-    r.OnlyKeys({ "type", "id", "name", "subdivisions", "distance" });
+  auto only = [&](std::initializer_list<const char*> own) {
+    std::vector<const char*> keys{ "type", "id", "name", "subdivisions" };
+    keys.insert(keys.end(), own.begin(), own.end());
+    r.OnlyKeys(keys);
+  };
   if (s.Type == "plane")
   {
+    only({ "origin", "normal" });
     s.Origin = r.Vector<3>("origin");
     s.Normal = r.Vector<3>("normal");
   }
   else if (s.Type == "sphere")
   {
+    only({ "center", "radius" });
     s.Origin = r.Vector<3>("center");
     s.Radius = r.Number("radius");
   }
   else if (s.Type == "cylinder")
   {
+    only({ "center", "axis", "radius" });
     s.Origin = r.Vector<3>("center");
     s.Axis = r.Vector<3>("axis");
     s.Radius = r.Number("radius");
   }
   else if (s.Type == "hrbf")
+  {
+    only({ "constraints" });
     s.Constraints3 = r.Constraints<3>();
+  }
   else if (s.Type == "sketch")
   {
+    only({ "origin", "normal", "up", "constraints" });
     s.Origin = r.Vector<3>("origin");
     s.Normal = r.Vector<3>("normal");
     s.Up = r.Vector<3>("up");
     s.Constraints2 = r.Constraints<2>();
   }
   else if (s.Type == "offset")
+  {
+    only({ "distance" });
     s.Distance = r.Number("distance");
+  }
   else
     r.Fail("unknown type '" + s.Type + "' (expected plane, sphere, cylinder, hrbf, sketch or offset)");
   // Build it once so that a bad parameter is reported here, with the sheet's name.
