@@ -26,7 +26,7 @@ namespace
 void Usage()
 {
   std::cerr << "usage: dsm-layout CONFIG.json -o LAYOUT.vtu [--tet-edge-length T] [--diagnostics DIAG.vtp]\n"
-               "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D4) and writes its hex layout.\n";
+               "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D5) and writes its hex layout.\n";
 }
 
 }

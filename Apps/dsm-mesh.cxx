@@ -17,6 +17,7 @@
 #include <vtkNew.h>
 #include <vtkOutputWindow.h>
 #include <vtkStringArray.h>
+#include <vtkTrivialProducer.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
@@ -29,7 +30,7 @@ namespace
 void Usage()
 {
   std::cerr << "usage: dsm-mesh CONFIG.json -o MESH.vtu|MESH.exo [--edge-length H | --subdivisions N] [--tet-edge-length T]\n"
-               "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D4), primalizes it into an\n"
+               "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D5), primalizes it into an\n"
                "  all-hex mesh, validates the mesh and writes it (.vtu, or Exodus II for .exo/.e).\n"
                "  --edge-length H      subdivide every sheet side for hex edges of about H\n"
                "  --subdivisions N     N subdivisions on both sides of every sheet (default: the file's)\n"
@@ -37,17 +38,20 @@ void Usage()
                "  --smooth S           S sweeps of feature-preserving smoothing (default 10; 0: none; feature\n"
                "                       recovery and untangling run anyway)\n"
                "  --min-scaled-jacobian F  hexes below F are degenerate: no mesh is written (default 0.001)\n"
-               "  --allow-missing-features  write a mesh that misses feature nodes or arcs (with a warning)\n";
+               "  --allow-missing-features  write a mesh that misses feature nodes or arcs (with a warning)\n"
+               "  --refused-mesh R.vtu  where the mesh is refused, write it to R.vtu to look at (cell arrays\n"
+               "                       ScaledJacobian, LayoutCell, DualCell); the output is never written\n";
 }
 }
 
 int main(int argc, char* argv[])
 {
-  std::string config, output, edgeText, tetEdgeText, smoothText, subdivisionText, floorText;
+  std::string config, output, edgeText, tetEdgeText, smoothText, subdivisionText, floorText, refusedPath;
   bool allowMissingFeatures = false;
   if (const int code = dsmcli::ParseArguments(argc, argv, config, output,
         { { "--edge-length", &edgeText }, { "--tet-edge-length", &tetEdgeText }, { "--smooth", &smoothText },
-          { "--subdivisions", &subdivisionText }, { "--min-scaled-jacobian", &floorText } },
+          { "--subdivisions", &subdivisionText }, { "--min-scaled-jacobian", &floorText },
+          { "--refused-mesh", &refusedPath } },
         Usage, { { "--allow-missing-features", &allowMissingFeatures } });
       code >= 0)
     return code;
@@ -58,7 +62,8 @@ int main(int argc, char* argv[])
     !dsmcli::ParseInteger(smoothText, "--smooth", smoothing, 0, 1000) ||
     !dsmcli::ParseInteger(subdivisionText, "--subdivisions", subdivisions, 1, dsm::MaximumSubdivisions) ||
     !dsmcli::ParseScaledJacobianFloor(floorText, floor) ||
-    !dsmcli::HasExtension(output, { ".vtu", ".exo", ".e" }))
+    !dsmcli::HasExtension(output, { ".vtu", ".exo", ".e" }) ||
+    (!refusedPath.empty() && !dsmcli::HasExtension(refusedPath, { ".vtu" })))
     return 1;
   dsmcli::InstallMessages();
 
@@ -83,7 +88,15 @@ int main(int argc, char* argv[])
   validator->SetMinimumScaledJacobian(floor);
   validator->SetInputConnection(primalize->GetOutputPort());
   if (!dsmcli::Stage("primalization", primalize))
+  {
+    if (vtkUnstructuredGrid* refused = primalize->GetRefusedMesh(); refused && !refusedPath.empty())
+    {
+      vtkNew<vtkTrivialProducer> source;
+      source->SetOutput(refused);
+      dsmcli::WriteGrid(refusedPath, source->GetOutputPort());
+    }
     return 1;
+  }
   std::printf("%s", primalize->GetTimings());
   if (!dsmcli::Stage("validation", validator))
     return 1;

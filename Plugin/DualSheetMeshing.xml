@@ -420,10 +420,11 @@
     </SourceProxy>
 
     <SourceProxy name="DualSheetIntersect" class="vtkDualSheetIntersect" label="Dual Sheet Intersect">
-      <Documentation short_help="Topology extraction and configuration checks C1-C4, D1-D4.">
+      <Documentation short_help="Topology extraction and configuration checks C1-C4, D1-D5.">
         Intersects all sheets in every tet (paper section 5): dual vertices with cell codes, intersection curves,
         sheet patches colored by edge code, dual cells with vertex codes; checks C1-C4 and, with a feature graph,
-        D1-D4 (sections 4.1.1, 4.1.2). Output 1 lists each violation at its location with the IDs involved.
+        D1-D4 (sections 4.1.1, 4.1.2) and D5 (ours: an arc along two sides of one boundary layout quad, whose
+        corner is flat). Output 1 lists each violation at its location with the IDs involved.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
@@ -434,10 +435,10 @@
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
         <Hints><Optional /></Hints>
-        <Documentation>The domain's feature graph (output 1 of Dual Sheet Domain); enables D1-D4.</Documentation>
+        <Documentation>The domain's feature graph (output 1 of Dual Sheet Domain); enables D1-D5.</Documentation>
       </InputProperty>
       <DoubleVectorProperty name="MinimumAngle" command="SetMinimumAngle" number_of_elements="1" default_values="-1">
-        <Documentation>C1 threshold in degrees; -1 uses the configuration's value (20 by default).</Documentation>
+        <Documentation>C1 and D5 threshold in degrees; -1 uses the configuration's value (20 by default).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="C2Distance" command="SetC2Distance" number_of_elements="1" default_values="-1">
         <Documentation>C2 threshold distance; -1 uses the configuration's value (the mean tet edge length by default).</Documentation>

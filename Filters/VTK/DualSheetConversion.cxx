@@ -303,6 +303,18 @@ void AppendSheet(vtkUnstructuredGrid* domain, const DualSheet& sheet, const std:
   domain->GetPointData()->AddArray(array);
 }
 
+ConfigurationThresholds ReadThresholds(vtkUnstructuredGrid* domain)
+{
+  ConfigurationThresholds thresholds;
+  if (auto fromFile = vtkDoubleArray::SafeDownCast(domain->GetFieldData()->GetArray("DualSheetThresholds")))
+    if (fromFile->GetNumberOfValues() >= 2)
+    {
+      thresholds.MinimumAngleDegrees = fromFile->GetValue(0);
+      thresholds.C2Distance = fromFile->GetValue(1);
+    }
+  return thresholds;
+}
+
 SheetArrays ReadSheets(vtkUnstructuredGrid* domain)
 {
   SheetArrays sheets;
@@ -603,18 +615,20 @@ vtkSmartPointer<vtkPolyData> FromDiagnostics(const std::vector<Diagnostic>& diag
   auto arcs = NamedArray<vtkStringArray>("ArcIds");
   auto nodes = NamedArray<vtkStringArray>("NodeIds");
   auto typeId = NamedArray<vtkIntArray>("TypeId");
+  auto warning = NamedArray<vtkIntArray>("Warning"); // 1: a limit on quality, not a violation
   for (const Diagnostic& d : diagnostics)
   {
     positions.push_back(d.Location);
     type->InsertNextValue(ToString(d.Type));
     typeId->InsertNextValue(int(d.Type));
+    warning->InsertNextValue(d.Warning ? 1 : 0);
     message->InsertNextValue(d.Message);
     sheets->InsertNextValue(JoinIds(d.Sheets));
     arcs->InsertNextValue(JoinIds(d.Arcs));
     nodes->InsertNextValue(JoinIds(d.Nodes));
   }
   auto pd = PointCloud(positions);
-  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ type, typeId, message, sheets, arcs, nodes })
+  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ type, typeId, warning, message, sheets, arcs, nodes })
     pd->GetPointData()->AddArray(a);
   return pd;
 }

@@ -55,6 +55,9 @@ struct SheetArrays
 void AppendSheet(vtkUnstructuredGrid* domain, const DualSheet& sheet, const std::vector<double>& values,
   const std::string& spec);
 SheetArrays ReadSheets(vtkUnstructuredGrid* domain);
+// The configuration's check thresholds (min_angle, c2_distance) that travel with the domain;
+// the defaults when the domain has none.
+ConfigurationThresholds ReadThresholds(vtkUnstructuredGrid* domain);
 
 vtkSmartPointer<vtkPolyData> FromFeatureGraph(const FeatureGraph& graph, const std::vector<Vec3>& points);
 FeatureGraph ToFeatureGraph(vtkPolyData* polyData);

@@ -41,6 +41,7 @@ int vtkDualSheetIntersect::RequestData(vtkInformation*, vtkInformationVector** i
   vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector, 0);
   vtkPolyData* diagnosticsOutput = vtkPolyData::GetData(outputVector, 1);
   this->NumberOfDiagnostics = 0;
+  this->NumberOfWarnings = 0;
   try
   {
     vtkUnstructuredGrid* domain = vtkUnstructuredGrid::GetData(inputVector[0]);
@@ -51,12 +52,7 @@ int vtkDualSheetIntersect::RequestData(vtkInformation*, vtkInformationVector** i
         std::to_string(sheets.Ids.size()));
     const dsm::FeatureGraph features = dsm::vtk::ToFeatureGraph(vtkPolyData::GetData(inputVector[1]));
 
-    dsm::ConfigurationThresholds thresholds;
-    if (auto fromFile = vtkDoubleArray::SafeDownCast(domain->GetFieldData()->GetArray("DualSheetThresholds")))
-    {
-      thresholds.MinimumAngleDegrees = fromFile->GetValue(0);
-      thresholds.C2Distance = fromFile->GetValue(1);
-    }
+    dsm::ConfigurationThresholds thresholds = dsm::vtk::ReadThresholds(domain);
     if (this->MinimumAngle >= 0)
       thresholds.MinimumAngleDegrees = this->MinimumAngle;
     if (this->C2Distance > 0)
@@ -72,15 +68,25 @@ int vtkDualSheetIntersect::RequestData(vtkInformation*, vtkInformationVector** i
 
     output->ShallowCopy(dsm::vtk::FromDualStructure(dual, sheets.Ids));
     diagnosticsOutput->ShallowCopy(dsm::vtk::FromDiagnostics(diagnostics));
-    vtkNew<vtkStringArray> messages;
-    messages->SetName("DiagnosticMessages");
-    for (const auto& d : diagnostics)
-      messages->InsertNextValue(d.Message);
-    output->GetFieldData()->AddArray(messages);
-    this->NumberOfDiagnostics = static_cast<int>(diagnostics.size());
-    if (!diagnostics.empty())
-      vtkErrorMacro("The sheet configuration is invalid (" << diagnostics.size() << " violation(s)):\n"
-                                                          << dsm::Describe(diagnostics));
+    const auto violations = dsm::Violations(diagnostics);
+    const auto warnings = dsm::Warnings(diagnostics);
+    // Hex Layout Extract refuses a layout while DiagnosticMessages has any.
+    for (const auto& [name, list] : { std::make_pair("DiagnosticMessages", &violations), std::make_pair("DiagnosticWarnings", &warnings) })
+    {
+      vtkNew<vtkStringArray> messages;
+      messages->SetName(name);
+      for (const auto& d : *list)
+        messages->InsertNextValue(d.Message);
+      output->GetFieldData()->AddArray(messages);
+    }
+    this->NumberOfDiagnostics = static_cast<int>(violations.size());
+    this->NumberOfWarnings = static_cast<int>(warnings.size());
+    if (!warnings.empty())
+      vtkWarningMacro("The sheet configuration is valid, with " << warnings.size() << " warning(s):\n"
+                                                               << dsm::Describe(warnings));
+    if (!violations.empty())
+      vtkErrorMacro("The sheet configuration is invalid (" << violations.size() << " violation(s)):\n"
+                                                          << dsm::Describe(violations));
   }
   catch (const std::exception& e)
   {
@@ -97,4 +103,5 @@ void vtkDualSheetIntersect::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumAngle: " << this->MinimumAngle << "\n";
   os << indent << "C2Distance: " << this->C2Distance << "\n";
   os << indent << "NumberOfDiagnostics: " << this->NumberOfDiagnostics << "\n";
+  os << indent << "NumberOfWarnings: " << this->NumberOfWarnings << "\n";
 }

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Topology extraction (paper section 5) and the required conditions C1-C4, D1-D4 (sections
-// 4.1.1, 4.1.2). Input 0: a domain with sheets; input 1 (optional): its feature graph.
+// 4.1.1, 4.1.2) and our D5. Input 0: a domain with sheets; input 1 (optional): its feature graph.
 // Output 0: the dual structure as blocks (DualVertices with cell codes, DualCells with vertex
 // codes, IntersectionCurves, SheetPatches with edge codes); output 1: the diagnostics, one
 // point per violation with its type, message and IDs. A violation is reported as an error
@@ -30,8 +30,10 @@ public:
   vtkGetMacro(ComputeSheetPatches, bool);
   vtkBooleanMacro(ComputeSheetPatches, bool);
 
-  // After an update: the number of violations found.
+  // After an update: the number of violations found, and of warnings (limits on the mesh's
+  // quality that leave the configuration valid).
   vtkGetMacro(NumberOfDiagnostics, int);
+  vtkGetMacro(NumberOfWarnings, int);
 
   void SetFeatureGraphConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
@@ -46,6 +48,7 @@ protected:
   double C2Distance = -1;
   bool ComputeSheetPatches = true;
   int NumberOfDiagnostics = 0;
+  int NumberOfWarnings = 0;
 
 private:
   vtkDualSheetIntersect(const vtkDualSheetIntersect&) = delete;

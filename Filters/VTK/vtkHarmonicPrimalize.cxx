@@ -58,9 +58,52 @@ const char* vtkHarmonicPrimalize::GetTimings() const
   return this->Maps->Timings.c_str();
 }
 
+vtkUnstructuredGrid* vtkHarmonicPrimalize::GetRefusedMesh()
+{
+  return this->RefusedMesh;
+}
+
+namespace
+{
+// The hex mesh with its layout cell and dual cell per hex, each point's layout element, and the
+// validation report.
+vtkSmartPointer<vtkUnstructuredGrid> MeshGrid(const dsm::PrimalizationResult& result)
+{
+  const dsm::HexMesh& hexes = result.Mesh;
+  vtkSmartPointer<vtkUnstructuredGrid> grid = dsm::vtk::FromHexMesh(hexes.Points, hexes.Hexes);
+  vtkNew<vtkStringArray> layoutCell;
+  layoutCell->SetName("LayoutCell");
+  vtkNew<vtkIntArray> layoutCellId;
+  layoutCellId->SetName("LayoutCellId");
+  vtkNew<vtkStringArray> dualCell;
+  dualCell->SetName("DualCell");
+  std::map<dsm::ElementCode, int> ids;
+  for (size_t h = 0; h < hexes.Hexes.size(); ++h)
+  {
+    layoutCell->InsertNextValue(hexes.HexLayoutCell[h]);
+    dualCell->InsertNextValue(hexes.HexDualCell[h]);
+    layoutCellId->InsertNextValue(ids.emplace(hexes.HexLayoutCell[h], int(ids.size())).first->second);
+  }
+  grid->GetCellData()->AddArray(layoutCell);
+  grid->GetCellData()->AddArray(dualCell);
+  grid->GetCellData()->AddArray(layoutCellId);
+  vtkNew<vtkStringArray> origin;
+  origin->SetName("LayoutElement");
+  for (const auto& code : hexes.PointLayoutElement)
+    origin->InsertNextValue(code);
+  grid->GetPointData()->AddArray(origin);
+  vtkNew<vtkStringArray> text;
+  text->SetName("Report");
+  text->InsertNextValue(result.Report.Describe());
+  grid->GetFieldData()->AddArray(text);
+  return grid;
+}
+}
+
 int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  this->RefusedMesh = nullptr;
   try
   {
     vtkUnstructuredGrid* domain = vtkUnstructuredGrid::GetData(inputVector[0]);
@@ -86,7 +129,7 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     {
       cache.Valid = false;
       cache.Maps = dsm::ComputePrimalizationMaps(dsm::vtk::ToTetMesh(domain), sheets.Values, sheets.Ids, features,
-        [this](double p) { this->UpdateProgress(0.9 * p); });
+        dsm::vtk::ReadThresholds(domain), [this](double p) { this->UpdateProgress(0.9 * p); });
       cache.RawPoints = std::move(rawPoints);
       cache.RawCells = std::move(rawCells);
       cache.Values = sheets.Values;
@@ -102,38 +145,14 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
       [this](double p) { this->UpdateProgress(0.9 + 0.1 * p); });
     cache.Timings = (this->ReusedMaps ? std::string("maps reused\n") : cache.Maps.Timings) + result.Timings;
     if (!result.Accepted())
+    {
+      this->RefusedMesh = MeshGrid(result);
+      this->RefusedMesh->GetCellData()->AddArray(dsm::vtk::ScaledJacobianArray(this->RefusedMesh));
       throw dsm::InputError(result.Refusal);
+    }
     if (!result.Warning.empty())
       vtkWarningMacro(<< result.Warning);
-    const dsm::HexMesh& hexes = result.Mesh;
-    const dsm::HexMeshReport& report = result.Report;
-
-    output->ShallowCopy(dsm::vtk::FromHexMesh(hexes.Points, hexes.Hexes));
-    vtkNew<vtkStringArray> layoutCell;
-    layoutCell->SetName("LayoutCell");
-    vtkNew<vtkIntArray> layoutCellId;
-    layoutCellId->SetName("LayoutCellId");
-    vtkNew<vtkStringArray> dualCell;
-    dualCell->SetName("DualCell");
-    std::map<dsm::ElementCode, int> ids;
-    for (size_t h = 0; h < hexes.Hexes.size(); ++h)
-    {
-      layoutCell->InsertNextValue(hexes.HexLayoutCell[h]);
-      dualCell->InsertNextValue(hexes.HexDualCell[h]);
-      layoutCellId->InsertNextValue(ids.emplace(hexes.HexLayoutCell[h], int(ids.size())).first->second);
-    }
-    output->GetCellData()->AddArray(layoutCell);
-    output->GetCellData()->AddArray(dualCell);
-    output->GetCellData()->AddArray(layoutCellId);
-    vtkNew<vtkStringArray> origin;
-    origin->SetName("LayoutElement");
-    for (const auto& code : hexes.PointLayoutElement)
-      origin->InsertNextValue(code);
-    output->GetPointData()->AddArray(origin);
-    vtkNew<vtkStringArray> text;
-    text->SetName("Report");
-    text->InsertNextValue(report.Describe());
-    output->GetFieldData()->AddArray(text);
+    output->ShallowCopy(MeshGrid(result));
     vtkNew<vtkIntArray> reused;
     reused->SetName("ReusedMaps");
     reused->InsertNextValue(this->ReusedMaps ? 1 : 0);

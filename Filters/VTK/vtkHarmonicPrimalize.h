@@ -12,6 +12,9 @@
 #include "DualSheetFiltersModule.h"
 #include "vtkUnstructuredGridAlgorithm.h"
 
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
+
 #include <memory>
 
 class DUALSHEETFILTERS_EXPORT vtkHarmonicPrimalize : public vtkUnstructuredGridAlgorithm
@@ -44,6 +47,10 @@ public:
   // After an update: whether the last run reused the cached maps, and its stage timings.
   vtkGetMacro(ReusedMaps, bool);
   const char* GetTimings() const;
+  // After an update that refused its mesh (not valid, or missing features): that mesh, with
+  // the same arrays as the output, to look at where it fails; null otherwise. It is never the
+  // filter's output.
+  vtkUnstructuredGrid* GetRefusedMesh();
 
 protected:
   vtkHarmonicPrimalize();
@@ -57,6 +64,7 @@ protected:
   double MinimumScaledJacobian; // dsm::DefaultScaledJacobianFloor, set in the constructor
   bool AllowMissingFeatures = false;
   bool ReusedMaps = false;
+  vtkSmartPointer<vtkUnstructuredGrid> RefusedMesh;
 
 private:
   struct Cache;

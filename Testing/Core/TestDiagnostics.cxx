@@ -209,6 +209,67 @@ TEST(Diagnostics, D4ArcCrossedByNoSheet)
   EXPECT_EQ(r.Diagnostics.size(), 1u) << dsm::Describe(r.Diagnostics);
 }
 
+// A fourth plane crosses the cube edge (y, z) = (0.5, 0.5) at x = 0.125, at 30 degrees to it, and
+// meets x = 0 on the top face 0.07 from the edge: the edge runs straight along two sides of the
+// boundary layout quad where the two meet.
+std::string PlaneAlongTheTopEdge()
+{
+  return CenterPlanes() + "," + Plane(0.125, 0.5, 0, 0.5, -std::sqrt(0.75), 0);
+}
+
+TEST(Diagnostics, D5ArcAlongTwoSidesOfABoundaryQuad)
+{
+  const ChainRun r = RunConfiguration(Configuration("cube.off", PlaneAlongTheTopEdge()));
+  const auto& d = Expect(r, DiagnosticType::D5);
+  const int edge = ArcThrough(r.Domain.Features, r.Domain.Surface, Vec3(0, 0.5, 0.5));
+  ASSERT_GE(edge, 0);
+  const dsm::Diagnostic* top = nullptr;
+  for (const auto& v : r.Diagnostics)
+  {
+    EXPECT_EQ(v.Type, DiagnosticType::D5) << v.Message;
+    if (v.Arcs == std::vector<int>{ edge })
+      top = &v;
+  }
+  ASSERT_NE(top, nullptr) << dsm::Describe(r.Diagnostics);
+  EXPECT_EQ(top->Sheets, (std::vector<int>{ 0, 3 }));
+  // Between the two crossings, (0, 0.5, 0.5) and (0.125, 0.5, 0.5).
+  EXPECT_LT((top->Location - Vec3(0.0625, 0.5, 0.5)).norm(), TetSize(r));
+  EXPECT_NE(d.Message.find("180.0 degrees"), std::string::npos) << d.Message;
+}
+
+TEST(Diagnostics, D5FollowsTheMinimumAngle)
+{
+  // The same corner is flat (the edge does not turn): only a minimum angle of 0 lets it through.
+  const ChainRun r = RunConfiguration(
+    Configuration("cube.off", PlaneAlongTheTopEdge(), R"("thresholds": {"min_angle": 0},)"));
+  EXPECT_FALSE(r.Has(DiagnosticType::D5)) << dsm::Describe(r.Diagnostics);
+}
+
+TEST(Diagnostics, D5WarnsWhereTheArcTurnsALittle)
+{
+  // The cylinder's top rim (48 segments, vertices every 7.5 degrees from 0) crosses x = 0.02 at
+  // 87.7 degrees and a vertical plane at 101 degrees, at 30 degrees to the rim; the two meet 0.05
+  // inside the rim. The rim turns 15 degrees between (at 90 and 97.5): the corner is 165
+  // degrees, a limit on quality, not a violation.
+  const double a = 101 * M_PI / 180;
+  const Vec3 rim(0.5 * std::cos(a), 0.5 * std::sin(a), 0.5);
+  const ChainRun r = RunConfiguration(Configuration("cylinder.off",
+    Plane(0.02, 0, 0, 1, 0, 0) + "," + Plane(0, 0, 0, 0, 1, 0) + "," + Plane(0, 0, 0, 0, 0, 1) + "," +
+      Plane(rim[0], rim[1], 0, -0.3256, -0.9455, 0)));
+  EXPECT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  const int top = ArcThrough(r.Domain.Features, r.Domain.Surface, Vec3(0, 0.5, 0.5));
+  const dsm::Diagnostic* found = nullptr;
+  for (const auto& w : r.Warnings)
+    if (w.Type == DiagnosticType::D5 && w.Arcs == std::vector<int>{ top })
+      found = &w;
+  ASSERT_NE(found, nullptr) << dsm::Describe(r.Warnings);
+  EXPECT_TRUE(found->Warning);
+  EXPECT_EQ(found->Sheets, (std::vector<int>{ 0, 3 }));
+  EXPECT_NE(found->Message.find("the arc turns 15.0"), std::string::npos) << found->Message;
+  EXPECT_NE(found->Message.find("about 0.259 at best"), std::string::npos) << found->Message; // sin 15
+  EXPECT_LT((found->Location - Vec3(0.5 * std::cos(94.35 * M_PI / 180), 0.5, 0.5)).norm(), TetSize(r));
+}
+
 TEST(Diagnostics, SheetOutsideTheVolume)
 {
   const ChainRun r = RunConfiguration(Configuration("cube.off",

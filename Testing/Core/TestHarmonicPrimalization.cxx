@@ -185,6 +185,28 @@ TEST(HarmonicPrimalization, FandiskKeepsEveryFeatureAfterTheFinalAdjustment)
   EXPECT_LT(after.SurfaceCoverage, 0.03); // chords of the curved faces
 }
 
+// What D5 reports is real: let through (minimum angle 0), the cube whose top edge runs straight
+// along two sides of one boundary layout quad is refused, a hex at that corner flat.
+TEST(Primalization, ACornerD5ReportsIsFlatInTheMesh)
+{
+  const ChainRun r = RunConfiguration(Configuration("cube.off",
+    CenterPlanes() + "," + Plane(0.125, 0.5, 0, 0.5, -std::sqrt(0.75), 0), R"("thresholds": {"min_angle": 0},)"));
+  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  const dsm::PrimalizationResult p = dsm::Primalize(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets),
+    std::vector<std::array<int, 2>>(4, { 2, 2 }), r.Domain.Features, {}, r.Configuration.Thresholds);
+  EXPECT_FALSE(p.Accepted()) << p.Report.Describe();
+  int flatAtTheCorner = 0;
+  for (size_t h = 0; h < p.Mesh.Hexes.size(); ++h)
+  {
+    dsm::Vec3 center = dsm::Vec3::Zero();
+    for (int k : p.Mesh.Hexes[h])
+      center += p.Mesh.Points[k] / 8;
+    flatAtTheCorner += dsm::HexScaledJacobian(p.Mesh.Points, p.Mesh.Hexes[h]) < dsm::DefaultScaledJacobianFloor &&
+      (center - dsm::Vec3(0.0625, 0.45, 0.45)).norm() < 0.15;
+  }
+  EXPECT_GT(flatAtTheCorner, 0) << p.Refusal;
+}
+
 TEST(Primalization, RefusesAMeshBelowTheFloorAndReusesItsMaps)
 {
   const ChainRun r = RunConfiguration(Configuration("cylinder.off", CylinderOGridSheets()));

@@ -32,7 +32,8 @@ struct ChainRun
   std::vector<dsm::DualSheet> Sheets;
   dsm::SheetValues Values;
   dsm::DualStructure Dual;
-  std::vector<dsm::Diagnostic> Diagnostics;
+  std::vector<dsm::Diagnostic> Diagnostics; // the violations
+  std::vector<dsm::Diagnostic> Warnings;
   dsm::HexLayout Layout;
   dsm::HexMeshReport Report;
 
@@ -60,13 +61,15 @@ inline ChainRun RunConfiguration(const std::string& json)
     r.Sheets.push_back(dsm::MakeDualSheet(spec, r.Domain.Surface));
   r.Values = dsm::EvaluateSheets(r.Sheets, r.Domain.Tets.Points);
   r.Dual = dsm::ExtractDualStructure(r.Domain.Tets, r.Values);
-  r.Diagnostics = dsm::CheckConfiguration(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Dual,
+  const auto diagnostics = dsm::CheckConfiguration(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Dual,
     r.Domain.Features, r.Configuration.Thresholds);
+  r.Diagnostics = dsm::Violations(diagnostics);
+  r.Warnings = dsm::Warnings(diagnostics);
   r.Layout = dsm::BuildHexLayout(r.Dual);
   r.Report = dsm::ValidateHexMesh(r.Layout.Points, r.Layout.Hexes);
   std::cout << "tets " << r.Domain.Tets.Tets.size() << ", points " << r.Domain.Tets.Points.size() << ", dual vertices "
             << r.Dual.TriplePoints.size() << "\n"
-            << dsm::Describe(r.Diagnostics) << "\nlayout " << r.Report.Describe() << std::endl;
+            << dsm::Describe(r.Diagnostics) << "\n" << dsm::Describe(r.Warnings) << "\nlayout " << r.Report.Describe() << std::endl;
   return r;
 }
 

@@ -35,18 +35,27 @@ check(not os.path.exists(temp("c4.vtu")), "and writes no layout")
 diagnostics = XMLPolyDataReader(FileName=[temp("c4-diagnostics.vtp")])
 check(fetch(diagnostics).GetNumberOfPoints() == 1, "the diagnostics file holds the C4 marker")
 
-# A valid configuration whose straight-sided layout preview has an inverted hex (fandisk with its
-# sheets moved by the perturbation sweep's seed 0, tets of 0.03): not an INVALID report.
+# Fandisk with its sheets moved by the perturbation sweep: seed 7 is valid, and its straight-sided
+# layout preview has an inverted hex: not an INVALID report. Seed 0 turns three sheets' meeting
+# point near the bottom face into a layout hex whose boundary quads have flat corners on arcs 7
+# and 31 (D5, found before any meshing; primalized, their hexes had a scaled Jacobian of 0).
 sweep = importlib.machinery.SourceFileLoader(
     "sweep", os.path.join(os.path.dirname(os.path.abspath(ARGS.data)), "scripts", "perturbation-sweep")).load_module()
 with open(data("fandisk.json")) as f:
     fandisk = json.load(f)
 fandisk["surface"] = data(fandisk["surface"])
-with open(temp("fandisk-nudged.json"), "w") as f:
-    json.dump(sweep.perturb(fandisk, 0, 0.01), f)
-code, out = run(temp("fandisk-nudged.json"), "-o", temp("nudged-layout.vtu"), "--tet-edge-length", "0.03")
-check(code == 0 and "layout: 40 hexes" in out and "layout preview: 1 of 40 straight-sided hexes inverted" in out
+for seed in (0, 7):
+    with open(temp("fandisk-nudged-%d.json" % seed), "w") as f:
+        json.dump(sweep.perturb(fandisk, seed, 0.01), f)
+code, out = run(temp("fandisk-nudged-7.json"), "-o", temp("nudged-layout.vtu"))
+check(code == 0 and "layout: 39 hexes" in out and "layout preview: 1 of 39 straight-sided hexes inverted" in out
       and "INVALID" not in out, "dsm-layout: an inverted layout preview is said to be one, not an INVALID mesh")
+check(out.count("D5 warning: feature arc") == 2, "with the design's two D5 warnings")
+code, out = run(temp("fandisk-nudged-0.json"), "-o", temp("nudged-0.vtu"))
+flat = [line for line in out.splitlines() if line.startswith("D5: ")]
+check(code == 2 and len(flat) == 2 and "feature arc 7 " in flat[0] + flat[1] and "feature arc 31 " in flat[0] + flat[1]
+      and all("180.0 degrees" in line for line in flat) and "sheets 10, 11" in out,
+      "dsm-layout: flat corners of a boundary layout quad are D5 violations with the arcs and sheets (exit %d)" % code)
 
 with open(temp("bad.json"), "w") as f:
     f.write('{"format": "dual-sheets", "version": 1, "surface": "nowhere.off", "sheets": []}')
@@ -102,9 +111,17 @@ check(result.returncode == 1 and "INVALID hex mesh" in result.stdout and "below 
       "dsm-validate: a floor above the worst hex makes the mesh invalid")
 result = subprocess.run([validate_tool, temp("ogrid-mesh.vtu"), "--min-scaled-jacobian", "1.5"], capture_output=True, text=True)
 check(result.returncode == 1 and "not a number in [0, 1)" in result.stderr, "dsm-validate: a floor out of range exits 1")
-code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("floor.vtu"), "--subdivisions", "2", "--min-scaled-jacobian", "0.9")
+code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("floor.vtu"), "--subdivisions", "2", "--min-scaled-jacobian", "0.9",
+                       "--refused-mesh", temp("floor-refused.vtu"))
 check(code == 1 and "not valid, so it is not output" in out and not os.path.exists(temp("floor.vtu")),
       "dsm-mesh: a mesh with hexes below the floor is refused, nothing written")
+# --refused-mesh: the refused mesh, elsewhere, to look at; its hexes below the floor are marked.
+refused = fetch(XMLUnstructuredGridReader(FileName=[temp("floor-refused.vtu")]))
+quality = refused.GetCellData().GetArray("ScaledJacobian")
+below = [c for c in range(refused.GetNumberOfCells()) if quality.GetValue(c) < 0.9]
+check(refused.GetNumberOfCells() == 640 and len(below) > 0
+      and refused.GetCellData().GetAbstractArray("DualCell") is not None,
+      "dsm-mesh --refused-mesh writes the refused 640 hexes with ScaledJacobian (%d below 0.9) and DualCell" % len(below))
 check("error: the hex mesh is not valid" in out and "Debug: Off" not in out and "returned failure" not in out
       and "\x1b[" not in out and "(0x" not in out,
       "its error is one plain 'error:' message: no VTK executive dump, address or colour into a pipe")

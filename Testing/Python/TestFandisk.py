@@ -10,7 +10,15 @@ dsmtest.load_plugin(globals())
 config = DualSheetConfigurationReader(FileName=data("fandisk.json"))
 intersect = DualSheetIntersect(Input=OutputPort(config, 0), FeatureGraph=OutputPort(config, 1))
 layout = HexLayoutExtract(Input=OutputPort(intersect, 0))
-check(fetch(intersect, 1).GetNumberOfPoints() == 0, "the design passes C1-C4 and D1-D4")
+# No violation; two D5 warnings, where its worst hexes are: arcs 11 and 28 run along two sides of
+# a boundary layout quad whose corner is 176-178 degrees.
+diagnostics = fetch(intersect, 1)
+warned = sorted(diagnostics.GetPointData().GetAbstractArray("ArcIds").GetValue(i)
+                for i in range(diagnostics.GetNumberOfPoints())
+                if diagnostics.GetPointData().GetArray("Warning").GetValue(i) == 1)
+check(diagnostics.GetNumberOfPoints() == 2 and warned == ["11", "28"],
+      "the design passes C1-C4 and D1-D5, with D5 warnings on arcs 11 and 28 (got %s of %d)"
+      % (warned, diagnostics.GetNumberOfPoints()))
 check(fetch(layout).GetNumberOfCells() == 39, "39 layout hexes (got %d)" % fetch(layout).GetNumberOfCells())
 
 mesh = HarmonicPrimalize(Input=OutputPort(config, 0), FeatureGraph=OutputPort(config, 1), SubdivisionOverride=2)

@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/ConfigurationCheck.h"
 
+#include "dsm/HexLayout.h"
+#include "dsm/HexMeshValidator.h"
+#include "dsm/HexMeshTopology.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <numeric>
 #include <set>
+#include <iomanip>
 #include <sstream>
 
 namespace dsm
@@ -22,6 +27,7 @@ const char* ToString(DiagnosticType type)
     case DiagnosticType::D2: return "D2";
     case DiagnosticType::D3: return "D3";
     case DiagnosticType::D4: return "D4";
+    case DiagnosticType::D5: return "D5";
     case DiagnosticType::SheetOutsideVolume: return "SheetOutsideVolume";
   }
   return "?";
@@ -86,11 +92,11 @@ private:
   }
 
   void Add(DiagnosticType type, const Vec3& location, std::vector<int> sheetIndices, std::vector<int> arcs,
-    std::vector<int> nodes, const std::string& what)
+    std::vector<int> nodes, const std::string& what, bool warning = false)
   {
-    Diagnostic d{ type, location, SheetIds(std::move(sheetIndices)), std::move(arcs), std::move(nodes), {} };
+    Diagnostic d{ type, location, SheetIds(std::move(sheetIndices)), std::move(arcs), std::move(nodes), {}, warning };
     std::ostringstream s;
-    s << ToString(type) << ": " << what;
+    s << ToString(type) << (warning ? " warning: " : ": ") << what;
     if (!d.Sheets.empty()) s << "; " << FormatIds("sheet", d.Sheets);
     if (!d.Arcs.empty()) s << "; " << FormatIds("feature arc", d.Arcs);
     if (!d.Nodes.empty()) s << "; " << FormatIds("feature node", d.Nodes);
@@ -317,10 +323,11 @@ private:
           "a boundary dual face (code " + code + ") encloses " + std::to_string(nodes.size()) + " feature nodes");
 
     std::vector<std::vector<ArcPiece>> pieces(arcs.size());
+    std::vector<std::vector<Crossing>> crossingsOf(arcs.size());
     std::map<ElementCode, std::map<int, Vec3>> arcsOfEdge;
     for (size_t a = 0; a < arcs.size(); ++a)
     {
-      const auto crossings = Crossings(arcs[a]);
+      const auto& crossings = crossingsOf[a] = Crossings(arcs[a]);
       for (const Crossing& c : crossings)
         arcsOfEdge[c.EdgeCode].emplace(int(a), c.Position);
       pieces[a] = Pieces(arcs[a], crossings, Features.IsClosedLoop(a));
@@ -363,6 +370,78 @@ private:
           "feature arc " + std::to_string(a) + " runs through a boundary dual face (code " + p.Code +
             ") that also holds other feature arcs or nodes");
       }
+    CheckArcsAlongQuadCorners(crossingsOf);
+  }
+
+  // How much the arc (tet-mesh point indices; a closed loop repeats its first point) turns
+  // between its edges `from` and `to`, in degrees: the sum of the angles at the points between.
+  double TurningDegrees(const std::vector<int>& arc, bool closed, size_t from, size_t to) const
+  {
+    const size_t edges = arc.size() - 1;
+    double turn = 0;
+    for (size_t e = from; e != to; e = (e + 1) % edges)
+    {
+      const size_t next = (e + 1) % edges;
+      if (next == 0 && !closed)
+        break;
+      const Vec3 u = Mesh.Points[arc[e + 1]] - Mesh.Points[arc[e]];
+      const Vec3 w = Mesh.Points[arc[next + 1]] - Mesh.Points[arc[next]];
+      turn += std::atan2(u.cross(w).norm(), u.dot(w)) * 180 / M_PI;
+    }
+    return turn;
+  }
+
+  // D5: consecutive crossings of sheets s and t by one arc, around the boundary dual face F
+  // between them, are sides of the boundary layout quad of F's code with s and t set to 0 (the
+  // point where s and t meet the boundary) when the layout has that quad. Both sides meet at
+  // F's layout vertex, which lies on the arc: the quad's corner there is flat.
+  void CheckArcsAlongQuadCorners(const std::vector<std::vector<Crossing>>& crossingsOf)
+  {
+    std::set<ElementCode> quadCodes;
+    const HexLayout layout = BuildHexLayout(Dual);
+    for (const auto& quad : BoundaryQuads(layout.Hexes))
+    {
+      ElementCode code = layout.VertexCodes[quad[0]];
+      for (int k = 1; k < 4; ++k)
+        for (size_t s = 0; s < code.size(); ++s)
+          if (layout.VertexCodes[quad[k]][s] != code[s])
+            code[s] = '0';
+      quadCodes.insert(code);
+    }
+    for (size_t a = 0; a < crossingsOf.size(); ++a)
+    {
+      const auto& c = crossingsOf[a];
+      const size_t pairs = Features.IsClosedLoop(a) && c.size() > 2 ? c.size() : c.size() - std::min<size_t>(c.size(), 1);
+      for (size_t k = 0; k < pairs; ++k)
+      {
+        const Crossing& first = c[k];
+        const Crossing& second = c[(k + 1) % c.size()];
+        if (first.Sheet == second.Sheet)
+          continue;
+        ElementCode corner = first.CodeAfter;
+        corner[first.Sheet] = corner[second.Sheet] = '0';
+        if (!quadCodes.count(corner))
+          continue;
+        // The quad's corner angle is 180 degrees minus the arc's turn between the crossings; a
+        // hex corner with two edges along the arc has a scaled Jacobian of at most sin(turn).
+        const double turn = TurningDegrees(Features.Arcs[a], Features.IsClosedLoop(a), first.Edge, second.Edge);
+        if (turn >= Thresholds.MinimumAngleDegrees)
+          continue;
+        const double best = std::sin(turn * M_PI / 180);
+        const bool warning = best >= DefaultScaledJacobianFloor;
+        std::ostringstream what;
+        what << std::fixed << std::setprecision(1) << "feature arc " << a
+             << " crosses two sheets next to where they meet the boundary, so it runs along two consecutive sides "
+             << "of one boundary layout quad (code " << corner << "), whose corner on the arc is " << 180 - turn
+             << " degrees (the arc turns " << turn << ", below the " << Thresholds.MinimumAngleDegrees
+             << "-degree minimum): " << std::setprecision(3)
+             << (warning ? "hexes there have a scaled Jacobian of about " : "no hex there reaches the scaled Jacobian floor ")
+             << (warning ? best : DefaultScaledJacobianFloor) << (warning ? " at best" : "")
+             << "; move a sheet so that another sheet separates the point where these two meet from the arc";
+        Add(DiagnosticType::D5, 0.5 * (first.Position + second.Position), { first.Sheet, second.Sheet }, { int(a) },
+          {}, what.str(), warning);
+      }
+    }
   }
 };
 }
@@ -382,5 +461,19 @@ std::string Describe(const std::vector<Diagnostic>& diagnostics)
   for (const Diagnostic& d : diagnostics)
     text += (text.empty() ? "" : "\n") + d.Message;
   return text;
+}
+
+std::vector<Diagnostic> Violations(const std::vector<Diagnostic>& diagnostics)
+{
+  std::vector<Diagnostic> result;
+  std::copy_if(diagnostics.begin(), diagnostics.end(), std::back_inserter(result), [](const Diagnostic& d) { return !d.Warning; });
+  return result;
+}
+
+std::vector<Diagnostic> Warnings(const std::vector<Diagnostic>& diagnostics)
+{
+  std::vector<Diagnostic> result;
+  std::copy_if(diagnostics.begin(), diagnostics.end(), std::back_inserter(result), [](const Diagnostic& d) { return d.Warning; });
+  return result;
 }
 }

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The required conditions on a sheet configuration: C1-C4 (paper section 4.1.1) and, with
-// sharp features, D1-D4 (section 4.1.2). Each violation is reported with its type, a 3D
+// sharp features, D1-D4 (section 4.1.2) and our D5, which the paper's D1-D4 do not rule out. Each violation is reported with its type, a 3D
 // location and the IDs of the sheets, feature arcs and nodes involved.
 #pragma once
 
@@ -20,6 +20,10 @@ enum class DiagnosticType
   D2, // a boundary dual edge is crossed by more than one feature arc
   D3, // an arc runs through a boundary dual face that holds other features
   D4, // a feature arc is crossed by no sheet
+  // Ours, not the paper's: an arc crosses two sheets one after the other next to where those
+  // two sheets meet the boundary, so it runs along two consecutive sides of one boundary
+  // layout quad and that quad's corner on the arc is flat (scaled Jacobian 0 in any mesh).
+  D5,
   SheetOutsideVolume // a sheet that does not cut the volume: no dual face at all
 };
 const char* ToString(DiagnosticType type);
@@ -32,19 +36,27 @@ struct Diagnostic
   std::vector<int> Arcs;   // feature arc IDs
   std::vector<int> Nodes;  // feature node IDs
   std::string Message;     // one line, with the type, the IDs and the location
+  // A limit on the mesh's quality, not a violation: the configuration stays valid.
+  bool Warning = false;
 };
 
 struct ConfigurationThresholds
 {
-  double MinimumAngleDegrees = 20; // C1
+  // C1; D5 (a corner of 180 degrees minus this is a warning; one no hex can make valid, below
+  // the default scaled Jacobian floor, a violation). 0 turns both off.
+  double MinimumAngleDegrees = 20;
   double C2Distance = 0;           // <= 0: the mean tet edge length
 };
 
-// `features` may be empty (no D checks then). Sheet indices in the dual structure map to
+// Violations and warnings. `features` may be empty (no D checks then). Sheet indices in the dual structure map to
 // `sheetIds`.
 std::vector<Diagnostic> CheckConfiguration(const TetMesh& mesh, const SheetValues& values,
   const std::vector<int>& sheetIds, const DualStructure& dual, const FeatureGraph& features,
   const ConfigurationThresholds& thresholds = {});
 
 std::string Describe(const std::vector<Diagnostic>& diagnostics);
+
+// The violations (the configuration is invalid if there is one) and the warnings.
+std::vector<Diagnostic> Violations(const std::vector<Diagnostic>& diagnostics);
+std::vector<Diagnostic> Warnings(const std::vector<Diagnostic>& diagnostics);
 }

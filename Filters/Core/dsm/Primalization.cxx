@@ -43,15 +43,16 @@ ProgressCallback Part(const ProgressCallback& progress, double from, double to)
 }
 
 PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValues& values,
-  const std::vector<int>& sheetIds, const FeatureGraph& features, const ProgressCallback& progress)
+  const std::vector<int>& sheetIds, const FeatureGraph& features, const ConfigurationThresholds& thresholds,
+  const ProgressCallback& progress)
 {
   PrimalizationMaps maps;
   StageClock clock(maps.Timings);
   // Only a valid configuration is primalized (paper section 4.1.1).
   const DualStructure dual = ExtractDualStructure(mesh, values, { false, false });
-  const auto diagnostics = CheckConfiguration(mesh, values, sheetIds, dual, features, {});
-  if (!diagnostics.empty())
-    throw InputError("the sheet configuration is invalid:\n" + Describe(diagnostics));
+  const auto violations = Violations(CheckConfiguration(mesh, values, sheetIds, dual, features, thresholds));
+  if (!violations.empty())
+    throw InputError("the sheet configuration is invalid:\n" + Describe(violations));
   clock.Lap("topology check");
   maps.Refined = RefineConforming(mesh, values, {}, Part(progress, 0, 0.45));
   clock.Lap("refinement (7.1)");
@@ -129,9 +130,10 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
 
 PrimalizationResult Primalize(const TetMesh& mesh, const SheetValues& values, const std::vector<int>& sheetIds,
   const std::vector<std::array<int, 2>>& sheetSubdivisions, const FeatureGraph& features,
-  const PrimalizationOptions& options, const ProgressCallback& progress)
+  const PrimalizationOptions& options, const ConfigurationThresholds& thresholds, const ProgressCallback& progress)
 {
-  const PrimalizationMaps maps = ComputePrimalizationMaps(mesh, values, sheetIds, features, Part(progress, 0, 0.9));
+  const PrimalizationMaps maps =
+    ComputePrimalizationMaps(mesh, values, sheetIds, features, thresholds, Part(progress, 0, 0.9));
   PrimalizationResult result = PrimalizeWithMaps(maps, sheetSubdivisions, options, Part(progress, 0.9, 1));
   result.Timings = maps.Timings + result.Timings;
   return result;

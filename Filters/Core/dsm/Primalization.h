@@ -6,6 +6,7 @@
 // not depend on the subdivisions: re-subdivision reuses them (section 4.3).
 #pragma once
 
+#include "dsm/ConfigurationCheck.h"
 #include "dsm/HarmonicPrimalization.h"
 #include "dsm/HexMeshValidator.h"
 #include "dsm/HexSmoothing.h"
@@ -50,10 +51,11 @@ struct PrimalizationResult
   bool Accepted() const { return Refusal.empty(); }
 };
 
-// Checks the configuration first (InputError listing the violations: only a valid one is
-// primalized), then refines and maps. `progress` goes from 0 to 1.
+// Checks the configuration first, with the configuration's thresholds (InputError listing the
+// violations: only a valid one is primalized), then refines and maps. `progress` goes from 0 to 1.
 PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValues& values,
-  const std::vector<int>& sheetIds, const FeatureGraph& features, const ProgressCallback& progress = {});
+  const std::vector<int>& sheetIds, const FeatureGraph& features, const ConfigurationThresholds& thresholds = {},
+  const ProgressCallback& progress = {});
 
 // The sheets' subdivisions as `options` decide them (override, target edge length or the
 // sheets' own); throws InputError for a count past MaximumSubdivisions.
@@ -68,5 +70,6 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
 // Both steps.
 PrimalizationResult Primalize(const TetMesh& mesh, const SheetValues& values, const std::vector<int>& sheetIds,
   const std::vector<std::array<int, 2>>& sheetSubdivisions, const FeatureGraph& features,
-  const PrimalizationOptions& options = {}, const ProgressCallback& progress = {});
+  const PrimalizationOptions& options = {}, const ConfigurationThresholds& thresholds = {},
+  const ProgressCallback& progress = {});
 }
