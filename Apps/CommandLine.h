@@ -4,6 +4,7 @@
 // a failure loses nothing.
 #pragma once
 
+#include "dsm/AtomicWrite.h"
 #include "vtkDualSheetConfigurationReader.h"
 #include "vtkDualSheetIntersect.h"
 #include "vtkHexLayoutExtract.h"
@@ -307,46 +308,21 @@ bool WriteXML(Writer* writer, const std::string& name)
   return writer->Write() != 0 && writer->GetErrorCode() == 0 && WriteBytes(name, writer->GetOutputString());
 }
 
-// Writes a file the way a user's earlier result survives a failure: `write(name)` (which sets
-// the writer's file name, writes, and says whether the writer reported success) goes to a
-// temporary file beside `path`, which is renamed into place only when it is complete. A target
-// that exists and is not a regular file (a device, a pipe) is written directly. On failure the
-// reason is printed, the temporary file removed, and false returned.
+// Writes a file the way a user's earlier result survives a failure (dsm::WriteAtomically):
+// `write(name)` sets the writer's file name, writes, and says whether the writer reported
+// success. On failure the reason is printed and false returned.
 inline bool WriteFile(const std::string& path, const std::function<bool(const std::string&)>& write)
 {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  const fs::path target(path);
-  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  if (!fs::is_directory(folder, error))
+  try
   {
-    std::fprintf(stderr, "cannot write %s: the folder %s does not exist\n", path.c_str(), folder.c_str());
+    dsm::WriteAtomically(path, write);
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    std::fprintf(stderr, "%s\n", e.what());
     return false;
   }
-  const bool direct = fs::exists(target, error) && !fs::is_regular_file(target, error);
-  const std::string name =
-    direct ? path : (folder / ("." + target.filename().string() + ".part-" + std::to_string(getpid()))).string();
-  bool written = write(name);
-  if (!direct)
-    written = written && fs::is_regular_file(name, error) && fs::file_size(name, error) > 0 && !error;
-  if (!written)
-  {
-    if (!direct)
-      fs::remove(name, error);
-    std::fprintf(stderr, "cannot write %s (the writer failed: no space, no permission, or a cut-off write)\n", path.c_str());
-    return false;
-  }
-  if (!direct)
-  {
-    fs::rename(name, target, error);
-    if (error)
-    {
-      fs::remove(name, error);
-      std::fprintf(stderr, "cannot write %s: %s\n", path.c_str(), error.message().c_str());
-      return false;
-    }
-  }
-  return true;
 }
 
 // An unstructured grid to .vtu through WriteFile, saying "wrote PATH" when it did.

@@ -11,6 +11,8 @@ add_library(DualSheetCore STATIC
   dsm/Domain.cxx
   dsm/DualFaceParameterization.cxx
   dsm/FeatureGraph.cxx
+  dsm/AtomicWrite.cxx
+  dsm/CellRefinement.cxx
   dsm/HarmonicPrimalization.cxx
   dsm/HermiteRBF.cxx
   dsm/HexLayout.cxx

@@ -2,6 +2,7 @@
 #include "vtkDualSheetConfigurationWriter.h"
 
 #include "DualSheetConversion.h"
+#include "dsm/AtomicWrite.h"
 #include "dsm/SheetConfiguration.h"
 #include "dsm/SurfaceIO.h"
 
@@ -61,11 +62,19 @@ void vtkDualSheetConfigurationWriter::WriteData()
     std::filesystem::path surface = json;
     surface.replace_extension(".off");
     config.SurfacePath = std::filesystem::absolute(surface).string();
-    dsm::WriteOFF(dsm::WithoutUnusedVertices(dsm::vtk::BoundaryOf(dsm::vtk::ToTetMesh(domain))), config.SurfacePath);
-    std::ofstream out(json);
-    out << dsm::WriteSheetConfiguration(config, directory.string()) << "\n";
-    if (!out)
-      throw dsm::InputError("cannot write " + json.string());
+    // Each through a temporary file: a failed save leaves the earlier one as it was.
+    const dsm::SurfaceMesh boundary = dsm::WithoutUnusedVertices(dsm::vtk::BoundaryOf(dsm::vtk::ToTetMesh(domain)));
+    dsm::WriteAtomically(config.SurfacePath, [&](const std::string& name) {
+      dsm::WriteOFF(boundary, name);
+      return true;
+    });
+    const std::string text = dsm::WriteSheetConfiguration(config, directory.string()) + "\n";
+    dsm::WriteAtomically(json.string(), [&](const std::string& name) {
+      std::ofstream out(name);
+      out << text;
+      out.close();
+      return bool(out);
+    });
   }
   catch (const std::exception& e)
   {

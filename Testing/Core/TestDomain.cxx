@@ -2,13 +2,18 @@
 // Domain preparation (paper section 4): surface checks, TetGen, feature graph, 4-RoSy field.
 #include "TestSupport.h"
 
+#include "dsm/AtomicWrite.h"
 #include "dsm/SurfaceCheck.h"
 #include "dsm/SurfaceIO.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <sstream>
+
+#include <unistd.h>
 
 using namespace dsmtest;
 using dsm::SurfaceDefectType;
@@ -156,6 +161,23 @@ TEST(SurfaceCheck, DegenerateTriangle)
   ASSERT_NE(d, nullptr) << r.Describe();
   EXPECT_EQ(d->Triangles, (std::vector<int>{ 3 }));
   ExpectRejected(mesh, "degenerate triangle");
+}
+
+TEST(SurfaceCheck, TolerancesFollowTheModelsSize)
+{
+  // The cube scaled by 1e-6 and by 1e6 is as valid as the unit cube (at 1e-6 every triangle used
+  // to be "degenerate"); a collapsed triangle stays degenerate at either size.
+  for (const double scale : { 1e-6, 1e6 })
+  {
+    auto mesh = Cube();
+    for (Vec3& p : mesh.Points)
+      p *= scale;
+    const auto r = dsm::CheckSurface(mesh);
+    EXPECT_TRUE(r.Ok()) << scale << ": " << r.Describe();
+    EXPECT_NEAR(r.SignedVolume, std::pow(scale, 3), 1e-9 * std::pow(scale, 3));
+    mesh.Points[mesh.Triangles[3][2]] = 0.5 * (mesh.Points[mesh.Triangles[3][0]] + mesh.Points[mesh.Triangles[3][1]]);
+    EXPECT_NE(Find(dsm::CheckSurface(mesh), SurfaceDefectType::DegenerateTriangle), nullptr) << scale;
+  }
 }
 
 TEST(SurfaceCheck, EmptySurface)
@@ -364,4 +386,46 @@ TEST(SurfaceIO, UnusedVerticesAreDroppedAndTheOthersKeepTheirOrder)
   EXPECT_EQ(compact.Points[3], mesh.Points[5]);
   EXPECT_EQ(compact.Triangles[0], (std::array<int, 3>{ 0, 1, 2 }));
   EXPECT_EQ(compact.Triangles[1], (std::array<int, 3>{ 2, 1, 3 }));
+}
+
+TEST(AtomicWrite, AFailedWriteLeavesTheEarlierFileAndNoTemporaryOne)
+{
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::temp_directory_path() / ("dsm-atomic-" + std::to_string(::getpid()));
+  fs::create_directories(folder);
+  const std::string target = (folder / "design.json").string();
+  auto put = [](const std::string& text) {
+    return [text](const std::string& name) {
+      std::ofstream(name) << text;
+      return true;
+    };
+  };
+  dsm::WriteAtomically(target, put("good"));
+  auto contents = [&] {
+    std::ifstream in(target);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(contents(), "good");
+  // A writer that fails part-way (here: it throws after writing some of it), one that says it
+  // failed, and one that writes nothing: each an error naming the file; the good file stays.
+  EXPECT_THROW(dsm::WriteAtomically(target, [](const std::string& name) -> bool {
+    std::ofstream(name) << "cut o";
+    throw std::runtime_error("file-size limit");
+  }), dsm::InputError);
+  EXPECT_THROW(dsm::WriteAtomically(target, [](const std::string&) { return false; }), dsm::InputError);
+  EXPECT_THROW(dsm::WriteAtomically(target, put("")), dsm::InputError);
+  EXPECT_EQ(contents(), "good");
+  EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()), 1); // no .part file left
+  try
+  {
+    dsm::WriteAtomically((folder / "missing" / "x.json").string(), put("x"));
+    ADD_FAILURE() << "wrote into a missing folder";
+  }
+  catch (const dsm::InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("does not exist"), std::string::npos) << e.what();
+  }
+  dsm::WriteAtomically(target, put("better"));
+  EXPECT_EQ(contents(), "better");
+  fs::remove_all(folder);
 }

@@ -2,10 +2,13 @@
 // Untangling folded piecewise-linear maps (2D dual faces, 3D dual cells).
 #include "TestSupport.h"
 
+#include "dsm/CellRefinement.h"
 #include "dsm/DirichletSystem.h"
 #include "dsm/MapUntangling.h"
 
+#include <map>
 #include <numeric>
+#include <set>
 #include <unordered_map>
 
 using dsm::Vec2;
@@ -201,4 +204,67 @@ TEST(MapUntangling, AThinDentedCellWhoseHarmonicMapFolds)
           boundary[id(i, j, k)] = p;
         }
   ExpectUntangled<3>(HarmonicMap<3>(rest.size(), tets, boundary), tets, boundary, dsm::TetShapes(rest, tets));
+}
+
+namespace
+{
+// The octahedron (+-x, +-y, +-z) as four tets around its axis from +z (4) to -z (5): every point
+// lies on its boundary, and the axis is an edge inside it.
+struct Octahedron
+{
+  std::vector<Vec3> Points{ Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1) };
+  std::vector<std::array<int, 4>> Tets{ { 4, 5, 1, 0 }, { 4, 5, 2, 1 }, { 4, 5, 3, 2 }, { 4, 5, 0, 3 } };
+  std::vector<char> OnBoundary = std::vector<char>(6, 1);
+};
+
+double Volume(const std::vector<Vec3>& p, const std::array<int, 4>& t)
+{
+  return (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]).dot(p[t[3]] - p[t[0]]) / 6;
+}
+
+std::set<std::array<int, 3>> BoundaryTriangles(const std::vector<std::array<int, 4>>& tets)
+{
+  std::map<std::array<int, 3>, int> uses;
+  for (const auto& t : tets)
+    for (const auto& f : dsm::TetFaces)
+      ++uses[dsm::SortedFace({ t[f[0]], t[f[1]], t[f[2]] })];
+  std::set<std::array<int, 3>> once;
+  for (const auto& [f, n] : uses)
+    if (n == 1)
+      once.insert(f);
+  return once;
+}
+}
+
+TEST(CellRefinement, SplitsAnInteriorEdgeBetweenBoundaryPointsAndNothingElse)
+{
+  Octahedron o;
+  for (const auto& t : o.Tets)
+    ASSERT_GT(Volume(o.Points, t), 0);
+  const auto boundary = BoundaryTriangles(o.Tets);
+  ASSERT_EQ(boundary.size(), 8u);
+  EXPECT_EQ(dsm::SplitInteriorEdgesBetweenBoundaryPoints(o.Points, o.OnBoundary, o.Tets), 1);
+  ASSERT_EQ(o.Points.size(), 7u);
+  EXPECT_LT(o.Points[6].norm(), 1e-15); // the axis's middle, free
+  EXPECT_EQ(o.OnBoundary[6], 0);
+  ASSERT_EQ(o.Tets.size(), 8u);
+  double volume = 0;
+  for (const auto& t : o.Tets)
+  {
+    EXPECT_GT(Volume(o.Points, t), 0);
+    volume += Volume(o.Points, t);
+  }
+  EXPECT_NEAR(volume, 4.0 / 3, 1e-12);
+  EXPECT_EQ(BoundaryTriangles(o.Tets), boundary); // the faces, and so the neighbours, as they were
+  // Now every edge lies on the boundary or has a free end: nothing more to split.
+  EXPECT_EQ(dsm::SplitInteriorEdgesBetweenBoundaryPoints(o.Points, o.OnBoundary, o.Tets), 0);
+}
+
+TEST(CellRefinement, OnlyWhereAsked)
+{
+  Octahedron o;
+  EXPECT_EQ(dsm::SplitInteriorEdgesBetweenBoundaryPoints(o.Points, o.OnBoundary, o.Tets, std::vector<char>(4, 0)), 0);
+  EXPECT_EQ(o.Tets.size(), 4u);
+  EXPECT_EQ(dsm::SplitInteriorEdgesBetweenBoundaryPoints(o.Points, o.OnBoundary, o.Tets, { 0, 0, 1, 0 }), 1);
+  EXPECT_EQ(o.Tets.size(), 8u); // the axis is an edge of all four
 }

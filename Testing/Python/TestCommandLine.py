@@ -134,6 +134,21 @@ check(result.returncode == 1 and "not a readable" in result.stderr, "dsm-validat
 code, out = run_mesher(data("fandisk.json"), "-o", temp("fandisk-smooth0.vtu"), "--subdivisions", "2", "--smooth", "0")
 check(code == 0 and "VALID hex mesh: 2496 hexes" in out and "feature nodes missing 0 of 24, feature arcs missing 0 of 34" in out
       and "-> 0 after untangling" in out, "dsm-mesh --smooth 0 on fandisk: valid, every feature, untangled")
+# Tolerances follow the model's size: the unit cube scaled by 1e-6 meshes like the unit cube
+# (every triangle used to be "degenerate").
+with open(data("cube.off")) as f:
+    lines = f.read().split("\n")
+count = int(lines[1].split()[0])
+for i in range(2, 2 + count):
+    lines[i] = " ".join(repr(float(x) * 1e-6) for x in lines[i].split())
+with open(temp("tiny-cube.off"), "w") as f:
+    f.write("\n".join(lines))
+with open(temp("tiny-cube.json"), "w") as f:
+    json.dump({"format": "dual-sheets", "version": 1, "surface": temp("tiny-cube.off"),
+               "sheets": [{"type": "plane", "origin": [0, 0, 0], "normal": n} for n in ([1, 0, 0], [0, 1, 0], [0, 0, 1])]}, f)
+code, out = run_mesher(temp("tiny-cube.json"), "-o", temp("tiny-cube.vtu"), "--subdivisions", "2")
+check(code == 0 and "VALID hex mesh: 64 hexes" in out and "feature nodes missing 0 of 8, feature arcs missing 0 of 12" in out,
+      "dsm-mesh: a cube 1e-6 across meshes valid, every feature kept")
 code, out = run_mesher(data("sphere-offset.json"), "-o", temp("sphere-mesh.vtu"), "--edge-length", "0.08")
 check(code == 0 and "VALID hex mesh" in out, "dsm-mesh --edge-length picks subdivisions and writes a valid mesh")
 code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("x.vtu"), "--subdivisions", "two")

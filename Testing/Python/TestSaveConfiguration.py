@@ -71,4 +71,20 @@ again = DualSheetConfigurationReader(FileName=path2)
 check(sheet_fields(again) == sheet_fields(ogrid), "a read configuration saves to the same sheets")
 hexes = layout_hexes(OutputPort(again, 0), OutputPort(again, 1))
 check(hexes == 10, "and to the same 10-hex O-grid (got %d)" % hexes)
+# A failed save leaves the earlier one as it was: with designed.off turned into a folder, saving
+# again is an error, and designed.json keeps its contents (nothing half-written beside it).
+import shutil
+with open(path) as f:
+    before = f.read()
+os.remove(temp("designed.off"))
+os.makedirs(temp("designed.off"))
+writer = CreateWriter(path, proxy=OutputPort(across, 0))
+messages = dsmtest.watch(writer)
+writer.UpdatePipeline()
+with open(path) as f:
+    after = f.read()
+leftovers = [n for n in os.listdir(os.path.dirname(path)) if n.startswith(".designed")]
+check(any("cannot write" in m and "designed.off" in m for m in messages) and after == before and not leftovers,
+      "a save that cannot write the .off is an error naming it, and the earlier .json stays (%s)" % messages)
+shutil.rmtree(temp("designed.off"))
 dsmtest.finish()

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/HarmonicPrimalization.h"
 
+#include "dsm/CellRefinement.h"
 #include "dsm/DirichletSystem.h"
 #include "dsm/HexMeshValidator.h"
 #include "dsm/MapUntangling.h"
@@ -68,15 +69,17 @@ double TetCotangent(const Vec3& pi, const Vec3& pj, const Vec3& pk, const Vec3& 
 }
 }
 
-std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const std::vector<DualFaceMap>& faces,
-  const ProgressCallback& progress, const UntanglingOptions& untangling)
+namespace
 {
-  const auto& points = refined.Tets.Points;
+// Faces of each dual cell: (face index, reversed for an outward cycle).
+using CellFaces = std::vector<std::pair<int, bool>>;
+
+std::vector<CellFaces> FacesOfCells(const RefinedMesh& refined, const std::vector<DualFaceMap>& faces)
+{
   std::map<ElementCode, int> cellOfCode;
   for (size_t c = 0; c < refined.DualCellCodes.size(); ++c)
     cellOfCode[refined.DualCellCodes[c]] = int(c);
-  // Faces of each cell: (face index, reversed for an outward cycle).
-  std::vector<std::vector<std::pair<int, bool>>> cellFaces(refined.DualCellCodes.size());
+  std::vector<CellFaces> cellFaces(refined.DualCellCodes.size());
   for (size_t f = 0; f < faces.size(); ++f)
   {
     const DualFaceMap& face = faces[f];
@@ -98,6 +101,226 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
         cellFaces[it->second].push_back({ int(f), side == '+' });
     }
   }
+  return cellFaces;
+}
+
+// The reference polyhedron's combinatorics that the boundary values need.
+struct PolyhedronFrame
+{
+  std::unordered_map<int, int> CornerOf; // refined point -> polyhedron corner
+  std::vector<std::vector<int>> Cycles;  // per face: its corners, outward
+  std::vector<std::set<int>> Neighbors;  // per corner
+  std::map<std::pair<int, int>, int> FaceOfEdge; // directed edge -> polyhedron face
+};
+
+// The cell's reference polyhedron (paper section 6.2) from its faces' corner cycles.
+PolyhedronFrame BuildReferencePolyhedron(
+  DualCellMap& cell, const CellFaces& cellFaces, const std::vector<DualFaceMap>& faces, const std::vector<Vec3>& points)
+{
+  PolyhedronFrame frame;
+  for (const auto& [f, reversed] : cellFaces)
+  {
+    std::vector<int> cycle;
+    for (int p : faces[f].CornerPoints)
+    {
+      auto [it, inserted] = frame.CornerOf.emplace(p, int(cell.CornerPoints.size()));
+      if (inserted)
+        cell.CornerPoints.push_back(p);
+      cycle.push_back(it->second);
+    }
+    if (reversed)
+      std::reverse(cycle.begin(), cycle.end());
+    frame.Cycles.push_back(cycle);
+    cell.FaceSheets.push_back(faces[f].Sheet);
+  }
+  std::vector<Vec3> initial;
+  for (int p : cell.CornerPoints)
+    initial.push_back(points[p]);
+  try
+  {
+    cell.Polyhedron = ReferencePolyhedronOf(frame.Cycles, initial);
+  }
+  catch (const InputError& e)
+  {
+    throw InputError("dual cell " + cell.Code + ": " + e.what());
+  }
+  // Corners of the boundary dual face stand for boundary dual vertices.
+  cell.CornerIsDualVertex.assign(cell.CornerPoints.size(), 1);
+  for (size_t f = 0; f < frame.Cycles.size(); ++f)
+    if (cell.FaceSheets[f] < 0)
+      for (int k : frame.Cycles[f])
+        cell.CornerIsDualVertex[k] = 0;
+  frame.Neighbors.resize(cell.Polyhedron.Corners.size());
+  for (size_t f = 0; f < frame.Cycles.size(); ++f)
+    for (size_t k = 0; k < frame.Cycles[f].size(); ++k)
+    {
+      const int a = frame.Cycles[f][k], b = frame.Cycles[f][(k + 1) % frame.Cycles[f].size()];
+      frame.Neighbors[a].insert(b);
+      frame.Neighbors[b].insert(a);
+      frame.FaceOfEdge[{ a, b }] = int(f);
+    }
+  return frame;
+}
+
+// Boundary values (paper section 6.3): from each face's UV through its kite to the polyhedron:
+// a sheet face onto its own bilinear patches, the boundary dual face onto the cross-section left
+// after cutting off the boundary corners' subregions (Fig. 16). By refined point ID.
+std::unordered_map<int, Vec3> BoundaryValues(const DualCellMap& cell, const PolyhedronFrame& frame,
+  const CellFaces& cellFaces, const std::vector<DualFaceMap>& faces)
+{
+  const ReferencePolyhedron& poly = cell.Polyhedron;
+  std::unordered_map<int, Vec3> fixed;
+  for (size_t fi = 0; fi < cellFaces.size(); ++fi)
+  {
+    const DualFaceMap& face = faces[cellFaces[fi].first];
+    const int n = face.Sides;
+    std::vector<int> corner(n);
+    for (int k = 0; k < n; ++k)
+      corner[k] = frame.CornerOf.at(face.CornerPoints[k]);
+    const Vec3 centroid = poly.FaceCentroids[fi];
+    for (size_t i = 0; i < face.Points.size(); ++i)
+    {
+      if (fixed.count(face.Points[i]))
+        continue;
+      const Vec2& uv = face.UV[i];
+      const int k = KiteOf(uv, n);
+      const Vec2 o = Vec2::Zero(), p2 = PolygonCorner(k, n);
+      const Vec2 m1 = 0.5 * (p2 + PolygonCorner(k + 1, n)), m0 = 0.5 * (p2 + PolygonCorner(k - 1, n));
+      const Vec2 st = InverseBilinear(o, m1, m0, p2, uv);
+      const int ck = corner[k], cNext = corner[(k + 1) % n], cPrev = corner[(k + n - 1) % n];
+      Vec3 uvw;
+      if (face.Sheet >= 0)
+        uvw = Bilinear(centroid, Vec3(0.5 * (poly.Corners[ck] + poly.Corners[cNext])),
+          Vec3(0.5 * (poly.Corners[ck] + poly.Corners[cPrev])), poly.Corners[ck], st[0], st[1]);
+      else
+      {
+        // Corner -> the middle of its inward edge; edge midpoints -> the centroids of the side
+        // faces on those edges; the face's center -> the polyhedron's center.
+        int inward = -1;
+        for (int w : frame.Neighbors[ck])
+          if (w != cNext && w != cPrev)
+            inward = w;
+        auto sideFace = [&](int a, int b) {
+          auto it = frame.FaceOfEdge.find({ a, b });
+          if (it == frame.FaceOfEdge.end() || cell.FaceSheets[it->second] < 0)
+            it = frame.FaceOfEdge.find({ b, a });
+          return poly.FaceCentroids[it->second];
+        };
+        uvw = Bilinear(Vec3(Vec3::Zero()), sideFace(ck, cNext), sideFace(cPrev, ck),
+          Vec3(0.5 * (poly.Corners[ck] + poly.Corners[inward])), st[0], st[1]);
+      }
+      fixed[face.Points[i]] = uvw;
+    }
+  }
+  return fixed;
+}
+
+// The cell's tets with local point indices, and their positions.
+void CollectTets(DualCellMap& cell, const std::vector<int>& tets, const TetMesh& mesh)
+{
+  std::unordered_map<int, int> local;
+  for (int t : tets)
+  {
+    std::array<int, 4> tet;
+    for (int k = 0; k < 4; ++k)
+    {
+      const int p = mesh.Tets[t][k];
+      auto [it, inserted] = local.emplace(p, int(cell.Points.size()));
+      if (inserted)
+      {
+        cell.Points.push_back(p);
+        cell.XYZ.push_back(mesh.Points[p]);
+      }
+      tet[k] = it->second;
+    }
+    cell.Tets.push_back(tet);
+  }
+}
+
+int CountInverted(const std::vector<Vec3>& uvw, const std::vector<std::array<int, 4>>& tets)
+{
+  int inverted = 0;
+  for (const auto& t : tets)
+  {
+    const Vec3& a = uvw[t[0]];
+    inverted += (uvw[t[1]] - a).cross(uvw[t[2]] - a).dot(uvw[t[3]] - a) <= 0 ? 1 : 0;
+  }
+  return inverted;
+}
+
+// The 3D harmonic map with cotangent weights, then the untangling where it folds.
+void SolveCellMap(DualCellMap& cell, const std::unordered_map<int, Vec3>& fixed, const UntanglingOptions& untangling)
+{
+  DirichletSystem<3> system(cell.Points, fixed);
+  for (const auto& tet : cell.Tets)
+    for (const auto& e : TetEdges)
+    {
+      int other[2], k = 0;
+      for (int c = 0; c < 4; ++c)
+        if (c != e[0] && c != e[1])
+          other[k++] = c;
+      const int i = tet[e[0]], j = tet[e[1]];
+      const double w = TetCotangent(cell.XYZ[i], cell.XYZ[j], cell.XYZ[tet[other[0]]], cell.XYZ[tet[other[1]]]);
+      system.Add(i, j, w);
+      system.Add(j, i, w);
+    }
+  cell.UVW = system.Solve("dual cell " + cell.Code);
+  cell.InvertedTets = CountInverted(cell.UVW, cell.Tets);
+  if (cell.InvertedTets == 0)
+    return;
+  std::vector<char> isFixed(cell.Points.size());
+  for (size_t i = 0; i < cell.Points.size(); ++i)
+    isFixed[i] = fixed.count(cell.Points[i]) ? 1 : 0;
+  cell.InvertedTets = UntangleMap<3>(cell.UVW, cell.Tets, isFixed, TetShapes(cell.XYZ, cell.Tets), untangling).Folded;
+}
+
+// The tets that share a point with an inverted one.
+std::vector<char> NearInverted(const std::vector<Vec3>& uvw, const std::vector<std::array<int, 4>>& tets)
+{
+  std::vector<char> atInverted(uvw.size(), 0), near(tets.size(), 0);
+  for (const auto& t : tets)
+    if (CountInverted(uvw, { t }) > 0)
+      for (int p : t)
+        atInverted[p] = 1;
+  for (size_t i = 0; i < tets.size(); ++i)
+    for (int p : tets[i])
+      near[i] = near[i] || atInverted[p];
+  return near;
+}
+
+// Where the map stays folded: the cell refined between its faces around the inverted tets
+// (CellRefinement.h) and mapped again, round after round while that folds less.
+void RefineWhereFolded(DualCellMap& cell, const std::unordered_map<int, Vec3>& fixed, const UntanglingOptions& untangling)
+{
+  const int before = cell.InvertedTets;
+  for (int round = 0; round < CellRefinementRounds && CountInverted(cell.UVW, cell.Tets) > 0; ++round)
+  {
+    DualCellMap refined = cell;
+    std::vector<char> onBoundary(refined.Points.size());
+    for (size_t i = 0; i < refined.Points.size(); ++i)
+      onBoundary[i] = fixed.count(refined.Points[i]) ? 1 : 0;
+    const int added =
+      SplitInteriorEdgesBetweenBoundaryPoints(refined.XYZ, onBoundary, refined.Tets, NearInverted(cell.UVW, cell.Tets));
+    if (added == 0)
+      break;
+    for (int k = 0; k < added; ++k)
+      refined.Points.push_back(-1 - (refined.AddedPoints + k));
+    refined.AddedPoints += added;
+    SolveCellMap(refined, fixed, untangling);
+    // Compared over all tets: refinement gives free corners to tets that had none.
+    if (CountInverted(refined.UVW, refined.Tets) >= CountInverted(cell.UVW, cell.Tets))
+      break;
+    cell = std::move(refined);
+  }
+  if (cell.AddedPoints > 0)
+    cell.InvertedBeforeRefinement = before;
+}
+}
+
+std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const std::vector<DualFaceMap>& faces,
+  const ProgressCallback& progress, const UntanglingOptions& untangling)
+{
+  const std::vector<CellFaces> cellFaces = FacesOfCells(refined, faces);
   std::vector<std::vector<int>> tetsOfCell(refined.DualCellCodes.size());
   for (size_t t = 0; t < refined.TetDualCell.size(); ++t)
     tetsOfCell[refined.TetDualCell[t]].push_back(int(t));
@@ -106,146 +329,19 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
   auto parameterize = [&](size_t c) {
     DualCellMap& cell = cells[c];
     cell.Code = refined.DualCellCodes[c];
-    std::unordered_map<int, int> cornerOf;
-    std::vector<std::vector<int>> cycles;
+    const PolyhedronFrame frame = BuildReferencePolyhedron(cell, cellFaces[c], faces, refined.Tets.Points);
+    const std::unordered_map<int, Vec3> fixed = BoundaryValues(cell, frame, cellFaces[c], faces);
+    CollectTets(cell, tetsOfCell[c], refined.Tets);
+    // Folded face maps make the boundary values no embedding: no injective map to look for.
+    UntanglingOptions options = untangling;
     for (const auto& [f, reversed] : cellFaces[c])
-    {
-      std::vector<int> cycle;
-      for (int p : faces[f].CornerPoints)
-      {
-        auto [it, inserted] = cornerOf.emplace(p, int(cell.CornerPoints.size()));
-        if (inserted)
-          cell.CornerPoints.push_back(p);
-        cycle.push_back(it->second);
-      }
-      if (reversed)
-        std::reverse(cycle.begin(), cycle.end());
-      cycles.push_back(cycle);
-      cell.FaceSheets.push_back(faces[f].Sheet);
-    }
-    std::vector<Vec3> initial;
-    for (int p : cell.CornerPoints)
-      initial.push_back(points[p]);
-    try
-    {
-      cell.Polyhedron = ReferencePolyhedronOf(cycles, initial);
-    }
-    catch (const InputError& e)
-    {
-      throw InputError("dual cell " + cell.Code + ": " + e.what());
-    }
-    // Corners of the boundary dual face stand for boundary dual vertices.
-    cell.CornerIsDualVertex.assign(cell.CornerPoints.size(), 1);
-    for (size_t f = 0; f < cycles.size(); ++f)
-      if (cell.FaceSheets[f] < 0)
-        for (int k : cycles[f])
-          cell.CornerIsDualVertex[k] = 0;
-    const ReferencePolyhedron& poly = cell.Polyhedron;
-    std::vector<std::set<int>> neighbors(poly.Corners.size());
-    std::map<std::pair<int, int>, int> faceOfEdge; // directed edge -> polyhedron face
-    for (size_t f = 0; f < cycles.size(); ++f)
-      for (size_t k = 0; k < cycles[f].size(); ++k)
-      {
-        const int a = cycles[f][k], b = cycles[f][(k + 1) % cycles[f].size()];
-        neighbors[a].insert(b);
-        neighbors[b].insert(a);
-        faceOfEdge[{ a, b }] = int(f);
-      }
-
-    // Boundary values (paper section 6.3): from each face's UV through its kite to the
-    // polyhedron: a sheet face onto its own bilinear patches, the boundary dual face onto the
-    // cross-section left after cutting off the boundary corners' subregions (Fig. 16).
-    std::unordered_map<int, Vec3> fixed;
-    for (size_t fi = 0; fi < cellFaces[c].size(); ++fi)
-    {
-      const DualFaceMap& face = faces[cellFaces[c][fi].first];
-      const int n = face.Sides;
-      std::vector<int> corner(n);
-      for (int k = 0; k < n; ++k)
-        corner[k] = cornerOf.at(face.CornerPoints[k]);
-      const Vec3 centroid = poly.FaceCentroids[fi];
-      for (size_t i = 0; i < face.Points.size(); ++i)
-      {
-        if (fixed.count(face.Points[i]))
-          continue;
-        const Vec2& uv = face.UV[i];
-        const int k = KiteOf(uv, n);
-        const Vec2 o = Vec2::Zero(), p2 = PolygonCorner(k, n);
-        const Vec2 m1 = 0.5 * (p2 + PolygonCorner(k + 1, n)), m0 = 0.5 * (p2 + PolygonCorner(k - 1, n));
-        const Vec2 st = InverseBilinear(o, m1, m0, p2, uv);
-        const int ck = corner[k], cNext = corner[(k + 1) % n], cPrev = corner[(k + n - 1) % n];
-        Vec3 uvw;
-        if (face.Sheet >= 0)
-          uvw = Bilinear(centroid, Vec3(0.5 * (poly.Corners[ck] + poly.Corners[cNext])),
-            Vec3(0.5 * (poly.Corners[ck] + poly.Corners[cPrev])), poly.Corners[ck], st[0], st[1]);
-        else
-        {
-          // Corner -> the middle of its inward edge; edge midpoints -> the centroids of the side
-          // faces on those edges; the face's center -> the polyhedron's center.
-          int inward = -1;
-          for (int w : neighbors[ck])
-            if (w != cNext && w != cPrev)
-              inward = w;
-          auto sideFace = [&](int a, int b) {
-            auto it = faceOfEdge.find({ a, b });
-            if (it == faceOfEdge.end() || cell.FaceSheets[it->second] < 0)
-              it = faceOfEdge.find({ b, a });
-            return poly.FaceCentroids[it->second];
-          };
-          uvw = Bilinear(Vec3(Vec3::Zero()), sideFace(ck, cNext), sideFace(cPrev, ck),
-            Vec3(0.5 * (poly.Corners[ck] + poly.Corners[inward])), st[0], st[1]);
-        }
-        fixed[face.Points[i]] = uvw;
-      }
-    }
-
-    // The cell's tets and the 3D harmonic map with cotangent weights.
-    std::unordered_map<int, int> local;
-    for (int t : tetsOfCell[c])
-    {
-      std::array<int, 4> tet;
-      for (int k = 0; k < 4; ++k)
-      {
-        const int p = refined.Tets.Tets[t][k];
-        auto [it, inserted] = local.emplace(p, int(cell.Points.size()));
-        if (inserted)
-          cell.Points.push_back(p);
-        tet[k] = it->second;
-      }
-      cell.Tets.push_back(tet);
-    }
-    DirichletSystem<3> system(cell.Points, fixed);
-    static const int pairs[6][4] = { { 0, 1, 2, 3 }, { 0, 2, 1, 3 }, { 0, 3, 1, 2 }, { 1, 2, 0, 3 }, { 1, 3, 0, 2 }, { 2, 3, 0, 1 } };
-    for (const auto& tet : cell.Tets)
-      for (const auto& e : pairs)
-      {
-        const int i = tet[e[0]], j = tet[e[1]];
-        const double w = TetCotangent(points[cell.Points[i]], points[cell.Points[j]], points[cell.Points[tet[e[2]]]],
-          points[cell.Points[tet[e[3]]]]);
-        system.Add(i, j, w);
-        system.Add(j, i, w);
-      }
-    cell.UVW = system.Solve("dual cell " + cell.Code);
-    for (const auto& t : cell.Tets)
-    {
-      const Vec3& a = cell.UVW[t[0]];
-      cell.InvertedTets += (cell.UVW[t[1]] - a).cross(cell.UVW[t[2]] - a).dot(cell.UVW[t[3]] - a) <= 0 ? 1 : 0;
-    }
+      options.Feasible = options.Feasible && faces[f].FlippedTriangles == 0;
+    SolveCellMap(cell, fixed, options);
     if (cell.InvertedTets > 0)
-    {
-      std::vector<char> isFixed(cell.Points.size());
-      for (size_t i = 0; i < cell.Points.size(); ++i)
-        isFixed[i] = fixed.count(cell.Points[i]) ? 1 : 0;
-      std::vector<Vec3> xyz;
-      for (int p : cell.Points)
-        xyz.push_back(points[p]);
-      // Folded face maps make the boundary values no embedding: no injective map to look for.
-      UntanglingOptions options = untangling;
-      for (const auto& [f, reversed] : cellFaces[c])
-        options.Feasible = options.Feasible && faces[f].FlippedTriangles == 0;
-      cell.InvertedTets = UntangleMap<3>(cell.UVW, cell.Tets, isFixed, TetShapes(xyz, cell.Tets), options).Folded;
-    }
-    cell.Locator = std::make_shared<ParameterLocator>(cell.UVW, cell.Tets, cell.Points, "dual cell " + cell.Code);
+      RefineWhereFolded(cell, fixed, options);
+    std::vector<int> local(cell.Points.size());
+    std::iota(local.begin(), local.end(), 0);
+    cell.Locator = std::make_shared<ParameterLocator>(cell.UVW, cell.Tets, local, "dual cell " + cell.Code);
   };
   // Dual cells are independent: both cores (vtkSMPTools through dsm::ParallelFor).
   std::vector<std::string> errors(cells.size());
@@ -452,7 +548,7 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
             auto [it, inserted] = handles.emplace(key, int(mesh.Points.size()));
             if (inserted)
             {
-              mesh.Points.push_back(locator.Locate(uvw, refined.Tets.Points));
+              mesh.Points.push_back(locator.Locate(uvw, cell.XYZ));
               mesh.PointLayoutElement.push_back(origin);
             }
             lattice[(i * (n[1] + 1) + j) * (n[2] + 1) + k] = it->second;

@@ -22,14 +22,18 @@ struct DualCellMap
   std::vector<int> CornerPoints;     // per polyhedron corner: the refined point it stands for
   std::vector<char> CornerIsDualVertex; // false: a boundary dual vertex's corner, cut off
   std::vector<int> FaceSheets;       // per polyhedron face: its sheet, -1 for the boundary
-  std::vector<int> Points;           // refined point IDs of the cell's tets
+  std::vector<int> Points;           // refined point IDs of the cell's tets; -1 - k: the local refinement's k-th point
+  std::vector<Vec3> XYZ;             // per entry of Points
   std::vector<Vec3> UVW;             // per entry of Points
   std::vector<std::array<int, 4>> Tets; // indices into Points
   int InvertedTets = 0;              // tets with a free vertex whose UVW image stays inverted after untangling
+  int AddedPoints = 0;               // by the local refinement (CellRefinement.h), where the map folded
+  int InvertedBeforeRefinement = 0;  // the inverted tets that made it refine
   std::shared_ptr<const ParameterLocator> Locator; // UVW -> XYZ, built with the map
 };
 
-// Throws InputError for a dual cell whose faces do not close up into a polyhedron.
+// Throws InputError for a dual cell whose faces do not close up into a polyhedron. Where a map
+// stays folded, the cell is refined between its faces and mapped again (CellRefinement.h).
 std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const std::vector<DualFaceMap>& faces,
   const ProgressCallback& progress = {}, const UntanglingOptions& untangling = PrimalizationUntangling());
 

@@ -62,6 +62,17 @@ PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValue
   clock.Lap("2D parameterization (6.1)");
   maps.Cells = ParameterizeDualCells(maps.Refined, maps.Faces, Part(progress, 0.55, 1));
   clock.Lap("3D parameterization (6.2, 6.3)");
+  int refinedCells = 0, added = 0, before = 0, after = 0;
+  for (const DualCellMap& cell : maps.Cells)
+  {
+    refinedCells += cell.AddedPoints > 0;
+    added += cell.AddedPoints;
+    before += cell.AddedPoints > 0 ? cell.InvertedBeforeRefinement : cell.InvertedTets;
+    after += cell.InvertedTets;
+  }
+  maps.Timings += "3D maps refined where they fold: " + std::to_string(refinedCells) + " of " +
+    std::to_string(maps.Cells.size()) + " dual cells, " + std::to_string(added) + " points added; inverted map tets " +
+    std::to_string(before) + " -> " + std::to_string(after) + "\n";
   maps.Boundary = { mesh.Points, mesh.BoundaryTriangles };
   maps.Features = features;
   return maps;

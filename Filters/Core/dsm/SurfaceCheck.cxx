@@ -6,6 +6,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -124,7 +125,8 @@ SurfaceCheckReport CheckSurface(const SurfaceMesh& mesh)
   }
   const Vec3 lo = [&] { Vec3 m = mesh.Points[0]; for (auto& p : mesh.Points) m = m.cwiseMin(p); return m; }();
   const Vec3 hi = [&] { Vec3 m = mesh.Points[0]; for (auto& p : mesh.Points) m = m.cwiseMax(p); return m; }();
-  const double areaTolerance = 1e-14 * (hi - lo).squaredNorm();
+  // Relative to the model's size (|cross|^2 scales as length^4): at unit size, as before.
+  const double areaTolerance = std::pow(1e-7 * (hi - lo).squaredNorm(), 2);
 
   // Directed edges: an oriented closed 2-manifold uses each undirected edge exactly twice,
   // once in each direction.

@@ -161,6 +161,9 @@ void WriteOFF(const SurfaceMesh& mesh, const std::string& path)
   {
     out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
   }
+  out.close();
+  if (!out)
+    throw InputError(path + ": the write failed (no space, or a file-size limit)");
 }
 
 SurfaceMesh WithoutUnusedVertices(const SurfaceMesh& mesh)

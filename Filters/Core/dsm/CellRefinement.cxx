@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "dsm/CellRefinement.h"
+
+#include <map>
+#include <set>
+
+namespace dsm
+{
+namespace
+{
+using Edge = std::array<int, 2>;
+
+Edge Sorted(int a, int b)
+{
+  return { std::min(a, b), std::max(a, b) };
+}
+
+// Edges of the triangles that only one tet uses: the cell's boundary.
+std::set<Edge> BoundaryEdges(const std::vector<std::array<int, 4>>& tets)
+{
+  std::map<std::array<int, 3>, int> uses;
+  for (const auto& t : tets)
+    for (const auto& f : TetFaces)
+      ++uses[SortedFace({ t[f[0]], t[f[1]], t[f[2]] })];
+  std::set<Edge> edges;
+  for (const auto& [f, count] : uses)
+    if (count == 1)
+      for (int k = 0; k < 3; ++k)
+        edges.insert(Sorted(f[k], f[(k + 1) % 3]));
+  return edges;
+}
+}
+
+int SplitInteriorEdgesBetweenBoundaryPoints(std::vector<Vec3>& xyz, std::vector<char>& onBoundary,
+  std::vector<std::array<int, 4>>& tets, const std::vector<char>& where)
+{
+  const std::set<Edge> boundary = BoundaryEdges(tets);
+  std::set<Edge> split;
+  for (size_t i = 0; i < tets.size(); ++i)
+    for (const auto& e : TetEdges)
+    {
+      if (!where.empty() && !where[i])
+        break;
+      const auto& t = tets[i];
+      const Edge edge = Sorted(t[e[0]], t[e[1]]);
+      if (onBoundary[edge[0]] && onBoundary[edge[1]] && !boundary.count(edge))
+        split.insert(edge);
+    }
+  // Tets around each point. Splitting edge ab turns each tet around it into two (a by m in one,
+  // b by m in the other); every other edge of those tets stays an edge, so the edges to split
+  // are still there when their turn comes.
+  std::vector<std::vector<int>> tetsOf(xyz.size());
+  for (size_t t = 0; t < tets.size(); ++t)
+    for (int p : tets[t])
+      tetsOf[p].push_back(int(t));
+  const int before = int(xyz.size());
+  for (const auto& [a, b] : split)
+  {
+    std::vector<int> around;
+    for (int t : tetsOf[a])
+      if (std::find(tets[t].begin(), tets[t].end(), b) != tets[t].end())
+        around.push_back(t);
+    const int m = int(xyz.size());
+    xyz.push_back(0.5 * (xyz[a] + xyz[b]));
+    onBoundary.push_back(0);
+    tetsOf.emplace_back();
+    for (int t : around)
+    {
+      std::array<int, 4> other = tets[t];
+      std::replace(tets[t].begin(), tets[t].end(), a, m); // keeps b
+      std::replace(other.begin(), other.end(), b, m);     // keeps a
+      const int added = int(tets.size());
+      tets.push_back(other);
+      tetsOf[a].erase(std::find(tetsOf[a].begin(), tetsOf[a].end(), t));
+      tetsOf[m].push_back(t);
+      for (int p : other)
+        tetsOf[p].push_back(added);
+    }
+  }
+  return int(xyz.size()) - before;
+}
+}

@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Local refinement of a dual cell for its 3D map (ours, not the paper's). A dual cell thinner than
+// its tets has tets whose four corners all lie on the cell's faces; the 3D map there is the
+// boundary values alone, and it folds where those do not make a positive tet. Splitting each
+// interior edge between two boundary points at its middle adds free points there and leaves the
+// cell's boundary triangles, hence its faces' 2D maps and its neighbours, as they are.
+#pragma once
+
+#include "dsm/Types.h"
+
+namespace dsm
+{
+// Rounds of refinement around a dual cell's inverted tets, each while it leaves fewer inverted
+// (fandisk's shipped design: the 3D stage 1.1 s -> 1.8 s at one round; see the README).
+constexpr int CellRefinementRounds = 3;
+
+// `xyz` and `onBoundary` per point (grown by the new points, which are free); `tets` positively
+// oriented, split in place (each split keeps the orientation); the edges of the tets `where` marks
+// (per tet; empty: all) are split. Returns how many points were added.
+int SplitInteriorEdgesBetweenBoundaryPoints(std::vector<Vec3>& xyz, std::vector<char>& onBoundary,
+  std::vector<std::array<int, 4>>& tets, const std::vector<char>& where = {});
+}
