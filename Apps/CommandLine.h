@@ -137,11 +137,12 @@ inline vtkUnstructuredGrid* RunLayout(vtkHexLayoutExtract* layout, vtkAlgorithm*
 
 // Reads the configuration into `reader` and runs `intersect` on it: 0 when the configuration
 // is valid, 1 for bad input, 2 for an invalid configuration (after printing why).
-inline int ReadAndCheck(const std::string& config, double tetEdgeLength, vtkDualSheetConfigurationReader* reader,
+inline int ReadAndCheck(const std::string& config, double tetEdgeLength, double maximumTets, vtkDualSheetConfigurationReader* reader,
   vtkDualSheetIntersect* intersect)
 {
   reader->SetFileName(config.c_str());
   reader->SetTargetEdgeLength(tetEdgeLength);
+  reader->SetMaximumTets(maximumTets);
   if (!Stage("domain and sheets", reader))
     return 1;
   auto domain = vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0));
@@ -246,6 +247,19 @@ inline bool ParseLength(const std::string& text, const char* option, double& val
   if (!text.empty() && !(value > 0))
   {
     std::fprintf(stderr, "%s: '%s' must be a positive length\n", option, text.c_str());
+    return false;
+  }
+  return true;
+}
+
+// A limit option (--max-tets, --max-hexes): a number of at least 1; empty text leaves `value`.
+inline bool ParseLimit(const std::string& text, const char* option, double& value)
+{
+  if (!ParseNumber(text, option, value))
+    return false;
+  if (!text.empty() && !(value >= 1))
+  {
+    std::fprintf(stderr, "%s: '%s' must be a count of at least 1\n", option, text.c_str());
     return false;
   }
   return true;

@@ -2,6 +2,7 @@
 // dsm-layout: sheet configuration -> validated hex layout, the same filter chain the ParaView
 // plugin runs. Exit codes: 0 valid layout written, 1 bad input, 2 invalid sheet configuration.
 #include "CommandLine.h"
+#include "dsm/Tetrahedralize.h"
 #include "DualSheetConversion.h"
 #include "vtkDualSheetConfigurationReader.h"
 #include "vtkDualSheetIntersect.h"
@@ -25,21 +26,24 @@ namespace
 {
 void Usage()
 {
-  std::cerr << "usage: dsm-layout CONFIG.json -o LAYOUT.vtu [--tet-edge-length T] [--diagnostics DIAG.vtp]\n"
-               "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D5) and writes its hex layout.\n";
+  std::cerr << "usage: dsm-layout CONFIG.json -o LAYOUT.vtu [--tet-edge-length T] [--diagnostics DIAG.vtp] [--max-tets N]\n"
+               "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D5) and writes its hex layout.\n"
+               "  --max-tets N  refuse a tet edge length that needs more than N tets (default 2e7)\n";
 }
 
 }
 
 int main(int argc, char* argv[])
 {
-  std::string config, output, diagnosticsFile, tetEdgeLengthText;
+  std::string config, output, diagnosticsFile, tetEdgeLengthText, maxTetsText;
   if (const int code = dsmcli::ParseArguments(argc, argv, config, output,
-        { { "--tet-edge-length", &tetEdgeLengthText }, { "--diagnostics", &diagnosticsFile } }, Usage);
+        { { "--tet-edge-length", &tetEdgeLengthText }, { "--diagnostics", &diagnosticsFile }, { "--max-tets", &maxTetsText } },
+        Usage);
       code >= 0)
     return code;
-  double edgeLength = 0;
+  double edgeLength = 0, maxTets = dsm::DefaultMaximumTets;
   if (!dsmcli::ParseLength(tetEdgeLengthText, "--tet-edge-length", edgeLength) ||
+    !dsmcli::ParseLimit(maxTetsText, "--max-tets", maxTets) ||
     !dsmcli::HasExtension(output, { ".vtu" }) ||
     (!diagnosticsFile.empty() && !dsmcli::HasExtension(diagnosticsFile, { ".vtp" })))
     return 1;
@@ -47,7 +51,7 @@ int main(int argc, char* argv[])
 
   vtkNew<vtkDualSheetConfigurationReader> reader;
   vtkNew<vtkDualSheetIntersect> intersect;
-  const int checked = dsmcli::ReadAndCheck(config, edgeLength, reader, intersect);
+  const int checked = dsmcli::ReadAndCheck(config, edgeLength, maxTets, reader, intersect);
   if (!diagnosticsFile.empty() && checked != 1)
   {
     const bool written = dsmcli::WriteFile(diagnosticsFile, [&](const std::string& name) {

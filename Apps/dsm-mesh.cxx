@@ -4,6 +4,8 @@
 // 2 invalid sheet configuration.
 #include "CommandLine.h"
 #include "dsm/HexMeshValidator.h"
+#include "dsm/Primalization.h"
+#include "dsm/Tetrahedralize.h"
 #include "vtkDualSheetConfigurationReader.h"
 #include "vtkDualSheetIntersect.h"
 #include "vtkHarmonicPrimalize.h"
@@ -39,6 +41,8 @@ void Usage()
                "                       recovery and untangling run anyway)\n"
                "  --min-scaled-jacobian F  hexes below F are degenerate: no mesh is written (default 0.001)\n"
                "  --allow-missing-features  write a mesh that misses feature nodes or arcs (with a warning)\n"
+               "  --max-tets N         refuse a tet edge length that needs more than N tets (default 2e7)\n"
+               "  --max-hexes N        refuse subdivisions that make more than N hexes (default 2e7)\n"
                "  --refused-mesh R.vtu  where the mesh is refused, write it to R.vtu to look at (cell arrays\n"
                "                       ScaledJacobian, LayoutCell, DualCell); the output is never written\n";
 }
@@ -46,22 +50,25 @@ void Usage()
 
 int main(int argc, char* argv[])
 {
-  std::string config, output, edgeText, tetEdgeText, smoothText, subdivisionText, floorText, refusedPath;
+  std::string config, output, edgeText, tetEdgeText, smoothText, subdivisionText, floorText, refusedPath, maxTetsText,
+    maxHexesText;
   bool allowMissingFeatures = false;
   if (const int code = dsmcli::ParseArguments(argc, argv, config, output,
         { { "--edge-length", &edgeText }, { "--tet-edge-length", &tetEdgeText }, { "--smooth", &smoothText },
           { "--subdivisions", &subdivisionText }, { "--min-scaled-jacobian", &floorText },
-          { "--refused-mesh", &refusedPath } },
+          { "--refused-mesh", &refusedPath }, { "--max-tets", &maxTetsText }, { "--max-hexes", &maxHexesText } },
         Usage, { { "--allow-missing-features", &allowMissingFeatures } });
       code >= 0)
     return code;
-  double edgeLength = 0, tetEdgeLength = 0, floor = dsm::DefaultScaledJacobianFloor;
+  double edgeLength = 0, tetEdgeLength = 0, floor = dsm::DefaultScaledJacobianFloor, maxTets = dsm::DefaultMaximumTets,
+         maxHexes = dsm::DefaultMaximumHexes;
   int subdivisions = 0, smoothing = 10;
   if (!dsmcli::ParseLength(edgeText, "--edge-length", edgeLength) ||
     !dsmcli::ParseLength(tetEdgeText, "--tet-edge-length", tetEdgeLength) ||
     !dsmcli::ParseInteger(smoothText, "--smooth", smoothing, 0, 1000) ||
     !dsmcli::ParseInteger(subdivisionText, "--subdivisions", subdivisions, 1, dsm::MaximumSubdivisions) ||
-    !dsmcli::ParseScaledJacobianFloor(floorText, floor) ||
+    !dsmcli::ParseScaledJacobianFloor(floorText, floor) || !dsmcli::ParseLimit(maxTetsText, "--max-tets", maxTets) ||
+    !dsmcli::ParseLimit(maxHexesText, "--max-hexes", maxHexes) ||
     !dsmcli::HasExtension(output, { ".vtu", ".exo", ".e" }) ||
     (!refusedPath.empty() && !dsmcli::HasExtension(refusedPath, { ".vtu" })))
     return 1;
@@ -70,7 +77,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkDualSheetConfigurationReader> reader;
   vtkNew<vtkDualSheetIntersect> intersect;
   intersect->ComputeSheetPatchesOff();
-  if (const int checked = dsmcli::ReadAndCheck(config, tetEdgeLength, reader, intersect))
+  if (const int checked = dsmcli::ReadAndCheck(config, tetEdgeLength, maxTets, reader, intersect))
     return checked;
   vtkNew<vtkHexLayoutExtract> layout;
   if (!dsmcli::RunLayout(layout, intersect))
@@ -84,6 +91,7 @@ int main(int argc, char* argv[])
   primalize->SetSmoothingIterations(smoothing);
   primalize->SetMinimumScaledJacobian(floor);
   primalize->SetAllowMissingFeatures(allowMissingFeatures);
+  primalize->SetMaximumHexes(maxHexes);
   vtkNew<vtkHexMeshValidator> validator;
   validator->SetMinimumScaledJacobian(floor);
   validator->SetInputConnection(primalize->GetOutputPort());

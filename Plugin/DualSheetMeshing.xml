@@ -290,6 +290,10 @@
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Target tet edge length; 0 uses the file's value (or the diagonal / 25).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumTets" command="SetMaximumTets" number_of_elements="1" default_values="2e7" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" />
+        <Documentation>A tet edge length that needs more tets than this (at least volume / regular tet) is refused before TetGen runs.</Documentation>
+      </DoubleVectorProperty>
       <OutputPort name="Domain" index="0" />
       <OutputPort name="Feature Graph" index="1" />
       <OutputPort name="Orientation Field" index="2" />
@@ -320,6 +324,10 @@
       <DoubleVectorProperty name="TargetEdgeLength" command="SetTargetEdgeLength" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Target tet edge length; 0 uses the bounding-box diagonal / 25.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumTets" command="SetMaximumTets" number_of_elements="1" default_values="2e7" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" />
+        <Documentation>A tet edge length that needs more tets than this (at least volume / regular tet) is refused before TetGen runs.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="AddedArcEdges" command="AddArcEdge" clean_command="RemoveAllArcEdges" repeat_command="1"
                          number_of_elements_per_command="2" number_of_elements="0" panel_visibility="advanced">
@@ -530,6 +538,10 @@
         <BooleanDomain name="bool" />
         <Documentation>A mesh that misses feature nodes or arcs is not output unless this is on (then a warning names them by node and arc ID).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumHexes" command="SetMaximumHexes" number_of_elements="1" default_values="2e7" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" />
+        <Documentation>Subdivisions that would make more hexes than this are refused before the lattice is made.</Documentation>
+      </DoubleVectorProperty>
       <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
     </SourceProxy>
 

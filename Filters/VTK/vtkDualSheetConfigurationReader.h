@@ -20,6 +20,9 @@ public:
   // > 0 overrides the file's target_edge_length.
   vtkSetMacro(TargetEdgeLength, double);
   vtkGetMacro(TargetEdgeLength, double);
+  // The most tets the domain may need (dsm::TetrahedralizeOptions::MaximumTets).
+  vtkSetClampMacro(MaximumTets, double, 1.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumTets, double);
 
 protected:
   vtkDualSheetConfigurationReader();
@@ -29,6 +32,7 @@ protected:
 
   char* FileName = nullptr;
   double TargetEdgeLength = 0;
+  double MaximumTets = 2e7; // dsm::DefaultMaximumTets
 
 private:
   vtkDualSheetConfigurationReader(const vtkDualSheetConfigurationReader&) = delete;

@@ -23,6 +23,9 @@ public:
   // Target tet edge length; 0 picks the bounding-box diagonal / 25.
   vtkSetClampMacro(TargetEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(TargetEdgeLength, double);
+  // The most tets the domain may need (dsm::TetrahedralizeOptions::MaximumTets).
+  vtkSetClampMacro(MaximumTets, double, 1.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumTets, double);
 
   // Feature-graph edits by surface vertex ID (paper section 4.1.2).
   void AddArcEdge(int u, int v);
@@ -43,6 +46,7 @@ protected:
 
   double FeatureAngle = 30;
   double TargetEdgeLength = 0;
+  double MaximumTets = 2e7; // dsm::DefaultMaximumTets
 
 private:
   struct Edits;

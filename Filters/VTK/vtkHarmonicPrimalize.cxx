@@ -53,6 +53,18 @@ int vtkHarmonicPrimalize::FillInputPortInformation(int port, vtkInformation* inf
 
 vtkHarmonicPrimalize::~vtkHarmonicPrimalize() = default;
 
+void vtkHarmonicPrimalize::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SubdivisionOverride: " << this->SubdivisionOverride << "\n";
+  os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
+  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "MinimumScaledJacobian: " << this->MinimumScaledJacobian << "\n";
+  os << indent << "AllowMissingFeatures: " << this->AllowMissingFeatures << "\n";
+  os << indent << "MaximumHexes: " << this->MaximumHexes << "\n";
+  os << indent << "ReusedMaps: " << this->ReusedMaps << "\n";
+}
+
 const char* vtkHarmonicPrimalize::GetTimings() const
 {
   return this->Maps->Timings.c_str();
@@ -141,6 +153,7 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     options.Adjustment.SmoothingIterations = this->SmoothingIterations;
     options.Adjustment.ScaledJacobianFloor = this->MinimumScaledJacobian;
     options.AllowMissingFeatures = this->AllowMissingFeatures;
+    options.MaximumHexes = this->MaximumHexes;
     const dsm::PrimalizationResult result = dsm::PrimalizeWithMaps(cache.Maps, sheets.Subdivisions, options,
       [this](double p) { this->UpdateProgress(0.9 + 0.1 * p); });
     cache.Timings = (this->ReusedMaps ? std::string("maps reused\n") : cache.Maps.Timings) + result.Timings;

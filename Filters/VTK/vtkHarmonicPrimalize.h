@@ -22,6 +22,7 @@ class DUALSHEETFILTERS_EXPORT vtkHarmonicPrimalize : public vtkUnstructuredGridA
 public:
   static vtkHarmonicPrimalize* New();
   vtkTypeMacro(vtkHarmonicPrimalize, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
 
   // > 0: this many subdivisions on both sides of every sheet instead of each sheet's own.
   vtkSetClampMacro(SubdivisionOverride, int, 0, 64); // dsm::MaximumSubdivisions
@@ -40,6 +41,9 @@ public:
   // AllowMissingFeatures (then with a warning that names them).
   vtkSetClampMacro(MinimumScaledJacobian, double, 0.0, 0.999);
   vtkGetMacro(MinimumScaledJacobian, double);
+  // Subdivisions that would make more hexes than this are refused (dsm::PrimalizationOptions).
+  vtkSetClampMacro(MaximumHexes, double, 1.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumHexes, double);
   vtkSetMacro(AllowMissingFeatures, bool);
   vtkGetMacro(AllowMissingFeatures, bool);
   vtkBooleanMacro(AllowMissingFeatures, bool);
@@ -63,6 +67,7 @@ protected:
   int SmoothingIterations = 10;
   double MinimumScaledJacobian; // dsm::DefaultScaledJacobianFloor, set in the constructor
   bool AllowMissingFeatures = false;
+  double MaximumHexes = 2e7; // dsm::DefaultMaximumHexes
   bool ReusedMaps = false;
   vtkSmartPointer<vtkUnstructuredGrid> RefusedMesh;
 

@@ -207,6 +207,30 @@ TEST(Primalization, ACornerD5ReportsIsFlatInTheMesh)
   EXPECT_GT(flatAtTheCorner, 0) << p.Refusal;
 }
 
+TEST(Primalization, CountsItsHexesBeforeMakingThemAndRefusesPastTheLimit)
+{
+  const ChainRun r = RunConfiguration(Configuration("cylinder.off", CylinderOGridSheets()));
+  const dsm::PrimalizationMaps maps =
+    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  const std::vector<std::array<int, 2>> subdivisions{ { 1, 2 }, { 2, 1 }, { 1, 1 }, { 2, 2 }, { 1, 3 } };
+  const double counted = dsm::CountLatticeHexes(maps.Cells, subdivisions);
+  EXPECT_EQ(counted, double(dsm::GenerateHexLattice(maps.Refined, maps.Cells, subdivisions).Hexes.size()));
+  dsm::PrimalizationOptions options;
+  options.MaximumHexes = counted - 1;
+  try
+  {
+    dsm::PrimalizeWithMaps(maps, subdivisions, options);
+    ADD_FAILURE() << "made more hexes than the limit";
+  }
+  catch (const dsm::InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("more than the limit"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--max-hexes"), std::string::npos) << e.what();
+  }
+  options.MaximumHexes = counted;
+  EXPECT_TRUE(dsm::PrimalizeWithMaps(maps, subdivisions, options).Accepted());
+}
+
 TEST(Primalization, RefusesAMeshBelowTheFloorAndReusesItsMaps)
 {
   const ChainRun r = RunConfiguration(Configuration("cylinder.off", CylinderOGridSheets()));

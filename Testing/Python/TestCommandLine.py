@@ -149,6 +149,19 @@ with open(temp("tiny-cube.json"), "w") as f:
 code, out = run_mesher(temp("tiny-cube.json"), "-o", temp("tiny-cube.vtu"), "--subdivisions", "2")
 check(code == 0 and "VALID hex mesh: 64 hexes" in out and "feature nodes missing 0 of 8, feature arcs missing 0 of 12" in out,
       "dsm-mesh: a cube 1e-6 across meshes valid, every feature kept")
+# Resource bounds: refused before the work, naming the key, the estimate and the option.
+with open(data("cylinder-ogrid.json")) as f:
+    tiny_tets = json.load(f)
+tiny_tets["surface"] = data(tiny_tets["surface"])
+tiny_tets["target_edge_length"] = 1e-5
+with open(temp("tiny-tets.json"), "w") as f:
+    json.dump(tiny_tets, f)
+code, out = run_mesher(temp("tiny-tets.json"), "-o", temp("tiny-tets.vtu"))
+check(code == 1 and "needs at least 6.65e+15 tets" in out and "target_edge_length" in out and "--max-tets" in out,
+      "dsm-mesh: a tet edge of 1e-5 is refused before TetGen, with its estimate and the option")
+code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("limited.vtu"), "--subdivisions", "2", "--max-hexes", "100")
+check(code == 1 and "make 640 hexes, more than the limit of 100" in out and not os.path.exists(temp("limited.vtu")),
+      "dsm-mesh --max-hexes: subdivisions past the limit are refused before the lattice")
 code, out = run_mesher(data("sphere-offset.json"), "-o", temp("sphere-mesh.vtu"), "--edge-length", "0.08")
 check(code == 0 and "VALID hex mesh" in out, "dsm-mesh --edge-length picks subdivisions and writes a valid mesh")
 code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("x.vtu"), "--subdivisions", "two")

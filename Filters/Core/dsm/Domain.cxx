@@ -13,7 +13,10 @@ Domain PrepareDomain(SurfaceMesh surface, const std::string& name, const DomainO
   if (progress) progress(0.1);
   d.Features = ExtractFeatureGraph(surface, options.FeatureAngle, options.FeatureEdits);
   if (progress) progress(0.2);
-  d.Tets = Tetrahedralize(surface, { options.TargetEdgeLength });
+  TetrahedralizeOptions tetgen;
+  tetgen.TargetEdgeLength = options.TargetEdgeLength;
+  tetgen.MaximumTets = options.MaximumTets;
+  d.Tets = Tetrahedralize(surface, tetgen);
   if (progress) progress(0.8);
   d.Field = ComputeOrientationField(surface, d.Features);
   d.Surface = std::move(surface);

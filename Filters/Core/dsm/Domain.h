@@ -16,6 +16,7 @@ struct DomainOptions
   double FeatureAngle = 30;
   double TargetEdgeLength = 0;
   FeatureGraphEdits FeatureEdits;
+  double MaximumTets = DefaultMaximumTets; // TetrahedralizeOptions
 };
 
 struct Domain

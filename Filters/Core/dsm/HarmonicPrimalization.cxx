@@ -437,6 +437,77 @@ std::vector<std::array<int, 2>> SubdivisionsForEdgeLength(const RefinedMesh& ref
   return subdivisions;
 }
 
+namespace
+{
+// The regular subregion at a dual-vertex corner of a cell's polyhedron: its three edges from the
+// corner (right-handed), each along two sheets and away from the third, its axis sheet.
+struct LatticeBlock
+{
+  std::array<int, 3> AxisSheet;
+  std::array<int, 3> End; // polyhedron corners
+};
+
+LatticeBlock BlockAt(const DualCellMap& cell, const PolyhedronAdjacency& adjacency, int corner)
+{
+  const ReferencePolyhedron& poly = cell.Polyhedron;
+  std::vector<int> ends(adjacency.Neighbors[corner].begin(), adjacency.Neighbors[corner].end());
+  std::set<int> sheets;
+  for (int e : ends)
+    for (int f : adjacency.Faces(corner, e))
+      sheets.insert(cell.FaceSheets[f]);
+  if (sheets.size() != 3 || sheets.count(-1))
+    throw InputError("dual cell " + cell.Code + ": a dual vertex is not on three sheets");
+  LatticeBlock block;
+  for (int a = 0; a < 3; ++a)
+  {
+    std::set<int> on;
+    for (int f : adjacency.Faces(corner, ends[a]))
+      on.insert(cell.FaceSheets[f]);
+    for (int s : sheets)
+      if (!on.count(s))
+        block.AxisSheet[a] = s;
+    block.End[a] = ends[a];
+  }
+  const Vec3 c0 = poly.Corners[corner];
+  auto mid = [&](int a) { return Vec3(0.5 * (c0 + poly.Corners[block.End[a]])); };
+  if ((mid(0) - c0).cross(mid(1) - c0).dot(mid(2) - c0) < 0)
+  {
+    std::swap(block.AxisSheet[1], block.AxisSheet[2]);
+    std::swap(block.End[1], block.End[2]);
+  }
+  return block;
+}
+
+// Hexes along each axis of the block: the subdivisions of that sheet's side the cell is on.
+std::array<int, 3> BlockSize(const DualCellMap& cell, const LatticeBlock& block,
+  const std::vector<std::array<int, 2>>& subdivisions)
+{
+  std::array<int, 3> n;
+  for (int a = 0; a < 3; ++a)
+  {
+    const auto& sub = subdivisions[block.AxisSheet[a]];
+    n[a] = cell.Code[block.AxisSheet[a]] == '+' ? sub[0] : sub[1];
+  }
+  return n;
+}
+}
+
+double CountLatticeHexes(const std::vector<DualCellMap>& cells, const std::vector<std::array<int, 2>>& subdivisions)
+{
+  double hexes = 0;
+  for (const DualCellMap& cell : cells)
+  {
+    const PolyhedronAdjacency adjacency = Adjacency(cell.Polyhedron);
+    for (size_t corner = 0; corner < cell.Polyhedron.Corners.size(); ++corner)
+      if (cell.CornerIsDualVertex[corner])
+      {
+        const auto n = BlockSize(cell, BlockAt(cell, adjacency, int(corner)), subdivisions);
+        hexes += double(n[0]) * n[1] * n[2];
+      }
+  }
+  return hexes;
+}
+
 HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCellMap>& cells,
   const std::vector<std::array<int, 2>>& subdivisions, const ProgressCallback& progress)
 {
@@ -456,32 +527,11 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
     {
       if (!cell.CornerIsDualVertex[corner])
         continue;
-      // The three edges from the corner, each along two sheets and away from the third.
-      std::vector<int> ends(adjacency.Neighbors[corner].begin(), adjacency.Neighbors[corner].end());
-      std::set<int> sheets;
-      for (int e : ends)
-        for (int f : adjacency.Faces(int(corner), e))
-          sheets.insert(cell.FaceSheets[f]);
-      if (sheets.size() != 3 || sheets.count(-1))
-        throw InputError("dual cell " + cell.Code + ": a dual vertex is not on three sheets");
-      std::array<int, 3> axisSheet, end;
-      for (int a = 0; a < 3; ++a)
-      {
-        std::set<int> on;
-        for (int f : adjacency.Faces(int(corner), ends[a]))
-          on.insert(cell.FaceSheets[f]);
-        for (int s : sheets)
-          if (!on.count(s))
-            axisSheet[a] = s;
-        end[a] = ends[a];
-      }
+      const LatticeBlock block = BlockAt(cell, adjacency, int(corner));
+      const std::array<int, 3>& axisSheet = block.AxisSheet;
+      const std::array<int, 3>& end = block.End;
       const Vec3 c0 = poly.Corners[corner];
       auto mid = [&](int a) { return Vec3(0.5 * (c0 + poly.Corners[end[a]])); };
-      if ((mid(0) - c0).cross(mid(1) - c0).dot(mid(2) - c0) < 0)
-      {
-        std::swap(axisSheet[1], axisSheet[2]);
-        std::swap(end[1], end[2]);
-      }
       // Face centroid between axes a and b: the face holding both edges.
       auto centroid = [&](int a, int b) {
         const auto& fa = adjacency.Faces(int(corner), end[a]);
@@ -504,12 +554,7 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
       };
       const ElementCode elements[8] = { hexCode, withSide({ 0 }), withSide({ 0, 1 }), withSide({ 1 }), withSide({ 2 }),
         withSide({ 0, 2 }), cell.Code, withSide({ 1, 2 }) };
-      std::array<int, 3> n;
-      for (int a = 0; a < 3; ++a)
-      {
-        const auto& sub = subdivisions[axisSheet[a]];
-        n[a] = cell.Code[axisSheet[a]] == '+' ? sub[0] : sub[1];
-      }
+      const std::array<int, 3> n = BlockSize(cell, block, subdivisions);
       // Trilinear corner order: bit pattern (s, t, u) of each of the 8 corners above.
       static const int bits[8][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
       std::vector<int> lattice((n[0] + 1) * (n[1] + 1) * (n[2] + 1));

@@ -54,6 +54,9 @@ struct HexMesh
 std::vector<std::array<int, 2>> SubdivisionsForEdgeLength(const RefinedMesh& refined,
   const std::vector<DualCellMap>& cells, int numberOfSheets, double edgeLength);
 
+// How many hexes GenerateHexLattice makes with these subdivisions, before making any.
+double CountLatticeHexes(const std::vector<DualCellMap>& cells, const std::vector<std::array<int, 2>>& subdivisions);
+
 // Subdivisions per sheet (front, back), indexed like the sheets.
 HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCellMap>& cells,
   const std::vector<std::array<int, 2>>& subdivisions, const ProgressCallback& progress = {});

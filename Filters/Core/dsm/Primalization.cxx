@@ -99,6 +99,16 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
   PrimalizationResult result;
   StageClock clock(result.Timings);
   const auto subdivisions = ChooseSubdivisions(maps, sheetSubdivisions, options);
+  const double hexes = CountLatticeHexes(maps.Cells, subdivisions);
+  if (!(hexes <= options.MaximumHexes))
+  {
+    std::ostringstream what;
+    what.precision(3);
+    what << "these subdivisions make " << hexes << " hexes, more than the limit of " << options.MaximumHexes
+         << ": use fewer (subdivisions, --subdivisions, or a longer --edge-length), or raise the limit (--max-hexes, "
+            "Maximum Hexes)";
+    throw InputError(what.str());
+  }
   result.Mesh = GenerateHexLattice(maps.Refined, maps.Cells, subdivisions, Part(progress, 0, 0.5));
   clock.Lap("lattice (6.3, 7.2)");
   // The final adjustment runs with no smoothing too: it recovers features and untangles.

@@ -13,6 +13,9 @@
 
 namespace dsm
 {
+// 20 million hexes: about 4 GB for the mesh and its final adjustment.
+constexpr double DefaultMaximumHexes = 2e7;
+
 struct PrimalizationOptions
 {
   // > 0: subdivisions per sheet side for hex edges of about this length (section 4.2) instead
@@ -24,6 +27,8 @@ struct PrimalizationOptions
   FinalAdjustmentOptions Adjustment;
   // false: a mesh that misses feature nodes or arcs is refused; true: output with a warning.
   bool AllowMissingFeatures = false;
+  // Subdivisions that would make more hexes than this are refused before the lattice is made.
+  double MaximumHexes = DefaultMaximumHexes;
 };
 
 // What re-subdivision reuses. The maps depend on the tets, the sheets' values and the features.

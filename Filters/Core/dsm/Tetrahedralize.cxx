@@ -90,6 +90,19 @@ TetMesh Tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeOptions& 
     options.TargetEdgeLength > 0 ? options.TargetEdgeLength : BoundingBoxDiagonal(surface.Points) / 25.0;
   // Volume of the regular tetrahedron of that edge length.
   const double maxVolume = edge * edge * edge / (6.0 * std::sqrt(2.0));
+  double volume = 0;
+  for (const auto& t : surface.Triangles)
+    volume += surface.Points[t[0]].dot(surface.Points[t[1]].cross(surface.Points[t[2]])) / 6.0;
+  const double atLeast = std::abs(volume) / maxVolume;
+  if (!(atLeast <= options.MaximumTets))
+  {
+    std::ostringstream what;
+    what.precision(3);
+    what << "a tet edge length of " << edge << " needs at least " << atLeast << " tets for this volume (" << std::abs(volume)
+         << "), more than the limit of " << options.MaximumTets
+         << ": use a larger target_edge_length (--tet-edge-length), or raise the limit (--max-tets, Maximum Tets)";
+    throw InputError(what.str());
+  }
 
   TetGenInput in;
   in.Points = surface.Points;

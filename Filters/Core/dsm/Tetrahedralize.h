@@ -6,10 +6,16 @@
 
 namespace dsm
 {
+// 20 million tets: about 6 GB through refinement and the maps (fandisk: 119k tets, 300 MB).
+constexpr double DefaultMaximumTets = 2e7;
+
 struct TetrahedralizeOptions
 {
   double TargetEdgeLength = 0; // <= 0: the bounding-box diagonal / 25
   double RadiusEdgeRatio = 1.5;
+  // Refused before TetGen runs when the volume needs more tets than this at that edge length
+  // (every tet is at most the regular tet of that edge: a lower bound; TetGen makes about 3x).
+  double MaximumTets = DefaultMaximumTets;
 };
 
 // Boundary preserved: the input surface points come first and in order; TetGen may split
