@@ -8,21 +8,30 @@
 #include "vtkDualSheetConfigurationReader.h"
 #include "vtkDualSheetIntersect.h"
 #include "vtkHexLayoutExtract.h"
+#include "vtkHexMeshValidator.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
+#include <vtkDataArray.h>
 #include <vtkExecutive.h>
+#include <vtkFieldData.h>
 #include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkOutputWindow.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
+
+#include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdarg>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -30,12 +39,75 @@
 #include <functional>
 #include <initializer_list>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
 
 namespace dsmcli
 {
+// What a tool prints. By default: progress, stage lines and reports on stdout, errors and
+// warnings on stderr. --quiet: errors and warnings only. --json: one JSON report on stdout at the
+// end (exit code, errors, warnings, diagnostics, layout, mesh, timings, files written), the
+// human lines on stderr unless --quiet.
+struct OutputMode
+{
+  bool Quiet = false;
+  bool Json = false;
+  nlohmann::json Report = nlohmann::json::object();
+};
+
+inline OutputMode& Output()
+{
+  static OutputMode mode;
+  return mode;
+}
+
+// A human line (printf format).
+inline void Say(const char* format, ...) __attribute__((format(printf, 1, 2)));
+inline void Say(const char* format, ...)
+{
+  if (Output().Quiet)
+    return;
+  FILE* to = Output().Json ? stderr : stdout;
+  va_list arguments;
+  va_start(arguments, format);
+  std::vfprintf(to, format, arguments);
+  va_end(arguments);
+  std::fflush(to);
+}
+
+// An error of the tool itself (a bad option, a file it cannot write): on stderr, and in the report.
+inline void Complain(const char* format, ...) __attribute__((format(printf, 1, 2)));
+inline void Complain(const char* format, ...)
+{
+  char text[4096];
+  va_list arguments;
+  va_start(arguments, format);
+  std::vsnprintf(text, sizeof(text), format, arguments);
+  va_end(arguments);
+  std::string line = text;
+  while (!line.empty() && line.back() == '\n')
+    line.pop_back();
+  std::fprintf(stderr, "%s\n", line.c_str());
+  Output().Report["errors"].push_back(line);
+}
+
+// The exit code, after the JSON report when --json asked for one.
+inline int Finish(int code)
+{
+  if (Output().Json)
+  {
+    nlohmann::json& report = Output().Report;
+    report["exit_code"] = code;
+    for (const char* list : { "errors", "warnings", "written" })
+      if (!report.contains(list))
+        report[list] = nlohmann::json::array();
+    std::printf("%s\n", report.dump(2).c_str());
+    std::fflush(stdout);
+  }
+  return code;
+}
 // VTK's errors and warnings as a person reads them: "error: <message>" on stderr, without the
 // source file and line, the object's class and address, or the executive's "returned failure
 // for request" dump that follows every filter error (the filter's own message says what
@@ -75,6 +147,7 @@ private:
     const std::string message = Clean(text);
     if (message.find("returned failure for request") != std::string::npos)
       return;
+    Output().Report[std::string(kind) + "s"].push_back(message);
     const bool terminal = isatty(STDERR_FILENO) != 0;
     std::fprintf(stderr, "%s%s:%s %s\n", terminal ? colour : "", kind, terminal ? "\033[0m" : "", message.c_str());
     std::fflush(stderr);
@@ -99,8 +172,7 @@ inline void OnProgress(vtkObject* caller, unsigned long, void* clientData, void*
   const int percent = static_cast<int>(p * 100);
   if (percent >= last + 20 || (percent == 100 && last < 100))
   {
-    std::printf("  %s %d%%\n", caller->GetClassName(), percent);
-    std::fflush(stdout);
+    Say("  %s %d%%\n", caller->GetClassName(), percent);
     last = percent;
   }
 }
@@ -114,10 +186,11 @@ inline bool Stage(const char* name, vtkAlgorithm* algorithm)
   progress->SetClientData(&last);
   const unsigned long tag = algorithm->AddObserver(vtkCommand::ProgressEvent, progress);
   const auto start = std::chrono::steady_clock::now();
-  std::printf("%s...\n", name);
+  Say("%s...\n", name);
   const bool ok = algorithm->GetExecutive()->Update() != 0;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%s: %.3f s%s\n", name, seconds, ok ? "" : " (failed)");
+  Say("%s: %.3f s%s\n", name, seconds, ok ? "" : " (failed)");
+  Output().Report["timings"][name] = seconds;
   algorithm->RemoveObserver(tag);
   return ok;
 }
@@ -130,9 +203,64 @@ inline vtkUnstructuredGrid* RunLayout(vtkHexLayoutExtract* layout, vtkAlgorithm*
     return nullptr;
   auto* grid = vtkUnstructuredGrid::SafeDownCast(layout->GetOutputDataObject(0));
   auto* edges = vtkPolyData::SafeDownCast(layout->GetOutputDataObject(1));
-  std::printf("layout: %lld hexes, %lld vertices, %lld edges\n", static_cast<long long>(grid->GetNumberOfCells()),
+  Say("layout: %lld hexes, %lld vertices, %lld edges\n", static_cast<long long>(grid->GetNumberOfCells()),
     static_cast<long long>(grid->GetNumberOfPoints()), static_cast<long long>(edges->GetNumberOfCells()));
+  Output().Report["layout"] = { { "hexes", grid->GetNumberOfCells() }, { "vertices", grid->GetNumberOfPoints() },
+    { "edges", edges->GetNumberOfCells() } };
   return grid;
+}
+
+// The validator's figures and the report text into the JSON report.
+inline void ReportMesh(vtkHexMeshValidator* validator, const std::string& text)
+{
+  auto* grid = vtkUnstructuredGrid::SafeDownCast(validator->GetOutputDataObject(0));
+  nlohmann::json mesh = { { "valid", validator->GetValid() }, { "report", text } };
+  if (grid)
+  {
+    mesh["hexes"] = grid->GetNumberOfCells();
+    mesh["points"] = grid->GetNumberOfPoints();
+    auto number = [&](const char* name) {
+      vtkDataArray* a = grid->GetFieldData()->GetArray(name);
+      return a ? a->GetTuple1(0) : std::nan("");
+    };
+    for (const auto& [key, name] : { std::pair{ "min_scaled_jacobian", "MinScaledJacobian" },
+           { "mean_scaled_jacobian", "MeanScaledJacobian" }, { "percentile1_scaled_jacobian", "Percentile1ScaledJacobian" } })
+      mesh[key] = number(name);
+    for (const auto& [key, name] : { std::pair{ "inverted", "InvertedCells" }, { "below_floor", "BelowFloorCells" },
+           { "non_hex", "NonHexCells" }, { "singular_interior_edges", "SingularInteriorEdges" } })
+      mesh[key] = static_cast<long long>(number(name));
+  }
+  Output().Report["mesh"] = mesh;
+}
+
+// The checks' diagnostics (Dual Sheet Intersect's second output) into the JSON report.
+inline void ReportDiagnostics(vtkPolyData* diagnostics)
+{
+  nlohmann::json& list = Output().Report["diagnostics"] = nlohmann::json::array();
+  if (!diagnostics)
+    return;
+  vtkPointData* data = diagnostics->GetPointData();
+  auto text = [&](const char* name, vtkIdType i) {
+    auto* a = vtkStringArray::SafeDownCast(data->GetAbstractArray(name));
+    return a ? a->GetValue(i) : std::string();
+  };
+  auto ids = [&](const char* name, vtkIdType i) {
+    nlohmann::json values = nlohmann::json::array();
+    std::istringstream in(text(name, i)); // "3 7 12"
+    int id = 0;
+    while (in >> id)
+      values.push_back(id);
+    return values;
+  };
+  auto* warning = vtkIntArray::SafeDownCast(data->GetArray("Warning"));
+  for (vtkIdType i = 0; i < diagnostics->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    diagnostics->GetPoint(i, p);
+    list.push_back({ { "type", text("Type", i) }, { "warning", warning && warning->GetValue(i) != 0 },
+      { "message", text("Message", i) }, { "sheets", ids("SheetIds", i) }, { "arcs", ids("ArcIds", i) },
+      { "nodes", ids("NodeIds", i) }, { "location", { p[0], p[1], p[2] } } });
+  }
 }
 
 // Reads the configuration into `reader` and runs `intersect` on it: 0 when the configuration
@@ -146,15 +274,17 @@ inline int ReadAndCheck(const std::string& config, double tetEdgeLength, double 
   if (!Stage("domain and sheets", reader))
     return 1;
   auto domain = vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0));
-  std::printf("  %lld points, %lld tets\n", static_cast<long long>(domain->GetNumberOfPoints()),
+  Say("  %lld points, %lld tets\n", static_cast<long long>(domain->GetNumberOfPoints()),
     static_cast<long long>(domain->GetNumberOfCells()));
+  Output().Report["domain"] = { { "points", domain->GetNumberOfPoints() }, { "tets", domain->GetNumberOfCells() } };
   intersect->SetInputConnection(0, reader->GetOutputPort(0));
   intersect->SetInputConnection(1, reader->GetOutputPort(1));
   if (!Stage("topology extraction", intersect))
     return 1;
+  ReportDiagnostics(vtkPolyData::SafeDownCast(intersect->GetOutputDataObject(1)));
   if (intersect->GetNumberOfDiagnostics() > 0)
   {
-    std::printf("INVALID sheet configuration: %d violation(s); see the messages above.\n",
+    Say("INVALID sheet configuration: %d violation(s); see the messages above.\n",
       intersect->GetNumberOfDiagnostics());
     return 2;
   }
@@ -162,7 +292,8 @@ inline int ReadAndCheck(const std::string& config, double tetEdgeLength, double 
 }
 
 // Parses "CONFIG -o OUTPUT [--option value ...] [--flag ...]" with the options in `values`
-// (each fills its string) and the `flags` (each set when given). Returns -1 to go on, else the
+// (each fills its string) and the `flags` (each set when given); --quiet and --json set the
+// output mode. Returns -1 to go on, else the
 // exit code: 0 after --help, 1 for a bad command line.
 inline int ParseArguments(int argc, char* argv[], std::string& config, std::string& output,
   const std::map<std::string, std::string*>& values, void (*usage)(), const std::map<std::string, bool*>& flags = {})
@@ -174,6 +305,10 @@ inline int ParseArguments(int argc, char* argv[], std::string& config, std::stri
     const auto flag = flags.find(a);
     if ((a == "-o" || a == "--output") && i + 1 < argc)
       output = argv[++i];
+    else if (a == "--quiet")
+      Output().Quiet = true;
+    else if (a == "--json")
+      Output().Json = true;
     else if (option != values.end() && i + 1 < argc)
       *option->second = argv[++i];
     else if (flag != flags.end())
@@ -218,7 +353,7 @@ bool ParseNumber(const std::string& text, const char* option, T& value)
   catch (const std::exception&)
   {
   }
-  std::fprintf(stderr, "%s: '%s' is not a number\n", option, text.c_str());
+  Complain("%s: '%s' is not a number\n", option, text.c_str());
   return false;
 }
 
@@ -232,7 +367,7 @@ inline bool ParseInteger(const std::string& text, const char* option, int& value
     return false;
   if (parsed != std::floor(parsed) || parsed < lowest || parsed > highest)
   {
-    std::fprintf(stderr, "%s: '%s' must be an integer in [%d, %d]\n", option, text.c_str(), lowest, highest);
+    Complain("%s: '%s' must be an integer in [%d, %d]\n", option, text.c_str(), lowest, highest);
     return false;
   }
   value = static_cast<int>(parsed);
@@ -246,7 +381,7 @@ inline bool ParseLength(const std::string& text, const char* option, double& val
     return false;
   if (!text.empty() && !(value > 0))
   {
-    std::fprintf(stderr, "%s: '%s' must be a positive length\n", option, text.c_str());
+    Complain("%s: '%s' must be a positive length\n", option, text.c_str());
     return false;
   }
   return true;
@@ -259,7 +394,7 @@ inline bool ParseLimit(const std::string& text, const char* option, double& valu
     return false;
   if (!text.empty() && !(value >= 1))
   {
-    std::fprintf(stderr, "%s: '%s' must be a count of at least 1\n", option, text.c_str());
+    Complain("%s: '%s' must be a count of at least 1\n", option, text.c_str());
     return false;
   }
   return true;
@@ -277,7 +412,7 @@ inline bool ParseScaledJacobianFloor(const std::string& text, double& value)
     return false;
   if (!(value >= 0 && value < 1))
   {
-    std::fprintf(stderr, "--min-scaled-jacobian: '%s' is not a number in [0, 1)\n", text.c_str());
+    Complain("--min-scaled-jacobian: '%s' is not a number in [0, 1)\n", text.c_str());
     return false;
   }
   return true;
@@ -298,7 +433,7 @@ inline bool HasExtension(const std::string& path, std::initializer_list<const ch
   std::string list;
   for (const char* e : extensions)
     list += (list.empty() ? "" : ", ") + std::string(e);
-  std::fprintf(stderr, "%s: this tool writes %s files only\n", path.c_str(), list.c_str());
+  Complain("%s: this tool writes %s files only\n", path.c_str(), list.c_str());
   return false;
 }
 
@@ -334,7 +469,7 @@ inline bool WriteFile(const std::string& path, const std::function<bool(const st
   }
   catch (const std::exception& e)
   {
-    std::fprintf(stderr, "%s\n", e.what());
+    Complain("%s", e.what());
     return false;
   }
 }
@@ -350,7 +485,10 @@ inline bool WriteGrid(const std::string& path, vtkAlgorithmOutput* grid)
     return WriteXML(writer.GetPointer(), name);
   });
   if (written)
-    std::printf("wrote %s\n", path.c_str());
+  {
+    Say("wrote %s\n", path.c_str());
+    Output().Report["written"].push_back(path);
+  }
   return written;
 }
 }

@@ -28,12 +28,12 @@ void Usage()
 {
   std::cerr << "usage: dsm-layout CONFIG.json -o LAYOUT.vtu [--tet-edge-length T] [--diagnostics DIAG.vtp] [--max-tets N]\n"
                "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D5) and writes its hex layout.\n"
-               "  --max-tets N  refuse a tet edge length that needs more than N tets (default 2e7)\n";
+               "  --max-tets N  refuse a tet edge length that needs more than N tets (default 2e7)\n"
+               "  --quiet       errors and warnings only\n"
+               "  --json        one JSON report on stdout at the end (the other lines go to stderr)\n";
 }
 
-}
-
-int main(int argc, char* argv[])
+int Run(int argc, char* argv[])
 {
   std::string config, output, diagnosticsFile, tetEdgeLengthText, maxTetsText;
   if (const int code = dsmcli::ParseArguments(argc, argv, config, output,
@@ -48,6 +48,8 @@ int main(int argc, char* argv[])
     (!diagnosticsFile.empty() && !dsmcli::HasExtension(diagnosticsFile, { ".vtp" })))
     return 1;
   dsmcli::InstallMessages();
+  dsmcli::Output().Report["tool"] = "dsm-layout";
+  dsmcli::Output().Report["configuration"] = config;
 
   vtkNew<vtkDualSheetConfigurationReader> reader;
   vtkNew<vtkDualSheetIntersect> intersect;
@@ -62,6 +64,7 @@ int main(int argc, char* argv[])
     });
     if (!written)
       return 1;
+    dsmcli::Output().Report["written"].push_back(diagnosticsFile);
   }
   if (checked != 0)
     return checked;
@@ -74,11 +77,18 @@ int main(int argc, char* argv[])
   // curve some are inverted, which says nothing about the mesh (its hexes follow the maps).
   const dsm::HexMeshReport report = dsm::vtk::ValidateGrid(grid);
   if (report.Valid())
-    std::printf("%s\n", report.Describe().c_str());
+    dsmcli::Say("%s\n", report.Describe().c_str());
   else
-    std::printf("layout preview: %d of %d straight-sided hexes inverted or below the floor (min scaled Jacobian %g); "
+    dsmcli::Say("layout preview: %d of %d straight-sided hexes inverted or below the floor (min scaled Jacobian %g); "
                 "expected where sheets curve, not an error: the mesh's hexes follow the maps\n",
       report.InvertedCells + report.BelowFloorCells, report.Cells, report.MinScaledJacobian);
 
+  dsmcli::Output().Report["layout"]["preview_inverted"] = report.InvertedCells + report.BelowFloorCells;
   return dsmcli::WriteGrid(output, layout->GetOutputPort(0)) ? 0 : 1;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  return dsmcli::Finish(Run(argc, argv));
 }

@@ -44,40 +44,83 @@ void Usage()
                "  --max-tets N         refuse a tet edge length that needs more than N tets (default 2e7)\n"
                "  --max-hexes N        refuse subdivisions that make more than N hexes (default 2e7)\n"
                "  --refused-mesh R.vtu  where the mesh is refused, write it to R.vtu to look at (cell arrays\n"
-               "                       ScaledJacobian, LayoutCell, DualCell); the output is never written\n";
-}
+               "                       ScaledJacobian, LayoutCell, DualCell); the output is never written\n"
+               "  --quiet              errors and warnings only\n"
+               "  --json               one JSON report on stdout at the end (the other lines go to stderr)\n";
 }
 
-int main(int argc, char* argv[])
+struct Options
 {
-  std::string config, output, edgeText, tetEdgeText, smoothText, subdivisionText, floorText, refusedPath, maxTetsText,
-    maxHexesText;
-  bool allowMissingFeatures = false;
-  if (const int code = dsmcli::ParseArguments(argc, argv, config, output,
+  std::string Config, Output, RefusedPath;
+  double EdgeLength = 0, TetEdgeLength = 0, Floor = dsm::DefaultScaledJacobianFloor;
+  double MaxTets = dsm::DefaultMaximumTets, MaxHexes = dsm::DefaultMaximumHexes;
+  int Subdivisions = 0, Smoothing = 10;
+  bool AllowMissingFeatures = false;
+};
+
+// -1 to go on, else the exit code (after the usage or the bad option's message).
+int Parse(int argc, char* argv[], Options& o)
+{
+  std::string edgeText, tetEdgeText, smoothText, subdivisionText, floorText, maxTetsText, maxHexesText;
+  if (const int code = dsmcli::ParseArguments(argc, argv, o.Config, o.Output,
         { { "--edge-length", &edgeText }, { "--tet-edge-length", &tetEdgeText }, { "--smooth", &smoothText },
           { "--subdivisions", &subdivisionText }, { "--min-scaled-jacobian", &floorText },
-          { "--refused-mesh", &refusedPath }, { "--max-tets", &maxTetsText }, { "--max-hexes", &maxHexesText } },
-        Usage, { { "--allow-missing-features", &allowMissingFeatures } });
+          { "--refused-mesh", &o.RefusedPath }, { "--max-tets", &maxTetsText }, { "--max-hexes", &maxHexesText } },
+        Usage, { { "--allow-missing-features", &o.AllowMissingFeatures } });
       code >= 0)
     return code;
-  double edgeLength = 0, tetEdgeLength = 0, floor = dsm::DefaultScaledJacobianFloor, maxTets = dsm::DefaultMaximumTets,
-         maxHexes = dsm::DefaultMaximumHexes;
-  int subdivisions = 0, smoothing = 10;
-  if (!dsmcli::ParseLength(edgeText, "--edge-length", edgeLength) ||
-    !dsmcli::ParseLength(tetEdgeText, "--tet-edge-length", tetEdgeLength) ||
-    !dsmcli::ParseInteger(smoothText, "--smooth", smoothing, 0, 1000) ||
-    !dsmcli::ParseInteger(subdivisionText, "--subdivisions", subdivisions, 1, dsm::MaximumSubdivisions) ||
-    !dsmcli::ParseScaledJacobianFloor(floorText, floor) || !dsmcli::ParseLimit(maxTetsText, "--max-tets", maxTets) ||
-    !dsmcli::ParseLimit(maxHexesText, "--max-hexes", maxHexes) ||
-    !dsmcli::HasExtension(output, { ".vtu", ".exo", ".e" }) ||
-    (!refusedPath.empty() && !dsmcli::HasExtension(refusedPath, { ".vtu" })))
+  const bool ok = dsmcli::ParseLength(edgeText, "--edge-length", o.EdgeLength) &&
+    dsmcli::ParseLength(tetEdgeText, "--tet-edge-length", o.TetEdgeLength) &&
+    dsmcli::ParseInteger(smoothText, "--smooth", o.Smoothing, 0, 1000) &&
+    dsmcli::ParseInteger(subdivisionText, "--subdivisions", o.Subdivisions, 1, dsm::MaximumSubdivisions) &&
+    dsmcli::ParseScaledJacobianFloor(floorText, o.Floor) && dsmcli::ParseLimit(maxTetsText, "--max-tets", o.MaxTets) &&
+    dsmcli::ParseLimit(maxHexesText, "--max-hexes", o.MaxHexes) &&
+    dsmcli::HasExtension(o.Output, { ".vtu", ".exo", ".e" }) &&
+    (o.RefusedPath.empty() || dsmcli::HasExtension(o.RefusedPath, { ".vtu" }));
+  return ok ? -1 : 1;
+}
+
+// The validated mesh to .vtu, or to Exodus II (numeric variables only: the code strings and the
+// report are dropped). 0 when written.
+int WriteMesh(const std::string& output, vtkHexMeshValidator* validator)
+{
+  if (!dsmcli::EndsWith(output, ".exo") && !dsmcli::EndsWith(output, ".e"))
+    return dsmcli::WriteGrid(output, validator->GetOutputPort()) ? 0 : 1;
+  vtkNew<vtkUnstructuredGrid> numeric;
+  numeric->ShallowCopy(validator->GetOutputDataObject(0));
+  for (vtkDataSetAttributes* attributes : { static_cast<vtkDataSetAttributes*>(numeric->GetPointData()),
+         static_cast<vtkDataSetAttributes*>(numeric->GetCellData()) })
+    for (int a = attributes->GetNumberOfArrays() - 1; a >= 0; --a)
+      if (!attributes->GetArray(a))
+        attributes->RemoveArray(a);
+  numeric->GetFieldData()->Initialize();
+  const bool written = dsmcli::WriteFile(output, [&](const std::string& name) {
+    vtkNew<vtkExodusIIWriter> writer;
+    writer->SetInputData(numeric);
+    writer->SetFileName(name.c_str());
+    writer->WriteAllTimeStepsOff();
+    return writer->Write() != 0 && writer->GetErrorCode() == 0;
+  });
+  if (!written)
     return 1;
+  dsmcli::Say("wrote %s\n", output.c_str());
+  dsmcli::Output().Report["written"].push_back(output);
+  return 0;
+}
+
+int Run(int argc, char* argv[])
+{
+  Options o;
+  if (const int code = Parse(argc, argv, o); code >= 0)
+    return code;
   dsmcli::InstallMessages();
+  dsmcli::Output().Report["tool"] = "dsm-mesh";
+  dsmcli::Output().Report["configuration"] = o.Config;
 
   vtkNew<vtkDualSheetConfigurationReader> reader;
   vtkNew<vtkDualSheetIntersect> intersect;
   intersect->ComputeSheetPatchesOff();
-  if (const int checked = dsmcli::ReadAndCheck(config, tetEdgeLength, maxTets, reader, intersect))
+  if (const int checked = dsmcli::ReadAndCheck(o.Config, o.TetEdgeLength, o.MaxTets, reader, intersect))
     return checked;
   vtkNew<vtkHexLayoutExtract> layout;
   if (!dsmcli::RunLayout(layout, intersect))
@@ -86,60 +129,42 @@ int main(int argc, char* argv[])
   vtkNew<vtkHarmonicPrimalize> primalize;
   primalize->SetInputConnection(0, reader->GetOutputPort(0));
   primalize->SetInputConnection(1, reader->GetOutputPort(1));
-  primalize->SetSubdivisionOverride(subdivisions);
-  primalize->SetTargetEdgeLength(edgeLength);
-  primalize->SetSmoothingIterations(smoothing);
-  primalize->SetMinimumScaledJacobian(floor);
-  primalize->SetAllowMissingFeatures(allowMissingFeatures);
-  primalize->SetMaximumHexes(maxHexes);
+  primalize->SetSubdivisionOverride(o.Subdivisions);
+  primalize->SetTargetEdgeLength(o.EdgeLength);
+  primalize->SetSmoothingIterations(o.Smoothing);
+  primalize->SetMinimumScaledJacobian(o.Floor);
+  primalize->SetAllowMissingFeatures(o.AllowMissingFeatures);
+  primalize->SetMaximumHexes(o.MaxHexes);
   vtkNew<vtkHexMeshValidator> validator;
-  validator->SetMinimumScaledJacobian(floor);
+  validator->SetMinimumScaledJacobian(o.Floor);
   validator->SetInputConnection(primalize->GetOutputPort());
   if (!dsmcli::Stage("primalization", primalize))
   {
-    if (vtkUnstructuredGrid* refused = primalize->GetRefusedMesh(); refused && !refusedPath.empty())
+    if (vtkUnstructuredGrid* refused = primalize->GetRefusedMesh(); refused && !o.RefusedPath.empty())
     {
       vtkNew<vtkTrivialProducer> source;
       source->SetOutput(refused);
-      dsmcli::WriteGrid(refusedPath, source->GetOutputPort());
+      dsmcli::WriteGrid(o.RefusedPath, source->GetOutputPort());
     }
     return 1;
   }
-  std::printf("%s", primalize->GetTimings());
+  dsmcli::Say("%s", primalize->GetTimings());
   if (!dsmcli::Stage("validation", validator))
     return 1;
   // The primalization's report adds the checks against the input surface and its features.
   auto* primal = vtkUnstructuredGrid::SafeDownCast(primalize->GetOutputDataObject(0));
   auto* report = vtkStringArray::SafeDownCast(primal->GetFieldData()->GetAbstractArray("Report"));
-  std::printf("%s\n", report ? report->GetValue(0).c_str() : validator->GetReport());
+  const std::string text = report ? std::string(report->GetValue(0)) : std::string(validator->GetReport());
+  dsmcli::Say("%s\n", text.c_str());
+  dsmcli::ReportMesh(validator, text);
   // The validator sees the file alone; the primalization also checked it against the input.
   if (!validator->GetValid())
     return 1;
+  return WriteMesh(o.Output, validator);
+}
+}
 
-  bool written = false;
-  if (dsmcli::EndsWith(output, ".exo") || dsmcli::EndsWith(output, ".e"))
-  {
-    // Exodus II holds numeric variables only: drop the code strings and the report.
-    vtkNew<vtkUnstructuredGrid> numeric;
-    numeric->ShallowCopy(validator->GetOutputDataObject(0));
-    for (vtkDataSetAttributes* attributes : { static_cast<vtkDataSetAttributes*>(numeric->GetPointData()),
-           static_cast<vtkDataSetAttributes*>(numeric->GetCellData()) })
-      for (int a = attributes->GetNumberOfArrays() - 1; a >= 0; --a)
-        if (!attributes->GetArray(a))
-          attributes->RemoveArray(a);
-    numeric->GetFieldData()->Initialize();
-    written = dsmcli::WriteFile(output, [&](const std::string& name) {
-      vtkNew<vtkExodusIIWriter> writer;
-      writer->SetInputData(numeric);
-      writer->SetFileName(name.c_str());
-      writer->WriteAllTimeStepsOff();
-      return writer->Write() != 0 && writer->GetErrorCode() == 0;
-    });
-  }
-  else
-    return dsmcli::WriteGrid(output, validator->GetOutputPort()) ? 0 : 1;
-  if (!written)
-    return 1;
-  std::printf("wrote %s\n", output.c_str());
-  return 0;
+int main(int argc, char* argv[])
+{
+  return dsmcli::Finish(Run(argc, argv));
 }

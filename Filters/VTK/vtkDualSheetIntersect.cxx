@@ -84,9 +84,11 @@ int vtkDualSheetIntersect::RequestData(vtkInformation*, vtkInformationVector** i
     if (!warnings.empty())
       vtkWarningMacro("The sheet configuration is valid, with " << warnings.size() << " warning(s):\n"
                                                                << dsm::Describe(warnings));
+    // An invalid configuration is a step of design, not a failure of this filter: its outputs
+    // hold the dual structure and the diagnostics (Hex Layout Extract refuses to build on it).
     if (!violations.empty())
-      vtkErrorMacro("The sheet configuration is invalid (" << violations.size() << " violation(s)):\n"
-                                                          << dsm::Describe(violations));
+      vtkWarningMacro("The sheet configuration is invalid (" << violations.size() << " violation(s)):\n"
+                                                            << dsm::Describe(violations));
   }
   catch (const std::exception& e)
   {

@@ -3,8 +3,9 @@
 // 4.1.1, 4.1.2) and our D5. Input 0: a domain with sheets; input 1 (optional): its feature graph.
 // Output 0: the dual structure as blocks (DualVertices with cell codes, DualCells with vertex
 // codes, IntersectionCurves, SheetPatches with edge codes); output 1: the diagnostics, one
-// point per violation with its type, message and IDs. A violation is reported as an error
-// and marks output 0 invalid, so Hex Layout Extract stops there.
+// point per violation or warning with its type, message and IDs. Violations are a step of
+// design, not a failure: they come as a warning message and mark output 0 invalid, so Hex Layout
+// Extract stops there.
 #ifndef vtkDualSheetIntersect_h
 #define vtkDualSheetIntersect_h
 

@@ -51,6 +51,18 @@ code, out = run(temp("fandisk-nudged-7.json"), "-o", temp("nudged-layout.vtu"))
 check(code == 0 and "layout: 39 hexes" in out and "layout preview: 1 of 39 straight-sided hexes inverted" in out
       and "INVALID" not in out, "dsm-layout: an inverted layout preview is said to be one, not an INVALID mesh")
 check(out.count("D5 warning: feature arc") == 2, "with the design's two D5 warnings")
+# --json: one report on stdout that a script reads; --quiet: nothing but errors and warnings.
+result = subprocess.run([tool, temp("fandisk-nudged-0.json"), "-o", temp("nudged-0.vtu"), "--json"],
+                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+report = json.loads(result.stdout)
+flat = sorted((d["arcs"], d["sheets"]) for d in report["diagnostics"] if d["type"] == "D5" and not d["warning"])
+check(result.returncode == 2 and report["exit_code"] == 2 and flat == [([7], [10, 11]), ([31], [1, 11])]
+      and report["domain"]["tets"] > 0 and report["written"] == [],
+      "dsm-layout --json: exit code, the D5 violations with their arcs and sheets, nothing written (%s)" % flat)
+result = subprocess.run([tool, data("cylinder-ogrid.json"), "-o", temp("quiet-layout.vtu"), "--quiet"],
+                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+check(result.returncode == 0 and result.stdout == "" and result.stderr == "" and os.path.exists(temp("quiet-layout.vtu")),
+      "dsm-layout --quiet: a valid run prints nothing and writes the layout")
 code, out = run(temp("fandisk-nudged-0.json"), "-o", temp("nudged-0.vtu"))
 flat = [line for line in out.splitlines() if line.startswith("D5: ")]
 check(code == 2 and len(flat) == 2 and "feature arc 7 " in flat[0] + flat[1] and "feature arc 31 " in flat[0] + flat[1]
@@ -97,6 +109,13 @@ check("refinement (7.1)" in out and "3D parameterization (6.2, 6.3)" in out and 
 check("vtkHarmonicPrimalize 100%" in out, "and progress")
 mesh = XMLUnstructuredGridReader(FileName=[temp("ogrid-mesh.vtu")])
 check(fetch(mesh).GetNumberOfCells() == 640 and validate(mesh)[0], "the .vtu reads back valid")
+result = subprocess.run([mesher, data("cylinder-ogrid.json"), "-o", temp("ogrid-json.vtu"), "--subdivisions", "1", "--json"],
+                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+report = json.loads(result.stdout)
+check(result.returncode == 0 and report["mesh"]["valid"] and report["mesh"]["hexes"] == 80
+      and report["mesh"]["min_scaled_jacobian"] > 0.5 and report["mesh"]["inverted"] == 0
+      and report["layout"]["hexes"] == 10 and report["written"] == [temp("ogrid-json.vtu")] and "primalization" in report["timings"],
+      "dsm-mesh --json: the mesh's figures, the layout, the timings and the file written")
 code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("ogrid-mesh.exo"), "--subdivisions", "1")
 exodus = ExodusIIReader(FileName=[temp("ogrid-mesh.exo")])
 exodus.UpdatePipeline()
