@@ -5,6 +5,7 @@
 #pragma once
 
 #include "dsm/AtomicWrite.h"
+#include "dsm/Tetrahedralize.h"
 #include "vtkDualSheetConfigurationReader.h"
 #include "vtkDualSheetIntersect.h"
 #include "vtkHexLayoutExtract.h"
@@ -210,6 +211,14 @@ inline vtkUnstructuredGrid* RunLayout(vtkHexLayoutExtract* layout, vtkAlgorithm*
   return grid;
 }
 
+// The domain options both tools take: --tet-edge-length, --max-tets, --tetgen-time-limit.
+struct DomainLimits
+{
+  double TetEdgeLength = 0;
+  double MaximumTets = dsm::DefaultMaximumTets;
+  double TetGenTimeLimit = 0;
+};
+
 // The validator's figures and the report text into the JSON report.
 inline void ReportMesh(vtkHexMeshValidator* validator, const std::string& text)
 {
@@ -265,12 +274,13 @@ inline void ReportDiagnostics(vtkPolyData* diagnostics)
 
 // Reads the configuration into `reader` and runs `intersect` on it: 0 when the configuration
 // is valid, 1 for bad input, 2 for an invalid configuration (after printing why).
-inline int ReadAndCheck(const std::string& config, double tetEdgeLength, double maximumTets, vtkDualSheetConfigurationReader* reader,
+inline int ReadAndCheck(const std::string& config, const DomainLimits& limits, vtkDualSheetConfigurationReader* reader,
   vtkDualSheetIntersect* intersect)
 {
   reader->SetFileName(config.c_str());
-  reader->SetTargetEdgeLength(tetEdgeLength);
-  reader->SetMaximumTets(maximumTets);
+  reader->SetTargetEdgeLength(limits.TetEdgeLength);
+  reader->SetMaximumTets(limits.MaximumTets);
+  reader->SetTetGenTimeLimit(limits.TetGenTimeLimit);
   if (!Stage("domain and sheets", reader))
     return 1;
   auto domain = vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0));
@@ -399,6 +409,30 @@ inline bool ParseLimit(const std::string& text, const char* option, double& valu
   }
   return true;
 }
+
+// The domain options' texts as ParseArguments fills them, and their parsing.
+struct DomainLimitTexts
+{
+  std::string TetEdgeLength, MaximumTets, TetGenTimeLimit;
+  std::map<std::string, std::string*> Options()
+  {
+    return { { "--tet-edge-length", &TetEdgeLength }, { "--max-tets", &MaximumTets },
+      { "--tetgen-time-limit", &TetGenTimeLimit } };
+  }
+};
+
+inline bool ParseDomainLimits(const DomainLimitTexts& texts, DomainLimits& limits)
+{
+  return ParseLength(texts.TetEdgeLength, "--tet-edge-length", limits.TetEdgeLength) &&
+    ParseLimit(texts.MaximumTets, "--max-tets", limits.MaximumTets) &&
+    ParseLength(texts.TetGenTimeLimit, "--tetgen-time-limit", limits.TetGenTimeLimit);
+}
+
+// The usage lines of those options.
+constexpr const char* DomainLimitUsage =
+  "  --tet-edge-length T  tet edge length of the domain (default: the file's)\n"
+  "  --max-tets N         refuse a tet edge length that needs more than N tets (default 2e7)\n"
+  "  --tetgen-time-limit S  stop TetGen (its own process) after S seconds (default: none)\n";
 
 inline bool EndsWith(const std::string& s, const std::string& suffix)
 {

@@ -26,24 +26,24 @@ namespace
 {
 void Usage()
 {
-  std::cerr << "usage: dsm-layout CONFIG.json -o LAYOUT.vtu [--tet-edge-length T] [--diagnostics DIAG.vtp] [--max-tets N]\n"
+  std::cerr << "usage: dsm-layout CONFIG.json -o LAYOUT.vtu [--diagnostics DIAG.vtp] [options]\n"
                "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D5) and writes its hex layout.\n"
-               "  --max-tets N  refuse a tet edge length that needs more than N tets (default 2e7)\n"
-               "  --quiet       errors and warnings only\n"
-               "  --json        one JSON report on stdout at the end (the other lines go to stderr)\n";
+               "  --diagnostics D.vtp  the checks' diagnostics as points with their type, message and IDs\n"
+            << dsmcli::DomainLimitUsage
+            << "  --quiet              errors and warnings only\n"
+               "  --json               one JSON report on stdout at the end (the other lines go to stderr)\n";
 }
 
 int Run(int argc, char* argv[])
 {
-  std::string config, output, diagnosticsFile, tetEdgeLengthText, maxTetsText;
-  if (const int code = dsmcli::ParseArguments(argc, argv, config, output,
-        { { "--tet-edge-length", &tetEdgeLengthText }, { "--diagnostics", &diagnosticsFile }, { "--max-tets", &maxTetsText } },
-        Usage);
-      code >= 0)
+  std::string config, output, diagnosticsFile;
+  dsmcli::DomainLimitTexts limitTexts;
+  auto options = limitTexts.Options();
+  options["--diagnostics"] = &diagnosticsFile;
+  if (const int code = dsmcli::ParseArguments(argc, argv, config, output, options, Usage); code >= 0)
     return code;
-  double edgeLength = 0, maxTets = dsm::DefaultMaximumTets;
-  if (!dsmcli::ParseLength(tetEdgeLengthText, "--tet-edge-length", edgeLength) ||
-    !dsmcli::ParseLimit(maxTetsText, "--max-tets", maxTets) ||
+  dsmcli::DomainLimits limits;
+  if (!dsmcli::ParseDomainLimits(limitTexts, limits) ||
     !dsmcli::HasExtension(output, { ".vtu" }) ||
     (!diagnosticsFile.empty() && !dsmcli::HasExtension(diagnosticsFile, { ".vtp" })))
     return 1;
@@ -53,7 +53,7 @@ int Run(int argc, char* argv[])
 
   vtkNew<vtkDualSheetConfigurationReader> reader;
   vtkNew<vtkDualSheetIntersect> intersect;
-  const int checked = dsmcli::ReadAndCheck(config, edgeLength, maxTets, reader, intersect);
+  const int checked = dsmcli::ReadAndCheck(config, limits, reader, intersect);
   if (!diagnosticsFile.empty() && checked != 1)
   {
     const bool written = dsmcli::WriteFile(diagnosticsFile, [&](const std::string& name) {

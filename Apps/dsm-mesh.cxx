@@ -36,12 +36,11 @@ void Usage()
                "  all-hex mesh, validates the mesh and writes it (.vtu, or Exodus II for .exo/.e).\n"
                "  --edge-length H      subdivide every sheet side for hex edges of about H\n"
                "  --subdivisions N     N subdivisions on both sides of every sheet (default: the file's)\n"
-               "  --tet-edge-length T  tet edge length of the domain (default: the file's)\n"
-               "  --smooth S           S sweeps of feature-preserving smoothing (default 10; 0: none; feature\n"
+            << dsmcli::DomainLimitUsage
+            << "  --smooth S           S sweeps of feature-preserving smoothing (default 10; 0: none; feature\n"
                "                       recovery and untangling run anyway)\n"
                "  --min-scaled-jacobian F  hexes below F are degenerate: no mesh is written (default 0.001)\n"
                "  --allow-missing-features  write a mesh that misses feature nodes or arcs (with a warning)\n"
-               "  --max-tets N         refuse a tet edge length that needs more than N tets (default 2e7)\n"
                "  --max-hexes N        refuse subdivisions that make more than N hexes (default 2e7)\n"
                "  --refused-mesh R.vtu  where the mesh is refused, write it to R.vtu to look at (cell arrays\n"
                "                       ScaledJacobian, LayoutCell, DualCell); the output is never written\n"
@@ -52,8 +51,8 @@ void Usage()
 struct Options
 {
   std::string Config, Output, RefusedPath;
-  double EdgeLength = 0, TetEdgeLength = 0, Floor = dsm::DefaultScaledJacobianFloor;
-  double MaxTets = dsm::DefaultMaximumTets, MaxHexes = dsm::DefaultMaximumHexes;
+  dsmcli::DomainLimits Domain;
+  double EdgeLength = 0, Floor = dsm::DefaultScaledJacobianFloor, MaxHexes = dsm::DefaultMaximumHexes;
   int Subdivisions = 0, Smoothing = 10;
   bool AllowMissingFeatures = false;
 };
@@ -61,19 +60,20 @@ struct Options
 // -1 to go on, else the exit code (after the usage or the bad option's message).
 int Parse(int argc, char* argv[], Options& o)
 {
-  std::string edgeText, tetEdgeText, smoothText, subdivisionText, floorText, maxTetsText, maxHexesText;
-  if (const int code = dsmcli::ParseArguments(argc, argv, o.Config, o.Output,
-        { { "--edge-length", &edgeText }, { "--tet-edge-length", &tetEdgeText }, { "--smooth", &smoothText },
-          { "--subdivisions", &subdivisionText }, { "--min-scaled-jacobian", &floorText },
-          { "--refused-mesh", &o.RefusedPath }, { "--max-tets", &maxTetsText }, { "--max-hexes", &maxHexesText } },
-        Usage, { { "--allow-missing-features", &o.AllowMissingFeatures } });
+  std::string edgeText, smoothText, subdivisionText, floorText, maxHexesText;
+  dsmcli::DomainLimitTexts domainTexts;
+  auto options = domainTexts.Options();
+  options.insert({ { "--edge-length", &edgeText }, { "--smooth", &smoothText }, { "--subdivisions", &subdivisionText },
+    { "--min-scaled-jacobian", &floorText }, { "--refused-mesh", &o.RefusedPath }, { "--max-hexes", &maxHexesText } });
+  if (const int code = dsmcli::ParseArguments(argc, argv, o.Config, o.Output, options, Usage,
+        { { "--allow-missing-features", &o.AllowMissingFeatures } });
       code >= 0)
     return code;
   const bool ok = dsmcli::ParseLength(edgeText, "--edge-length", o.EdgeLength) &&
-    dsmcli::ParseLength(tetEdgeText, "--tet-edge-length", o.TetEdgeLength) &&
+    dsmcli::ParseDomainLimits(domainTexts, o.Domain) &&
     dsmcli::ParseInteger(smoothText, "--smooth", o.Smoothing, 0, 1000) &&
     dsmcli::ParseInteger(subdivisionText, "--subdivisions", o.Subdivisions, 1, dsm::MaximumSubdivisions) &&
-    dsmcli::ParseScaledJacobianFloor(floorText, o.Floor) && dsmcli::ParseLimit(maxTetsText, "--max-tets", o.MaxTets) &&
+    dsmcli::ParseScaledJacobianFloor(floorText, o.Floor) &&
     dsmcli::ParseLimit(maxHexesText, "--max-hexes", o.MaxHexes) &&
     dsmcli::HasExtension(o.Output, { ".vtu", ".exo", ".e" }) &&
     (o.RefusedPath.empty() || dsmcli::HasExtension(o.RefusedPath, { ".vtu" }));
@@ -120,7 +120,7 @@ int Run(int argc, char* argv[])
   vtkNew<vtkDualSheetConfigurationReader> reader;
   vtkNew<vtkDualSheetIntersect> intersect;
   intersect->ComputeSheetPatchesOff();
-  if (const int checked = dsmcli::ReadAndCheck(o.Config, o.TetEdgeLength, o.MaxTets, reader, intersect))
+  if (const int checked = dsmcli::ReadAndCheck(o.Config, o.Domain, reader, intersect))
     return checked;
   vtkNew<vtkHexLayoutExtract> layout;
   if (!dsmcli::RunLayout(layout, intersect))

@@ -294,6 +294,10 @@
         <DoubleRangeDomain name="range" min="1" />
         <Documentation>A tet edge length that needs more tets than this (at least volume / regular tet) is refused before TetGen runs.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="TetGenTimeLimit" command="SetTetGenTimeLimit" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>If positive, TetGen (run as its own process, dsm-tetgen) is stopped after this many seconds and the filter says so.</Documentation>
+      </DoubleVectorProperty>
       <OutputPort name="Domain" index="0" />
       <OutputPort name="Feature Graph" index="1" />
       <OutputPort name="Orientation Field" index="2" />
@@ -328,6 +332,10 @@
       <DoubleVectorProperty name="MaximumTets" command="SetMaximumTets" number_of_elements="1" default_values="2e7" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1" />
         <Documentation>A tet edge length that needs more tets than this (at least volume / regular tet) is refused before TetGen runs.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TetGenTimeLimit" command="SetTetGenTimeLimit" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>If positive, TetGen (run as its own process, dsm-tetgen) is stopped after this many seconds and the filter says so.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="AddedArcEdges" command="AddArcEdge" clean_command="RemoveAllArcEdges" repeat_command="1"
                          number_of_elements_per_command="2" number_of_elements="0" panel_visibility="advanced">

@@ -16,7 +16,11 @@ add_executable(dsm-core-tests
   Core/TestSheetEditingTools.cxx
   Core/TestSheets.cxx
   Core/TestValidator.cxx)
-target_compile_definitions(dsm-core-tests PRIVATE DSM_DATA_DIR="${DSM_DATA_DIR}")
+add_executable(dsm-isolated-test-child Core/IsolatedTestChild.cxx)
+target_link_libraries(dsm-isolated-test-child PRIVATE DualSheet::Core)
+target_compile_definitions(dsm-core-tests PRIVATE DSM_DATA_DIR="${DSM_DATA_DIR}"
+  DSM_ISOLATED_TEST_CHILD="$<TARGET_FILE:dsm-isolated-test-child>")
+add_dependencies(dsm-core-tests dsm-isolated-test-child dsm-tetgen)
 target_link_libraries(dsm-core-tests PRIVATE DualSheet::Core GTest::gtest_main)
 gtest_discover_tests(dsm-core-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 

@@ -43,3 +43,10 @@ target_include_directories(DualSheetCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" PR
 target_link_libraries(DualSheetCore
   PUBLIC Eigen3::Eigen
   PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json "${TETGEN_LIBRARY}")
+
+# TetGen in a program of its own (dsm/Isolated.h): RunTetGen starts it by this path.
+add_executable(dsm-tetgen dsm-tetgen.cxx)
+target_link_libraries(dsm-tetgen PRIVATE DualSheetCore)
+target_compile_definitions(DualSheetCore PRIVATE DSM_TETGEN_PROGRAM="$<TARGET_FILE:dsm-tetgen>")
+find_package(Threads REQUIRED)
+target_link_libraries(DualSheetCore PUBLIC Threads::Threads)

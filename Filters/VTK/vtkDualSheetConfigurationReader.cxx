@@ -43,7 +43,7 @@ int vtkDualSheetConfigurationReader::RequestData(vtkInformation*, vtkInformation
     const dsm::SheetConfiguration config = dsm::ReadSheetConfiguration(this->FileName);
     const dsm::DomainOptions options{ config.FeatureAngle,
       this->TargetEdgeLength > 0 ? this->TargetEdgeLength : config.TargetEdgeLength, config.FeatureEdits,
-      this->MaximumTets };
+      this->MaximumTets, this->TetGenTimeLimit };
     const dsm::Domain domain = dsm::PrepareDomain(dsm::vtk::ReadSurfaceFile(config.SurfacePath), config.SurfacePath,
       options, [this](double p) { this->UpdateProgress(0.8 * p); });
     dsm::vtk::SetDomainOutputs(domain, options, outputVector);
@@ -78,4 +78,5 @@ void vtkDualSheetConfigurationReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
   os << indent << "MaximumTets: " << this->MaximumTets << "\n";
+  os << indent << "TetGenTimeLimit: " << this->TetGenTimeLimit << "\n";
 }

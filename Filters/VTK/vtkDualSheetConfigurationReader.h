@@ -23,6 +23,9 @@ public:
   // The most tets the domain may need (dsm::TetrahedralizeOptions::MaximumTets).
   vtkSetClampMacro(MaximumTets, double, 1.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MaximumTets, double);
+  // > 0: TetGen (its own process) is stopped past this many seconds.
+  vtkSetClampMacro(TetGenTimeLimit, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TetGenTimeLimit, double);
 
 protected:
   vtkDualSheetConfigurationReader();
@@ -33,6 +36,7 @@ protected:
   char* FileName = nullptr;
   double TargetEdgeLength = 0;
   double MaximumTets = 2e7; // dsm::DefaultMaximumTets
+  double TetGenTimeLimit = 0;
 
 private:
   vtkDualSheetConfigurationReader(const vtkDualSheetConfigurationReader&) = delete;

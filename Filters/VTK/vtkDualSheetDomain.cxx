@@ -88,7 +88,8 @@ int vtkDualSheetDomain::RequestData(vtkInformation*, vtkInformationVector** inpu
   try
   {
     dsm::SurfaceMesh surface = dsm::vtk::ToSurface(vtkPolyData::GetData(inputVector[0]), "input surface");
-    const dsm::DomainOptions options{ this->FeatureAngle, this->TargetEdgeLength, *this->FeatureEdits, this->MaximumTets };
+    const dsm::DomainOptions options{ this->FeatureAngle, this->TargetEdgeLength, *this->FeatureEdits, this->MaximumTets,
+      this->TetGenTimeLimit };
     const dsm::Domain domain = dsm::PrepareDomain(std::move(surface), "input surface", options,
       [this](double p) { this->UpdateProgress(p); });
     dsm::vtk::SetDomainOutputs(domain, options, outputVector);
@@ -108,4 +109,5 @@ void vtkDualSheetDomain::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
   os << indent << "MaximumTets: " << this->MaximumTets << "\n";
+  os << indent << "TetGenTimeLimit: " << this->TetGenTimeLimit << "\n";
 }

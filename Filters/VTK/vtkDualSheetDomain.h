@@ -26,6 +26,9 @@ public:
   // The most tets the domain may need (dsm::TetrahedralizeOptions::MaximumTets).
   vtkSetClampMacro(MaximumTets, double, 1.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MaximumTets, double);
+  // > 0: TetGen (its own process) is stopped past this many seconds.
+  vtkSetClampMacro(TetGenTimeLimit, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TetGenTimeLimit, double);
 
   // Feature-graph edits by surface vertex ID (paper section 4.1.2).
   void AddArcEdge(int u, int v);
@@ -47,6 +50,7 @@ protected:
   double FeatureAngle = 30;
   double TargetEdgeLength = 0;
   double MaximumTets = 2e7; // dsm::DefaultMaximumTets
+  double TetGenTimeLimit = 0;
 
 private:
   struct Edits;

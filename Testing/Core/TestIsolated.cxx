@@ -5,36 +5,45 @@
 
 #include "dsm/Isolated.h"
 
+#include <chrono>
 #include <csignal>
 #include <stdexcept>
 #include <thread>
 
+namespace
+{
+// Runs the test child (IsolatedTestChild.cxx) with `mode` and `payload`.
+std::vector<char> RunChild(char mode, const std::vector<char>& payload = {}, double timeLimit = 0)
+{
+  std::vector<char> request{ mode };
+  request.insert(request.end(), payload.begin(), payload.end());
+  return dsm::RunProgram(DSM_ISOLATED_TEST_CHILD, request, "the test child", timeLimit);
+}
+}
+
 TEST(Isolated, ReturnsTheResult)
 {
-  const auto bytes = dsm::RunIsolated("copy", [] {
-    dsm::ByteWriter w;
-    w.Put(std::vector<int>{ 1, 2, 3 });
-    w.Put(std::vector<double>{ 0.5 });
-    return w.Take();
-  });
+  dsm::ByteWriter w;
+  w.Put(std::vector<int>{ 1, 2, 3 });
+  w.Put(std::vector<double>{ 0.5 });
+  w.Put(std::vector<double>(300000, 2.0)); // larger than a socket buffer both ways
+  const auto bytes = RunChild('e', w.Take());
   dsm::ByteReader r(bytes);
   EXPECT_EQ(r.Get<int>(), (std::vector<int>{ 1, 2, 3 }));
   EXPECT_EQ(r.Get<double>(), (std::vector<double>{ 0.5 }));
+  EXPECT_EQ(r.Get<double>(), std::vector<double>(300000, 2.0));
 }
 
 TEST(Isolated, CrashBecomesAnError)
 {
   try
   {
-    dsm::RunIsolated("a crashing job", []() -> std::vector<char> {
-      std::raise(SIGSEGV);
-      return {};
-    });
+    RunChild('c');
     ADD_FAILURE() << "no error";
   }
-  catch (const dsm::InputError& e)
+  catch (const dsm::ProcessCrashed& e)
   {
-    EXPECT_NE(std::string(e.what()).find("a crashing job crashed (signal 11)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the test child crashed (signal 11)"), std::string::npos) << e.what();
   }
 }
 
@@ -42,13 +51,46 @@ TEST(Isolated, ErrorsKeepTheirMessage)
 {
   try
   {
-    dsm::RunIsolated("job", []() -> std::vector<char> { throw dsm::InputError("facet 12 is degenerate"); });
+    RunChild('t');
     ADD_FAILURE() << "no error";
   }
   catch (const dsm::InputError& e)
   {
     EXPECT_STREQ(e.what(), "facet 12 is degenerate");
   }
+}
+
+TEST(Isolated, AChildPastItsTimeLimitIsStopped)
+{
+  const auto start = std::chrono::steady_clock::now();
+  try
+  {
+    RunChild('h', {}, 0.5);
+    ADD_FAILURE() << "no error";
+  }
+  catch (const dsm::InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("took longer than its time limit of 0.5 s"), std::string::npos) << e.what();
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+}
+
+TEST(Isolated, AMissingProgramIsAnError)
+{
+  EXPECT_THROW(dsm::RunProgram("/nonexistent/dsm-tetgen", {}, "TetGen"), dsm::InputError);
+}
+
+TEST(Isolated, TheTruncatedDataOfARequestIsAnErrorNotAHugeAllocation)
+{
+  dsm::ByteWriter w;
+  w.Put(std::vector<double>{ 1, 2 });
+  std::vector<char> bytes = w.Take();
+  bytes.resize(bytes.size() - 4);
+  dsm::ByteReader r(bytes);
+  EXPECT_THROW(r.Get<double>(), dsm::InputError);
+  std::vector<char> claim(sizeof(size_t), char(0xff)); // a count of 2^64 - 1
+  dsm::ByteReader huge(claim);
+  EXPECT_THROW(huge.Get<double>(), dsm::InputError);
 }
 
 TEST(Parallel, AnExceptionInAChunkComesOutOfParallelForOnItsThread)

@@ -238,6 +238,47 @@ with open(temp("kept.vtu"), "rb") as f:
     check(result.returncode == 1 and f.read() == earlier, "a write cut off by a file-size limit exits 1, the earlier file intact")
 check(not [n for n in os.listdir(folder) if ".part-" in n], "and leaves no temporary file")
 
+# TetGen runs as its own program (dsm-tetgen): a time limit stops it, and it does not outlive a
+# parent killed with SIGKILL (an orphan at 4.3 GB was seen when it was a fork of the tool).
+import time
+code, out = run(data("cylinder-ogrid.json"), "-o", temp("slow.vtu"), "--tet-edge-length", "0.01", "--tetgen-time-limit", "0.5")
+check(code == 1 and "took longer than its time limit of 0.5 s" in out, "dsm-layout --tetgen-time-limit stops TetGen and says so")
+
+
+def children(parent, name):
+    found = []
+    for entry in os.listdir("/proc"):
+        try:
+            with open("/proc/%s/stat" % entry) as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+            with open("/proc/%s/comm" % entry) as f:
+                comm = f.read().strip()
+        except (OSError, IndexError):
+            continue
+        if comm == name and (parent is None or int(fields[1]) == parent):
+            found.append(int(entry))
+    return found
+
+
+parent = subprocess.Popen([tool, data("cylinder-ogrid.json"), "-o", temp("killed.vtu"), "--tet-edge-length", "0.008"],
+                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+spawned = []
+for _ in range(200):
+    spawned = children(parent.pid, "dsm-tetgen")
+    if spawned:
+        break
+    time.sleep(0.05)
+parent.kill()
+parent.wait()
+for _ in range(100):
+    if not [pid for pid in spawned if pid in children(None, "dsm-tetgen")]:
+        break
+    time.sleep(0.05)
+left = [pid for pid in spawned if pid in children(None, "dsm-tetgen")]
+check(spawned and not left, "dsm-tetgen ends with its parent killed by SIGKILL (spawned %s, left %s)" % (spawned, left))
+for pid in left:
+    os.kill(pid, signal.SIGKILL)
+
 # pvbatch loads the plugin and runs the chain too.
 script = temp("batch.py")
 with open(script, "w") as f:

@@ -16,6 +16,7 @@ Domain PrepareDomain(SurfaceMesh surface, const std::string& name, const DomainO
   TetrahedralizeOptions tetgen;
   tetgen.TargetEdgeLength = options.TargetEdgeLength;
   tetgen.MaximumTets = options.MaximumTets;
+  tetgen.TimeLimitSeconds = options.TetGenTimeLimit;
   d.Tets = Tetrahedralize(surface, tetgen);
   if (progress) progress(0.8);
   d.Field = ComputeOrientationField(surface, d.Features);

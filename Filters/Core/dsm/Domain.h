@@ -17,6 +17,7 @@ struct DomainOptions
   double TargetEdgeLength = 0;
   FeatureGraphEdits FeatureEdits;
   double MaximumTets = DefaultMaximumTets; // TetrahedralizeOptions
+  double TetGenTimeLimit = 0;               // TetrahedralizeOptions::TimeLimitSeconds
 };
 
 struct Domain

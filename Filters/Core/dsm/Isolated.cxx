@@ -1,11 +1,21 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/Isolated.h"
 
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
+#include <cmath>
 #include <cstring>
+#include <sstream>
+#include <thread>
+
+extern char** environ;
 
 namespace dsm
 {
@@ -18,7 +28,7 @@ void ByteWriter::Append(const void* data, size_t size)
 void ByteReader::Read(void* data, size_t size)
 {
   if (Offset + size > Bytes.size())
-    throw InputError("isolated computation: truncated result");
+    throw InputError("isolated computation: truncated data");
   if (size == 0) // an empty payload: data may be null, which memcpy must not get
     return;
   std::memcpy(data, Bytes.data() + Offset, size);
@@ -27,69 +37,126 @@ void ByteReader::Read(void* data, size_t size)
 
 namespace
 {
-void WriteAll(int fd, const char* data, size_t size)
+// Sockets rather than pipes: send() with MSG_NOSIGNAL, so a child that died early is an error
+// here and never a SIGPIPE that ends the whole process (ParaView).
+bool SendAll(int fd, const char* data, size_t size)
 {
   while (size > 0)
   {
-    const ssize_t n = write(fd, data, size);
-    if (n <= 0 && errno != EINTR)
-      _exit(3);
-    if (n > 0)
-    {
-      data += n;
-      size -= size_t(n);
-    }
+    const ssize_t n = send(fd, data, size, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n <= 0)
+      return false;
+    data += n;
+    size -= size_t(n);
   }
-}
+  return true;
 }
 
-std::vector<char> RunIsolated(const std::string& what, const std::function<std::vector<char>()>& work)
+bool ReadAll(int fd, char* data, size_t size)
 {
-  int fds[2];
-  if (pipe(fds) != 0)
-    throw InputError(what + ": cannot create a pipe (" + std::strerror(errno) + ")");
-  const pid_t child = fork();
-  if (child < 0)
+  while (size > 0)
   {
-    close(fds[0]);
-    close(fds[1]);
-    throw InputError(what + ": cannot fork (" + std::strerror(errno) + ")");
+    const ssize_t n = read(fd, data, size);
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n <= 0)
+      return false;
+    data += n;
+    size -= size_t(n);
   }
-  if (child == 0)
-  {
-    close(fds[0]);
-    // Byte 0: 0 = result follows, 1 = an error message follows.
-    char status = 0;
-    std::vector<char> result;
-    try
-    {
-      result = work();
-    }
-    catch (const std::exception& e)
-    {
-      status = 1;
-      result.assign(e.what(), e.what() + std::strlen(e.what()));
-    }
-    WriteAll(fds[1], &status, 1);
-    WriteAll(fds[1], result.data(), result.size());
-    close(fds[1]);
-    _exit(0);
-  }
-  close(fds[1]);
-  std::vector<char> bytes;
-  char buffer[1 << 16];
-  while (true)
-  {
-    const ssize_t n = read(fds[0], buffer, sizeof buffer);
-    if (n > 0)
-      bytes.insert(bytes.end(), buffer, buffer + n);
-    else if (n == 0 || errno != EINTR)
-      break;
-  }
-  close(fds[0]);
+  return true;
+}
+
+// The child's end of a socket pair as its standard input and output.
+pid_t Spawn(const std::string& program, int childEnd, const std::string& what)
+{
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, childEnd, STDIN_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, childEnd, STDOUT_FILENO);
+  std::string name = program;
+  char* argv[] = { name.data(), nullptr };
+  pid_t child = -1;
+  const int error = posix_spawn(&child, program.c_str(), &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (error != 0)
+    throw InputError(what + ": cannot start " + program + " (" + std::strerror(error) + ")");
+  return child;
+}
+
+int Reap(pid_t child)
+{
   int status = 0;
   while (waitpid(child, &status, 0) < 0 && errno == EINTR)
   {
+  }
+  return status;
+}
+}
+
+std::vector<char> RunProgram(const std::string& program, const std::vector<char>& request, const std::string& what,
+  double timeLimitSeconds)
+{
+  int ends[2];
+  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0)
+    throw InputError(what + ": cannot create a socket pair (" + std::strerror(errno) + ")");
+  pid_t child = -1;
+  try
+  {
+    child = Spawn(program, ends[1], what);
+  }
+  catch (...)
+  {
+    close(ends[0]);
+    close(ends[1]);
+    throw;
+  }
+  close(ends[1]);
+  const int fd = ends[0];
+  const size_t length = request.size();
+  bool sent = SendAll(fd, reinterpret_cast<const char*>(&length), sizeof length) && SendAll(fd, request.data(), length);
+  // The result, up to the time limit. The socket stays open meanwhile: the child's lifeline.
+  std::vector<char> bytes;
+  const auto start = std::chrono::steady_clock::now();
+  bool timedOut = false;
+  while (sent)
+  {
+    int wait = -1;
+    if (timeLimitSeconds > 0)
+    {
+      const double left = timeLimitSeconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (left <= 0)
+      {
+        timedOut = true;
+        break;
+      }
+      wait = int(std::ceil(left * 1000));
+    }
+    pollfd p{ fd, POLLIN, 0 };
+    const int ready = poll(&p, 1, wait);
+    if (ready < 0 && errno == EINTR)
+      continue;
+    if (ready == 0)
+      continue; // the time left is checked above
+    char buffer[1 << 16];
+    const ssize_t n = read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n <= 0)
+      break;
+    bytes.insert(bytes.end(), buffer, buffer + n);
+  }
+  if (timedOut)
+    kill(child, SIGKILL);
+  close(fd);
+  const int status = Reap(child);
+  if (timedOut)
+  {
+    std::ostringstream s;
+    s << what << " took longer than its time limit of " << timeLimitSeconds << " s and was stopped";
+    throw InputError(s.str());
   }
   if (WIFSIGNALED(status))
     throw ProcessCrashed(what + " crashed (signal " + std::to_string(WTERMSIG(status)) + ")");
@@ -98,5 +165,39 @@ std::vector<char> RunIsolated(const std::string& what, const std::function<std::
   if (bytes[0] == 1)
     throw InputError(std::string(bytes.begin() + 1, bytes.end()));
   return std::vector<char>(bytes.begin() + 1, bytes.end());
+}
+
+int ChildMain(const std::function<std::vector<char>(const std::vector<char>&)>& work)
+{
+  size_t length = 0;
+  if (!ReadAll(STDIN_FILENO, reinterpret_cast<char*>(&length), sizeof length))
+    return 2;
+  std::vector<char> request(length);
+  if (!ReadAll(STDIN_FILENO, request.data(), length))
+    return 2;
+  // The parent sends nothing more and keeps the socket open until it has the result: a read
+  // that returns means it is gone (killed, or it gave up), and so is the point of going on.
+  std::thread([] {
+    char byte;
+    while (read(STDIN_FILENO, &byte, 1) < 0 && errno == EINTR)
+    {
+    }
+    _exit(9);
+  }).detach();
+  // Byte 0: 0 = the result follows, 1 = an error message follows.
+  char status = 0;
+  std::vector<char> result;
+  try
+  {
+    result = work(request);
+  }
+  catch (const std::exception& e)
+  {
+    status = 1;
+    result.assign(e.what(), e.what() + std::strlen(e.what()));
+  }
+  if (!SendAll(STDOUT_FILENO, &status, 1) || !SendAll(STDOUT_FILENO, result.data(), result.size()))
+    _exit(3);
+  _exit(0);
 }
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Runs a computation that may crash (TetGen on a hard input) in a forked child process, so that
-// a crash becomes an InputError instead of taking ParaView down.
+// Runs a computation that may crash, hang or exhaust memory (TetGen on a hard input) in its own
+// small program: a crash becomes an InputError instead of taking ParaView down, the program is
+// started by posix_spawn (nothing of this process, its threads or its heap is shared), it ends
+// when this process does, and the caller can give it a time limit.
 #pragma once
 
 #include "dsm/Types.h"
@@ -17,12 +19,19 @@ public:
   using InputError::InputError;
 };
 
-// `work` fills a byte buffer (its result); InputError thrown inside is rethrown here with its
-// message, and a child that dies by a signal is reported as ProcessCrashed, "<what> crashed
-// (signal N)".
-std::vector<char> RunIsolated(const std::string& what, const std::function<std::vector<char>()>& work);
+// Runs `program` with `request` on its standard input and returns the result it sends (see
+// ChildMain). InputError thrown in the child is rethrown here with its message; a child that
+// dies by a signal is ProcessCrashed, "<what> crashed (signal N)"; past `timeLimitSeconds`
+// (> 0) it is killed and InputError says so.
+std::vector<char> RunProgram(const std::string& program, const std::vector<char>& request, const std::string& what,
+  double timeLimitSeconds = 0);
 
-// Flat serialization of numeric arrays for RunIsolated's buffer.
+// The main of such a program: reads the request, watches its standard input so that it exits
+// when the parent does (the parent keeps it open until the result is in), runs `work` and sends
+// its result, or the message of what it threw.
+int ChildMain(const std::function<std::vector<char>(const std::vector<char>&)>& work);
+
+// Flat serialization of numeric arrays for requests and results.
 class ByteWriter
 {
 public:
@@ -52,6 +61,8 @@ public:
   {
     size_t n = 0;
     Read(&n, sizeof n);
+    if (n > (Bytes.size() - Offset) / sizeof(T))
+      throw InputError("isolated computation: truncated data");
     std::vector<T> values(n);
     Read(values.data(), n * sizeof(T));
     return values;

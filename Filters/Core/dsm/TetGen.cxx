@@ -3,8 +3,12 @@
 
 #include "dsm/Isolated.h"
 
+#include <cstdlib>
+
 #define TETLIBRARY
 #include <tetgen.h>
+
+#include <sstream>
 
 namespace dsm
 {
@@ -66,11 +70,69 @@ std::vector<char> Tetrahedralize(const TetGenInput& input, std::string switches,
                               : std::vector<int>());
   return w.Take();
 }
+
+// The request: switches, what, points, facet sizes, facet vertices, markers, regions.
+std::vector<char> Request(const TetGenInput& input, const std::string& switches, const std::string& what)
+{
+  ByteWriter w;
+  w.Put(std::vector<char>(switches.begin(), switches.end()));
+  w.Put(std::vector<char>(what.begin(), what.end()));
+  std::vector<double> points;
+  for (const Vec3& p : input.Points)
+    points.insert(points.end(), { p[0], p[1], p[2] });
+  w.Put(points);
+  std::vector<int> sizes, vertices;
+  for (const auto& f : input.Facets)
+  {
+    sizes.push_back(int(f.size()));
+    vertices.insert(vertices.end(), f.begin(), f.end());
+  }
+  w.Put(sizes);
+  w.Put(vertices);
+  w.Put(input.FacetMarkers);
+  std::vector<double> regions;
+  for (const auto& r : input.Regions)
+    regions.insert(regions.end(), r.begin(), r.end());
+  w.Put(regions);
+  return w.Take();
+}
 }
 
-TetGenOutput RunTetGen(const TetGenInput& input, const std::string& switches, const std::string& what)
+std::vector<char> RunTetGenHere(const std::vector<char>& request)
 {
-  const std::vector<char> bytes = RunIsolated(what + " (TetGen)", [&] { return Tetrahedralize(input, switches, what); });
+  ByteReader r(request);
+  const auto switches = r.Get<char>(), what = r.Get<char>();
+  const auto points = r.Get<double>();
+  const auto sizes = r.Get<int>(), vertices = r.Get<int>();
+  TetGenInput input;
+  input.FacetMarkers = r.Get<int>();
+  const auto regions = r.Get<double>();
+  for (size_t i = 0; i + 2 < points.size(); i += 3)
+    input.Points.push_back(Vec3(points[i], points[i + 1], points[i + 2]));
+  size_t at = 0;
+  for (int n : sizes)
+  {
+    if (n < 0 || at + size_t(n) > vertices.size())
+      throw InputError("TetGen request: truncated facets");
+    input.Facets.emplace_back(vertices.begin() + at, vertices.begin() + at + n);
+    at += size_t(n);
+  }
+  for (size_t i = 0; i + 4 < regions.size(); i += 5)
+    input.Regions.push_back({ regions[i], regions[i + 1], regions[i + 2], regions[i + 3], regions[i + 4] });
+  return Tetrahedralize(input, std::string(switches.begin(), switches.end()), std::string(what.begin(), what.end()));
+}
+
+std::string TetGenProgram()
+{
+  const char* override = std::getenv("DSM_TETGEN_PROGRAM");
+  return override && *override ? override : DSM_TETGEN_PROGRAM;
+}
+
+TetGenOutput RunTetGen(const TetGenInput& input, const std::string& switches, const std::string& what,
+  double timeLimitSeconds)
+{
+  const std::vector<char> bytes =
+    RunProgram(TetGenProgram(), Request(input, switches, what), what + " (TetGen)", timeLimitSeconds);
   ByteReader r(bytes);
   TetGenOutput out;
   const auto points = r.Get<double>();

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// TetGen on plain arrays, run in a child process (dsm/Isolated.h): a TetGen crash or abort on a
-// hard PLC is an InputError, never a crashed ParaView.
+// TetGen on plain arrays, run in its own program, dsm-tetgen (dsm/Isolated.h): a TetGen crash
+// or abort on a hard PLC is an InputError, never a crashed ParaView; it ends with its parent and
+// within the caller's time limit.
 #pragma once
 
 #include "dsm/Types.h"
@@ -24,6 +25,14 @@ struct TetGenOutput
   std::vector<int> FaceMarkers;
 };
 
-// Throws InputError naming `what` when TetGen fails, crashes or drops an input point.
-TetGenOutput RunTetGen(const TetGenInput& input, const std::string& switches, const std::string& what);
+// Throws InputError naming `what` when TetGen fails, crashes, drops an input point or runs past
+// `timeLimitSeconds` (> 0).
+TetGenOutput RunTetGen(const TetGenInput& input, const std::string& switches, const std::string& what,
+  double timeLimitSeconds = 0);
+
+// What dsm-tetgen runs on a request RunTetGen sends.
+std::vector<char> RunTetGenHere(const std::vector<char>& request);
+
+// dsm-tetgen: the DSM_TETGEN_PROGRAM environment variable, else the one built with this code.
+std::string TetGenProgram();
 }

@@ -16,6 +16,8 @@ struct TetrahedralizeOptions
   // Refused before TetGen runs when the volume needs more tets than this at that edge length
   // (every tet is at most the regular tet of that edge: a lower bound; TetGen makes about 3x).
   double MaximumTets = DefaultMaximumTets;
+  // > 0: TetGen is stopped past this many seconds (an InputError says so).
+  double TimeLimitSeconds = 0;
 };
 
 // Boundary preserved: the input surface points come first and in order; TetGen may split
