@@ -42,4 +42,5 @@ paraview_add_plugin(DualSheetMeshing
     "${widgets}/SheetToolSupport.cxx" "${widgets}/SheetToolSupport.h"
   SERVER_MANAGER_XML DualSheetMeshing.xml)
 target_include_directories(DualSheetMeshing PRIVATE "${widgets}")
+add_dependencies(DualSheetMeshing dsm-tetgen dsm-read-surface) # the programs it starts (dsm/Isolated.h)
 target_link_libraries(DualSheetMeshing PRIVATE ParaView::pqApplicationComponents ParaView::pqCore)

@@ -34,6 +34,13 @@ target_link_libraries(dsm-widget-tests PRIVATE DualSheet::Widgets DualSheet::Fil
   DualSheet::Core VTK::RenderingOpenGL2 VTK::InteractionStyle GTest::gtest_main)
 gtest_discover_tests(dsm-widget-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS widgets)
 
+# Seeded mutation fuzzing of the surface readers and the configuration parser.
+add_executable(dsm-fuzz-tests Fuzz/TestMutatedInputs.cxx)
+target_compile_definitions(dsm-fuzz-tests PRIVATE DSM_DATA_DIR="${DSM_DATA_DIR}")
+target_link_libraries(dsm-fuzz-tests PRIVATE DualSheet::Filters DualSheet::Core GTest::gtest_main)
+add_dependencies(dsm-fuzz-tests dsm-read-surface)
+gtest_discover_tests(dsm-fuzz-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fuzz)
+
 # pvpython: the plugin's proxies, the filter chain, and image baselines.
 find_program(PVPYTHON pvpython REQUIRED)
 set(python_tests

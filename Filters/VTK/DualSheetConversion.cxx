@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "DualSheetConversion.h"
 
+#include "dsm/Isolated.h"
+
 #include "dsm/SheetConfiguration.h"
 #include "dsm/SurfaceIO.h"
 #include "dsm/Tetrahedralize.h"
@@ -31,6 +33,7 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -144,6 +147,42 @@ SurfaceMesh ReadSurfaceFile(const std::string& path)
   std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
   if (extension == ".off")
     return ReadOFF(path);
+  const char* override = std::getenv("DSM_READ_SURFACE_PROGRAM");
+  const std::vector<char> bytes = RunProgram(override && *override ? override : DSM_READ_SURFACE_PROGRAM,
+    std::vector<char>(path.begin(), path.end()), "reading " + path);
+  ByteReader r(bytes);
+  const auto points = r.Get<double>();
+  const auto triangles = r.Get<int>();
+  SurfaceMesh mesh;
+  for (size_t i = 0; i + 2 < points.size(); i += 3)
+    mesh.Points.push_back(Vec3(points[i], points[i + 1], points[i + 2]));
+  for (size_t i = 0; i + 2 < triangles.size(); i += 3)
+    mesh.Triangles.push_back({ triangles[i], triangles[i + 1], triangles[i + 2] });
+  return mesh;
+}
+
+std::vector<char> ReadSurfaceRequest(const std::vector<char>& path)
+{
+  const SurfaceMesh mesh = ReadSurfaceFileHere(std::string(path.begin(), path.end()));
+  std::vector<double> points;
+  for (const Vec3& p : mesh.Points)
+    points.insert(points.end(), { p[0], p[1], p[2] });
+  std::vector<int> triangles;
+  for (const auto& t : mesh.Triangles)
+    triangles.insert(triangles.end(), t.begin(), t.end());
+  ByteWriter w;
+  w.Put(points);
+  w.Put(triangles);
+  return w.Take();
+}
+
+SurfaceMesh ReadSurfaceFileHere(const std::string& path)
+{
+  CheckReadableFile(path);
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+  if (extension == ".off")
+    return ReadOFF(path);
   vtkSmartPointer<vtkAlgorithm> reader;
   if (extension == ".stl")
   {
@@ -184,6 +223,19 @@ SurfaceMesh ToSurface(vtkPolyData* polyData, const std::string& name)
 {
   if (!polyData || polyData->GetNumberOfPolys() == 0)
     throw InputError(name + ": the input has no surface polygons");
+  // A reader may pass on a polygon that names a point the file does not have (a broken OBJ);
+  // vtkTriangleFilter would read past the points.
+  {
+    const vtkIdType points = polyData->GetNumberOfPoints();
+    const vtkIdType* ids = nullptr;
+    vtkIdType n = 0, polygon = 0;
+    auto polys = polyData->GetPolys();
+    for (polys->InitTraversal(); polys->GetNextCell(n, ids); ++polygon)
+      for (vtkIdType k = 0; k < n; ++k)
+        if (ids[k] < 0 || ids[k] >= points)
+          throw InputError(name + ": polygon " + std::to_string(polygon) + " names point " + std::to_string(ids[k]) +
+            ", but there are " + std::to_string(points) + " points");
+  }
   vtkNew<vtkTriangleFilter> triangulate;
   triangulate->SetInputData(polyData);
   triangulate->PassLinesOff();

@@ -32,7 +32,13 @@ namespace vtk
 void UseSMPTools();
 
 // OFF through Filters/Core; STL, OBJ, PLY and VTP through VTK's readers.
+// OFF here; STL, OBJ, PLY and VTP by VTK's readers in their own program (dsm-read-surface,
+// dsm/Isolated.h), since some of them abort on a broken file (the PLY reader's assertions).
 SurfaceMesh ReadSurfaceFile(const std::string& path);
+// What dsm-read-surface runs: any of the formats, in this process.
+SurfaceMesh ReadSurfaceFileHere(const std::string& path);
+// dsm-read-surface's request (the path) and result (points, triangles).
+std::vector<char> ReadSurfaceRequest(const std::vector<char>& path);
 // Triangulates polygons; throws InputError for an empty or non-surface input.
 SurfaceMesh ToSurface(vtkPolyData* polyData, const std::string& name);
 vtkSmartPointer<vtkPolyData> FromSurface(const SurfaceMesh& surface);

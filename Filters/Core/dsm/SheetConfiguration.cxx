@@ -285,7 +285,7 @@ SheetConfiguration ParseSheetConfiguration(const std::string& text, const std::s
   {
     json = Json::parse(text);
   }
-  catch (const Json::parse_error& e)
+  catch (const Json::exception& e) // a syntax error, or a number past double's range
   {
     throw InputError(name + ": not valid JSON (" + std::string(e.what()) + ")");
   }
@@ -343,7 +343,14 @@ SheetConfiguration ParseSheetConfiguration(const std::string& text, const std::s
   std::set<int> ids;
   for (size_t i = 0; i < sheets.size(); ++i)
   {
-    c.Sheets.push_back(ReadSheet(sheets[i], i));
+    try
+    {
+      c.Sheets.push_back(ReadSheet(sheets[i], i));
+    }
+    catch (const InputError& e)
+    {
+      throw InputError(name + ": " + e.what());
+    }
     if (!ids.insert(c.Sheets.back().Id).second)
       r.Fail("sheet " + std::to_string(i) + ": id " + std::to_string(c.Sheets.back().Id) + " is used twice");
   }
