@@ -37,36 +37,34 @@ void ByteReader::Read(void* data, size_t size)
 
 namespace
 {
-// Sockets rather than pipes: send() with MSG_NOSIGNAL, so a child that died early is an error
-// here and never a SIGPIPE that ends the whole process (ParaView).
-bool SendAll(int fd, const char* data, size_t size)
+// All `size` bytes through `step(offset, left)` (a send or a read), again after a signal; false
+// at an error or the end of the stream.
+template <class Step>
+bool Whole(size_t size, Step step)
 {
-  while (size > 0)
+  size_t done = 0;
+  while (done < size)
   {
-    const ssize_t n = send(fd, data, size, MSG_NOSIGNAL);
+    const ssize_t n = step(done, size - done);
     if (n < 0 && errno == EINTR)
       continue;
     if (n <= 0)
       return false;
-    data += n;
-    size -= size_t(n);
+    done += size_t(n);
   }
   return true;
 }
 
+// Sockets rather than pipes: send() with MSG_NOSIGNAL, so a child that died early is an error
+// here and never a SIGPIPE that ends the whole process (ParaView).
+bool SendAll(int fd, const char* data, size_t size)
+{
+  return Whole(size, [&](size_t at, size_t left) { return send(fd, data + at, left, MSG_NOSIGNAL); });
+}
+
 bool ReadAll(int fd, char* data, size_t size)
 {
-  while (size > 0)
-  {
-    const ssize_t n = read(fd, data, size);
-    if (n < 0 && errno == EINTR)
-      continue;
-    if (n <= 0)
-      return false;
-    data += n;
-    size -= size_t(n);
-  }
-  return true;
+  return Whole(size, [&](size_t at, size_t left) { return read(fd, data + at, left); });
 }
 
 // The child's end of a socket pair as its standard input and output.
