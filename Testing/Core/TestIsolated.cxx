@@ -43,7 +43,11 @@ TEST(Isolated, CrashBecomesAnError)
   }
   catch (const dsm::ProcessCrashed& e)
   {
-    EXPECT_NE(std::string(e.what()).find("the test child crashed (signal 11)"), std::string::npos) << e.what();
+    // SIGSEGV (11); under AddressSanitizer its handler aborts instead (6).
+    const std::string what = e.what();
+    EXPECT_TRUE(what.find("the test child crashed (signal 11)") != std::string::npos ||
+      what.find("the test child crashed (signal 6)") != std::string::npos)
+      << what;
   }
 }
 
