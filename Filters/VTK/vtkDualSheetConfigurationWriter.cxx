@@ -6,7 +6,6 @@
 #include "dsm/SheetConfiguration.h"
 #include "dsm/SurfaceIO.h"
 
-#include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
@@ -43,11 +42,8 @@ void vtkDualSheetConfigurationWriter::WriteData()
     const std::filesystem::path json = this->FileName;
     const std::filesystem::path directory = std::filesystem::absolute(json).parent_path();
     dsm::SheetConfiguration config = dsm::ParseSheetConfiguration(settings->GetValue(0), directory.string(), "the domain's settings");
-    if (auto* thresholds = vtkDoubleArray::SafeDownCast(domain->GetFieldData()->GetArray("DualSheetThresholds")))
-    {
-      config.Thresholds.MinimumAngleDegrees = thresholds->GetValue(0);
-      config.Thresholds.C2Distance = thresholds->GetValue(1);
-    }
+    if (domain->GetFieldData()->GetArray("DualSheetThresholds"))
+      config.Thresholds = dsm::vtk::ReadThresholds(domain);
     const dsm::vtk::SheetArrays sheets = dsm::vtk::ReadSheets(domain);
     auto* specs = vtkStringArray::SafeDownCast(domain->GetFieldData()->GetAbstractArray("DualSheetSpecs"));
     for (size_t i = 0; i < sheets.Ids.size(); ++i)

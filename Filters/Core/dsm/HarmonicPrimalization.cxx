@@ -237,15 +237,15 @@ void CollectTets(DualCellMap& cell, const std::vector<int>& tets, const TetMesh&
   }
 }
 
+bool IsInverted(const std::vector<Vec3>& uvw, const std::array<int, 4>& t)
+{
+  const Vec3& a = uvw[t[0]];
+  return (uvw[t[1]] - a).cross(uvw[t[2]] - a).dot(uvw[t[3]] - a) <= 0;
+}
+
 int CountInverted(const std::vector<Vec3>& uvw, const std::vector<std::array<int, 4>>& tets)
 {
-  int inverted = 0;
-  for (const auto& t : tets)
-  {
-    const Vec3& a = uvw[t[0]];
-    inverted += (uvw[t[1]] - a).cross(uvw[t[2]] - a).dot(uvw[t[3]] - a) <= 0 ? 1 : 0;
-  }
-  return inverted;
+  return int(std::count_if(tets.begin(), tets.end(), [&](const auto& t) { return IsInverted(uvw, t); }));
 }
 
 // The 3D harmonic map with cotangent weights, then the untangling where it folds.
@@ -279,7 +279,7 @@ std::vector<char> NearInverted(const std::vector<Vec3>& uvw, const std::vector<s
 {
   std::vector<char> atInverted(uvw.size(), 0), near(tets.size(), 0);
   for (const auto& t : tets)
-    if (CountInverted(uvw, { t }) > 0)
+    if (IsInverted(uvw, t))
       for (int p : t)
         atInverted[p] = 1;
   for (size_t i = 0; i < tets.size(); ++i)
