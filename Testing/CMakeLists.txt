@@ -24,6 +24,14 @@ add_dependencies(dsm-core-tests dsm-isolated-test-child dsm-tetgen)
 target_link_libraries(dsm-core-tests PRIVATE DualSheet::Core GTest::gtest_main)
 gtest_discover_tests(dsm-core-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
+# Seeded random configurations: every one that passes the checks meshes valid (issue 10).
+add_executable(dsm-random-tests Core/TestRandomConfigurations.cxx)
+target_compile_definitions(dsm-random-tests PRIVATE DSM_DATA_DIR="${DSM_DATA_DIR}"
+  DSM_TEMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+add_dependencies(dsm-random-tests dsm-tetgen)
+target_link_libraries(dsm-random-tests PRIVATE DualSheet::Core GTest::gtest_main)
+gtest_discover_tests(dsm-random-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS random TIMEOUT 1200)
+
 # The sheet tools' widget representations, driven through their actions (no GUI).
 add_executable(dsm-widget-tests
   Widgets/TestFeatureGraphEditRepresentation.cxx
@@ -88,3 +96,8 @@ add_executable(dsm-benchmark-topology Benchmark/BenchmarkTopology.cxx)
 target_link_libraries(dsm-benchmark-topology PRIVATE DualSheet::Filters DualSheet::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
 add_executable(dsm-benchmark-primalize Benchmark/BenchmarkPrimalize.cxx)
 target_link_libraries(dsm-benchmark-primalize PRIVATE DualSheet::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+add_executable(dsm-benchmark-random Benchmark/BenchmarkRandomConfigurations.cxx)
+target_include_directories(dsm-benchmark-random PRIVATE Core)
+target_compile_definitions(dsm-benchmark-random PRIVATE DSM_DATA_DIR="${DSM_DATA_DIR}")
+target_link_libraries(dsm-benchmark-random PRIVATE DualSheet::Core)
+add_dependencies(dsm-benchmark-random dsm-tetgen)

@@ -447,6 +447,13 @@ private:
 }
 
 std::vector<Diagnostic> CheckConfiguration(const TetMesh& mesh, const SheetValues& values,
+  const std::vector<int>& sheetIds, const FeatureGraph& features, const ConfigurationThresholds& thresholds)
+{
+  const DualStructure dual = ExtractDualStructure(mesh, values, { true, false });
+  return CheckConfiguration(mesh, values, sheetIds, dual, features, thresholds);
+}
+
+std::vector<Diagnostic> CheckConfiguration(const TetMesh& mesh, const SheetValues& values,
   const std::vector<int>& sheetIds, const DualStructure& dual, const FeatureGraph& features,
   const ConfigurationThresholds& thresholds)
 {

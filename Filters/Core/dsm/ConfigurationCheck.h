@@ -54,6 +54,10 @@ std::vector<Diagnostic> CheckConfiguration(const TetMesh& mesh, const SheetValue
   const std::vector<int>& sheetIds, const DualStructure& dual, const FeatureGraph& features,
   const ConfigurationThresholds& thresholds = {});
 
+// The same, on a dual structure extracted here with what the checks need (the curves, for C1).
+std::vector<Diagnostic> CheckConfiguration(const TetMesh& mesh, const SheetValues& values,
+  const std::vector<int>& sheetIds, const FeatureGraph& features, const ConfigurationThresholds& thresholds = {});
+
 std::string Describe(const std::vector<Diagnostic>& diagnostics);
 
 // The violations (the configuration is invalid if there is one) and the warnings.

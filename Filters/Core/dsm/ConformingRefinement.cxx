@@ -452,12 +452,17 @@ RefinedMesh RefineOnce(const TetMesh& mesh, const SheetValues& values, const Ref
   }
   for (const auto& seed : seeds)
     in.Regions.push_back({ seed[0], seed[1], seed[2], seed[3], -1 });
-  // Not -Y: TetGen 1.5 crashes (flip22) on some of these PLCs when it may not split facets; the
-  // Steiner points it adds on facet edges keep the mesh conforming.
-  std::string switches = "pAzQ";
+  // The Steiner points TetGen adds on facets keep the mesh conforming (RefineConforming).
+  std::string switches = options.KeepFacets ? "pAYzQ" : "pAzQ";
   if (options.RadiusEdgeRatio > 0)
     switches += "q" + std::to_string(options.RadiusEdgeRatio);
-  TetGenOutput out = RunTetGen(in, switches, "refining the tet mesh along the sheets");
+  // TetGen 1.5 can loop forever on a PLC: without a limit from the caller, one far past what
+  // such a PLC takes (about 0.1 ms per point here; fandisk's 50k: 5 s).
+  constexpr double AutomaticSecondsPerPoint = 2e-3, AutomaticMinimumSeconds = 30;
+  const double limit = options.TimeLimitSeconds > 0
+    ? options.TimeLimitSeconds
+    : std::max(AutomaticMinimumSeconds, AutomaticSecondsPerPoint * double(plc.Points.size()));
+  TetGenOutput out = RunTetGen(in, switches, "refining the tet mesh along the sheets", limit);
   if (progress) progress(0.9);
 
   TetMesh& tets = refined.Tets;
@@ -541,26 +546,60 @@ RefinedMesh RefineOnce(const TetMesh& mesh, const SheetValues& values, const Ref
 }
 
 RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, const RefinementOptions& options,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress, const std::function<void(const RefinedMesh&)>& accept)
 {
-  std::string tried;
-  RefinementOptions attempt = options;
+  std::string refusal; // the first refined mesh `accept` refused, and why
+  std::vector<double> snaps;
   for (const double snap : { options.SnapFraction, 0.1, 0.2 })
-  {
-    if (snap < attempt.SnapFraction)
-      continue;
-    attempt.SnapFraction = snap;
-    try
+    if (snap >= options.SnapFraction)
+      snaps.push_back(snap);
+  std::string tried;
+  // Wider snapping first (it also removes pieces that pinch a dual face), then each without
+  // facet splitting.
+  for (const bool fallback : { false, true })
+    for (const double snap : snaps)
     {
-      return RefineOnce(mesh, values, attempt, progress);
+      RefinementOptions attempt = options;
+      attempt.SnapFraction = snap;
+      attempt.KeepFacets = fallback != options.KeepFacets;
+      const std::string name = std::to_string(snap).substr(0, 4) + (attempt.KeepFacets ? " -Y" : "");
+      const bool last = fallback && snap == snaps.back();
+      try
+      {
+        RefinedMesh refined = RefineOnce(mesh, values, attempt, progress);
+        if (!accept)
+          return refined;
+        try
+        {
+          accept(refined);
+          return refined;
+        }
+        catch (const InputError& e)
+        {
+          if (refusal.empty())
+            refusal = e.what();
+          tried += (tried.empty() ? "" : ", ") + name + " (refused)";
+          if (last)
+            throw InputError(refusal + " (the refinement tried with snap fractions " + tried + ")");
+        }
+      }
+      catch (const ProcessCrashed& e)
+      {
+        tried += (tried.empty() ? "" : ", ") + name;
+        if (last && !refusal.empty())
+          throw InputError(refusal + " (the refinement tried with snap fractions " + tried + "; the others: " + e.what() + ")");
+        if (last)
+          throw ProcessCrashed(std::string(e.what()) + " with snap fractions " + tried);
+      }
+      catch (const ProcessTimedOut& e)
+      {
+        if (options.TimeLimitSeconds > 0)
+          throw; // the caller's own limit
+        tried += (tried.empty() ? "" : ", ") + name + " (stopped)";
+        if (last)
+          throw InputError(std::string(e.what()) + "; tried snap fractions " + tried);
+      }
     }
-    catch (const ProcessCrashed& e)
-    {
-      tried += (tried.empty() ? "" : ", ") + std::to_string(snap).substr(0, 4);
-      if (snap >= 0.2)
-        throw ProcessCrashed(std::string(e.what()) + " with snap fractions " + tried);
-    }
-  }
   throw InputError("refining the tet mesh: no snap fraction to try");
 }
 }

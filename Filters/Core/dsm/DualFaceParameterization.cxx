@@ -166,14 +166,28 @@ std::vector<std::vector<int>> RefinedFeatureArcs(const RefinedMesh& refined, con
   return arcs;
 }
 
-std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const FeatureGraph& features,
-  const ProgressCallback& progress, const UntanglingOptions& untangling)
+namespace
 {
-  const std::vector<std::vector<int>> arcs = RefinedFeatureArcs(refined, features);
+// The refined mesh as the steps of one dual face's map look it up.
+struct FaceMesh
+{
+  const RefinedMesh& Refined;
+  const FeatureGraph& Features;
+  std::map<EdgeKey, std::vector<int>> TrianglesOfEdge; // facet triangles at each edge
+  std::vector<std::vector<int>> Arcs;                  // the feature arcs, refined
+  std::unordered_set<int> OnFeature;                   // the points of those arcs
+  const std::vector<Vec3>& Points() const { return Refined.Tets.Points; }
+};
+
+// Runs of one carrier along the loop are the dual edges: [first loop edge, end edge).
+using Runs = std::vector<std::pair<size_t, size_t>>;
+
+// The facet triangles grouped into dual faces, oriented toward the sheet's front (a boundary
+// dual face: outward).
+std::vector<DualFaceMap> GroupIntoDualFaces(const RefinedMesh& refined)
+{
   const auto& points = refined.Tets.Points;
   const auto& triangles = refined.FacetTriangles;
-  const auto& facets = refined.Plc.Facets;
-
   // The refined tets on each side of each facet triangle, to orient it.
   std::unordered_map<std::array<int, 3>, std::vector<int>, FaceKeyHash> tetsOfTriangle;
   for (const auto& t : triangles)
@@ -188,17 +202,10 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
         it->second.push_back(int(t));
     }
   }
-  std::map<EdgeKey, std::vector<int>> trianglesOfEdge;
-  for (size_t t = 0; t < triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k)
-      trianglesOfEdge[Undirected(triangles[t][k], triangles[t][(k + 1) % 3])].push_back(int(t));
-
-  // Group facet triangles into dual faces, oriented toward the sheet's front (a boundary dual
-  // face: outward).
   std::map<std::pair<int, ElementCode>, DualFaceMap> faces;
   for (size_t t = 0; t < triangles.size(); ++t)
   {
-    const PlcFacet& facet = facets[refined.FacetTriangleFacet[t]];
+    const PlcFacet& facet = refined.Plc.Facets[refined.FacetTriangleFacet[t]];
     DualFaceMap& face = faces[{ facet.Sheet, facet.Code }];
     face.Sheet = facet.Sheet;
     face.Code = facet.Code;
@@ -208,7 +215,7 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
     {
       const bool front = facet.Sheet < 0 || refined.DualCellCodes[refined.TetDualCell[tet]][facet.Sheet] == '+';
       const auto& v = refined.Tets.Tets[tet];
-      Vec3 centroid = (points[v[0]] + points[v[1]] + points[v[2]] + points[v[3]]) / 4;
+      const Vec3 centroid = (points[v[0]] + points[v[1]] + points[v[2]] + points[v[3]]) / 4;
       const double side = normal.dot(centroid - points[tri[0]]);
       // The normal points into a front tet, away from a back tet or the one boundary tet.
       const bool intoTet = facet.Sheet >= 0 && front;
@@ -218,263 +225,328 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
     }
     face.Triangles.push_back(tri);
   }
-
   std::vector<DualFaceMap> all;
   for (auto& kv : faces)
     all.push_back(std::move(kv.second));
-  // Maps one dual face; false for a piece with nothing to map.
-  auto parameterize = [&](DualFaceMap& face) -> bool {
-    // Boundary loop: directed edges without their reverse.
-    std::map<EdgeKey, int> directed;
-    for (const auto& t : face.Triangles)
-      for (int k = 0; k < 3; ++k)
-        ++directed[{ t[k], t[(k + 1) % 3] }];
-    std::map<int, int> next;
-    for (const auto& [e, count] : directed)
-      if (!directed.count({ e.second, e.first }))
-      {
-        if (next.count(e.first))
-          throw InputError("dual face " + face.Code + " is not a disk (its boundary touches itself)");
-        next[e.first] = e.second;
-      }
-    if (next.empty())
-      return false; // a closed sheet piece without dual edges: nothing to map
-    std::vector<int> loop{ next.begin()->first };
-    while (true)
-    {
-      const int n = next.at(loop.back());
-      if (n == loop.front())
-        break;
-      loop.push_back(n);
-      if (loop.size() > next.size())
-        throw InputError("dual face " + face.Code + " has a broken boundary");
-    }
-    if (loop.size() != next.size())
-      throw InputError("dual face " + face.Code + " is not a disk (" + std::to_string(next.size() - loop.size()) +
-        " boundary edges off its outer loop)");
+  return all;
+}
 
-    // What each boundary edge lies on: another sheet, or the boundary surface.
-    const size_t m = loop.size();
-    std::vector<int> carrier(m);
-    for (size_t k = 0; k < m; ++k)
+// The face's boundary loop: its directed edges without their reverse. Empty for a closed sheet
+// piece without dual edges.
+std::vector<int> BoundaryLoop(const DualFaceMap& face)
+{
+  std::map<EdgeKey, int> directed;
+  for (const auto& t : face.Triangles)
+    for (int k = 0; k < 3; ++k)
+      ++directed[{ t[k], t[(k + 1) % 3] }];
+  std::map<int, int> next;
+  for (const auto& [e, count] : directed)
+    if (!directed.count({ e.second, e.first }))
     {
-      int sheet = -2;
-      bool boundary = false;
-      for (int t : trianglesOfEdge.at(Undirected(loop[k], loop[(k + 1) % m])))
-      {
-        const int s = facets[refined.FacetTriangleFacet[t]].Sheet;
-        if (s == face.Sheet)
-          continue;
-        if (s < 0)
-          boundary = true;
-        else if (sheet == -2 || s < sheet)
-          sheet = s;
-      }
-      carrier[k] = face.Sheet >= 0 && boundary ? -1 : sheet;
-      if (carrier[k] == -2)
-        throw InputError("dual face " + face.Code + ": a boundary edge lies on no sheet and not on the boundary");
+      if (next.count(e.first))
+        throw InputError("dual face " + face.Code + " is not a disk (its boundary touches itself)");
+      next[e.first] = e.second;
     }
-    // Start the loop at a change of carrier: runs are the dual edges.
-    size_t start = 0;
-    while (start < m && carrier[start] == carrier[(start + m - 1) % m])
-      ++start;
-    if (start == m)
-      return false; // one dual edge all around (a sheet loop): no polygon
-    std::rotate(loop.begin(), loop.begin() + start, loop.end());
-    std::rotate(carrier.begin(), carrier.begin() + start, carrier.end());
-    // Runs of one carrier are the dual edges: [first edge, end edge).
-    auto findRuns = [&] {
-      std::vector<std::pair<size_t, size_t>> runs;
-      for (size_t k = 0; k < m; ++k)
-        if (k == 0 || carrier[k] != carrier[k - 1])
-          runs.push_back({ k, m });
-      for (size_t r = 0; r + 1 < runs.size(); ++r)
-        runs[r].second = runs[r + 1].first;
-      return runs;
-    };
-    auto runs = findRuns();
-    int boundaryRuns = 0;
-    for (const auto& r : runs)
-      boundaryRuns += carrier[r.first] == -1 ? 1 : 0;
-    if (boundaryRuns > 1)
-      throw InputError("dual face " + face.Code + " touches the boundary " + std::to_string(boundaryRuns) +
-        " times; a sheet must cross the boundary between those places");
-    face.TouchesBoundary = boundaryRuns == 1;
-    face.Sides = int(runs.size()); // with the boundary run: N = valence + 2
-    if (face.Sides < 3)
-      throw InputError("dual face " + face.Code + " has only " + std::to_string(face.Sides) + " sides");
-    if (face.TouchesBoundary)
-    {
-      // The boundary run goes last (paper Fig. 13).
-      size_t b = 0;
-      while (carrier[runs[b].first] != -1)
-        ++b;
-      const size_t shift = runs[b].second % m;
-      std::rotate(loop.begin(), loop.begin() + shift, loop.end());
-      std::rotate(carrier.begin(), carrier.begin() + shift, carrier.end());
-      runs = findRuns();
-    }
+  if (next.empty())
+    return {};
+  std::vector<int> loop{ next.begin()->first };
+  while (true)
+  {
+    const int n = next.at(loop.back());
+    if (n == loop.front())
+      break;
+    loop.push_back(n);
+    if (loop.size() > next.size())
+      throw InputError("dual face " + face.Code + " has a broken boundary");
+  }
+  if (loop.size() != next.size())
+    throw InputError("dual face " + face.Code + " is not a disk (" + std::to_string(next.size() - loop.size()) +
+      " boundary edges off its outer loop)");
+  return loop;
+}
 
-    // The polyline each run maps to. Interior faces: run r -> side P_r P_r+1. Boundary faces:
-    // the boundary run goes from mid(P_N-1 P_0) through the origin to mid(P_1 P_2); the runs
-    // next to it map to the half sides, the others to full sides.
-    const int N = face.Sides;
-    // Corner k's point: the start of run k (interior faces). With the boundary run last, run 0
-    // starts at the boundary dual vertex standing for P_1, the boundary run at the one for P_0,
-    // and run r (1 <= r < N - 1) at P_r+1.
-    face.CornerPoints.assign(N, -1);
-    for (size_t r = 0; r < runs.size(); ++r)
+// What each loop edge lies on: another sheet (the smallest ID of several), or the boundary (-1).
+std::vector<int> LoopCarriers(const FaceMesh& mesh, const DualFaceMap& face, const std::vector<int>& loop)
+{
+  const size_t m = loop.size();
+  std::vector<int> carrier(m);
+  for (size_t k = 0; k < m; ++k)
+  {
+    int sheet = -2;
+    bool boundary = false;
+    for (int t : mesh.TrianglesOfEdge.at(Undirected(loop[k], loop[(k + 1) % m])))
     {
-      const int point = loop[runs[r].first];
-      if (!face.TouchesBoundary)
-        face.CornerPoints[r] = point;
-      else if (r == 0)
-        face.CornerPoints[1] = point;
-      else if (r + 1 == runs.size())
-        face.CornerPoints[0] = point;
-      else
-        face.CornerPoints[r + 1] = point;
+      const int s = mesh.Refined.Plc.Facets[mesh.Refined.FacetTriangleFacet[t]].Sheet;
+      if (s == face.Sheet)
+        continue;
+      if (s < 0)
+        boundary = true;
+      else if (sheet == -2 || s < sheet)
+        sheet = s;
     }
-    std::vector<std::vector<Vec2>> targets(runs.size());
-    for (size_t r = 0; r < runs.size(); ++r)
-    {
-      if (!face.TouchesBoundary)
-        targets[r] = { Corner(int(r), N), Corner(int(r) + 1, N) };
-      else if (r == 0) // after the boundary: mid(P_1 P_2) -> P_2
-        targets[r] = { 0.5 * (Corner(1, N) + Corner(2, N)), Corner(2, N) };
-      else if (r + 2 == runs.size()) // before the boundary: P_N-1 -> mid(P_N-1 P_0)
-        targets[r] = { Corner(N - 1, N), 0.5 * (Corner(N - 1, N) + Corner(0, N)) };
-      else if (r + 1 == runs.size()) // the boundary dual edge
-        targets[r] = { 0.5 * (Corner(N - 1, N) + Corner(0, N)), Vec2::Zero(), 0.5 * (Corner(1, N) + Corner(2, N)) };
-      else // full sides P_r+1 -> P_r+2
-        targets[r] = { Corner(int(r) + 1, N), Corner(int(r) + 2, N) };
-      face.DualEdgeSheets.push_back(carrier[runs[r].first]);
-    }
+    carrier[k] = face.Sheet >= 0 && boundary ? -1 : sheet;
+    if (carrier[k] == -2)
+      throw InputError("dual face " + face.Code + ": a boundary edge lies on no sheet and not on the boundary");
+  }
+  return carrier;
+}
 
-    // Feature points of this face (paper section 6.4).
-    std::unordered_set<int> inFace;
-    for (const auto& t : face.Triangles)
-      inFace.insert(t.begin(), t.end());
-    std::unordered_set<int> onFeature;
-    for (const auto& arc : arcs)
-      onFeature.insert(arc.begin(), arc.end());
+Runs FindRuns(const std::vector<int>& carrier)
+{
+  Runs runs;
+  for (size_t k = 0; k < carrier.size(); ++k)
+    if (k == 0 || carrier[k] != carrier[k - 1])
+      runs.push_back({ k, carrier.size() });
+  for (size_t r = 0; r + 1 < runs.size(); ++r)
+    runs[r].second = runs[r + 1].first;
+  return runs;
+}
 
-    // Dirichlet values on the loop by arc length along each run's polyline; a boundary run
-    // crossed by a feature arc is split there and its halves mapped separately, the crossing
-    // to the polyline's middle (the origin for a sheet face, the side's midpoint otherwise).
-    std::unordered_map<int, Vec2> fixed;
-    std::unordered_map<int, size_t> runOfPoint;
-    for (size_t r = 0; r < runs.size(); ++r)
-    {
-      const auto& poly = targets[r];
-      std::vector<int> runPoints;
-      for (size_t k = runs[r].first; k <= runs[r].second; ++k)
-        runPoints.push_back(loop[k % m]);
-      for (size_t k = 1; k + 1 < runPoints.size(); ++k)
-        runOfPoint[runPoints[k]] = r;
-      size_t split = 0;
-      const bool boundaryRun = face.Sheet < 0 || carrier[runs[r].first] == -1;
-      for (size_t k = 1; boundaryRun && k + 1 < runPoints.size() && !split; ++k)
-        split = onFeature.count(runPoints[k]) ? k : 0;
-      // The polyline as two halves when split (both halves have the same length).
-      std::vector<std::pair<std::vector<int>, std::vector<Vec2>>> pieces;
-      if (split)
-      {
-        const Vec2 middle = poly.size() == 3 ? poly[1] : Vec2(0.5 * (poly[0] + poly[1]));
-        pieces.push_back({ { runPoints.begin(), runPoints.begin() + split + 1 }, { poly.front(), middle } });
-        pieces.push_back({ { runPoints.begin() + split, runPoints.end() }, { middle, poly.back() } });
-      }
-      else
-        pieces.push_back({ runPoints, poly });
-      for (const auto& [piece, line] : pieces)
-      {
-        std::vector<double> length{ 0 };
-        for (size_t k = 1; k < piece.size(); ++k)
-          length.push_back(length.back() + (points[piece[k]] - points[piece[k - 1]]).norm());
-        std::vector<double> lineLength{ 0 };
-        for (size_t k = 1; k < line.size(); ++k)
-          lineLength.push_back(lineLength.back() + (line[k] - line[k - 1]).norm());
-        for (size_t k = 0; k < piece.size(); ++k)
-        {
-          const double at = length[k] / length.back() * lineLength.back();
-          size_t seg = 1;
-          while (seg + 1 < line.size() && lineLength[seg] < at)
-            ++seg;
-          const double t = (at - lineLength[seg - 1]) / (lineLength[seg] - lineLength[seg - 1]);
-          fixed.emplace(piece[k], line[seg - 1] + t * (line[seg] - line[seg - 1]));
-        }
-      }
-    }
-    // Inside a boundary dual face: a feature node goes to the origin, each arc piece to the
-    // segments between the origin and the midpoints of the sides it crosses (Fig. 18b, c).
-    if (face.Sheet < 0)
-    {
-      auto sideMidpoint = [&](int crossing) {
-        const auto& poly = targets[runOfPoint.at(crossing)];
-        return Vec2(0.5 * (poly.front() + poly.back()));
-      };
-      for (int node : features.Nodes)
-        if (inFace.count(node) && !runOfPoint.count(node) && !fixed.count(node))
-          fixed[node] = Vec2::Zero();
-      for (const auto& arc : arcs)
-      {
-        // Maximal runs of the arc inside this face, cut at the face's boundary loop.
-        std::vector<std::vector<int>> pieces{ {} };
-        for (int p : arc)
-        {
-          if (!inFace.count(p))
-          {
-            if (!pieces.back().empty())
-              pieces.push_back({});
-            continue;
-          }
-          pieces.back().push_back(p);
-          if (runOfPoint.count(p) && pieces.back().size() > 1)
-            pieces.push_back({ p });
-        }
-        for (const auto& piece : pieces)
-        {
-          if (piece.size() < 2)
-            continue;
-          const bool startsOnLoop = runOfPoint.count(piece.front()) > 0, endsOnLoop = runOfPoint.count(piece.back()) > 0;
-          if (!startsOnLoop && !endsOnLoop)
-            continue; // an arc that never reaches the loop: D4, reported by the checks
-          std::vector<double> length{ 0 };
-          for (size_t k = 1; k < piece.size(); ++k)
-            length.push_back(length.back() + (points[piece[k]] - points[piece[k - 1]]).norm());
-          const double total = length.back();
-          for (size_t k = 0; k < piece.size(); ++k)
-          {
-            if (runOfPoint.count(piece[k]))
-              continue; // loop points keep their boundary values
-            const double s = length[k] / total;
-            Vec2 uv;
-            if (startsOnLoop && endsOnLoop) // runs through: split at its middle
-              uv = s <= 0.5 ? Vec2((1 - 2 * s) * sideMidpoint(piece.front())) : Vec2((2 * s - 1) * sideMidpoint(piece.back()));
-            else if (startsOnLoop) // crossing -> node
-              uv = (1 - s) * sideMidpoint(piece.front());
-            else // node -> crossing
-              uv = s * sideMidpoint(piece.back());
-            fixed[piece[k]] = uv;
-          }
-        }
-      }
-    }
+// Rotates the loop to start a dual edge, with the boundary dual edge last (paper Fig. 13), and
+// sets the face's Sides and TouchesBoundary. False: one dual edge all around (a sheet loop).
+bool ArrangeDualEdges(DualFaceMap& face, std::vector<int>& loop, std::vector<int>& carrier, Runs& runs)
+{
+  const size_t m = loop.size();
+  size_t start = 0;
+  while (start < m && carrier[start] == carrier[(start + m - 1) % m])
+    ++start;
+  if (start == m)
+    return false;
+  std::rotate(loop.begin(), loop.begin() + start, loop.end());
+  std::rotate(carrier.begin(), carrier.begin() + start, carrier.end());
+  runs = FindRuns(carrier);
+  int boundaryRuns = 0;
+  for (const auto& r : runs)
+    boundaryRuns += carrier[r.first] == -1 ? 1 : 0;
+  if (boundaryRuns > 1)
+    throw InputError("dual face " + face.Code + " touches the boundary " + std::to_string(boundaryRuns) +
+      " times; a sheet must cross the boundary between those places");
+  face.TouchesBoundary = boundaryRuns == 1;
+  face.Sides = int(runs.size()); // with the boundary run: N = valence + 2
+  if (face.Sides < 3)
+    throw InputError("dual face " + face.Code + " has only " + std::to_string(face.Sides) + " sides");
+  if (face.TouchesBoundary)
+  {
+    size_t b = 0;
+    while (carrier[runs[b].first] != -1)
+      ++b;
+    const size_t shift = runs[b].second % m;
+    std::rotate(loop.begin(), loop.begin() + shift, loop.end());
+    std::rotate(carrier.begin(), carrier.begin() + shift, carrier.end());
+    runs = FindRuns(carrier);
+  }
+  return true;
+}
 
-    face.FlippedTriangles = SolveHarmonic(points, fixed, face, Weights::Cotangent);
-    // Cotangent weights can be negative on obtuse triangles and fold the map; mean-value
-    // weights are positive, so the map onto a convex polygon is then a bijection [Floater 2003].
-    if (face.FlippedTriangles > 0)
+// The reference polygon's polyline each run maps onto, and the face's CornerPoints and
+// DualEdgeSheets. Interior faces: run r -> side P_r P_r+1. Boundary faces: the boundary run goes
+// from mid(P_N-1 P_0) through the origin to mid(P_1 P_2); the runs next to it map to the half
+// sides, the others to full sides.
+std::vector<std::vector<Vec2>> PolygonSides(
+  DualFaceMap& face, const std::vector<int>& loop, const std::vector<int>& carrier, const Runs& runs)
+{
+  const int N = face.Sides;
+  // Corner k's point: the start of run k (interior faces). With the boundary run last, run 0
+  // starts at the boundary dual vertex standing for P_1, the boundary run at the one for P_0,
+  // and run r (1 <= r < N - 1) at P_r+1.
+  face.CornerPoints.assign(N, -1);
+  for (size_t r = 0; r < runs.size(); ++r)
+  {
+    const int point = loop[runs[r].first];
+    if (!face.TouchesBoundary)
+      face.CornerPoints[r] = point;
+    else if (r == 0)
+      face.CornerPoints[1] = point;
+    else if (r + 1 == runs.size())
+      face.CornerPoints[0] = point;
+    else
+      face.CornerPoints[r + 1] = point;
+  }
+  std::vector<std::vector<Vec2>> sides(runs.size());
+  for (size_t r = 0; r < runs.size(); ++r)
+  {
+    if (!face.TouchesBoundary)
+      sides[r] = { Corner(int(r), N), Corner(int(r) + 1, N) };
+    else if (r == 0) // after the boundary: mid(P_1 P_2) -> P_2
+      sides[r] = { 0.5 * (Corner(1, N) + Corner(2, N)), Corner(2, N) };
+    else if (r + 2 == runs.size()) // before the boundary: P_N-1 -> mid(P_N-1 P_0)
+      sides[r] = { Corner(N - 1, N), 0.5 * (Corner(N - 1, N) + Corner(0, N)) };
+    else if (r + 1 == runs.size()) // the boundary dual edge
+      sides[r] = { 0.5 * (Corner(N - 1, N) + Corner(0, N)), Vec2::Zero(), 0.5 * (Corner(1, N) + Corner(2, N)) };
+    else // full sides P_r+1 -> P_r+2
+      sides[r] = { Corner(int(r) + 1, N), Corner(int(r) + 2, N) };
+    face.DualEdgeSheets.push_back(carrier[runs[r].first]);
+  }
+  return sides;
+}
+
+// The points of `piece` spread over `line` by arc length: fixed values (the first value a
+// point gets stays). The arithmetic is the one the maps were tuned and measured with: fandisk's
+// figures move with rounding-level changes here (ArcLength's gives min 0.017 instead of 0.018).
+void SpreadByArcLength(const std::vector<Vec3>& points, const std::vector<int>& piece, const std::vector<Vec2>& line,
+  std::unordered_map<int, Vec2>& fixed)
+{
+  std::vector<double> length{ 0 };
+  for (size_t k = 1; k < piece.size(); ++k)
+    length.push_back(length.back() + (points[piece[k]] - points[piece[k - 1]]).norm());
+  std::vector<double> lineLength{ 0 };
+  for (size_t k = 1; k < line.size(); ++k)
+    lineLength.push_back(lineLength.back() + (line[k] - line[k - 1]).norm());
+  for (size_t k = 0; k < piece.size(); ++k)
+  {
+    const double at = length[k] / length.back() * lineLength.back();
+    size_t seg = 1;
+    while (seg + 1 < line.size() && lineLength[seg] < at)
+      ++seg;
+    const double t = (at - lineLength[seg - 1]) / (lineLength[seg] - lineLength[seg - 1]);
+    fixed.emplace(piece[k], line[seg - 1] + t * (line[seg] - line[seg - 1]));
+  }
+}
+
+struct LoopValues
+{
+  std::unordered_map<int, Vec2> Fixed;
+  std::unordered_map<int, size_t> RunOfPoint; // the loop's points inside a run
+};
+
+// Dirichlet values on the loop by arc length along each run's polyline; a boundary run crossed
+// by a feature arc is split there and its halves mapped separately, the crossing to the
+// polyline's middle (the origin for a sheet face, the side's midpoint otherwise; section 6.4).
+LoopValues ValuesOnTheLoop(const FaceMesh& mesh, const DualFaceMap& face, const std::vector<int>& loop,
+  const std::vector<int>& carrier, const Runs& runs, const std::vector<std::vector<Vec2>>& sides)
+{
+  LoopValues values;
+  const size_t m = loop.size();
+  for (size_t r = 0; r < runs.size(); ++r)
+  {
+    const auto& poly = sides[r];
+    std::vector<int> runPoints;
+    for (size_t k = runs[r].first; k <= runs[r].second; ++k)
+      runPoints.push_back(loop[k % m]);
+    for (size_t k = 1; k + 1 < runPoints.size(); ++k)
+      values.RunOfPoint[runPoints[k]] = r;
+    size_t split = 0;
+    const bool boundaryRun = face.Sheet < 0 || carrier[runs[r].first] == -1;
+    for (size_t k = 1; boundaryRun && k + 1 < runPoints.size() && !split; ++k)
+      split = mesh.OnFeature.count(runPoints[k]) ? k : 0;
+    if (!split)
     {
-      face.FlippedTriangles = SolveHarmonic(points, fixed, face, Weights::MeanValue);
-      face.MeanValueWeights = true;
+      SpreadByArcLength(mesh.Points(), runPoints, poly, values.Fixed);
+      continue;
     }
-    // The pieces between feature arcs need not be convex (an arc through the face bends at
-    // its center): what folds there is untangled.
-    if (face.FlippedTriangles > 0)
-      face.FlippedTriangles = UntangleFace(points, face, fixed, untangling);
-    return true;
+    const Vec2 middle = poly.size() == 3 ? poly[1] : Vec2(0.5 * (poly[0] + poly[1]));
+    SpreadByArcLength(mesh.Points(), { runPoints.begin(), runPoints.begin() + split + 1 }, { poly.front(), middle },
+      values.Fixed);
+    SpreadByArcLength(mesh.Points(), { runPoints.begin() + split, runPoints.end() }, { middle, poly.back() }, values.Fixed);
+  }
+  return values;
+}
+
+// Inside a boundary dual face: a feature node goes to the origin, each arc piece to the segments
+// between the origin and the midpoints of the sides it crosses (paper Fig. 18b, c).
+void FeatureValuesInside(const FaceMesh& mesh, const DualFaceMap& face, const std::vector<std::vector<Vec2>>& sides,
+  LoopValues& values)
+{
+  std::unordered_set<int> inFace;
+  for (const auto& t : face.Triangles)
+    inFace.insert(t.begin(), t.end());
+  const auto onLoop = [&](int p) { return values.RunOfPoint.count(p) > 0; };
+  const auto sideMidpoint = [&](int crossing) {
+    const auto& poly = sides[values.RunOfPoint.at(crossing)];
+    return Vec2(0.5 * (poly.front() + poly.back()));
   };
+  for (int node : mesh.Features.Nodes)
+    if (inFace.count(node) && !onLoop(node) && !values.Fixed.count(node))
+      values.Fixed[node] = Vec2::Zero();
+  for (const auto& arc : mesh.Arcs)
+  {
+    // Maximal runs of the arc inside this face, cut at the face's boundary loop.
+    std::vector<std::vector<int>> pieces{ {} };
+    for (int p : arc)
+    {
+      if (!inFace.count(p))
+      {
+        if (!pieces.back().empty())
+          pieces.push_back({});
+        continue;
+      }
+      pieces.back().push_back(p);
+      if (onLoop(p) && pieces.back().size() > 1)
+        pieces.push_back({ p });
+    }
+    for (const auto& piece : pieces)
+    {
+      if (piece.size() < 2)
+        continue;
+      const bool startsOnLoop = onLoop(piece.front()), endsOnLoop = onLoop(piece.back());
+      if (!startsOnLoop && !endsOnLoop)
+        continue; // an arc that never reaches the loop: D4, reported by the checks
+      std::vector<double> length{ 0 };
+      for (size_t k = 1; k < piece.size(); ++k)
+        length.push_back(length.back() + (mesh.Points()[piece[k]] - mesh.Points()[piece[k - 1]]).norm());
+      for (size_t k = 0; k < piece.size(); ++k)
+      {
+        if (onLoop(piece[k]))
+          continue; // loop points keep their boundary values
+        const double s = length[k] / length.back();
+        if (startsOnLoop && endsOnLoop) // runs through: split at its middle
+          values.Fixed[piece[k]] = s <= 0.5 ? Vec2((1 - 2 * s) * sideMidpoint(piece.front()))
+                                            : Vec2((2 * s - 1) * sideMidpoint(piece.back()));
+        else if (startsOnLoop) // crossing -> node
+          values.Fixed[piece[k]] = (1 - s) * sideMidpoint(piece.front());
+        else // node -> crossing
+          values.Fixed[piece[k]] = s * sideMidpoint(piece.back());
+      }
+    }
+  }
+}
+
+// The harmonic map with cotangent weights; where it folds, mean-value weights, which map onto a
+// convex polygon bijectively [Floater 2003]; what still folds (pieces between feature arcs need
+// not be convex) is untangled.
+void SolveFaceMap(const std::vector<Vec3>& points, const std::unordered_map<int, Vec2>& fixed, DualFaceMap& face,
+  const UntanglingOptions& untangling)
+{
+  face.FlippedTriangles = SolveHarmonic(points, fixed, face, Weights::Cotangent);
+  if (face.FlippedTriangles > 0)
+  {
+    face.FlippedTriangles = SolveHarmonic(points, fixed, face, Weights::MeanValue);
+    face.MeanValueWeights = true;
+  }
+  if (face.FlippedTriangles > 0)
+    face.FlippedTriangles = UntangleFace(points, face, fixed, untangling);
+}
+
+// One dual face onto its reference polygon (section 6.1); false for a piece with nothing to map.
+bool ParameterizeDualFace(const FaceMesh& mesh, DualFaceMap& face, const UntanglingOptions& untangling)
+{
+  std::vector<int> loop = BoundaryLoop(face);
+  if (loop.empty())
+    return false;
+  std::vector<int> carrier = LoopCarriers(mesh, face, loop);
+  Runs runs;
+  if (!ArrangeDualEdges(face, loop, carrier, runs))
+    return false;
+  const auto sides = PolygonSides(face, loop, carrier, runs);
+  LoopValues values = ValuesOnTheLoop(mesh, face, loop, carrier, runs, sides);
+  if (face.Sheet < 0)
+    FeatureValuesInside(mesh, face, sides, values);
+  SolveFaceMap(mesh.Points(), values.Fixed, face, untangling);
+  return true;
+}
+}
+
+std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const FeatureGraph& features,
+  const ProgressCallback& progress, const UntanglingOptions& untangling)
+{
+  FaceMesh mesh{ refined, features, {}, RefinedFeatureArcs(refined, features), {} };
+  for (size_t t = 0; t < refined.FacetTriangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      mesh.TrianglesOfEdge[Undirected(refined.FacetTriangles[t][k], refined.FacetTriangles[t][(k + 1) % 3])].push_back(
+        int(t));
+  for (const auto& arc : mesh.Arcs)
+    mesh.OnFeature.insert(arc.begin(), arc.end());
+  std::vector<DualFaceMap> all = GroupIntoDualFaces(refined);
   // Dual faces are independent: both cores (vtkSMPTools through dsm::ParallelFor).
   std::vector<char> keep(all.size(), 0);
   std::vector<std::string> errors(all.size());
@@ -482,7 +554,7 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
     for (long long f = begin; f < end; ++f)
       try
       {
-        keep[f] = parameterize(all[f]);
+        keep[f] = ParameterizeDualFace(mesh, all[f], untangling);
       }
       catch (const InputError& e)
       {

@@ -154,7 +154,7 @@ std::vector<char> RunProgram(const std::string& program, const std::vector<char>
   {
     std::ostringstream s;
     s << what << " took longer than its time limit of " << timeLimitSeconds << " s and was stopped";
-    throw InputError(s.str());
+    throw ProcessTimedOut(s.str());
   }
   if (WIFSIGNALED(status))
     throw ProcessCrashed(what + " crashed (signal " + std::to_string(WTERMSIG(status)) + ")");

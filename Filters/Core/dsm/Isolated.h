@@ -19,10 +19,17 @@ public:
   using InputError::InputError;
 };
 
+// A child stopped at its time limit.
+class ProcessTimedOut : public InputError
+{
+public:
+  using InputError::InputError;
+};
+
 // Runs `program` with `request` on its standard input and returns the result it sends (see
 // ChildMain). InputError thrown in the child is rethrown here with its message; a child that
 // dies by a signal is ProcessCrashed, "<what> crashed (signal N)"; past `timeLimitSeconds`
-// (> 0) it is killed and InputError says so.
+// (> 0) it is killed and ProcessTimedOut says so.
 std::vector<char> RunProgram(const std::string& program, const std::vector<char>& request, const std::string& what,
   double timeLimitSeconds = 0);
 

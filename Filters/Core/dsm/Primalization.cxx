@@ -3,7 +3,6 @@
 
 #include "dsm/ConfigurationCheck.h"
 #include "dsm/ConformingRefinement.h"
-#include "dsm/TopologyExtraction.h"
 
 #include <chrono>
 #include <sstream>
@@ -20,11 +19,14 @@ public:
     : Timings(timings)
   {
   }
-  void Lap(const char* stage)
+  // The time since the last lap, less `excluded` (spent on a later stage inside this one), or
+  // `seconds` when given (>= 0).
+  void Lap(const char* stage, double excluded = 0, double seconds = -1)
   {
     const auto now = std::chrono::steady_clock::now();
     std::ostringstream line;
-    line << stage << " " << std::chrono::duration<double>(now - Start).count() << " s\n";
+    line << stage << " "
+         << (seconds >= 0 ? seconds : std::chrono::duration<double>(now - Start).count() - excluded) << " s\n";
     Timings += line.str();
     Start = now;
   }
@@ -49,17 +51,22 @@ PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValue
   PrimalizationMaps maps;
   StageClock clock(maps.Timings);
   // Only a valid configuration is primalized (paper section 4.1.1).
-  const DualStructure dual = ExtractDualStructure(mesh, values, { false, false });
-  const auto violations = Violations(CheckConfiguration(mesh, values, sheetIds, dual, features, thresholds));
+  const auto violations = Violations(CheckConfiguration(mesh, values, sheetIds, features, thresholds));
   if (!violations.empty())
     throw InputError("the sheet configuration is invalid:\n" + Describe(violations));
   clock.Lap("topology check");
-  maps.Refined = RefineConforming(mesh, values, {}, Part(progress, 0, 0.45));
-  clock.Lap("refinement (7.1)");
+  // A refined mesh with a dual face that is not a disk (or another defect the 2D maps find) is
+  // ours, not the design's: the refinement's next attempt is made (ConformingRefinement.h).
+  double faceSeconds = 0;
+  maps.Refined = RefineConforming(mesh, values, {}, Part(progress, 0, 0.45), [&](const RefinedMesh& refined) {
+    const auto start = std::chrono::steady_clock::now();
+    maps.Faces = ParameterizeDualFaces(refined, features, Part(progress, 0.45, 0.55));
+    faceSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  });
+  clock.Lap("refinement (7.1)", faceSeconds);
   maps.Timings += "refined mesh " + std::to_string(maps.Refined.Tets.Points.size()) + " points, " +
     std::to_string(maps.Refined.Tets.Tets.size()) + " tets\n";
-  maps.Faces = ParameterizeDualFaces(maps.Refined, features, Part(progress, 0.45, 0.55));
-  clock.Lap("2D parameterization (6.1)");
+  clock.Lap("2D parameterization (6.1)", -1, faceSeconds);
   maps.Cells = ParameterizeDualCells(maps.Refined, maps.Faces, Part(progress, 0.55, 1));
   clock.Lap("3D parameterization (6.2, 6.3)");
   int refinedCells = 0, added = 0, before = 0, after = 0;
