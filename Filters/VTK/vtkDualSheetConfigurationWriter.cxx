@@ -14,7 +14,6 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <filesystem>
-#include <fstream>
 
 vtkStandardNewMacro(vtkDualSheetConfigurationWriter);
 
@@ -64,13 +63,7 @@ void vtkDualSheetConfigurationWriter::WriteData()
       dsm::WriteOFF(boundary, name);
       return true;
     });
-    const std::string text = dsm::WriteSheetConfiguration(config, directory.string()) + "\n";
-    dsm::WriteAtomically(json.string(), [&](const std::string& name) {
-      std::ofstream out(name);
-      out << text;
-      out.close();
-      return bool(out);
-    });
+    dsm::SaveSheetConfiguration(config, json.string());
   }
   catch (const std::exception& e)
   {

@@ -6,12 +6,9 @@
 // Usage: dsm-benchmark-random N [first-seed] [--save DIR]
 #include "RandomConfigurations.h"
 
-#include "dsm/AtomicWrite.h"
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 
 int main(int argc, char** argv)
@@ -65,14 +62,7 @@ int main(int argc, char** argv)
     {
       ++failed;
       if (!save.empty())
-      {
-        const std::string json = dsm::WriteSheetConfiguration(c.Configuration, save);
-        dsm::WriteAtomically(save + "/random-" + std::to_string(seed) + ".json", [&](const std::string& path) {
-          std::ofstream file(path);
-          file << json;
-          return bool(file.flush());
-        });
-      }
+        dsm::SaveSheetConfiguration(c.Configuration, save + "/random-" + std::to_string(seed) + ".json");
     }
   }
   std::printf("\n| model | candidates | pass the checks | valid | mean time [s] |\n|---|---:|---:|---:|---:|\n");

@@ -8,12 +8,9 @@
 // dsm-mesh as Testing/Temporary/random-<seed>.json.
 #include "RandomConfigurations.h"
 
-#include "dsm/AtomicWrite.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 
 namespace
 {
@@ -25,12 +22,7 @@ void Save(const dsmtest::RandomCase& c)
 {
   std::filesystem::create_directories(DSM_TEMP_DIR);
   const std::string path = std::string(DSM_TEMP_DIR) + "/random-" + std::to_string(c.Seed) + ".json";
-  const std::string json = dsm::WriteSheetConfiguration(c.Configuration, DSM_TEMP_DIR);
-  dsm::WriteAtomically(path, [&](const std::string& temporary) {
-    std::ofstream file(temporary);
-    file << json;
-    return bool(file.flush());
-  });
+  dsm::SaveSheetConfiguration(c.Configuration, path);
   std::cout << "saved as " << path << std::endl;
 }
 }

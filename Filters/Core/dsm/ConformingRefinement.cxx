@@ -553,7 +553,8 @@ RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, con
   for (const double snap : { options.SnapFraction, 0.1, 0.2 })
     if (snap >= options.SnapFraction)
       snaps.push_back(snap);
-  std::string tried;
+  std::string tried; // the attempts so far, for the error
+  const auto note = [&](const std::string& attempt) { tried += (tried.empty() ? "" : ", ") + attempt; };
   // Wider snapping first (it also removes pieces that pinch a dual face), then each without
   // facet splitting.
   for (const bool fallback : { false, true })
@@ -578,14 +579,14 @@ RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, con
         {
           if (refusal.empty())
             refusal = e.what();
-          tried += (tried.empty() ? "" : ", ") + name + " (refused)";
+          note(name + " (refused)");
           if (last)
             throw InputError(refusal + " (the refinement tried with snap fractions " + tried + ")");
         }
       }
       catch (const ProcessCrashed& e)
       {
-        tried += (tried.empty() ? "" : ", ") + name;
+        note(name);
         if (last && !refusal.empty())
           throw InputError(refusal + " (the refinement tried with snap fractions " + tried + "; the others: " + e.what() + ")");
         if (last)
@@ -595,7 +596,7 @@ RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, con
       {
         if (options.TimeLimitSeconds > 0)
           throw; // the caller's own limit
-        tried += (tried.empty() ? "" : ", ") + name + " (stopped)";
+        note(name + " (stopped)");
         if (last)
           throw InputError(std::string(e.what()) + "; tried snap fractions " + tried);
       }

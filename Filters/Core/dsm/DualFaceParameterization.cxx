@@ -380,15 +380,22 @@ std::vector<std::vector<Vec2>> PolygonSides(
   return sides;
 }
 
+// The arc length at each point of `piece`, from its first.
+std::vector<double> LengthsAlong(const std::vector<Vec3>& points, const std::vector<int>& piece)
+{
+  std::vector<double> length{ 0 };
+  for (size_t k = 1; k < piece.size(); ++k)
+    length.push_back(length.back() + (points[piece[k]] - points[piece[k - 1]]).norm());
+  return length;
+}
+
 // The points of `piece` spread over `line` by arc length: fixed values (the first value a
 // point gets stays). The arithmetic is the one the maps were tuned and measured with: fandisk's
 // figures move with rounding-level changes here (ArcLength's gives min 0.017 instead of 0.018).
 void SpreadByArcLength(const std::vector<Vec3>& points, const std::vector<int>& piece, const std::vector<Vec2>& line,
   std::unordered_map<int, Vec2>& fixed)
 {
-  std::vector<double> length{ 0 };
-  for (size_t k = 1; k < piece.size(); ++k)
-    length.push_back(length.back() + (points[piece[k]] - points[piece[k - 1]]).norm());
+  const std::vector<double> length = LengthsAlong(points, piece);
   std::vector<double> lineLength{ 0 };
   for (size_t k = 1; k < line.size(); ++k)
     lineLength.push_back(lineLength.back() + (line[k] - line[k - 1]).norm());
@@ -481,9 +488,7 @@ void FeatureValuesInside(const FaceMesh& mesh, const DualFaceMap& face, const st
       const bool startsOnLoop = onLoop(piece.front()), endsOnLoop = onLoop(piece.back());
       if (!startsOnLoop && !endsOnLoop)
         continue; // an arc that never reaches the loop: D4, reported by the checks
-      std::vector<double> length{ 0 };
-      for (size_t k = 1; k < piece.size(); ++k)
-        length.push_back(length.back() + (mesh.Points()[piece[k]] - mesh.Points()[piece[k - 1]]).norm());
+      const std::vector<double> length = LengthsAlong(mesh.Points(), piece);
       for (size_t k = 0; k < piece.size(); ++k)
       {
         if (onLoop(piece[k]))

@@ -19,16 +19,18 @@ public:
     : Timings(timings)
   {
   }
-  // The time since the last lap, less `excluded` (spent on a later stage inside this one), or
-  // `seconds` when given (>= 0).
-  void Lap(const char* stage, double excluded = 0, double seconds = -1)
+  // The time since the last lap, less `excluded` (spent inside it on a stage Add records).
+  void Lap(const char* stage, double excluded = 0)
   {
     const auto now = std::chrono::steady_clock::now();
-    std::ostringstream line;
-    line << stage << " "
-         << (seconds >= 0 ? seconds : std::chrono::duration<double>(now - Start).count() - excluded) << " s\n";
-    Timings += line.str();
+    Add(stage, std::chrono::duration<double>(now - Start).count() - excluded);
     Start = now;
+  }
+  void Add(const char* stage, double seconds)
+  {
+    std::ostringstream line;
+    line << stage << " " << seconds << " s\n";
+    Timings += line.str();
   }
 
 private:
@@ -66,7 +68,7 @@ PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValue
   clock.Lap("refinement (7.1)", faceSeconds);
   maps.Timings += "refined mesh " + std::to_string(maps.Refined.Tets.Points.size()) + " points, " +
     std::to_string(maps.Refined.Tets.Tets.size()) + " tets\n";
-  clock.Lap("2D parameterization (6.1)", -1, faceSeconds);
+  clock.Add("2D parameterization (6.1)", faceSeconds);
   maps.Cells = ParameterizeDualCells(maps.Refined, maps.Faces, Part(progress, 0.55, 1));
   clock.Lap("3D parameterization (6.2, 6.3)");
   int refinedCells = 0, added = 0, before = 0, after = 0;

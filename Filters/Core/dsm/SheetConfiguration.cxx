@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/SheetConfiguration.h"
 
+#include "dsm/AtomicWrite.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -462,5 +464,16 @@ DualSheet MakeDualSheet(const SheetSpec& s, const SurfaceMesh& boundary)
   else
     throw InputError("unknown sheet type '" + s.Type + "'");
   return sheet;
+}
+void SaveSheetConfiguration(const SheetConfiguration& configuration, const std::string& path)
+{
+  const std::string folder = std::filesystem::absolute(path).parent_path().string();
+  const std::string text = WriteSheetConfiguration(configuration, folder) + "\n";
+  WriteAtomically(path, [&](const std::string& name) {
+    std::ofstream out(name);
+    out << text;
+    out.close();
+    return bool(out);
+  });
 }
 }

@@ -42,6 +42,9 @@ SheetConfiguration ReadSheetConfiguration(const std::string& path);
 SheetConfiguration ParseSheetConfiguration(const std::string& json, const std::string& baseDirectory,
   const std::string& name);
 std::string WriteSheetConfiguration(const SheetConfiguration& configuration, const std::string& baseDirectory);
+// The configuration as a file at `path` (its surface path relative to the file's folder),
+// through a temporary file (dsm::WriteAtomically): a failed save leaves an earlier file as it was.
+void SaveSheetConfiguration(const SheetConfiguration& configuration, const std::string& path);
 // One sheet as the JSON object of a configuration's "sheets" array, and back (checked as when
 // reading a file; `index` names it in errors).
 std::string WriteSheetSpec(const SheetSpec& spec);
