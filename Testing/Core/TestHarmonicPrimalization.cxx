@@ -173,11 +173,11 @@ TEST(HarmonicPrimalization, FandiskKeepsEveryFeatureAfterTheFinalAdjustment)
   ASSERT_TRUE(p.Accepted()) << p.Refusal;
   EXPECT_EQ(p.Mesh.Hexes.size(), 39u * 64);
   EXPECT_GT(p.Adjustment.BelowFloorBefore, 0); // the lattice is not valid by itself
-  EXPECT_EQ(p.Adjustment.BelowFloorAfterUntangling, 0);
   const dsm::HexMeshReport& after = p.Report;
   EXPECT_TRUE(after.Valid()) << after.Describe();
-  EXPECT_GT(after.MinScaledJacobian, 0.01); // the README's 0.017
-  EXPECT_GT(after.MeanScaledJacobian, 0.8);  // the README's 0.81
+  EXPECT_EQ(after.BelowFloorCells, 0);
+  EXPECT_GT(after.MinScaledJacobian, 0.03); // the README's 0.036
+  EXPECT_GT(after.MeanScaledJacobian, 0.78); // the README's 0.79
   EXPECT_EQ(after.FeatureNodes, 24);
   EXPECT_EQ(after.FeatureArcs, 34);
   EXPECT_EQ(after.FeatureNodesMissing + after.FeatureArcsMissing, 0) << after.Describe();

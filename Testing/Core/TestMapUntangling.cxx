@@ -112,7 +112,7 @@ void ExpectUntangled(std::vector<Eigen::Matrix<double, D, 1>> image, const std::
   const int before = dsm::CountFolded<D>(image, simplices, fixed);
   ASSERT_GT(before, 0) << "the case is meant to fold";
   auto repaired = image;
-  EXPECT_GT(dsm::UntangleMap<D>(repaired, simplices, fixed, {}, dsm::PrimalizationUntangling()).Folded, 0)
+  EXPECT_GT(dsm::UntangleMap<D>(repaired, simplices, fixed, {}, dsm::CellMapUntangling()).Folded, 0)
     << "moving single vertices does not untangle it";
   const auto result = dsm::UntangleMap<D>(image, simplices, fixed, shapes);
   EXPECT_EQ(result.FoldedBefore, before);

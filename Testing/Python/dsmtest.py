@@ -71,7 +71,28 @@ def validate(proxy, port=0):
     grid = fetch(validator)
     report = field(grid, "Report")
     print(report)
+    cross_check_scaled_jacobian(fetch(proxy, port), field(grid, "MinScaledJacobian"))
     return field(grid, "Valid") == 1, field(grid, "MinScaledJacobian"), report
+
+
+def cross_check_scaled_jacobian(mesh, reported_min):
+    """VTK's own vtkMeshQuality (Verdict's HexScaledJacobian) against ours: per cell where the mesh
+    carries our ScaledJacobian array, and the minimum the validator reported."""
+    from vtkmodules.vtkFiltersVerdict import vtkMeshQuality
+    if mesh.GetNumberOfCells() == 0:
+        return
+    quality = vtkMeshQuality()
+    quality.SetInputData(mesh)
+    quality.SetHexQualityMeasureToScaledJacobian()
+    quality.Update()
+    theirs = quality.GetOutput().GetCellData().GetArray("Quality")
+    ours = mesh.GetCellData().GetArray("ScaledJacobian")
+    cells = range(mesh.GetNumberOfCells())
+    worst = max((abs(theirs.GetValue(c) - ours.GetValue(c)) for c in cells), default=0) if ours else 0
+    lowest = min(theirs.GetValue(c) for c in cells)
+    check(worst < 1e-9 and reported_min is not None and abs(lowest - reported_min) < 1e-9,
+          "vtkMeshQuality's HexScaledJacobian agrees with ours on %d hexes (per cell %.1e, min %.6f vs %s)"
+          % (mesh.GetNumberOfCells(), worst, lowest, reported_min))
 
 
 def scaled_jacobian_view(source, lowest):

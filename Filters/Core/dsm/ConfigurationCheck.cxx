@@ -324,29 +324,41 @@ private:
 
     std::vector<std::vector<ArcPiece>> pieces(arcs.size());
     std::vector<std::vector<Crossing>> crossingsOf(arcs.size());
-    std::map<ElementCode, std::map<int, Vec3>> arcsOfEdge;
+    // Per boundary dual edge, its crossings by arcs: (arc, where).
+    std::map<ElementCode, std::vector<std::pair<int, Vec3>>> crossingsOfEdge;
     for (size_t a = 0; a < arcs.size(); ++a)
     {
       const auto& crossings = crossingsOf[a] = Crossings(arcs[a]);
       for (const Crossing& c : crossings)
-        arcsOfEdge[c.EdgeCode].emplace(int(a), c.Position);
+        crossingsOfEdge[c.EdgeCode].emplace_back(int(a), c.Position);
       pieces[a] = Pieces(arcs[a], crossings, Features.IsClosedLoop(a));
       // D4
       if (crossings.empty())
         Add(DiagnosticType::D4, pieces[a][0].Location, {}, { int(a) }, {},
           "a feature arc is crossed by no sheet, so no layout edge can follow it");
     }
-    // D2
-    for (const auto& [code, crossing] : arcsOfEdge)
+    // D2: every crossing of a boundary dual edge maps to its middle (section 6.4), so two
+    // crossings, of two arcs or of one arc that leaves and comes back, would share it. Where C2-C4
+    // fail, one code can name two dual edges (a plane through a rim twice): one arc's crossings
+    // of them are those violations' doing, not reported again.
+    const bool codesNameOneElement = std::none_of(Result.begin(), Result.end(), [](const Diagnostic& d) {
+      return !d.Warning && (d.Type == DiagnosticType::C2 || d.Type == DiagnosticType::C3 || d.Type == DiagnosticType::C4);
+    });
+    for (const auto& [code, crossing] : crossingsOfEdge)
     {
       if (crossing.size() < 2)
         continue;
-      std::vector<int> arcIds;
+      std::set<int> arcIds;
       for (const auto& kv : crossing)
-        arcIds.push_back(kv.first);
+        arcIds.insert(kv.first);
+      if (arcIds.size() == 1 && !codesNameOneElement)
+        continue;
       const int sheet = int(code.find('0'));
-      Add(DiagnosticType::D2, crossing.begin()->second, { sheet }, arcIds, {},
-        "a boundary dual edge (code " + code + ") is crossed by " + std::to_string(arcIds.size()) + " feature arcs");
+      const std::string what = arcIds.size() == 1
+        ? "is crossed " + std::to_string(crossing.size()) + " times by feature arc " + std::to_string(*arcIds.begin())
+        : "is crossed by " + std::to_string(arcIds.size()) + " feature arcs";
+      Add(DiagnosticType::D2, crossing.front().second, { sheet }, { arcIds.begin(), arcIds.end() }, {},
+        "a boundary dual edge (code " + code + ") " + what);
     }
     // D3
     std::map<ElementCode, std::set<int>> arcsOfFace;

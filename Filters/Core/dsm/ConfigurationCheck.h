@@ -17,7 +17,7 @@ enum class DiagnosticType
   C3, // a region bounded by sheets has no layout vertex
   C4, // the same three sheets intersect more than once with no sheet between
   D1, // a boundary dual face encloses more than one feature node
-  D2, // a boundary dual edge is crossed by more than one feature arc
+  D2, // a boundary dual edge is crossed more than once by feature arcs (two arcs, or one arc twice)
   D3, // an arc runs through a boundary dual face that holds other features
   D4, // a feature arc is crossed by no sheet
   // Ours, not the paper's: an arc crosses two sheets one after the other next to where those

@@ -449,6 +449,17 @@ LoopValues ValuesOnTheLoop(const FaceMesh& mesh, const DualFaceMap& face, const 
   return values;
 }
 
+// Of the inner vertices of a polyline with these arc lengths from its start (at least three),
+// the one nearest its middle.
+size_t MiddleVertex(const std::vector<double>& length)
+{
+  size_t middle = 1;
+  for (size_t k = 2; k + 1 < length.size(); ++k)
+    if (std::abs(length[k] - 0.5 * length.back()) < std::abs(length[middle] - 0.5 * length.back()))
+      middle = k;
+  return middle;
+}
+
 // Inside a boundary dual face: a feature node goes to the origin, each arc piece to the segments
 // between the origin and the midpoints of the sides it crosses (paper Fig. 18b, c).
 void FeatureValuesInside(const FaceMesh& mesh, const DualFaceMap& face, const std::vector<std::vector<Vec2>>& sides,
@@ -489,14 +500,21 @@ void FeatureValuesInside(const FaceMesh& mesh, const DualFaceMap& face, const st
       if (!startsOnLoop && !endsOnLoop)
         continue; // an arc that never reaches the loop: D4, reported by the checks
       const std::vector<double> length = LengthsAlong(mesh.Points(), piece);
+      // A run-through arc is split at its vertex nearest the middle, which goes to the origin.
+      // The paper (Fig. 18c) splits it at the exact middle, inside an edge, so no vertex lands
+      // on the origin: the edge there is a chord across the corner of the two segments, and the
+      // layout vertex at the origin (the center of the face) falls off the arc.
+      const size_t middle = MiddleVertex(length);
       for (size_t k = 0; k < piece.size(); ++k)
       {
         if (onLoop(piece[k]))
           continue; // loop points keep their boundary values
         const double s = length[k] / length.back();
-        if (startsOnLoop && endsOnLoop) // runs through: split at its middle
-          values.Fixed[piece[k]] = s <= 0.5 ? Vec2((1 - 2 * s) * sideMidpoint(piece.front()))
-                                            : Vec2((2 * s - 1) * sideMidpoint(piece.back()));
+        if (startsOnLoop && endsOnLoop && k <= middle) // runs through: split at its middle
+          values.Fixed[piece[k]] = (1 - length[k] / length[middle]) * sideMidpoint(piece.front());
+        else if (startsOnLoop && endsOnLoop)
+          values.Fixed[piece[k]] =
+            (length[k] - length[middle]) / (length.back() - length[middle]) * sideMidpoint(piece.back());
         else if (startsOnLoop) // crossing -> node
           values.Fixed[piece[k]] = (1 - s) * sideMidpoint(piece.front());
         else // node -> crossing

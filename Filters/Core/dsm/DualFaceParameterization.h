@@ -38,7 +38,7 @@ struct DualFaceMap
 // edge maps to the edge's middle, a feature node to the center of its boundary dual face, and
 // arcs inside a boundary dual face to segments between the center and the sides' midpoints.
 std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const FeatureGraph& features = {},
-  const ProgressCallback& progress = {}, const UntanglingOptions& untangling = PrimalizationUntangling());
+  const ProgressCallback& progress = {}, const UntanglingOptions& untangling = FaceMapUntangling());
 
 // Each feature arc as the refined mesh's points along it, in order.
 std::vector<std::vector<int>> RefinedFeatureArcs(const RefinedMesh& refined, const FeatureGraph& features);

@@ -593,7 +593,12 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
             auto [it, inserted] = handles.emplace(key, int(mesh.Points.size()));
             if (inserted)
             {
-              mesh.Points.push_back(locator.Locate(uvw, cell.XYZ));
+              // On the polyhedron's surface: the block's faces through its corner, and its
+              // far faces towards a cut-off corner (the boundary dual face's cross-section).
+              bool onSurface = false;
+              for (int a = 0; a < 3; ++a)
+                onSurface |= idx[a] == 0 || (idx[a] == n[a] && !cell.CornerIsDualVertex[end[a]]);
+              mesh.Points.push_back(onSurface ? locator.LocateOnSurface(uvw, cell.XYZ) : locator.Locate(uvw, cell.XYZ));
               mesh.PointLayoutElement.push_back(origin);
             }
             lattice[(i * (n[1] + 1) + j) * (n[2] + 1) + k] = it->second;

@@ -35,7 +35,7 @@ struct DualCellMap
 // Throws InputError for a dual cell whose faces do not close up into a polyhedron. Where a map
 // stays folded, the cell is refined between its faces and mapped again (CellRefinement.h).
 std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const std::vector<DualFaceMap>& faces,
-  const ProgressCallback& progress = {}, const UntanglingOptions& untangling = PrimalizationUntangling());
+  const ProgressCallback& progress = {}, const UntanglingOptions& untangling = CellMapUntangling());
 
 struct HexMesh
 {

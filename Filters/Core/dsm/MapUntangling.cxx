@@ -395,7 +395,12 @@ std::vector<SimplexShape<2>> TriangleShapes(
   return shapes;
 }
 
-UntanglingOptions PrimalizationUntangling()
+UntanglingOptions FaceMapUntangling()
+{
+  return UntanglingOptions{};
+}
+
+UntanglingOptions CellMapUntangling()
 {
   UntanglingOptions options;
   options.Optimize = false;

@@ -40,7 +40,7 @@ struct UntanglingOptions
   // False when the caller knows that the boundary values admit no injective map (a dual
   // cell whose faces' maps fold): the optimization is not tried.
   bool Feasible = true;
-  // False: the vertex-by-vertex repair only (see PrimalizationUntangling).
+  // False: the vertex-by-vertex repair only (see CellMapUntangling).
   bool Optimize = true;
   // A simplex counts as folded when its signed measure is at most this fraction of the product
   // of its edge lengths from corner 0: 0 for the maps; the hex stage gives the scaled Jacobian
@@ -48,11 +48,17 @@ struct UntanglingOptions
   double MinimumQuality = 0;
 };
 
-// What primalization uses for its 2D and 3D maps by default: the vertex-by-vertex repair only.
+// What primalization uses for the 2D maps of the dual faces: the optimization wherever the
+// vertex-by-vertex repair leaves a fold. A boundary dual face cut by a feature arc into pieces
+// that are not convex (a rim crossing two adjacent sides) folds next to the arc; left so, the
+// lattice there loses the arc (random cylinder configurations, seed 42). About 2 s on fandisk.
+UntanglingOptions FaceMapUntangling();
+
+// What primalization uses for the 3D maps of the dual cells: the vertex-by-vertex repair only.
 // The optimization makes more maps injective, but measured with the hex-level untangling after
 // it (HexSmoothing.h) it does not make more meshes valid: fandisk at 3 per side ends with 7 hexes
 // below the floor instead of 1, in 220 s instead of 25 s. The hexes get the same energy.
-UntanglingOptions PrimalizationUntangling();
+UntanglingOptions CellMapUntangling();
 
 struct UntanglingResult
 {

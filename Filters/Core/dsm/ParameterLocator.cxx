@@ -5,9 +5,58 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 
 namespace dsm
 {
+namespace
+{
+// Barycentric coordinates of the point of triangle abc closest to p (Ericson, Real-Time
+// Collision Detection, 5.1.5).
+Vec3 ClosestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0)
+    return { 1, 0, 0 };
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3)
+    return { 0, 1, 0 };
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0)
+  {
+    const double v = d1 / (d1 - d3);
+    return { 1 - v, v, 0 };
+  }
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6)
+    return { 0, 0, 1 };
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0)
+  {
+    const double w = d2 / (d2 - d6);
+    return { 1 - w, 0, w };
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+  {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return { 0, 1 - w, w };
+  }
+  const double denominator = va + vb + vc;
+  if (!(std::abs(denominator) > 0)) // a flat triangle: its nearest corner
+  {
+    const double da = ap.squaredNorm(), db = bp.squaredNorm(), dc = cp.squaredNorm();
+    return da <= db && da <= dc ? Vec3(1, 0, 0) : db <= dc ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
+  }
+  const double v = vb / denominator, w = vc / denominator;
+  return { 1 - v - w, v, w };
+}
+}
+
 ParameterLocator::ParameterLocator(const std::vector<Vec3>& uvw, const std::vector<std::array<int, 4>>& tets,
   const std::vector<int>& points, std::string name)
   : Name(std::move(name))
@@ -47,6 +96,30 @@ ParameterLocator::ParameterLocator(const std::vector<Vec3>& uvw, const std::vect
       for (int j = a[1]; j <= b[1]; ++j)
         for (int k = a[2]; k <= b[2]; ++k)
           Buckets[(size_t(i) * Resolution + j) * Resolution + k].push_back(int(t));
+  }
+  // The image's boundary: faces of one tet.
+  std::map<std::array<int, 3>, std::array<int, 3>> once;
+  for (const auto& t : tets)
+    for (const auto& f : TetFaces)
+    {
+      std::array<int, 3> face{ t[f[0]], t[f[1]], t[f[2]] }, key = face;
+      std::sort(key.begin(), key.end());
+      auto [it, inserted] = once.emplace(key, face);
+      if (!inserted)
+        once.erase(it);
+    }
+  SurfaceBuckets.resize(Buckets.size());
+  for (const auto& [key, face] : once)
+  {
+    SurfaceUVW.push_back({ uvw[face[0]], uvw[face[1]], uvw[face[2]] });
+    SurfacePoints.push_back({ points[face[0]], points[face[1]], points[face[2]] });
+    const Vec3 lo = SurfaceUVW.back()[0].cwiseMin(SurfaceUVW.back()[1]).cwiseMin(SurfaceUVW.back()[2]);
+    const Vec3 hi = SurfaceUVW.back()[0].cwiseMax(SurfaceUVW.back()[1]).cwiseMax(SurfaceUVW.back()[2]);
+    const auto a = Bucket(lo), b = Bucket(hi);
+    for (int i = a[0]; i <= b[0]; ++i)
+      for (int j = a[1]; j <= b[1]; ++j)
+        for (int k = a[2]; k <= b[2]; ++k)
+          SurfaceBuckets[(size_t(i) * Resolution + j) * Resolution + k].push_back(int(SurfaceUVW.size() - 1));
   }
 }
 
@@ -90,6 +163,44 @@ Vec3 ParameterLocator::Locate(const Vec3& uvw, const std::vector<Vec3>& xyz) con
   Vec3 p = Vec3::Zero();
   for (int c = 0; c < 4; ++c)
     p += lambda[c] * xyz[TetPoints[bestTet][c]];
+  return p;
+}
+
+Vec3 ParameterLocator::LocateOnSurface(const Vec3& uvw, const std::vector<Vec3>& xyz) const
+{
+  if (SurfaceUVW.empty())
+    return Locate(uvw, xyz);
+  const auto b = Bucket(uvw);
+  const double bucketWidth = ((Hi - Lo) / Resolution).minCoeff();
+  double best = std::numeric_limits<double>::infinity();
+  Vec3 bestLambda = Vec3::Zero();
+  int bestTriangle = -1;
+  // Rings of buckets until the nearest triangle found is closer than any in the next ring.
+  for (int radius = 0; radius <= Resolution && !(bestTriangle >= 0 && best <= radius * bucketWidth); ++radius)
+    for (int i = std::max(0, b[0] - radius); i <= std::min(Resolution - 1, b[0] + radius); ++i)
+      for (int j = std::max(0, b[1] - radius); j <= std::min(Resolution - 1, b[1] + radius); ++j)
+        for (int k = std::max(0, b[2] - radius); k <= std::min(Resolution - 1, b[2] + radius); ++k)
+        {
+          if (std::max({ std::abs(i - b[0]), std::abs(j - b[1]), std::abs(k - b[2]) }) != radius)
+            continue; // an inner ring, seen already
+          for (int t : SurfaceBuckets[(size_t(i) * Resolution + j) * Resolution + k])
+          {
+            const auto& c = SurfaceUVW[t];
+            const Vec3 lambda = ClosestOnTriangle(uvw, c[0], c[1], c[2]);
+            const double d = (lambda[0] * c[0] + lambda[1] * c[1] + lambda[2] * c[2] - uvw).norm();
+            if (d < best)
+            {
+              best = d;
+              bestLambda = lambda;
+              bestTriangle = t;
+            }
+          }
+        }
+  if (bestTriangle < 0)
+    return Locate(uvw, xyz);
+  Vec3 p = Vec3::Zero();
+  for (int c = 0; c < 3; ++c)
+    p += bestLambda[c] * xyz[SurfacePoints[bestTriangle][c]];
   return p;
 }
 }

@@ -22,6 +22,12 @@ public:
   // `uvw` lies just outside the image, as on a cut-off cross-section).
   Vec3 Locate(const Vec3& uvw, const std::vector<Vec3>& xyz) const;
 
+  // For a point on the reference polyhedron's surface: the XYZ at the closest point of the
+  // image's boundary triangles, which the 2D maps of the cell's faces fixed. So a lattice point
+  // on a boundary dual face lies on the input surface, and one on a feature arc's image on the
+  // arc, even where the 3D map folds next to them (an interior tet would hold it instead).
+  Vec3 LocateOnSurface(const Vec3& uvw, const std::vector<Vec3>& xyz) const;
+
 private:
   std::array<int, 3> Bucket(const Vec3& p) const;
 
@@ -31,5 +37,9 @@ private:
   Vec3 Lo, Hi;
   int Resolution = 1;
   std::vector<std::vector<int>> Buckets;
+  // Faces of one tet only, oriented as in it: UVW corners and refined-mesh point IDs.
+  std::vector<std::array<Vec3, 3>> SurfaceUVW;
+  std::vector<std::array<int, 3>> SurfacePoints;
+  std::vector<std::vector<int>> SurfaceBuckets;
 };
 }

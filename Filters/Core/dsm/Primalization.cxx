@@ -137,7 +137,7 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
   if (!result.Report.Valid())
   {
     result.Refusal = "the hex mesh is not valid, so it is not output:\n" + result.Report.Describe() + "\n" +
-      DescribeInvertedHexes(result.Mesh, maps.Cells);
+      DescribeInvertedHexes(result.Mesh, maps.Cells) + "final adjustment: " + line.str();
     return result;
   }
   CheckAgainstSurface(result.Report, result.Mesh.Points, result.Mesh.Hexes, maps.Boundary, maps.Features);
