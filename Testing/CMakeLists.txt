@@ -12,6 +12,7 @@ add_executable(dsm-core-tests
   Core/TestHexLayout.cxx
   Core/TestIsolated.cxx
   Core/TestMapUntangling.cxx
+  Core/TestParameterLocator.cxx
   Core/TestReferencePolyhedra.cxx
   Core/TestSheetEditingTools.cxx
   Core/TestSheets.cxx
