@@ -510,11 +510,12 @@ void FeatureValuesInside(const FaceMesh& mesh, const DualFaceMap& face, const st
         if (onLoop(piece[k]))
           continue; // loop points keep their boundary values
         const double s = length[k] / length.back();
+        const auto ratio = [](double part, double whole) { return whole > 0 ? part / whole : 0.0; };
         if (startsOnLoop && endsOnLoop && k <= middle) // runs through: split at its middle
-          values.Fixed[piece[k]] = (1 - length[k] / length[middle]) * sideMidpoint(piece.front());
+          values.Fixed[piece[k]] = (1 - ratio(length[k], length[middle])) * sideMidpoint(piece.front());
         else if (startsOnLoop && endsOnLoop)
           values.Fixed[piece[k]] =
-            (length[k] - length[middle]) / (length.back() - length[middle]) * sideMidpoint(piece.back());
+            ratio(length[k] - length[middle], length.back() - length[middle]) * sideMidpoint(piece.back());
         else if (startsOnLoop) // crossing -> node
           values.Fixed[piece[k]] = (1 - s) * sideMidpoint(piece.front());
         else // node -> crossing

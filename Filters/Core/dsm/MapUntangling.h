@@ -51,7 +51,8 @@ struct UntanglingOptions
 // What primalization uses for the 2D maps of the dual faces: the optimization wherever the
 // vertex-by-vertex repair leaves a fold. A boundary dual face cut by a feature arc into pieces
 // that are not convex (a rim crossing two adjacent sides) folds next to the arc; left so, the
-// lattice there loses the arc (random cylinder configurations, seed 42). About 2 s on fandisk.
+// lattice there loses the arc (random cylinder configurations, seed 42). On fandisk it
+// costs nothing measurable (2D maps 1.3-1.6 s with and without it).
 UntanglingOptions FaceMapUntangling();
 
 // What primalization uses for the 3D maps of the dual cells: the vertex-by-vertex repair only.

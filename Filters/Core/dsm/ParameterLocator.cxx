@@ -175,8 +175,9 @@ Vec3 ParameterLocator::LocateOnSurface(const Vec3& uvw, const std::vector<Vec3>&
   double best = std::numeric_limits<double>::infinity();
   Vec3 bestLambda = Vec3::Zero();
   int bestTriangle = -1;
-  // Rings of buckets until the nearest triangle found is closer than any in the next ring.
-  for (int radius = 0; radius <= Resolution && !(bestTriangle >= 0 && best <= radius * bucketWidth); ++radius)
+  // Rings of buckets until the nearest triangle found is closer than any in the next ring: a
+  // bucket `radius` rings out is at least radius - 1 bucket widths from the point.
+  for (int radius = 0; radius <= Resolution && !(bestTriangle >= 0 && best <= (radius - 1) * bucketWidth); ++radius)
     for (int i = std::max(0, b[0] - radius); i <= std::min(Resolution - 1, b[0] + radius); ++i)
       for (int j = std::max(0, b[1] - radius); j <= std::min(Resolution - 1, b[1] + radius); ++j)
         for (int k = std::max(0, b[2] - radius); k <= std::min(Resolution - 1, b[2] + radius); ++k)
