@@ -548,12 +548,15 @@ RefinedMesh RefineOnce(const TetMesh& mesh, const SheetValues& values, const Ref
 RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, const RefinementOptions& options,
   const ProgressCallback& progress, const std::function<void(const RefinedMesh&)>& accept)
 {
-  std::string refusal; // the first refined mesh `accept` refused, and why
   std::vector<double> snaps;
   for (const double snap : { options.SnapFraction, 0.1, 0.2 })
     if (snap >= options.SnapFraction)
       snaps.push_back(snap);
-  std::string tried; // the attempts so far, for the error
+  if (snaps.empty())
+    throw InputError("refining the tet mesh: no snap fraction to try");
+  // What went wrong, for the error when every attempt failed: the first refined mesh `accept`
+  // refused, the last crash and the last time-out, and the attempts by name.
+  std::string refusal, crash, timeout, tried;
   const auto note = [&](const std::string& attempt) { tried += (tried.empty() ? "" : ", ") + attempt; };
   // Wider snapping first (it also removes pieces that pinch a dual face), then each without
   // facet splitting.
@@ -564,43 +567,43 @@ RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, con
       attempt.SnapFraction = snap;
       attempt.KeepFacets = fallback != options.KeepFacets;
       const std::string name = std::to_string(snap).substr(0, 4) + (attempt.KeepFacets ? " -Y" : "");
-      const bool last = fallback && snap == snaps.back();
+      RefinedMesh refined;
       try
       {
-        RefinedMesh refined = RefineOnce(mesh, values, attempt, progress);
-        if (!accept)
-          return refined;
-        try
-        {
-          accept(refined);
-          return refined;
-        }
-        catch (const InputError& e)
-        {
-          if (refusal.empty())
-            refusal = e.what();
-          note(name + " (refused)");
-          if (last)
-            throw InputError(refusal + " (the refinement tried with snap fractions " + tried + ")");
-        }
+        refined = RefineOnce(mesh, values, attempt, progress);
       }
       catch (const ProcessCrashed& e)
       {
+        crash = e.what();
         note(name);
-        if (last && !refusal.empty())
-          throw InputError(refusal + " (the refinement tried with snap fractions " + tried + "; the others: " + e.what() + ")");
-        if (last)
-          throw ProcessCrashed(std::string(e.what()) + " with snap fractions " + tried);
+        continue;
       }
       catch (const ProcessTimedOut& e)
       {
         if (options.TimeLimitSeconds > 0)
           throw; // the caller's own limit
+        timeout = e.what();
         note(name + " (stopped)");
-        if (last)
-          throw InputError(std::string(e.what()) + "; tried snap fractions " + tried);
+        continue;
+      }
+      try
+      {
+        if (accept)
+          accept(refined);
+        return refined;
+      }
+      catch (const InputError& e)
+      {
+        if (refusal.empty())
+          refusal = e.what();
+        note(name + " (refused)");
       }
     }
-  throw InputError("refining the tet mesh: no snap fraction to try");
+  if (!refusal.empty())
+    throw InputError(refusal + " (the refinement tried with snap fractions " + tried +
+      (crash.empty() ? "" : "; the others: " + crash) + ")");
+  if (!timeout.empty())
+    throw InputError(timeout + "; tried snap fractions " + tried);
+  throw ProcessCrashed(crash + " with snap fractions " + tried);
 }
 }

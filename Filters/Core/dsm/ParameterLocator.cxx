@@ -12,6 +12,18 @@ namespace dsm
 {
 namespace
 {
+// Calls visit(bucket index) for the buckets exactly `radius` rings (Chebyshev distance) from
+// bucket b of a resolution^3 grid.
+template <class Visit>
+void ForBucketsInRing(const std::array<int, 3>& b, int radius, int resolution, Visit&& visit)
+{
+  for (int i = std::max(0, b[0] - radius); i <= std::min(resolution - 1, b[0] + radius); ++i)
+    for (int j = std::max(0, b[1] - radius); j <= std::min(resolution - 1, b[1] + radius); ++j)
+      for (int k = std::max(0, b[2] - radius); k <= std::min(resolution - 1, b[2] + radius); ++k)
+        if (std::max({ std::abs(i - b[0]), std::abs(j - b[1]), std::abs(k - b[2]) }) == radius)
+          visit((size_t(i) * resolution + j) * resolution + k);
+}
+
 // Barycentric coordinates of the point of triangle abc closest to p (Ericson, Real-Time
 // Collision Detection, 5.1.5).
 Vec3 ClosestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
@@ -140,19 +152,18 @@ Vec3 ParameterLocator::Locate(const Vec3& uvw, const std::vector<Vec3>& xyz) con
   // Rings of buckets around the point until a tet holds it (or two rings found a nearest one).
   for (int radius = 0; radius <= Resolution && (bestTet < 0 || best < -1e-9); ++radius)
   {
-    for (int i = std::max(0, b[0] - radius); i <= std::min(Resolution - 1, b[0] + radius); ++i)
-      for (int j = std::max(0, b[1] - radius); j <= std::min(Resolution - 1, b[1] + radius); ++j)
-        for (int k = std::max(0, b[2] - radius); k <= std::min(Resolution - 1, b[2] + radius); ++k)
-          for (int t : Buckets[(size_t(i) * Resolution + j) * Resolution + k])
-          {
-            const Eigen::Vector4d lambda = Inverse[t] * Eigen::Vector4d(uvw[0], uvw[1], uvw[2], 1);
-            if (lambda.allFinite() && lambda.minCoeff() > best)
-            {
-              best = lambda.minCoeff();
-              bestLambda = lambda;
-              bestTet = t;
-            }
-          }
+    ForBucketsInRing(b, radius, Resolution, [&](size_t bucket) {
+      for (int t : Buckets[bucket])
+      {
+        const Eigen::Vector4d lambda = Inverse[t] * Eigen::Vector4d(uvw[0], uvw[1], uvw[2], 1);
+        if (lambda.allFinite() && lambda.minCoeff() > best)
+        {
+          best = lambda.minCoeff();
+          bestLambda = lambda;
+          bestTet = t;
+        }
+      }
+    });
     if (radius >= 2 && bestTet >= 0)
       break;
   }
@@ -178,25 +189,20 @@ Vec3 ParameterLocator::LocateOnSurface(const Vec3& uvw, const std::vector<Vec3>&
   // Rings of buckets until the nearest triangle found is closer than any in the next ring: a
   // bucket `radius` rings out is at least radius - 1 bucket widths from the point.
   for (int radius = 0; radius <= Resolution && !(bestTriangle >= 0 && best <= (radius - 1) * bucketWidth); ++radius)
-    for (int i = std::max(0, b[0] - radius); i <= std::min(Resolution - 1, b[0] + radius); ++i)
-      for (int j = std::max(0, b[1] - radius); j <= std::min(Resolution - 1, b[1] + radius); ++j)
-        for (int k = std::max(0, b[2] - radius); k <= std::min(Resolution - 1, b[2] + radius); ++k)
+    ForBucketsInRing(b, radius, Resolution, [&](size_t bucket) {
+      for (int t : SurfaceBuckets[bucket])
+      {
+        const auto& c = SurfaceUVW[t];
+        const Vec3 lambda = ClosestOnTriangle(uvw, c[0], c[1], c[2]);
+        const double d = (lambda[0] * c[0] + lambda[1] * c[1] + lambda[2] * c[2] - uvw).norm();
+        if (d < best)
         {
-          if (std::max({ std::abs(i - b[0]), std::abs(j - b[1]), std::abs(k - b[2]) }) != radius)
-            continue; // an inner ring, seen already
-          for (int t : SurfaceBuckets[(size_t(i) * Resolution + j) * Resolution + k])
-          {
-            const auto& c = SurfaceUVW[t];
-            const Vec3 lambda = ClosestOnTriangle(uvw, c[0], c[1], c[2]);
-            const double d = (lambda[0] * c[0] + lambda[1] * c[1] + lambda[2] * c[2] - uvw).norm();
-            if (d < best)
-            {
-              best = d;
-              bestLambda = lambda;
-              bestTriangle = t;
-            }
-          }
+          best = d;
+          bestLambda = lambda;
+          bestTriangle = t;
         }
+      }
+    });
   if (bestTriangle < 0)
     return Locate(uvw, xyz);
   Vec3 p = Vec3::Zero();
