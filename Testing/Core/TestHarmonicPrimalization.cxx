@@ -5,6 +5,7 @@
 #include "dsm/HarmonicPrimalization.h"
 #include "dsm/HexSmoothing.h"
 #include "dsm/LayoutPreview.h"
+#include "dsm/Polyline.h"
 #include "dsm/Primalization.h"
 
 #include <algorithm>
@@ -414,6 +415,40 @@ TEST(HexSmoothing, PutsBackFeaturesAndBoundaryVerticesAFoldMovedOff)
   EXPECT_LT(after.BoundaryDistance, 1e-9);
   EXPECT_LT(after.SurfaceCoverage, 1e-6);
   EXPECT_GT(after.MinScaledJacobian, 0.9);
+}
+
+TEST(HexSmoothing, PutsBackAClosedRimWhereAFoldMovedAVertexOff)
+{
+  // What random cylinder seed 44 did: at a rim's crossing of a sheet, a lattice vertex off the
+  // rim on the flat end face. A rim is a closed loop, with no nodes to route a run between.
+  const ChainRun r = RunConfiguration(Configuration("cylinder.off", CylinderOGridSheets()));
+  Primalized p = Primalize(r, std::vector<std::array<int, 2>>(5, { 2, 2 }));
+  ASSERT_TRUE(p.Report.Valid());
+  ASSERT_TRUE(r.Domain.Features.IsClosedLoop(0));
+  std::vector<dsm::Vec3> rim;
+  for (int v : r.Domain.Features.Arcs[0])
+    rim.push_back(r.Domain.Surface.Points[v]);
+  int crossing = -1;
+  double edge = std::numeric_limits<double>::infinity();
+  for (int v = 0; v < int(p.Mesh.Points.size()); ++v)
+  {
+    const dsm::Vec3& x = p.Mesh.Points[v];
+    if (dsm::ClosestOnPolyline(rim, x).Distance < 1e-9 && std::abs(x.x()) < 1e-6 && x.y() > 0)
+      crossing = v;
+  }
+  ASSERT_GE(crossing, 0); // where the plane x = 0 crosses the rim
+  for (const auto& x : p.Mesh.Points)
+    if (dsm::ClosestOnPolyline(rim, x).Distance < 1e-9 && x != p.Mesh.Points[crossing])
+      edge = std::min(edge, (x - p.Mesh.Points[crossing]).norm());
+  p.Mesh.Points[crossing].y() -= 0.3 * edge; // inward, on the end face
+  dsm::HexMeshReport moved = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
+  dsm::CheckAgainstSurface(moved, p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features);
+  ASSERT_EQ(moved.MissingFeatureArcs, std::vector<int>{ 0 }) << moved.Describe();
+
+  const auto result = AdjustWithoutSmoothing(p, r); // asserts every feature kept
+  std::cout << "min scaled Jacobian " << result.MinScaledJacobianBefore << " -> " << result.MinScaledJacobianAfter
+            << std::endl;
+  EXPECT_LT(dsm::ClosestOnPolyline(rim, p.Mesh.Points[crossing]).Distance, 1e-9);
 }
 
 TEST(HexSmoothing, DraggedVertexStaysOnItsPlaceAndKeepsTheMeshValid)

@@ -280,12 +280,106 @@ void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<
   }
 }
 
+// The cheapest run of hex boundary edges from vertex `from` to `to` (length plus distance to
+// arc a), through vertices on no feature (and, with `throughArc`, on arc a), its inner vertices
+// spread by length over the arc from arc length sFrom to sTo (beyond Total() a closed loop
+// wraps). Nothing moves if a run vertex is further from the arc than an edge, the edge measured
+// as the run's median spacing: the folds being repaired squeeze the edges around single
+// vertices, and the untangling after this repairs what the snap bends.
+bool RecoverArcRun(std::vector<Vec3>& points, VertexPlaces& places, const std::vector<double>& spacing, int a,
+  int from, int to, bool throughArc, double sFrom, double sTo)
+{
+  const auto& arc = places.Arcs[size_t(a)];
+  auto off = [&](int v) { return (OnPolyline(arc, points[v]) - points[v]).norm(); };
+  std::map<int, double> cost{ { from, 0.0 } };
+  std::map<int, int> previous;
+  std::set<std::pair<double, int>> queue{ { 0.0, from } };
+  while (!queue.empty())
+  {
+    const auto [d, v] = *queue.begin();
+    queue.erase(queue.begin());
+    if (v == to)
+      break;
+    for (int w : places.BoundaryNeighbors[v])
+    {
+      const Kind place = places.Places[w];
+      if (w != to && (place == Kind::Fixed || (place == Kind::Arc && (!throughArc || places.ArcOf[w] != a))))
+        continue;
+      const double c = d + (points[w] - points[v]).norm() + 4 * (off(v) + off(w));
+      auto it = cost.find(w);
+      if (it != cost.end() && it->second <= c)
+        continue;
+      if (it != cost.end())
+        queue.erase({ it->second, w });
+      cost[w] = c;
+      previous[w] = v;
+      queue.insert({ c, w });
+    }
+  }
+  if (!previous.count(to))
+    return false;
+  std::vector<int> path{ to };
+  while (path.back() != from)
+    path.push_back(previous[path.back()]);
+  std::reverse(path.begin(), path.end());
+  std::vector<double> spacings;
+  for (int v : path)
+    spacings.push_back(spacing[size_t(v)]);
+  std::nth_element(spacings.begin(), spacings.begin() + spacings.size() / 2, spacings.end());
+  const double edge = spacings[spacings.size() / 2];
+  for (int v : path)
+    if (off(v) >= edge)
+      return false;
+  std::vector<double> along{ 0 };
+  for (size_t i = 1; i < path.size(); ++i)
+    along.push_back(along.back() + (points[path[i]] - points[path[i - 1]]).norm());
+  const ArcLength<Vec3> arcLength(arc);
+  for (size_t i = 1; i + 1 < path.size(); ++i)
+  {
+    const double s = sFrom + (sTo - sFrom) * along[i] / along.back();
+    points[path[i]] = arcLength.At(s > arcLength.Total() ? s - arcLength.Total() : s);
+    places.Places[path[i]] = Kind::Arc;
+    places.ArcOf[path[i]] = a;
+  }
+  return true;
+}
+
+// A closed loop has no nodes to run between: its gaps are runs between hex vertices that lie
+// on it, next to each other along it, and are not joined by a hex edge (a vertex at the
+// loop's crossing of a sheet pushed off it by a fold, random cylinder seed 44).
+void RecoverClosedLoop(std::vector<Vec3>& points, VertexPlaces& places, const std::vector<double>& spacing, int a)
+{
+  const auto& arc = places.Arcs[size_t(a)];
+  const ArcLength<Vec3> arcLength(arc);
+  std::vector<std::pair<double, int>> onLoop;
+  for (size_t v = 0; v < points.size(); ++v)
+    if (places.Places[v] == Kind::Arc && places.ArcOf[v] == a)
+    {
+      const auto closest = ClosestOnPolyline(arc, points[v]);
+      onLoop.emplace_back(arcLength.AtSegment(closest.Segment, closest.T), int(v));
+    }
+  std::sort(onLoop.begin(), onLoop.end());
+  if (onLoop.size() < 2)
+    return;
+  const auto gaps = onLoop; // the vertices on the loop before any run is recovered
+  for (size_t i = 0; i < gaps.size(); ++i)
+  {
+    const auto [sFrom, from] = gaps[i];
+    auto [sTo, to] = gaps[(i + 1) % gaps.size()];
+    if (places.BoundaryNeighbors[size_t(from)].count(to))
+      continue;
+    if (sTo <= sFrom)
+      sTo += arcLength.Total();
+    RecoverArcRun(points, places, spacing, a, from, to, false, sFrom, sTo);
+  }
+}
+
 // Boundary and feature recovery: section 6.4 puts every feature node on a lattice vertex and
 // every arc on lattice edges, but a fold of a map near a feature moves them off (by a fraction
 // of an edge), and can leave boundary vertices off the surface.
 // Each missing node takes its nearest hex boundary vertex; each missing arc between two nodes
-// takes the cheapest run of hex boundary edges between their vertices (length plus distance to
-// the arc), spread over the arc by length. A vertex further than half its edges' length, on
+// takes the cheapest run of hex boundary edges between their vertices, a missing closed loop
+// such runs across its gaps (RecoverArcRun). A vertex further than half its edges' length, on
 // another node, or (for an arc) on another feature is left alone (the validator then reports
 // the feature missing).
 void RecoverFeatures(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, VertexPlaces& places,
@@ -328,67 +422,14 @@ void RecoverFeatures(std::vector<Vec3>& points, const std::vector<std::array<int
   for (int a : report.MissingFeatureArcs)
   {
     if (features.IsClosedLoop(size_t(a)))
+    {
+      RecoverClosedLoop(points, places, spacing, a);
       continue;
+    }
     const auto from = vertexOfNode.find(features.Arcs[a].front()), to = vertexOfNode.find(features.Arcs[a].back());
-    if (from == vertexOfNode.end() || to == vertexOfNode.end())
-      continue;
-    const auto& arc = places.Arcs[a];
-    auto off = [&](int v) { return (OnPolyline(arc, points[v]) - points[v]).norm(); };
-    // Dijkstra over the boundary edges, through vertices on no other feature.
-    std::map<int, double> cost{ { from->second, 0.0 } };
-    std::map<int, int> previous;
-    std::set<std::pair<double, int>> queue{ { 0.0, from->second } };
-    while (!queue.empty())
-    {
-      const auto [d, v] = *queue.begin();
-      queue.erase(queue.begin());
-      if (v == to->second)
-        break;
-      for (int w : boundaryNeighbors[v])
-      {
-        const Kind place = places.Places[w];
-        if (w != to->second && (place == Kind::Fixed || (place == Kind::Arc && places.ArcOf[w] != a)))
-          continue;
-        const double c = d + (points[w] - points[v]).norm() + 4 * (off(v) + off(w));
-        auto it = cost.find(w);
-        if (it != cost.end() && it->second <= c)
-          continue;
-        if (it != cost.end())
-          queue.erase({ it->second, w });
-        cost[w] = c;
-        previous[w] = v;
-        queue.insert({ c, w });
-      }
-    }
-    if (!previous.count(to->second))
-      continue;
-    std::vector<int> path{ to->second };
-    while (path.back() != from->second)
-      path.push_back(previous[path.back()]);
-    std::reverse(path.begin(), path.end());
-    // Every path vertex within an edge of the arc, the edge measured as the path's median
-    // spacing: the folds being repaired squeeze the edges around single vertices, and the
-    // untangling after this repairs what the snap bends.
-    std::vector<double> spacings;
-    for (int v : path)
-      spacings.push_back(spacing[v]);
-    std::nth_element(spacings.begin(), spacings.begin() + spacings.size() / 2, spacings.end());
-    const double edge = spacings[spacings.size() / 2];
-    bool near = true;
-    for (int v : path)
-      near &= off(v) < edge;
-    if (!near)
-      continue;
-    std::vector<double> along{ 0 };
-    for (size_t i = 1; i < path.size(); ++i)
-      along.push_back(along.back() + (points[path[i]] - points[path[i - 1]]).norm());
-    const ArcLength<Vec3> arcLength(arc);
-    for (size_t i = 1; i + 1 < path.size(); ++i)
-    {
-      points[path[i]] = arcLength.At(arcLength.Total() * along[i] / along.back());
-      places.Places[path[i]] = Kind::Arc;
-      places.ArcOf[path[i]] = a;
-    }
+    if (from != vertexOfNode.end() && to != vertexOfNode.end())
+      RecoverArcRun(points, places, spacing, a, from->second, to->second, true, 0,
+        ArcLength<Vec3>(places.Arcs[size_t(a)]).Total());
   }
 }
 
