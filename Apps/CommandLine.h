@@ -24,6 +24,8 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtkTable.h>
+#include <vtkVariant.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
@@ -233,11 +235,22 @@ inline void ReportMesh(vtkHexMeshValidator* validator, const std::string& text)
       return a ? a->GetTuple1(0) : std::nan("");
     };
     for (const auto& [key, name] : { std::pair{ "min_scaled_jacobian", "MinScaledJacobian" },
-           { "mean_scaled_jacobian", "MeanScaledJacobian" }, { "percentile1_scaled_jacobian", "Percentile1ScaledJacobian" } })
+           { "mean_scaled_jacobian", "MeanScaledJacobian" }, { "percentile1_scaled_jacobian", "Percentile1ScaledJacobian" },
+           { "percentile5_scaled_jacobian", "Percentile5ScaledJacobian" }, { "quality_threshold", "QualityThreshold" } })
       mesh[key] = number(name);
     for (const auto& [key, name] : { std::pair{ "inverted", "InvertedCells" }, { "below_floor", "BelowFloorCells" },
-           { "non_hex", "NonHexCells" }, { "singular_interior_edges", "SingularInteriorEdges" } })
+           { "non_hex", "NonHexCells" }, { "singular_interior_edges", "SingularInteriorEdges" },
+           { "below_quality_threshold", "BelowQualityThreshold" } })
       mesh[key] = static_cast<long long>(number(name));
+  }
+  // The histogram table (output 1): one {from, to, hexes} per bin, the first "<= 0".
+  if (auto* table = vtkTable::SafeDownCast(validator->GetOutputDataObject(1)); table && table->GetNumberOfRows() > 0)
+  {
+    nlohmann::json& bins = mesh["scaled_jacobian_histogram"] = nlohmann::json::array();
+    for (vtkIdType row = 0; row < table->GetNumberOfRows(); ++row)
+      bins.push_back({ { "bin", table->GetValueByName(row, "Bin").ToString() },
+        { "from", table->GetValueByName(row, "From").ToDouble() }, { "to", table->GetValueByName(row, "To").ToDouble() },
+        { "hexes", table->GetValueByName(row, "Hexes").ToInt() } });
   }
   Output().Report["mesh"] = mesh;
 }
@@ -440,13 +453,14 @@ inline bool EndsWith(const std::string& s, const std::string& suffix)
 }
 
 // The scaled-Jacobian floor of --min-scaled-jacobian: a number in [0, 1).
-inline bool ParseScaledJacobianFloor(const std::string& text, double& value)
+// A scaled Jacobian option (--min-scaled-jacobian, --quality-threshold): a number in [0, 1).
+inline bool ParseScaledJacobian(const std::string& text, const char* option, double& value)
 {
-  if (!ParseNumber(text, "--min-scaled-jacobian", value))
+  if (!ParseNumber(text, option, value))
     return false;
   if (!(value >= 0 && value < 1))
   {
-    Complain("--min-scaled-jacobian: '%s' is not a number in [0, 1)\n", text.c_str());
+    Complain("%s: '%s' is not a number in [0, 1)\n", option, text.c_str());
     return false;
   }
   return true;

@@ -27,7 +27,7 @@ namespace
 void Usage()
 {
   std::cerr << "usage: dsm-layout CONFIG.json -o LAYOUT.vtu [--diagnostics DIAG.vtp] [options]\n"
-               "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D5) and writes its hex layout.\n"
+               "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D6) and writes its hex layout.\n"
                "  --diagnostics D.vtp  the checks' diagnostics as points with their type, message and IDs\n"
             << dsmcli::DomainLimitUsage
             << "  --quiet              errors and warnings only\n"

@@ -18,7 +18,6 @@
 #include <vtkPointData.h>
 #include <vtkNew.h>
 #include <vtkOutputWindow.h>
-#include <vtkStringArray.h>
 #include <vtkTrivialProducer.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
@@ -32,7 +31,7 @@ namespace
 void Usage()
 {
   std::cerr << "usage: dsm-mesh CONFIG.json -o MESH.vtu|MESH.exo [--edge-length H | --subdivisions N] [--tet-edge-length T]\n"
-               "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D5), primalizes it into an\n"
+               "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D6), primalizes it into an\n"
                "  all-hex mesh, validates the mesh and writes it (.vtu, or Exodus II for .exo/.e).\n"
                "  --edge-length H      subdivide every sheet side for hex edges of about H\n"
                "  --subdivisions N     N subdivisions on both sides of every sheet (default: the file's)\n"
@@ -40,6 +39,7 @@ void Usage()
             << "  --smooth S           S sweeps of feature-preserving smoothing (default 10; 0: none; feature\n"
                "                       recovery and untangling run anyway)\n"
                "  --min-scaled-jacobian F  hexes below F are degenerate: no mesh is written (default 0.001)\n"
+               "  --quality-threshold Q  the report counts the hexes below Q, beside its histogram (default 0.3)\n"
                "  --allow-missing-features  write a mesh that misses feature nodes or arcs (with a warning)\n"
                "  --max-hexes N        refuse subdivisions that make more than N hexes (default 2e7)\n"
                "  --refused-mesh R.vtu  where the mesh is refused, write it to R.vtu to look at (cell arrays\n"
@@ -53,6 +53,7 @@ struct Options
   std::string Config, Output, RefusedPath;
   dsmcli::DomainLimits Domain;
   double EdgeLength = 0, Floor = dsm::DefaultScaledJacobianFloor, MaxHexes = dsm::DefaultMaximumHexes;
+  double QualityThreshold = dsm::DefaultQualityThreshold;
   int Subdivisions = 0, Smoothing = 10;
   bool AllowMissingFeatures = false;
 };
@@ -60,11 +61,12 @@ struct Options
 // -1 to go on, else the exit code (after the usage or the bad option's message).
 int Parse(int argc, char* argv[], Options& o)
 {
-  std::string edgeText, smoothText, subdivisionText, floorText, maxHexesText;
+  std::string edgeText, smoothText, subdivisionText, floorText, maxHexesText, thresholdText;
   dsmcli::DomainLimitTexts domainTexts;
   auto options = domainTexts.Options();
   options.insert({ { "--edge-length", &edgeText }, { "--smooth", &smoothText }, { "--subdivisions", &subdivisionText },
-    { "--min-scaled-jacobian", &floorText }, { "--refused-mesh", &o.RefusedPath }, { "--max-hexes", &maxHexesText } });
+    { "--min-scaled-jacobian", &floorText }, { "--refused-mesh", &o.RefusedPath }, { "--max-hexes", &maxHexesText },
+    { "--quality-threshold", &thresholdText } });
   if (const int code = dsmcli::ParseArguments(argc, argv, o.Config, o.Output, options, Usage,
         { { "--allow-missing-features", &o.AllowMissingFeatures } });
       code >= 0)
@@ -73,15 +75,16 @@ int Parse(int argc, char* argv[], Options& o)
     dsmcli::ParseDomainLimits(domainTexts, o.Domain) &&
     dsmcli::ParseInteger(smoothText, "--smooth", o.Smoothing, 0, 1000) &&
     dsmcli::ParseInteger(subdivisionText, "--subdivisions", o.Subdivisions, 1, dsm::MaximumSubdivisions) &&
-    dsmcli::ParseScaledJacobianFloor(floorText, o.Floor) &&
+    dsmcli::ParseScaledJacobian(floorText, "--min-scaled-jacobian", o.Floor) &&
+    dsmcli::ParseScaledJacobian(thresholdText, "--quality-threshold", o.QualityThreshold) &&
     dsmcli::ParseLimit(maxHexesText, "--max-hexes", o.MaxHexes) &&
     dsmcli::HasExtension(o.Output, { ".vtu", ".exo", ".e" }) &&
     (o.RefusedPath.empty() || dsmcli::HasExtension(o.RefusedPath, { ".vtu" }));
   return ok ? -1 : 1;
 }
 
-// The validated mesh to .vtu, or to Exodus II (numeric variables only: the code strings and the
-// report are dropped). 0 when written.
+// The validated mesh to .vtu, or to Exodus II (its point and cell variables; the field data, the
+// validator's figures, is dropped). 0 when written.
 int WriteMesh(const std::string& output, vtkHexMeshValidator* validator)
 {
   if (!dsmcli::EndsWith(output, ".exo") && !dsmcli::EndsWith(output, ".e"))
@@ -135,8 +138,10 @@ int Run(int argc, char* argv[])
   primalize->SetMinimumScaledJacobian(o.Floor);
   primalize->SetAllowMissingFeatures(o.AllowMissingFeatures);
   primalize->SetMaximumHexes(o.MaxHexes);
+  primalize->SetQualityThreshold(o.QualityThreshold);
   vtkNew<vtkHexMeshValidator> validator;
   validator->SetMinimumScaledJacobian(o.Floor);
+  validator->SetQualityThreshold(o.QualityThreshold);
   validator->SetInputConnection(primalize->GetOutputPort());
   if (!dsmcli::Stage("primalization", primalize))
   {
@@ -152,9 +157,7 @@ int Run(int argc, char* argv[])
   if (!dsmcli::Stage("validation", validator))
     return 1;
   // The primalization's report adds the checks against the input surface and its features.
-  auto* primal = vtkUnstructuredGrid::SafeDownCast(primalize->GetOutputDataObject(0));
-  auto* report = vtkStringArray::SafeDownCast(primal->GetFieldData()->GetAbstractArray("Report"));
-  const std::string text = report ? std::string(report->GetValue(0)) : std::string(validator->GetReport());
+  const std::string text = *primalize->GetReport() ? primalize->GetReport() : validator->GetReport();
   dsmcli::Say("%s\n", text.c_str());
   dsmcli::ReportMesh(validator, text);
   // The validator sees the file alone; the primalization also checked it against the input.

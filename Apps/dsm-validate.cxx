@@ -19,16 +19,18 @@ int main(int argc, char* argv[])
 {
   dsmcli::InstallMessages();
   std::string path;
-  double floor = dsm::DefaultScaledJacobianFloor;
+  double floor = dsm::DefaultScaledJacobianFloor, threshold = dsm::DefaultQualityThreshold;
   bool usage = false;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    if (a == "--min-scaled-jacobian" && i + 1 < argc)
+    if ((a == "--min-scaled-jacobian" || a == "--quality-threshold") && i + 1 < argc)
     {
-      if (!dsmcli::ParseScaledJacobianFloor(argv[++i], floor))
+      if (!dsmcli::ParseScaledJacobian(argv[++i], a.c_str(), a == "--min-scaled-jacobian" ? floor : threshold))
         return 1;
     }
+    else if (a == "--json")
+      dsmcli::Output().Json = true;
     else if (path.empty() && !a.empty() && a[0] != '-')
       path = a;
     else
@@ -36,19 +38,23 @@ int main(int argc, char* argv[])
   }
   if (usage || path.empty())
   {
-    std::fprintf(stderr, "usage: dsm-validate MESH.vtu|MESH.exo [--min-scaled-jacobian F]\n"
+    std::fprintf(stderr, "usage: dsm-validate MESH.vtu|MESH.exo [--min-scaled-jacobian F] [--quality-threshold Q] [--json]\n"
                          "  Checks that the file is a valid all-hex mesh for a solver and prints the report.\n"
-                         "  Hexes with a scaled Jacobian below F (default 0.001) are degenerate: not valid.\n");
+                         "  Hexes with a scaled Jacobian below F (default 0.001) are degenerate: not valid.\n"
+                         "  The report counts the hexes below Q (default 0.3) beside the scaled Jacobian histogram.\n"
+                         "  --json: the report as JSON on stdout (mesh: valid, hexes, min, percentiles, histogram, ...).\n");
     return argc == 2 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help") ? 0 : 1;
   }
+  dsmcli::Output().Report["tool"] = "dsm-validate";
+  dsmcli::Output().Report["mesh_file"] = path;
   vtkSmartPointer<vtkUnstructuredGrid> grid;
   if (path.size() > 4 && (path.substr(path.size() - 4) == ".exo" || path.substr(path.size() - 2) == ".e"))
   {
     vtkNew<vtkExodusIIReader> reader;
     if (!reader->CanReadFile(path.c_str()))
     {
-      std::fprintf(stderr, "%s: not a readable Exodus II file\n", path.c_str());
-      return 1;
+      dsmcli::Complain("%s: not a readable Exodus II file", path.c_str());
+      return dsmcli::Finish(1);
     }
     reader->SetFileName(path.c_str());
     reader->Update();
@@ -63,8 +69,8 @@ int main(int argc, char* argv[])
     vtkNew<vtkXMLUnstructuredGridReader> reader;
     if (!reader->CanReadFile(path.c_str()))
     {
-      std::fprintf(stderr, "%s: not a readable .vtu file\n", path.c_str());
-      return 1;
+      dsmcli::Complain("%s: not a readable .vtu file", path.c_str());
+      return dsmcli::Finish(1);
     }
     reader->SetFileName(path.c_str());
     reader->Update();
@@ -72,13 +78,15 @@ int main(int argc, char* argv[])
   }
   if (!grid || grid->GetNumberOfCells() == 0)
   {
-    std::fprintf(stderr, "%s: no cells\n", path.c_str());
-    return 1;
+    dsmcli::Complain("%s: no cells", path.c_str());
+    return dsmcli::Finish(1);
   }
   vtkNew<vtkHexMeshValidator> validator;
   validator->SetMinimumScaledJacobian(floor);
+  validator->SetQualityThreshold(threshold);
   validator->SetInputData(grid);
   validator->Update();
-  std::printf("%s\n", validator->GetReport());
-  return validator->GetValid() ? 0 : 1;
+  dsmcli::Say("%s\n", validator->GetReport());
+  dsmcli::ReportMesh(validator, validator->GetReport());
+  return dsmcli::Finish(validator->GetValid() ? 0 : 1);
 }

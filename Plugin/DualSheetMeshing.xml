@@ -436,7 +436,7 @@
     </SourceProxy>
 
     <SourceProxy name="DualSheetIntersect" class="vtkDualSheetIntersect" label="Dual Sheet Intersect">
-      <Documentation short_help="Topology extraction and configuration checks C1-C4, D1-D5.">
+      <Documentation short_help="Topology extraction and configuration checks C1-C4, D1-D6.">
         Intersects all sheets in every tet (paper section 5): dual vertices with cell codes, intersection curves,
         sheet patches colored by edge code, dual cells with vertex codes; checks C1-C4 and, with a feature graph,
         D1-D4 (sections 4.1.1, 4.1.2) and D5 (ours: an arc along two sides of one boundary layout quad, whose
@@ -451,7 +451,7 @@
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
         <Hints><Optional /></Hints>
-        <Documentation>The domain's feature graph (output 1 of Dual Sheet Domain); enables D1-D5.</Documentation>
+        <Documentation>The domain's feature graph (output 1 of Dual Sheet Domain); enables D1-D5 (D6 runs without it, with every boundary edge taken as smooth).</Documentation>
       </InputProperty>
       <DoubleVectorProperty name="MinimumAngle" command="SetMinimumAngle" number_of_elements="1" default_values="-1">
         <Documentation>C1 and D5 threshold in degrees; -1 uses the configuration's value (20 by default).</Documentation>
@@ -513,7 +513,9 @@
         Refines the tets along the sheets (section 7.1), maps every dual face onto a regular polygon (6.1) and every
         dual cell onto its reference polyhedron (6.2, 6.3) by harmonic maps, and fills each regular subregion with a
         lattice whose shared vertices are merged by weighted handles (7.2). Each sheet's front/back subdivisions set
-        the lattice; changing them reuses the maps. Output cells: LayoutCell, LayoutCellId, ScaledJacobian.
+        the lattice; changing them reuses the maps. Output cells: LayoutCell and DualCell (element codes, one
+        component per sheet: +1 front, -1 back), LayoutCellId, ScaledJacobian; points: LayoutElement. Only numeric
+        arrays, so that meshio and solver converters read a saved mesh. The validation report is the Report property.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
@@ -550,6 +552,13 @@
         <DoubleRangeDomain name="range" min="1" />
         <Documentation>Subdivisions that would make more hexes than this are refused before the lattice is made.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="QualityThreshold" command="SetQualityThreshold" number_of_elements="1" default_values="0.3" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.999" />
+        <Documentation>The report counts the hexes below this scaled Jacobian (it does not decide validity).</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="Report" command="GetReport" number_of_elements="1" information_only="1">
+        <Documentation>The last mesh's validation against the input surface and its features (also of a refused mesh).</Documentation>
+      </StringVectorProperty>
       <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
     </SourceProxy>
 
@@ -625,7 +634,10 @@
     <SourceProxy name="HexMeshValidator" class="vtkHexMeshValidator" label="Hex Mesh Validator">
       <Documentation short_help="Checks that a grid is a valid all-hex mesh.">
         All cells hexahedra, conforming, closed 2-manifold boundary, no duplicate points, scaled Jacobians
-        (as Verdict computes them) at least Minimum Scaled Jacobian. Adds ScaledJacobian and the report as field data.
+        (as Verdict computes them) at least Minimum Scaled Jacobian. Adds ScaledJacobian and the report's figures as
+        numeric field data (Valid, MinScaledJacobian, Percentile5ScaledJacobian, BelowQualityThreshold, ...); the text
+        is the Report property. Output 2, Scaled Jacobian Histogram, is a table of the hexes per bin (&lt;=0, 0-0.1,
+        ..., 0.9-1), shown as a bar chart: in its Properties, X Array BinCenter and the series Hexes (or Fraction).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
@@ -636,7 +648,19 @@
         <DoubleRangeDomain name="range" min="0" max="0.999" />
         <Documentation>Hexes whose scaled Jacobian is below this are degenerate: the mesh is not valid.</Documentation>
       </DoubleVectorProperty>
-      <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
+      <DoubleVectorProperty name="QualityThreshold" command="SetQualityThreshold" number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="0.999" />
+        <Documentation>The report counts the hexes below this scaled Jacobian (BelowQualityThreshold; it does not decide validity).</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="Report" command="GetReport" number_of_elements="1" information_only="1">
+        <Documentation>The last validation's report (after an update).</Documentation>
+      </StringVectorProperty>
+      <OutputPort name="Mesh" index="0" />
+      <OutputPort name="Scaled Jacobian Histogram" index="1" />
+      <Hints>
+        <ShowInMenu category="Dual Sheet Meshing" />
+        <View type="XYBarChartView" port="1" />
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="writers">

@@ -26,6 +26,7 @@
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
 #include <vtkSTLReader.h>
+#include <vtkSignedCharArray.h>
 #include <vtkStringArray.h>
 #include <vtkTriangleFilter.h>
 #include <vtkUnsignedCharArray.h>
@@ -702,6 +703,44 @@ vtkSmartPointer<vtkDoubleArray> ScaledJacobianArray(vtkUnstructuredGrid* grid)
   return quality;
 }
 
+vtkSmartPointer<vtkSignedCharArray> ElementCodeArray(
+  const char* name, const std::vector<ElementCode>& codes, const std::vector<int>& sheetIds)
+{
+  auto array = vtkSmartPointer<vtkSignedCharArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(int(std::max<size_t>(sheetIds.size(), 1)));
+  for (size_t s = 0; s < sheetIds.size(); ++s)
+    array->SetComponentName(vtkIdType(s), ("sheet " + std::to_string(sheetIds[s])).c_str());
+  array->SetNumberOfTuples(vtkIdType(codes.size()));
+  for (size_t i = 0; i < codes.size(); ++i)
+    for (size_t s = 0; s < sheetIds.size(); ++s)
+      array->SetTypedComponent(vtkIdType(i), int(s), codes[i].at(s) == '+' ? 1 : codes[i].at(s) == '-' ? -1 : 0);
+  return array;
+}
+
+std::vector<ElementCode> ElementCodes(vtkDataArray* array)
+{
+  std::vector<ElementCode> codes;
+  if (!array)
+    return codes;
+  const int sheets = array->GetNumberOfComponents();
+  for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+  {
+    ElementCode code(size_t(sheets), '0');
+    for (int s = 0; s < sheets; ++s)
+    {
+      const double v = array->GetComponent(i, s);
+      if (v != 1 && v != -1 && v != 0)
+        throw InputError(std::string("element code array '") + (array->GetName() ? array->GetName() : "") +
+          "' has " + std::to_string(v) + " at tuple " + std::to_string(i) + ", component " + std::to_string(s) +
+          " (only -1, 0 and +1 are signs)");
+      code[size_t(s)] = v > 0 ? '+' : v < 0 ? '-' : '0';
+    }
+    codes.push_back(std::move(code));
+  }
+  return codes;
+}
+
 vtkSmartPointer<vtkUnstructuredGrid> FromHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes)
 {
   auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
@@ -796,11 +835,11 @@ void ClearOutputs(vtkAlgorithm* algorithm)
       output->Initialize();
 }
 
-HexMeshReport ValidateGrid(vtkUnstructuredGrid* grid, double scaledJacobianFloor)
+HexMeshReport ValidateGrid(vtkUnstructuredGrid* grid, double scaledJacobianFloor, double qualityThreshold)
 {
   int nonHex = 0;
   const std::vector<std::array<int, 8>> hexes = HexCells(grid, &nonHex);
-  HexMeshReport report = ValidateHexMesh(FromPoints(grid->GetPoints()), hexes, scaledJacobianFloor);
+  HexMeshReport report = ValidateHexMesh(FromPoints(grid->GetPoints()), hexes, scaledJacobianFloor, qualityThreshold);
   report.NonHexCells = nonHex;
   report.Cells += nonHex;
   return report;

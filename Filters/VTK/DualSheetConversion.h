@@ -16,12 +16,14 @@
 #include <vtkAlgorithm.h>
 #include <vtkSmartPointer.h>
 
+class vtkDataArray;
 class vtkDataSet;
 class vtkDoubleArray;
 class vtkInformationVector;
 class vtkMultiBlockDataSet;
 class vtkPoints;
 class vtkPolyData;
+class vtkSignedCharArray;
 class vtkUnstructuredGrid;
 
 namespace dsm
@@ -88,6 +90,13 @@ std::vector<Vec3> FromPoints(vtkPoints* points);
 vtkSmartPointer<vtkPoints> ToPoints(const std::vector<Vec3>& points);
 // Verdict's scaled Jacobian of every cell, -1 for a cell that is not a hex (cell array ScaledJacobian).
 vtkSmartPointer<vtkDoubleArray> ScaledJacobianArray(vtkUnstructuredGrid* grid);
+// Element codes (section 5.2) as numbers, so that readers without string arrays (meshio, solver
+// converters) take the mesh: one component per sheet, named "sheet ID", +1 on its front, -1 on its
+// back, 0 on it.
+vtkSmartPointer<vtkSignedCharArray> ElementCodeArray(
+  const char* name, const std::vector<ElementCode>& codes, const std::vector<int>& sheetIds);
+// Throws InputError for values other than -1, 0, +1.
+std::vector<ElementCode> ElementCodes(vtkDataArray* array);
 // VTK_HEXAHEDRON cells with their ScaledJacobian.
 vtkSmartPointer<vtkUnstructuredGrid> FromHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes);
 // Hex cells of a grid (VTK_HEXAHEDRON); other cell types are counted in the report.
@@ -97,6 +106,7 @@ std::string ErrorMessage(const std::exception& e);
 // Every output of `algorithm` emptied: a failed filter shows nothing rather than stale data.
 void ClearOutputs(vtkAlgorithm* algorithm);
 
-HexMeshReport ValidateGrid(vtkUnstructuredGrid* grid, double scaledJacobianFloor = DefaultScaledJacobianFloor);
+HexMeshReport ValidateGrid(vtkUnstructuredGrid* grid, double scaledJacobianFloor = DefaultScaledJacobianFloor,
+  double qualityThreshold = DefaultQualityThreshold);
 }
 }

@@ -50,9 +50,11 @@ int vtkDualSheetIntersect::RequestData(vtkInformation*, vtkInformationVector** i
     if (sheets.Ids.size() < 3)
       throw dsm::InputError("a hex layout needs at least three dual sheets; the input has " +
         std::to_string(sheets.Ids.size()));
-    const dsm::FeatureGraph features = dsm::vtk::ToFeatureGraph(vtkPolyData::GetData(inputVector[1]));
+    vtkPolyData* featureInput = vtkPolyData::GetData(inputVector[1]);
+    const dsm::FeatureGraph features = dsm::vtk::ToFeatureGraph(featureInput);
 
     dsm::ConfigurationThresholds thresholds = dsm::vtk::ReadThresholds(domain);
+    thresholds.FeaturesKnown = featureInput != nullptr;
     if (this->MinimumAngle >= 0)
       thresholds.MinimumAngleDegrees = this->MinimumAngle;
     if (this->C2Distance > 0)

@@ -16,7 +16,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkStringArray.h>
+#include <vtkSignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <map>
@@ -31,6 +31,7 @@ struct vtkHarmonicPrimalize::Cache
   std::vector<long long> RawCells;
   dsm::SheetValues Values;
   dsm::PrimalizationMaps Maps;
+  bool FeaturesKnown = true; // a feature graph was connected (the checks depend on it)
   bool Valid = false;
   std::string Timings;
 };
@@ -62,7 +63,9 @@ void vtkHarmonicPrimalize::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumScaledJacobian: " << this->MinimumScaledJacobian << "\n";
   os << indent << "AllowMissingFeatures: " << this->AllowMissingFeatures << "\n";
   os << indent << "MaximumHexes: " << this->MaximumHexes << "\n";
+  os << indent << "QualityThreshold: " << this->QualityThreshold << "\n";
   os << indent << "ReusedMaps: " << this->ReusedMaps << "\n";
+  os << indent << "Report: " << this->Report << "\n";
 }
 
 const char* vtkHarmonicPrimalize::GetTimings() const
@@ -77,37 +80,21 @@ vtkUnstructuredGrid* vtkHarmonicPrimalize::GetRefusedMesh()
 
 namespace
 {
-// The hex mesh with its layout cell and dual cell per hex, each point's layout element, and the
-// validation report.
-vtkSmartPointer<vtkUnstructuredGrid> MeshGrid(const dsm::PrimalizationResult& result)
+// The hex mesh with its layout cell and dual cell per hex and each point's layout element, as
+// numeric element codes (no string arrays: meshio and the solver converters refuse them).
+vtkSmartPointer<vtkUnstructuredGrid> MeshGrid(const dsm::PrimalizationResult& result, const std::vector<int>& sheetIds)
 {
   const dsm::HexMesh& hexes = result.Mesh;
   vtkSmartPointer<vtkUnstructuredGrid> grid = dsm::vtk::FromHexMesh(hexes.Points, hexes.Hexes);
-  vtkNew<vtkStringArray> layoutCell;
-  layoutCell->SetName("LayoutCell");
   vtkNew<vtkIntArray> layoutCellId;
   layoutCellId->SetName("LayoutCellId");
-  vtkNew<vtkStringArray> dualCell;
-  dualCell->SetName("DualCell");
   std::map<dsm::ElementCode, int> ids;
-  for (size_t h = 0; h < hexes.Hexes.size(); ++h)
-  {
-    layoutCell->InsertNextValue(hexes.HexLayoutCell[h]);
-    dualCell->InsertNextValue(hexes.HexDualCell[h]);
-    layoutCellId->InsertNextValue(ids.emplace(hexes.HexLayoutCell[h], int(ids.size())).first->second);
-  }
-  grid->GetCellData()->AddArray(layoutCell);
-  grid->GetCellData()->AddArray(dualCell);
+  for (const auto& code : hexes.HexLayoutCell)
+    layoutCellId->InsertNextValue(ids.emplace(code, int(ids.size())).first->second);
+  grid->GetCellData()->AddArray(dsm::vtk::ElementCodeArray("LayoutCell", hexes.HexLayoutCell, sheetIds));
+  grid->GetCellData()->AddArray(dsm::vtk::ElementCodeArray("DualCell", hexes.HexDualCell, sheetIds));
   grid->GetCellData()->AddArray(layoutCellId);
-  vtkNew<vtkStringArray> origin;
-  origin->SetName("LayoutElement");
-  for (const auto& code : hexes.PointLayoutElement)
-    origin->InsertNextValue(code);
-  grid->GetPointData()->AddArray(origin);
-  vtkNew<vtkStringArray> text;
-  text->SetName("Report");
-  text->InsertNextValue(result.Report.Describe());
-  grid->GetFieldData()->AddArray(text);
+  grid->GetPointData()->AddArray(dsm::vtk::ElementCodeArray("LayoutElement", hexes.PointLayoutElement, sheetIds));
   return grid;
 }
 }
@@ -116,6 +103,7 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
 {
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   this->RefusedMesh = nullptr;
+  this->Report.clear();
   try
   {
     vtkUnstructuredGrid* domain = vtkUnstructuredGrid::GetData(inputVector[0]);
@@ -132,19 +120,23 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     for (vtkIdType i = 0; i < connectivity->GetNumberOfValues(); ++i)
       rawCells[i] = static_cast<long long>(connectivity->GetComponent(i, 0));
     const dsm::vtk::SheetArrays sheets = dsm::vtk::ReadSheets(domain);
-    const dsm::FeatureGraph features = dsm::vtk::ToFeatureGraph(vtkPolyData::GetData(inputVector[1]));
+    vtkPolyData* featureInput = vtkPolyData::GetData(inputVector[1]);
+    const dsm::FeatureGraph features = dsm::vtk::ToFeatureGraph(featureInput);
     Cache& cache = *this->Maps;
     this->ReusedMaps = cache.Valid && cache.RawPoints == rawPoints && cache.RawCells == rawCells &&
       cache.Values == sheets.Values && cache.Maps.Features.Nodes == features.Nodes &&
-      cache.Maps.Features.Arcs == features.Arcs;
+      cache.Maps.Features.Arcs == features.Arcs && cache.FeaturesKnown == (featureInput != nullptr);
     if (!this->ReusedMaps)
     {
       cache.Valid = false;
+      dsm::ConfigurationThresholds thresholds = dsm::vtk::ReadThresholds(domain);
+      thresholds.FeaturesKnown = featureInput != nullptr;
       cache.Maps = dsm::ComputePrimalizationMaps(dsm::vtk::ToTetMesh(domain), sheets.Values, sheets.Ids, features,
-        dsm::vtk::ReadThresholds(domain), [this](double p) { this->UpdateProgress(0.9 * p); });
+        thresholds, [this](double p) { this->UpdateProgress(0.9 * p); });
       cache.RawPoints = std::move(rawPoints);
       cache.RawCells = std::move(rawCells);
       cache.Values = sheets.Values;
+      cache.FeaturesKnown = thresholds.FeaturesKnown;
       cache.Valid = true;
     }
     dsm::PrimalizationOptions options;
@@ -154,18 +146,20 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     options.Adjustment.ScaledJacobianFloor = this->MinimumScaledJacobian;
     options.AllowMissingFeatures = this->AllowMissingFeatures;
     options.MaximumHexes = this->MaximumHexes;
+    options.QualityThreshold = this->QualityThreshold;
     const dsm::PrimalizationResult result = dsm::PrimalizeWithMaps(cache.Maps, sheets.Subdivisions, options,
       [this](double p) { this->UpdateProgress(0.9 + 0.1 * p); });
     cache.Timings = (this->ReusedMaps ? std::string("maps reused\n") : cache.Maps.Timings) + result.Timings;
+    this->Report = result.Report.Describe();
     if (!result.Accepted())
     {
-      this->RefusedMesh = MeshGrid(result);
+      this->RefusedMesh = MeshGrid(result, sheets.Ids);
       this->RefusedMesh->GetCellData()->AddArray(dsm::vtk::ScaledJacobianArray(this->RefusedMesh));
       throw dsm::InputError(result.Refusal);
     }
     if (!result.Warning.empty())
       vtkWarningMacro(<< result.Warning);
-    output->ShallowCopy(MeshGrid(result));
+    output->ShallowCopy(MeshGrid(result, sheets.Ids));
     vtkNew<vtkIntArray> reused;
     reused->SetName("ReusedMaps");
     reused->InsertNextValue(this->ReusedMaps ? 1 : 0);

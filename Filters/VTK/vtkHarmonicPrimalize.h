@@ -3,8 +3,9 @@
 // the refined tet mesh (7.1), 2D harmonic maps of the dual faces (6.1), reference polyhedra
 // (6.2), 3D harmonic maps of the dual cells (6.3) and the lattice with merged vertices (7.2).
 // Input 0: a domain with sheets; input 1 (optional): its feature graph, then preserved (6.4):
-// every feature node a hex vertex, every feature arc a run of hex edges. Output: VTK_HEXAHEDRON cells with LayoutCell, LayoutCellId and
-// ScaledJacobian, points with LayoutElement; the validator's Report and ReusedMaps as field data. Changing only
+// every feature node a hex vertex, every feature arc a run of hex edges. Output: VTK_HEXAHEDRON cells with LayoutCell and DualCell
+// (element codes, one component per sheet: +1, -1, 0), LayoutCellId and ScaledJacobian, points with
+// LayoutElement; ReusedMaps as field data; only numeric arrays. The validation report is GetReport(). Changing only
 // subdivisions reuses the maps (section 4.3). An invalid configuration or mesh is an error.
 #ifndef vtkHarmonicPrimalize_h
 #define vtkHarmonicPrimalize_h
@@ -16,6 +17,7 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <memory>
+#include <string>
 
 class DUALSHEETFILTERS_EXPORT vtkHarmonicPrimalize : public vtkUnstructuredGridAlgorithm
 {
@@ -44,6 +46,9 @@ public:
   // Subdivisions that would make more hexes than this are refused (dsm::PrimalizationOptions).
   vtkSetClampMacro(MaximumHexes, double, 1.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MaximumHexes, double);
+  // The report counts the hexes below this scaled Jacobian; it does not decide validity.
+  vtkSetClampMacro(QualityThreshold, double, 0.0, 0.999);
+  vtkGetMacro(QualityThreshold, double);
   vtkSetMacro(AllowMissingFeatures, bool);
   vtkGetMacro(AllowMissingFeatures, bool);
   vtkBooleanMacro(AllowMissingFeatures, bool);
@@ -51,6 +56,9 @@ public:
   // After an update: whether the last run reused the cached maps, and its stage timings.
   vtkGetMacro(ReusedMaps, bool);
   const char* GetTimings() const;
+  // After an update: the validation of the mesh, against the input surface and its features
+  // (also of a refused mesh); empty where no mesh was made.
+  const char* GetReport() const { return this->Report.c_str(); }
   // After an update that refused its mesh (not valid, or missing features): that mesh, with
   // the same arrays as the output, to look at where it fails; null otherwise. It is never the
   // filter's output.
@@ -68,8 +76,10 @@ protected:
   double MinimumScaledJacobian; // dsm::DefaultScaledJacobianFloor, set in the constructor
   bool AllowMissingFeatures = false;
   double MaximumHexes = 2e7; // dsm::DefaultMaximumHexes
+  double QualityThreshold = 0.3; // dsm::DefaultQualityThreshold
   bool ReusedMaps = false;
   vtkSmartPointer<vtkUnstructuredGrid> RefusedMesh;
+  std::string Report;
 
 private:
   struct Cache;

@@ -14,7 +14,6 @@
 #include <vtkObjectFactory.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 
 vtkStandardNewMacro(vtkHexLayoutPreview);
@@ -39,12 +38,10 @@ int vtkHexLayoutPreview::RequestData(vtkInformation*, vtkInformationVector** inp
   {
     int others = 0;
     const std::vector<std::array<int, 8>> hexes = dsm::vtk::HexCells(input, &others);
-    auto* codes = vtkStringArray::SafeDownCast(input->GetCellData()->GetAbstractArray("DualCell"));
+    vtkDataArray* codes = input->GetCellData()->GetArray("DualCell");
     if (hexes.empty() || others > 0 || !codes)
       throw dsm::InputError("the input is not a hex mesh from Harmonic Primalize (all hexes, cell array 'DualCell')");
-    std::vector<dsm::ElementCode> dualCells;
-    for (vtkIdType c = 0; c < codes->GetNumberOfValues(); ++c)
-      dualCells.push_back(codes->GetValue(c));
+    const std::vector<dsm::ElementCode> dualCells = dsm::vtk::ElementCodes(codes);
     const std::vector<dsm::Vec3> points = dsm::vtk::FromPoints(input->GetPoints());
     const dsm::LayoutPreview preview = dsm::PreviewLayout(points, hexes, dualCells, this->SelectedSheet,
       this->LoopOffset * dsm::BoundingBoxDiagonal(points));

@@ -92,10 +92,10 @@ TEST(ConformingRefinement, RegionsWithoutASeedGetTheirCodeFromThePlc)
   // itself, past the seeds' attributes: they used to index past the dual-cell codes (and
   // primalization crashed).
   const ChainRun r = RunConfiguration(Configuration("external/fandisk.off", FandiskSheets, R"("target_edge_length": 0.04,)"));
-  // C1-C4 and D1-D4 hold. D5 does not (five flat boundary quad corners), which refinement does not
-  // depend on.
+  // C1-C4 and D1-D4 hold. D5 does not (five flat boundary quad corners), nor D6 (a hex corner
+  // flat on the fan's side), which refinement does not depend on.
   for (const auto& d : r.Diagnostics)
-    ASSERT_EQ(d.Type, dsm::DiagnosticType::D5) << d.Message;
+    ASSERT_TRUE(d.Type == dsm::DiagnosticType::D5 || d.Type == dsm::DiagnosticType::D6) << d.Message;
   const dsm::RefinedMesh refined = dsm::RefineConforming(r.Domain.Tets, r.Values);
   for (int cell : refined.TetDualCell)
   {

@@ -4,6 +4,7 @@
 #include "TestSupport.h"
 
 #include <cmath>
+#include <set>
 
 using namespace dsmtest;
 using dsm::DiagnosticType;
@@ -268,6 +269,27 @@ TEST(Diagnostics, D5WarnsWhereTheArcTurnsALittle)
   EXPECT_NE(found->Message.find("the arc turns 15.0"), std::string::npos) << found->Message;
   EXPECT_NE(found->Message.find("about 0.259 at best"), std::string::npos) << found->Message; // sin 15
   EXPECT_LT((found->Location - Vec3(0.5 * std::cos(94.35 * M_PI / 180), 0.5, 0.5)).norm(), TetSize(r));
+}
+
+TEST(Diagnostics, D6HexCornersWithThreeFacesOnASmoothBoundary)
+{
+  // Three planes through the sphere's center: one layout hex whose eight corners each have
+  // three faces on the sphere. The offset sheet gives every corner hexes of its own.
+  const ChainRun r = RunConfiguration(Configuration("sphere.off", CenterPlanes()));
+  ASSERT_EQ(r.Diagnostics.size(), 8u) << dsm::Describe(r.Diagnostics);
+  std::set<std::array<bool, 3>> octants;
+  for (const auto& d : r.Diagnostics)
+  {
+    EXPECT_EQ(d.Type, DiagnosticType::D6) << d.Message;
+    EXPECT_EQ(d.Sheets, (std::vector<int>{ 0, 1, 2 })) << d.Message;
+    EXPECT_NE(d.Message.find("three faces on a smooth part of the boundary"), std::string::npos) << d.Message;
+    EXPECT_GT(d.Location.norm(), 0.1) << d.Message; // its boundary part's centroid, not the center
+    octants.insert({ d.Location[0] > 0, d.Location[1] > 0, d.Location[2] > 0 });
+  }
+  EXPECT_EQ(octants.size(), 8u);
+  const ChainRun offset = RunConfiguration(Configuration("sphere.off",
+    R"({"type": "offset", "distance": 0.15},)" + CenterPlanes(), R"("target_edge_length": 0.05,)"));
+  EXPECT_TRUE(offset.Diagnostics.empty()) << dsm::Describe(offset.Diagnostics);
 }
 
 TEST(Diagnostics, SheetOutsideTheVolume)

@@ -88,6 +88,42 @@ TEST(Validator, ScaledJacobianOfASkewedHex)
   EXPECT_NEAR(dsm::HexScaledJacobian(c), std::sqrt(0.5), 1e-12);
 }
 
+TEST(Validator, HistogramPercentilesAndTheCountBelowAThreshold)
+{
+  // Separate parallelepipeds sheared so that every corner angle is asin(q): scaled Jacobian q.
+  // Twenty hexes: q = 1 (x10), 0.95, 0.75, 0.55, 0.35, 0.25 (x2), 0.15, 0.05, 0.1 (the edge of a
+  // bin goes to the lower one), and one mirrored (inverted).
+  const std::vector<double> qualities{ 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0.95, 0.75, 0.55, 0.35, 0.25, 0.25, 0.15, 0.05, 0.1, -1 };
+  std::vector<Vec3> p;
+  std::vector<std::array<int, 8>> h;
+  for (size_t i = 0; i < qualities.size(); ++i)
+  {
+    const double q = std::abs(qualities[i]), shear = std::sqrt(1 - q * q) / q; // the top face moved along x
+    const Vec3 o(3.0 * i, 0, 0);
+    const int b = int(p.size());
+    for (const Vec3& c : { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0) })
+      p.push_back(o + c);
+    for (const Vec3& c : { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0) })
+      p.push_back(o + c + Vec3(shear, 0, 1));
+    h.push_back(qualities[i] > 0 ? std::array<int, 8>{ b, b + 1, b + 2, b + 3, b + 4, b + 5, b + 6, b + 7 }
+                                 : std::array<int, 8>{ b, b + 3, b + 2, b + 1, b + 4, b + 7, b + 6, b + 5 });
+  }
+  for (size_t i = 0; i < qualities.size(); ++i)
+    EXPECT_NEAR(dsm::HexScaledJacobian(p, h[i]), qualities[i], 1e-9) << i;
+  const auto r = dsm::ValidateHexMesh(p, h, dsm::DefaultScaledJacobianFloor, 0.3);
+  const std::array<int, dsm::HistogramBins> expected{ 1, 2, 1, 2, 1, 0, 1, 0, 1, 0, 11 };
+  EXPECT_EQ(r.ScaledJacobianHistogram, expected);
+  EXPECT_EQ(r.BelowQualityThreshold, 6); // -1, 0.05, 0.1, 0.15 and the two 0.25
+  EXPECT_NEAR(r.Percentile1ScaledJacobian, -1, 1e-9); // the 1st of 20: the lowest
+  EXPECT_NEAR(r.Percentile5ScaledJacobian, 0.05, 1e-9); // the 2nd lowest
+  EXPECT_EQ(dsm::HistogramBinLabel(0), "<=0");
+  EXPECT_EQ(dsm::HistogramBinLabel(3), "0.2-0.3");
+  const std::string text = r.Describe();
+  EXPECT_NE(text.find("histogram: <=0 1 | 0-0.1 2 | 0.1-0.2 1 | 0.2-0.3 2 |"), std::string::npos) << text;
+  EXPECT_NE(text.find("below 0.3 6"), std::string::npos) << text;
+  EXPECT_THROW(dsm::ValidateHexMesh(p, h, dsm::DefaultScaledJacobianFloor, 1.0), dsm::InputError);
+}
+
 TEST(Validator, SurfaceCoverageSeesAPartTheMeshLeavesOut)
 {
   // Two unit hexes in the 3 x 1 x 1 box: every hex boundary point is on the box's surface, so

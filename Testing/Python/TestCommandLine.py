@@ -121,6 +121,13 @@ check("refinement (7.1)" in out and "3D parameterization (6.2, 6.3)" in out and 
 check("vtkHarmonicPrimalize 100%" in out, "and progress")
 mesh = XMLUnstructuredGridReader(FileName=[temp("ogrid-mesh.vtu")])
 check(fetch(mesh).GetNumberOfCells() == 640 and validate(mesh)[0], "the .vtu reads back valid")
+import meshio  # a reader that is not ours, and refuses string arrays
+written = meshio.read(temp("ogrid-mesh.vtu"))
+quality = written.cell_data["ScaledJacobian"][0]
+check([block.type for block in written.cells] == ["hexahedron"] and len(written.cells[0].data) == 640
+      and len(written.points) == fetch(mesh).GetNumberOfPoints() and written.cell_data["LayoutCell"][0].shape == (640, 5)
+      and 0.8 < quality.min() <= quality.max() <= 1,
+      "meshio reads dsm-mesh's .vtu: 640 hexes, the layout cells' sign codes, ScaledJacobian")
 result = subprocess.run([mesher, data("cylinder-ogrid.json"), "-o", temp("ogrid-json.vtu"), "--subdivisions", "1", "--json"],
                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 report = json.loads(result.stdout)
@@ -136,6 +143,21 @@ validate_tool = os.path.join(ARGS.bin, "dsm-validate")
 for path in (temp("ogrid-mesh.vtu"), temp("ogrid-mesh.exo")):
     result = subprocess.run([validate_tool, path], capture_output=True, text=True)
     check(result.returncode == 0 and "VALID hex mesh" in result.stdout, "dsm-validate accepts %s" % os.path.basename(path))
+# The quality report: the histogram and the count below a threshold, in --json, against the
+# file's own ScaledJacobian as meshio reads it.
+result = subprocess.run([validate_tool, temp("ogrid-mesh.vtu"), "--json", "--quality-threshold", "0.95"],
+                        capture_output=True, text=True)
+mesh_report = json.loads(result.stdout)["mesh"]
+bins = mesh_report["scaled_jacobian_histogram"]
+below = int((quality < 0.95).sum())
+check(result.returncode == 0 and len(bins) == 11 and bins[0]["bin"] == "<=0" and bins[-1]["bin"] == "0.9-1"
+      and sum(b["hexes"] for b in bins) == 640 and bins[-1]["hexes"] == int((quality > 0.9).sum())
+      and mesh_report["below_quality_threshold"] == below and mesh_report["quality_threshold"] == 0.95
+      and "below 0.95 %d" % below in mesh_report["report"] and "scaled Jacobian histogram: <=0 0 |" in result.stderr,
+      "dsm-validate --json --quality-threshold 0.95: the histogram of the 640 hexes and the %d below 0.95" % below)
+result = subprocess.run([validate_tool, temp("ogrid-mesh.vtu"), "--quality-threshold", "1"], capture_output=True, text=True)
+check(result.returncode == 1 and "--quality-threshold: '1' is not a number in [0, 1)" in result.stderr,
+      "dsm-validate: a quality threshold out of range exits 1 and names the option")
 # Strict validity: hexes below the scaled-Jacobian floor are degenerate (the O-grid's min is 0.81).
 result = subprocess.run([validate_tool, temp("ogrid-mesh.vtu"), "--min-scaled-jacobian", "0.9"], capture_output=True, text=True)
 check(result.returncode == 1 and "INVALID hex mesh" in result.stdout and "below the floor 0.9" in result.stdout,

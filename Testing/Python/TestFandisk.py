@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 """CGAL's fandisk through the whole chain from its shipped design: a valid hex mesh with every
-sharp feature, and an image baseline of it colored by scaled Jacobian."""
+sharp feature, an image baseline of it colored by scaled Jacobian, and its quality histogram as
+the validator's bar chart shows it."""
 from paraview.simple import *
 import dsmtest
 from dsmtest import check, compare_image, data, fetch, field, scaled_jacobian_view, validate
@@ -26,7 +27,7 @@ grid = fetch(mesh)
 check(grid.GetNumberOfCells() == 39 * 64, "2 subdivisions per side: 2496 hexes (got %d)" % grid.GetNumberOfCells())
 valid, min_sj, _ = validate(mesh)
 check(valid and min_sj > 0, "the fandisk mesh is valid (min scaled Jacobian %.3f)" % min_sj)
-report = field(grid, "Report")
+report = dsmtest.report_of(mesh)
 check("feature nodes missing 0 of 24, feature arcs missing 0 of 34" in report,
       "every feature node is a hex vertex and every arc a run of hex edges")
 distance = float(report.split("boundary distance / diagonal ")[1].split()[0])
@@ -44,5 +45,27 @@ view.CameraViewUp = [0, 1, 0]
 ResetCamera(view)
 view.GetActiveCamera().Dolly(1.2)
 compare_image(view, "FandiskHexMesh.png")
+
+# The quality report as ParaView shows it: Hex Mesh Validator's second output, a table of hexes
+# per scaled Jacobian bin, in the bar chart its XML asks for. The README prints these figures.
+quality = HexMeshValidator(Input=mesh)
+table = fetch(quality, 1)
+hexes = [table.GetColumnByName("Hexes").GetValue(i) for i in range(table.GetNumberOfRows())]
+print("fandisk histogram (<=0, 0-0.1, ..., 0.9-1):", hexes)
+fifth = field(fetch(quality), "Percentile5ScaledJacobian")
+check(len(hexes) == 11 and sum(hexes) == 2496 and hexes[0] == 0 and sum(hexes[:4]) <= 75 and hexes[10] >= 1000
+      and fifth > 0.32, "fandisk: no hex <= 0, at most 75 below 0.3, at least 1000 above 0.9, 5th percentile > 0.32"
+      " (got %s, %.3f)" % (hexes, fifth))
+chart = CreateView("XYBarChartView")
+chart.ViewSize = [600, 450]
+chart.ChartTitle = "fandisk, 2 per side: hexes per scaled Jacobian bin"
+chart.LeftAxisTitle = "hexes"
+chart.BottomAxisTitle = "scaled Jacobian (bin center; -0.05: inverted)"
+bars = Show(OutputPort(quality, 1), chart)
+bars.UseIndexForXAxis = 0
+bars.XArrayName = "BinCenter"
+bars.SeriesVisibility = ["Hexes"]
+Render(chart)
+compare_image(chart, "FandiskScaledJacobianHistogram.png")
 
 dsmtest.finish()

@@ -31,6 +31,23 @@ check(field(grid, "ReusedMaps") == 1, "new subdivisions reuse the maps")
 check(validate(mesh)[0], "and the new mesh is valid")
 mesh.SubdivisionOverride = 2
 
+# Only numeric arrays: ParaView's Save Data writes a .vtu that meshio (no string arrays) reads,
+# with the element codes as one component per sheet. A layout cell is a dual vertex (three
+# sheets meet: three zeros), a dual cell has none.
+import meshio
+SaveData(dsmtest.temp("ogrid-saved.vtu"), proxy=mesh, DataMode="Binary")
+saved = meshio.read(dsmtest.temp("ogrid-saved.vtu"))
+hexes = sum(len(block.data) for block in saved.cells if block.type == "hexahedron")
+layout_codes = saved.cell_data["LayoutCell"][0]
+elements = saved.point_data["LayoutElement"]
+check(hexes == 640 and len(saved.cells) == 1 and layout_codes.shape == (640, 5) and elements.shape == (len(saved.points), 5)
+      and all(list(c).count(0) == 3 for c in layout_codes) and 0 not in saved.cell_data["DualCell"][0]
+      and set(elements.flatten()) == {-1, 0, 1} and len({tuple(c) for c in layout_codes}) == 10
+      and len({tuple(c) for c in saved.cell_data["DualCell"][0]}) == 24,
+      "meshio reads Save Data's .vtu: 640 hexes, 10 layout cells and 24 dual cells as sign codes over the 5 sheets (got %d hexes, %s)"
+      % (hexes, layout_codes.shape))
+check("VALID hex mesh: 640 hexes" in dsmtest.report_of(mesh), "the report is the Report property")
+
 # Layout preview: the hex edges on the sheets and the boundary; the z sheet's loop, front and back.
 preview = HexLayoutPreview(Input=cube_mesh, SelectedSheet=2)
 quads = fetch(preview, 0)

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 """Shared set-up for the pvpython tests: arguments, plugin, error capture, validation, images."""
 import argparse
+import math
 import os
 import sys
 
@@ -65,19 +66,27 @@ def field(data_object, name, index=0):
         else array.GetTuple1(index)
 
 
+def report_of(proxy):
+    """The Report information property of Harmonic Primalize or Hex Mesh Validator (the meshes
+    carry numeric arrays only)."""
+    proxy.UpdatePropertyInformation()
+    return proxy.GetProperty("Report").GetData()
+
+
 def validate(proxy, port=0):
     """Runs Hex Mesh Validator on a hex-mesh output; returns (valid, min scaled Jacobian, report)."""
     validator = _proxies["HexMeshValidator"](Input=servermanager.OutputPort(proxy, port))
     grid = fetch(validator)
-    report = field(grid, "Report")
+    report = report_of(validator)
     print(report)
-    cross_check_scaled_jacobian(fetch(proxy, port), field(grid, "MinScaledJacobian"))
+    cross_check_scaled_jacobian(fetch(proxy, port), field(grid, "MinScaledJacobian"), fetch(validator, 1))
     return field(grid, "Valid") == 1, field(grid, "MinScaledJacobian"), report
 
 
-def cross_check_scaled_jacobian(mesh, reported_min):
+def cross_check_scaled_jacobian(mesh, reported_min, histogram):
     """VTK's own vtkMeshQuality (Verdict's HexScaledJacobian) against ours: per cell where the mesh
-    carries our ScaledJacobian array, and the minimum the validator reported."""
+    carries our ScaledJacobian array, the minimum the validator reported, and its histogram table
+    (bin 0: <= 0; bin k: ((k-1)/10, k/10])."""
     from vtkmodules.vtkFiltersVerdict import vtkMeshQuality
     if mesh.GetNumberOfCells() == 0:
         return
@@ -93,6 +102,13 @@ def cross_check_scaled_jacobian(mesh, reported_min):
     check(worst < 1e-9 and reported_min is not None and abs(lowest - reported_min) < 1e-9,
           "vtkMeshQuality's HexScaledJacobian agrees with ours on %d hexes (per cell %.1e, min %.6f vs %s)"
           % (mesh.GetNumberOfCells(), worst, lowest, reported_min))
+    expected = [0] * 11
+    for c in cells:
+        q = theirs.GetValue(c)
+        expected[0 if q <= 0 else min(10, max(1, math.ceil(q * 10 - 1e-12)))] += 1
+    column = histogram.GetColumnByName("Hexes")
+    ours_bins = [column.GetValue(i) for i in range(histogram.GetNumberOfRows())] if column else None
+    check(ours_bins == expected, "the validator's histogram is vtkMeshQuality's, binned (%s vs %s)" % (ours_bins, expected))
 
 
 def scaled_jacobian_view(source, lowest):

@@ -28,6 +28,7 @@ const char* ToString(DiagnosticType type)
     case DiagnosticType::D3: return "D3";
     case DiagnosticType::D4: return "D4";
     case DiagnosticType::D5: return "D5";
+    case DiagnosticType::D6: return "D6";
     case DiagnosticType::SheetOutsideVolume: return "SheetOutsideVolume";
   }
   return "?";
@@ -68,8 +69,11 @@ public:
     CheckCrowdedIntersections();
     CheckRegionsHaveVertices();
     CheckRepeatedTriplets();
+    if (!Thresholds.FeaturesKnown)
+      return std::move(Result);
     if (!Features.Nodes.empty() || !Features.Arcs.empty())
       CheckFeatures();
+    CheckCornersOnSmoothBoundary();
     return std::move(Result);
   }
 
@@ -81,6 +85,15 @@ private:
   const FeatureGraph& Features;
   const ConfigurationThresholds& Thresholds;
   std::vector<Diagnostic> Result;
+  std::set<ElementCode> CrossedDualEdges; // boundary dual edges that feature arcs cross
+
+  // Where C2-C4 hold, each code names one element of the dual structure.
+  bool CodesNameOneElement() const
+  {
+    return std::none_of(Result.begin(), Result.end(), [](const Diagnostic& d) {
+      return !d.Warning && (d.Type == DiagnosticType::C2 || d.Type == DiagnosticType::C3 || d.Type == DiagnosticType::C4);
+    });
+  }
 
   std::vector<int> SheetIds(std::vector<int> indices) const
   {
@@ -330,7 +343,10 @@ private:
     {
       const auto& crossings = crossingsOf[a] = Crossings(arcs[a]);
       for (const Crossing& c : crossings)
+      {
         crossingsOfEdge[c.EdgeCode].emplace_back(int(a), c.Position);
+        CrossedDualEdges.insert(c.EdgeCode);
+      }
       pieces[a] = Pieces(arcs[a], crossings, Features.IsClosedLoop(a));
       // D4
       if (crossings.empty())
@@ -341,9 +357,7 @@ private:
     // crossings, of two arcs or of one arc that leaves and comes back, would share it. Where C2-C4
     // fail, one code can name two dual edges (a plane through a rim twice): one arc's crossings
     // of them are those violations' doing, not reported again.
-    const bool codesNameOneElement = std::none_of(Result.begin(), Result.end(), [](const Diagnostic& d) {
-      return !d.Warning && (d.Type == DiagnosticType::C2 || d.Type == DiagnosticType::C3 || d.Type == DiagnosticType::C4);
-    });
+    const bool codesNameOneElement = CodesNameOneElement();
     for (const auto& [code, crossing] : crossingsOfEdge)
     {
       if (crossing.size() < 2)
@@ -383,6 +397,47 @@ private:
             ") that also holds other feature arcs or nodes");
       }
     CheckArcsAlongQuadCorners(crossingsOf);
+  }
+
+  // D6: a boundary layout edge with one hex has two of that hex's faces on the boundary, one on
+  // each side of it; where no feature arc crosses the edge's boundary dual edge, it follows no
+  // crease (section 6.4). A layout vertex with three such edges of one hex is that hex's corner
+  // with three faces on a smooth part of the boundary: its three edges there lie in the tangent
+  // plane, so a subdivided hex's corner has a scaled Jacobian of the order of its edge length
+  // over the curvature radius, 0 in the limit (random sphere seed 30044: 0.15 with one
+  // subdivision per side, 1e-14 with one more). An edge of one hex alone is not reported: across
+  // a fillet the two faces are far from flat at the layout's size (fandisk, top face).
+  void CheckCornersOnSmoothBoundary()
+  {
+    if (!CodesNameOneElement() || Dual.TriplePoints.empty())
+      return;
+    const HexLayout layout = BuildHexLayout(Dual);
+    std::set<EdgeKey> smoothEdgesOfOneHex;
+    for (const LayoutEdge& e : ComputeLayoutEdges(layout))
+      if (e.OnBoundary && e.Valence == 1 && !CrossedDualEdges.count(e.EdgeCode))
+        smoothEdgesOfOneHex.insert(e.Points);
+    for (size_t h = 0; h < layout.Hexes.size(); ++h)
+      for (int corner = 0; corner < 8; ++corner)
+      {
+        const auto& hex = layout.Hexes[h];
+        int smooth = 0;
+        for (const auto& edge : HexEdges)
+          if (edge[0] == corner || edge[1] == corner)
+            smooth += smoothEdgesOfOneHex.count({ std::min(hex[edge[0]], hex[edge[1]]), std::max(hex[edge[0]], hex[edge[1]]) })
+              ? 1 : 0;
+        if (smooth < 3)
+          continue;
+        const ElementCode& code = layout.VertexCodes[hex[corner]];
+        std::vector<int> sheets;
+        for (size_t s = 0; s < code.size(); ++s)
+          if (layout.CellCodes[h][s] == '0')
+            sheets.push_back(int(s));
+        Add(DiagnosticType::D6, layout.Points[hex[corner]], sheets, {}, {},
+          "the layout vertex of boundary dual cell " + code + " is a corner of one hex (code " + layout.CellCodes[h] +
+            ") with three faces on a smooth part of the boundary, so no subdivision of that hex is valid there; "
+            "add a sheet that cuts this corner off (the vertex then has more hexes), or move these three so that "
+            "they meet farther inside");
+      }
   }
 
   // How much the arc (tet-mesh point indices; a closed loop repeats its first point) turns

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The required conditions on a sheet configuration: C1-C4 (paper section 4.1.1) and, with
-// sharp features, D1-D4 (section 4.1.2) and our D5, which the paper's D1-D4 do not rule out. Each violation is reported with its type, a 3D
+// sharp features, D1-D4 (section 4.1.2) and our D5 and D6, which the paper's D1-D4 do not rule out. Each violation is reported with its type, a 3D
 // location and the IDs of the sheets, feature arcs and nodes involved.
 #pragma once
 
@@ -24,6 +24,8 @@ enum class DiagnosticType
   // two sheets meet the boundary, so it runs along two consecutive sides of one boundary
   // layout quad and that quad's corner on the arc is flat (scaled Jacobian 0 in any mesh).
   D5,
+  // Ours: a hex's corner with three faces on a smooth part of the boundary (flat when subdivided).
+  D6,
   SheetOutsideVolume // a sheet that does not cut the volume: no dual face at all
 };
 const char* ToString(DiagnosticType type);
@@ -46,9 +48,12 @@ struct ConfigurationThresholds
   // the default scaled Jacobian floor, a violation). 0 turns both off.
   double MinimumAngleDegrees = 20;
   double C2Distance = 0;           // <= 0: the mean tet edge length
+  // False where no feature graph is given (a filter's optional input left empty): D1-D6 need
+  // one, since without it a cube's corners would look like D6's smooth ones.
+  bool FeaturesKnown = true;
 };
 
-// Violations and warnings. `features` may be empty (no D checks then). Sheet indices in the dual structure map to
+// Violations and warnings. `features` may be empty (a smooth surface: D6 only). Sheet indices in the dual structure map to
 // `sheetIds`.
 std::vector<Diagnostic> CheckConfiguration(const TetMesh& mesh, const SheetValues& values,
   const std::vector<int>& sheetIds, const DualStructure& dual, const FeatureGraph& features,

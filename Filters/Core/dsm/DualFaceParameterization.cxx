@@ -252,7 +252,10 @@ std::vector<int> BoundaryLoop(const DualFaceMap& face)
   std::vector<int> loop{ next.begin()->first };
   while (true)
   {
-    const int n = next.at(loop.back());
+    const auto it = next.find(loop.back());
+    if (it == next.end()) // triangles oriented against each other, or edges of three faces
+      throw InputError("dual face " + face.Code + " has a broken boundary (its boundary edges end at a vertex without going on)");
+    const int n = it->second;
     if (n == loop.front())
       break;
     loop.push_back(n);

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -59,6 +60,15 @@ int HexMeshReport::SingularBoundaryEdges() const
   return n;
 }
 
+std::string HistogramBinLabel(int bin)
+{
+  if (bin <= 0)
+    return "<=0";
+  std::ostringstream s;
+  s << (bin - 1) / 10.0 << "-" << bin / 10.0;
+  return s.str();
+}
+
 std::string HexMeshReport::Describe() const
 {
   std::ostringstream s;
@@ -70,6 +80,11 @@ std::string HexMeshReport::Describe() const
   s << "  scaled Jacobian min " << MinScaledJacobian << ", mean " << MeanScaledJacobian << ", 1st percentile "
     << Percentile1ScaledJacobian << ", inverted " << InvertedCells << ", below the floor " << ScaledJacobianFloor
     << " " << BelowFloorCells << "\n";
+  s << "  scaled Jacobian histogram:";
+  for (int b = 0; b < HistogramBins; ++b)
+    s << (b ? " | " : " ") << HistogramBinLabel(b) << " " << ScaledJacobianHistogram[size_t(b)];
+  s << "; 5th percentile " << Percentile5ScaledJacobian << ", below " << QualityThreshold << " "
+    << BelowQualityThreshold << "\n";
   s << "  interior edge valences:";
   for (const auto& [v, c] : InteriorEdgeValences)
     s << " " << v << ":" << c;
@@ -102,12 +117,15 @@ std::string HexMeshReport::Describe() const
 }
 
 HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
-  double scaledJacobianFloor)
+  double scaledJacobianFloor, double qualityThreshold)
 {
   if (!(scaledJacobianFloor >= 0 && scaledJacobianFloor < 1))
     throw InputError("the minimum scaled Jacobian must be in [0, 1), not " + std::to_string(scaledJacobianFloor));
+  if (!(qualityThreshold >= 0 && qualityThreshold < 1))
+    throw InputError("the quality threshold must be in [0, 1), not " + std::to_string(qualityThreshold));
   HexMeshReport r;
   r.ScaledJacobianFloor = scaledJacobianFloor;
+  r.QualityThreshold = qualityThreshold;
   r.Cells = int(hexes.size());
   r.Points = int(points.size());
   std::vector<char> used(points.size(), 0);
@@ -129,6 +147,9 @@ HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector
     quality.push_back(HexScaledJacobian(corners));
     r.InvertedCells += quality.back() <= 0 ? 1 : 0;
     r.BelowFloorCells += quality.back() > 0 && quality.back() < scaledJacobianFloor ? 1 : 0;
+    r.BelowQualityThreshold += quality.back() < qualityThreshold ? 1 : 0;
+    const double q = quality.back();
+    ++r.ScaledJacobianHistogram[size_t(q <= 0 ? 0 : std::clamp(int(std::ceil(q * 10 - 1e-12)), 1, HistogramBins - 1))];
   }
   r.UnusedPoints = int(std::count(used.begin(), used.end(), 0));
   if (!quality.empty())
@@ -136,9 +157,13 @@ HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector
     r.MinScaledJacobian = *std::min_element(quality.begin(), quality.end());
     r.MeanScaledJacobian = std::accumulate(quality.begin(), quality.end(), 0.0) / quality.size();
     std::vector<double> sorted = quality;
-    const size_t k = std::min(sorted.size() - 1, sorted.size() / 100);
-    std::nth_element(sorted.begin(), sorted.begin() + k, sorted.end());
-    r.Percentile1ScaledJacobian = sorted[k];
+    auto percentile = [&](size_t p) {
+      const size_t k = std::min(sorted.size() - 1, sorted.size() * p / 100);
+      std::nth_element(sorted.begin(), sorted.begin() + k, sorted.end());
+      return sorted[k];
+    };
+    r.Percentile1ScaledJacobian = percentile(1);
+    r.Percentile5ScaledJacobian = percentile(5);
   }
   // Duplicate points: equal positions up to a tolerance relative to the mesh size.
   {

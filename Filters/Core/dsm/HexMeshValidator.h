@@ -5,7 +5,9 @@
 
 #include "dsm/FeatureGraph.h"
 
+#include <array>
 #include <map>
+#include <string>
 
 namespace dsm
 {
@@ -13,6 +15,12 @@ namespace dsm
 // (its Jacobian matrix is near singular at some corner), so the mesh is not valid. An option of
 // the validator, the primalization filter and the command-line tools (--min-scaled-jacobian).
 constexpr double DefaultScaledJacobianFloor = 1e-3;
+// The quality report counts the hexes below this scaled Jacobian (issue tables and solvers'
+// rules of thumb use 0.3); the validator's --quality-threshold / QualityThreshold.
+constexpr double DefaultQualityThreshold = 0.3;
+// Scaled Jacobian histogram: bin 0 holds the hexes <= 0, bin k (1..10) those in ((k-1)/10, k/10].
+constexpr int HistogramBins = 11;
+std::string HistogramBinLabel(int bin);
 
 struct HexMeshReport
 {
@@ -29,7 +37,10 @@ struct HexMeshReport
   int InvertedCells = 0;      // scaled Jacobian <= 0
   int BelowFloorCells = 0;    // 0 < scaled Jacobian < ScaledJacobianFloor
   double ScaledJacobianFloor = DefaultScaledJacobianFloor;
-  double MinScaledJacobian = 0, MeanScaledJacobian = 0, Percentile1ScaledJacobian = 0;
+  double MinScaledJacobian = 0, MeanScaledJacobian = 0, Percentile1ScaledJacobian = 0, Percentile5ScaledJacobian = 0;
+  std::array<int, HistogramBins> ScaledJacobianHistogram{};
+  double QualityThreshold = DefaultQualityThreshold;
+  int BelowQualityThreshold = 0; // scaled Jacobian < QualityThreshold
   std::map<int, int> InteriorEdgeValences; // valence -> count
   std::map<int, int> BoundaryEdgeValences;
   double BoundaryDistance = -1; // max distance of hex boundary points to the input surface / its diagonal; -1: not measured
@@ -65,9 +76,9 @@ double HexScaledJacobian(const std::array<Vec3, 8>& corners);
 // The same for the hex `hex` of a mesh's `points`.
 double HexScaledJacobian(const std::vector<Vec3>& points, const std::array<int, 8>& hex);
 
-// Throws InputError for a floor outside [0, 1).
+// Throws InputError for a floor or a quality threshold outside [0, 1).
 HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
-  double scaledJacobianFloor = DefaultScaledJacobianFloor);
+  double scaledJacobianFloor = DefaultScaledJacobianFloor, double qualityThreshold = DefaultQualityThreshold);
 
 // Adds the comparison with the input: boundary distance, surface coverage and CheckFeatures.
 void CheckAgainstSurface(HexMeshReport& report, const std::vector<Vec3>& points,

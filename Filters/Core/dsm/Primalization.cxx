@@ -133,7 +133,7 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
   result.Timings += line.str();
   if (progress)
     progress(0.9);
-  result.Report = ValidateHexMesh(result.Mesh.Points, result.Mesh.Hexes, adjustment.ScaledJacobianFloor);
+  result.Report = ValidateHexMesh(result.Mesh.Points, result.Mesh.Hexes, adjustment.ScaledJacobianFloor, options.QualityThreshold);
   if (!result.Report.Valid())
   {
     result.Refusal = "the hex mesh is not valid, so it is not output:\n" + result.Report.Describe() + "\n" +

@@ -29,6 +29,8 @@ struct PrimalizationOptions
   bool AllowMissingFeatures = false;
   // Subdivisions that would make more hexes than this are refused before the lattice is made.
   double MaximumHexes = DefaultMaximumHexes;
+  // The report counts the hexes below this scaled Jacobian (HexMeshReport::BelowQualityThreshold).
+  double QualityThreshold = DefaultQualityThreshold;
 };
 
 // What re-subdivision reuses. The maps depend on the tets, the sheets' values and the features.
