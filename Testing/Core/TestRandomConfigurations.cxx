@@ -3,13 +3,14 @@
 // cylinder and fandisk, five batches of ten that pass the checks (paper section 4.1). Each is
 // meshed at its subdivisions and at one more: what primalization accepts must be valid with
 // every feature by an independent validation; what it refuses is printed with why. The issue's
-// goal, all of them valid, is not reached yet (36 of these 50; most refusals are cylinder rims
-// lost where a boundary dual face's map folds): each refused case is printed and saved for
-// dsm-mesh as Testing/Temporary/random-<seed>.json.
+// goal, all of them valid, is not reached yet (see the README for the count): each refused case
+// is printed and saved for dsm-mesh as Testing/Temporary/random-<seed>.json. Cases the generator
+// found that the checks did not catch are tests of the checks here.
 #include "RandomConfigurations.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 namespace
@@ -25,6 +26,29 @@ void Save(const dsmtest::RandomCase& c)
   dsm::SaveSheetConfiguration(c.Configuration, path);
   std::cout << "saved as " << path << std::endl;
 }
+}
+
+// Cylinder seed 1189 (hrbf, sketch, sketch, cylinder) passed the checks, and its refinement found
+// the boundary dual face ++-- "not a disk": the region of code ++-- meets the boundary on the side
+// wall and on the bottom face, apart. C3 now says so before any meshing.
+TEST(RandomConfigurationChecks, ARegionMeetingTheBoundaryInTwoPiecesIsC3)
+{
+  const dsmtest::RandomCase c = dsmtest::MakeRandomCase(1189);
+  ASSERT_EQ(c.Model->Surface, std::string("cylinder.off")) << c.Summary;
+  const dsm::Domain& domain = dsmtest::RandomModelDomain(*c.Model);
+  std::vector<dsm::DualSheet> sheets;
+  for (const auto& spec : c.Configuration.Sheets)
+    sheets.push_back(dsm::MakeDualSheet(spec, domain.Surface));
+  const auto diagnostics = dsm::CheckConfiguration(domain.Tets, dsm::EvaluateSheets(sheets, domain.Tets.Points),
+    dsm::SheetIds(sheets), domain.Features, c.Configuration.Thresholds);
+  const dsm::Diagnostic* found = nullptr;
+  for (const auto& d : diagnostics)
+    if (d.Type == dsm::DiagnosticType::C3 && d.Message.find("(code ++--) meets the boundary in 2 separate pieces") != std::string::npos)
+      found = &d;
+  ASSERT_NE(found, nullptr) << dsm::Describe(diagnostics);
+  // On the side wall (radius 0.5) and on the bottom face (z = -0.5).
+  EXPECT_NEAR(std::hypot(found->Location[0], found->Location[1]), 0.5, 0.03) << found->Message;
+  EXPECT_NE(found->Message.find(", -0.5))"), std::string::npos) << found->Message;
 }
 
 class RandomConfigurations : public ::testing::TestWithParam<uint32_t>

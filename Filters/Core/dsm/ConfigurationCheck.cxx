@@ -196,8 +196,9 @@ private:
     }
   }
 
-  // C3: every region of one vertex code must be a corner of some dual vertex, and the only
-  // region of its code.
+  // C3: every region of one vertex code must be a corner of some dual vertex, the only region of
+  // its code, and meet the boundary in one piece at most: its layout vertex is one boundary
+  // vertex, whose boundary dual face (section 6.1) is one disk.
   void CheckRegionsHaveVertices()
   {
     std::set<ElementCode> corners;
@@ -226,6 +227,16 @@ private:
           Add(DiagnosticType::C3, region.Centroid, region.BoundingSheets, {}, {},
             "a region bounded by sheets (code " + code + ") shares its layout vertex with " +
               std::to_string(regions.size() - 1) + " other region(s)");
+        if (region.BoundaryPieces.size() > 1)
+        {
+          std::string where;
+          for (const Vec3& p : region.BoundaryPieces)
+            where += (where.empty() ? "" : ", ") + FormatPoint(p);
+          Add(DiagnosticType::C3, region.BoundaryPieces.front(), region.BoundingSheets, {}, {},
+            "a region bounded by sheets (code " + code + ") meets the boundary in " +
+              std::to_string(region.BoundaryPieces.size()) + " separate pieces (" + where +
+              "), which its one layout vertex cannot join; add a sheet that separates them");
+        }
       }
     }
   }

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <numeric>
 #include <set>
@@ -277,6 +278,105 @@ void ProcessTet(const TetMesh& mesh, const SheetValues& values, int tetIndex, co
   }
 }
 
+// The connected pieces of each region's part of the boundary, as FindCodeRegions finds the
+// regions one dimension up: the nodes are the boundary triangles' vertices, the pieces of their
+// edges between the sheets that cross them (shared by the two triangles of an edge, so that a
+// strip narrower than a triangle stays one piece) and their own pieces (FindCodeRegions' face
+// pieces); within a triangle a code's part is convex, so equal codes there are one piece. A
+// region whose boundary part is in two pieces has no one boundary dual face (random cylinder
+// seeds 1189, 20010: "not a disk" after the refinement).
+template <class FaceIndex>
+void FindBoundaryPieces(const TetMesh& mesh, const SheetValues& values, const FaceIndex& faceIndex,
+  const std::vector<int>& firstPiece, const std::vector<const ElementCode*>& nodeCode,
+  const std::vector<const Vec3*>& nodePosition, const std::vector<int>& nodeRegion, DualStructure& dual)
+{
+  // Edge pieces: nodes numbered after FindCodeRegions' nodes, with their codes and positions here.
+  const int base = int(nodeCode.size());
+  std::vector<ElementCode> edgeCode;
+  std::vector<Vec3> edgePosition;
+  auto edgeKey = [](int a, int b) { return (std::uint64_t(std::min(a, b)) << 32) | std::uint64_t(std::max(a, b)); };
+  std::unordered_map<std::uint64_t, std::array<int, 2>> piecesOfEdge; // node range [first, end)
+  piecesOfEdge.reserve(2 * mesh.BoundaryTriangles.size());
+  for (const auto& tri : mesh.BoundaryTriangles)
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::array<int, 2> key{ std::min(tri[k], tri[(k + 1) % 3]), std::max(tri[k], tri[(k + 1) % 3]) };
+      auto [slot, added] = piecesOfEdge.try_emplace(edgeKey(key[0], key[1]));
+      if (!added)
+        continue;
+      std::vector<std::pair<double, int>> crossings; // (parameter from key[0], sheet)
+      for (size_t s = 0; s < values.size(); ++s)
+        if (dual.PointCodes[key[0]][s] != dual.PointCodes[key[1]][s])
+        {
+          const double va = values[s][key[0]], vb = values[s][key[1]];
+          crossings.emplace_back(va / (va - vb), int(s));
+        }
+      std::sort(crossings.begin(), crossings.end());
+      const int first = base + int(edgeCode.size());
+      ElementCode code = dual.PointCodes[key[0]];
+      for (size_t i = 0; i + 1 < crossings.size(); ++i) // the inner intervals; the outer two are the ends'
+      {
+        char& sign = code[size_t(crossings[i].second)];
+        sign = sign == '+' ? '-' : '+';
+        const double t = 0.5 * (crossings[i].first + crossings[i + 1].first);
+        edgeCode.push_back(code);
+        edgePosition.push_back((1 - t) * mesh.Points[key[0]] + t * mesh.Points[key[1]]);
+      }
+      slot->second = { first, base + int(edgeCode.size()) };
+    }
+  auto codeOf = [&](int node) -> const ElementCode& { return node < base ? *nodeCode[node] : edgeCode[node - base]; };
+
+  std::vector<int> parent(base + edgeCode.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<char> onBoundary(parent.size(), 0);
+  std::vector<int> nodes;
+  for (const auto& tri : mesh.BoundaryTriangles)
+  {
+    nodes.assign(tri.begin(), tri.end());
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto range = piecesOfEdge.at(edgeKey(tri[k], tri[(k + 1) % 3]));
+      for (int e = range[0]; e < range[1]; ++e)
+        nodes.push_back(e);
+    }
+    std::array<int, 3> key = tri;
+    std::sort(key.begin(), key.end());
+    if (const auto it = faceIndex.find(key); it != faceIndex.end())
+      for (int k = firstPiece[it->second]; k < firstPiece[it->second + 1]; ++k)
+        nodes.push_back(k);
+    for (size_t i = 0; i < nodes.size(); ++i)
+    {
+      onBoundary[nodes[i]] = 1;
+      for (size_t j = 0; j < i; ++j)
+        if (codeOf(nodes[i]) == codeOf(nodes[j]))
+        {
+          parent[FindRoot(parent, nodes[i])] = FindRoot(parent, nodes[j]);
+          break;
+        }
+    }
+  }
+  // Each piece's region: that of a vertex or face piece in it (an edge piece lies in a tet
+  // beside it, whose same-code nodes are one region).
+  struct Piece
+  {
+    Vec3 Sum = Vec3::Zero();
+    int Count = 0, Region = -1;
+  };
+  std::map<int, Piece> pieces;
+  for (size_t i = 0; i < parent.size(); ++i)
+    if (onBoundary[i])
+    {
+      Piece& piece = pieces[FindRoot(parent, int(i))];
+      piece.Sum += int(i) < base ? *nodePosition[i] : edgePosition[i - base];
+      ++piece.Count;
+      if (int(i) < base)
+        piece.Region = nodeRegion[i];
+    }
+  for (const auto& [root, piece] : pieces)
+    if (piece.Region >= 0)
+      dual.Regions[size_t(piece.Region)].BoundaryPieces.push_back(piece.Sum / piece.Count);
+}
+
 // The same dual vertex is found in every tet that holds it within the tolerance (on a shared
 // face, edge or vertex); merge those.
 // Connected regions of equal vertex code. Tet vertices alone miss the part of a region that is
@@ -427,6 +527,7 @@ void FindCodeRegions(const TetMesh& mesh, const SheetValues& values, DualStructu
       region.BoundaryPoints += 1;
       region.BoundaryCentroid += mesh.Points[i];
     }
+  FindBoundaryPieces(mesh, values, faceIndex, firstPiece, nodeCode, nodePosition, nodeRegion, dual);
   std::vector<std::set<int>> bounding(dual.Regions.size());
   for (size_t f = 0; f < faces.size(); ++f)
     for (int k = firstPiece[f]; k < firstPiece[f + 1]; ++k)

@@ -52,6 +52,9 @@ struct CodeRegion
   Vec3 Centroid = Vec3::Zero();
   int BoundaryPoints = 0;
   Vec3 BoundaryCentroid = Vec3::Zero();
+  // The centroid of each connected piece of the region's part of the boundary (a boundary dual
+  // face, section 6.1, is one piece: a disk).
+  std::vector<Vec3> BoundaryPieces;
   std::vector<int> BoundingSheets; // sheets whose sign changes across the region's border
 };
 
