@@ -445,7 +445,8 @@ private:
             sheets.push_back(int(s));
         Add(DiagnosticType::D6, layout.Points[hex[corner]], sheets, {}, {},
           "the layout vertex of boundary dual cell " + code + " is a corner of one hex (code " + layout.CellCodes[h] +
-            ") with three faces on a smooth part of the boundary, so no subdivision of that hex is valid there; "
+            ") with three faces on a smooth part of the boundary, so its subdivisions there flatten (a scaled "
+            "Jacobian that tends to 0 as they get finer); "
             "add a sheet that cuts this corner off (the vertex then has more hexes), or move these three so that "
             "they meet farther inside");
       }

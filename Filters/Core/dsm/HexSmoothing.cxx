@@ -361,11 +361,10 @@ void RecoverClosedLoop(std::vector<Vec3>& points, VertexPlaces& places, const st
   std::sort(onLoop.begin(), onLoop.end());
   if (onLoop.size() < 2)
     return;
-  const auto gaps = onLoop; // the vertices on the loop before any run is recovered
-  for (size_t i = 0; i < gaps.size(); ++i)
+  for (size_t i = 0; i < onLoop.size(); ++i) // the vertices on it before any run is recovered
   {
-    const auto [sFrom, from] = gaps[i];
-    auto [sTo, to] = gaps[(i + 1) % gaps.size()];
+    const auto [sFrom, from] = onLoop[i];
+    auto [sTo, to] = onLoop[(i + 1) % onLoop.size()];
     if (places.BoundaryNeighbors[size_t(from)].count(to))
       continue;
     if (sTo <= sFrom)

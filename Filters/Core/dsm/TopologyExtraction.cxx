@@ -282,13 +282,16 @@ void ProcessTet(const TetMesh& mesh, const SheetValues& values, int tetIndex, co
 // regions one dimension up: the nodes are the boundary triangles' vertices, the pieces of their
 // edges between the sheets that cross them (shared by the two triangles of an edge, so that a
 // strip narrower than a triangle stays one piece) and their own pieces (FindCodeRegions' face
-// pieces); within a triangle a code's part is convex, so equal codes there are one piece. A
+// pieces), those of no length or area left out (a vertex on a sheet up to rounding would add a
+// piece of a code no part of the surface has); within a triangle a code's part is convex, so
+// equal codes there are one piece. A
 // region whose boundary part is in two pieces has no one boundary dual face (random cylinder
 // seeds 1189, 20010: "not a disk" after the refinement).
 template <class FaceIndex>
 void FindBoundaryPieces(const TetMesh& mesh, const SheetValues& values, const FaceIndex& faceIndex,
   const std::vector<int>& firstPiece, const std::vector<const ElementCode*>& nodeCode,
-  const std::vector<const Vec3*>& nodePosition, const std::vector<int>& nodeRegion, DualStructure& dual)
+  const std::vector<const Vec3*>& nodePosition, const std::vector<char>& nodeFlat, const std::vector<int>& nodeRegion,
+  DualStructure& dual)
 {
   // Edge pieces: nodes numbered after FindCodeRegions' nodes, with their codes and positions here.
   const int base = int(nodeCode.size());
@@ -314,10 +317,14 @@ void FindBoundaryPieces(const TetMesh& mesh, const SheetValues& values, const Fa
       std::sort(crossings.begin(), crossings.end());
       const int first = base + int(edgeCode.size());
       ElementCode code = dual.PointCodes[key[0]];
-      for (size_t i = 0; i + 1 < crossings.size(); ++i) // the inner intervals; the outer two are the ends'
+      // The inner intervals (the outer two are the ends'); one of no length (sheets crossing at
+      // one point, a vertex on two sheets) is no piece: its code is that of no part of the edge.
+      for (size_t i = 0; i + 1 < crossings.size(); ++i)
       {
         char& sign = code[size_t(crossings[i].second)];
         sign = sign == '+' ? '-' : '+';
+        if (!(crossings[i + 1].first - crossings[i].first > 1e-9))
+          continue;
         const double t = 0.5 * (crossings[i].first + crossings[i + 1].first);
         edgeCode.push_back(code);
         edgePosition.push_back((1 - t) * mesh.Points[key[0]] + t * mesh.Points[key[1]]);
@@ -343,7 +350,8 @@ void FindBoundaryPieces(const TetMesh& mesh, const SheetValues& values, const Fa
     std::sort(key.begin(), key.end());
     if (const auto it = faceIndex.find(key); it != faceIndex.end())
       for (int k = firstPiece[it->second]; k < firstPiece[it->second + 1]; ++k)
-        nodes.push_back(k);
+        if (!nodeFlat[k])
+          nodes.push_back(k);
     for (size_t i = 0; i < nodes.size(); ++i)
     {
       onBoundary[nodes[i]] = 1;
@@ -423,6 +431,9 @@ void FindCodeRegions(const TetMesh& mesh, const SheetValues& values, DualStructu
   {
     ElementCode Code;
     Vec3 Position;
+    // Of no area (a sheet through a vertex or along an edge of the face): a part of the face
+    // of no code, which the boundary pieces leave out.
+    bool Flat = false;
   };
   std::vector<std::vector<Piece>> piecesOfFace(faces.size());
   std::vector<std::vector<int>> sheetsOfFace(faces.size()); // the sheets that cross it
@@ -455,8 +466,14 @@ void FindCodeRegions(const TetMesh& mesh, const SheetValues& values, DualStructu
             mean += c.Values[k];
           piece.Code[crossing[k]] = SignOf(mean);
         }
-        for (const Corner& c : polygon)
-          piece.Position += c.Position / double(polygon.size());
+        Vec3 area = Vec3::Zero();
+        for (size_t c = 0; c < polygon.size(); ++c)
+        {
+          piece.Position += polygon[c].Position / double(polygon.size());
+          area += polygon[c].Position.cross(polygon[(c + 1) % polygon.size()].Position);
+        }
+        const Vec3 whole = (mesh.Points[f[1]] - mesh.Points[f[0]]).cross(mesh.Points[f[2]] - mesh.Points[f[0]]);
+        piece.Flat = area.norm() <= 1e-9 * whole.norm();
         piecesOfFace[i].push_back(std::move(piece));
       }
     }
@@ -468,6 +485,7 @@ void FindCodeRegions(const TetMesh& mesh, const SheetValues& values, DualStructu
     firstPiece[i + 1] = firstPiece[i] + static_cast<int>(piecesOfFace[i].size());
   std::vector<const ElementCode*> nodeCode(firstPiece.back());
   std::vector<const Vec3*> nodePosition(firstPiece.back());
+  std::vector<char> nodeFlat(firstPiece.back(), 0);
   for (int i = 0; i < nPoints; ++i)
   {
     nodeCode[i] = &dual.PointCodes[i];
@@ -478,6 +496,7 @@ void FindCodeRegions(const TetMesh& mesh, const SheetValues& values, DualStructu
     {
       nodeCode[firstPiece[f] + k] = &piecesOfFace[f][k].Code;
       nodePosition[firstPiece[f] + k] = &piecesOfFace[f][k].Position;
+      nodeFlat[firstPiece[f] + k] = piecesOfFace[f][k].Flat;
     }
   std::vector<int> parent(firstPiece.back());
   std::iota(parent.begin(), parent.end(), 0);
@@ -527,7 +546,7 @@ void FindCodeRegions(const TetMesh& mesh, const SheetValues& values, DualStructu
       region.BoundaryPoints += 1;
       region.BoundaryCentroid += mesh.Points[i];
     }
-  FindBoundaryPieces(mesh, values, faceIndex, firstPiece, nodeCode, nodePosition, nodeRegion, dual);
+  FindBoundaryPieces(mesh, values, faceIndex, firstPiece, nodeCode, nodePosition, nodeFlat, nodeRegion, dual);
   std::vector<std::set<int>> bounding(dual.Regions.size());
   for (size_t f = 0; f < faces.size(); ++f)
     for (int k = firstPiece[f]; k < firstPiece[f + 1]; ++k)
