@@ -45,7 +45,7 @@ def main():
     Render(view)
     found = markers(intersect)
     check(found and all(t == "C3" and "0" in s.split() for t, s in found),
-          "C3 markers (regions without a layout vertex) naming the core while y is parallel to x (got %s)" % found[:3])
+          "C3 markers (regions without a layout vertex, or meeting the boundary in two pieces) naming the core while y is parallel to x (got %s)" % found[:3])
     compare_image(view, "GuiDiagnosticShown.png")
 
     # Picking a diagnostic selects the sheets it names in the pipeline browser.
