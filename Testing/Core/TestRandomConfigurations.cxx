@@ -3,8 +3,8 @@
 // cylinder and fandisk, five batches of ten that pass the checks (paper section 4.1). Each is
 // meshed at its subdivisions and at one more: what primalization accepts must be valid with
 // every feature by an independent validation; what it refuses is printed with why. The issue's
-// goal, all of them valid, is not reached yet (see the README for the count): each refused case
-// is printed and saved for dsm-mesh as Testing/Temporary/random-<seed>.json. Cases the generator
+// goal, all of them valid, is asserted (the benchmark's 300 do not reach it yet): each refused
+// case is printed and saved for dsm-mesh as Testing/Temporary/random-<seed>.json. Cases the generator
 // found that the checks did not catch are tests of the checks here.
 #include "RandomConfigurations.h"
 
@@ -82,6 +82,9 @@ TEST_P(RandomConfigurations, WhatIsAcceptedIsValidAndWhatIsRefusedSaysWhy)
     }
   }
   std::cout << valid << " of " << passing << " valid" << std::endl;
+  // The robustness issue's goal, which these 50 reach (the README's figure): every case that
+  // passes the checks is meshed valid, at its subdivisions and at one more.
+  EXPECT_EQ(valid, passing) << "refused: see the lines above and Testing/Temporary/random-<seed>.json";
   // The generator must keep making configurations that pass, or this test tests nothing.
   EXPECT_EQ(passing, CasesPerBatch) << "only " << passing << " of " << candidates << " candidates pass the checks";
 }

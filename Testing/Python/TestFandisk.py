@@ -53,6 +53,8 @@ table = fetch(quality, 1)
 hexes = [table.GetColumnByName("Hexes").GetValue(i) for i in range(table.GetNumberOfRows())]
 print("fandisk histogram (<=0, 0-0.1, ..., 0.9-1):", hexes)
 fifth = field(fetch(quality), "Percentile5ScaledJacobian")
+first = field(fetch(quality), "Percentile1ScaledJacobian")
+check(first > 0.11, "fandisk: 1st percentile of the scaled Jacobian > 0.11 (README 0.12; got %.3f)" % first)
 check(len(hexes) == 11 and sum(hexes) == 2496 and hexes[0] == 0 and sum(hexes[:4]) <= 75 and hexes[10] >= 1000
       and fifth > 0.32, "fandisk: no hex <= 0, at most 75 below 0.3, at least 1000 above 0.9, 5th percentile > 0.32"
       " (got %s, %.3f)" % (hexes, fifth))
