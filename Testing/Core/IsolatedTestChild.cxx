@@ -4,6 +4,8 @@
 #include "dsm/Isolated.h"
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <csignal>
 #include <thread>
 
@@ -15,6 +17,9 @@ int main()
       case 'c':
         std::raise(SIGSEGV);
         return {};
+      case 'a': // as TetGen's assertions do
+        std::fprintf(stderr, "tetgen.cxx:16432: fillcavity: Assertion `searchtet.tet != midface->tet' failed.\n");
+        std::abort();
       case 't':
         throw dsm::InputError("facet 12 is degenerate");
       case 'h':

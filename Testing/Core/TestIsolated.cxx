@@ -51,6 +51,25 @@ TEST(Isolated, CrashBecomesAnError)
   }
 }
 
+TEST(Isolated, WhatACrashingChildPrintsIsInTheErrorNotOnTheTerminal)
+{
+  // A crashed TetGen attempt that a retry answers used to leave its assertion on the terminal.
+  testing::internal::CaptureStderr();
+  std::string what;
+  try
+  {
+    RunChild('a');
+  }
+  catch (const dsm::ProcessCrashed& e)
+  {
+    what = e.what();
+  }
+  const std::string terminal = testing::internal::GetCapturedStderr();
+  EXPECT_NE(what.find("the test child crashed (signal 6): tetgen.cxx:16432: fillcavity: Assertion"), std::string::npos)
+    << what;
+  EXPECT_EQ(terminal.find("Assertion"), std::string::npos) << terminal;
+}
+
 TEST(Isolated, ErrorsKeepTheirMessage)
 {
   try

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/Isolated.h"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
@@ -8,7 +9,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -67,13 +70,46 @@ bool ReadAll(int fd, char* data, size_t size)
   return Whole(size, [&](size_t at, size_t left) { return read(fd, data + at, left); });
 }
 
-// The child's end of a socket pair as its standard input and output.
-pid_t Spawn(const std::string& program, int childEnd, const std::string& what)
+// An unnamed temporary file for the child's standard error: what a crashing TetGen prints (its
+// assertion) goes into the error message, not onto the terminal of a run whose retry succeeds.
+int CaptureFile()
+{
+  int fd = open(P_tmpdir, O_TMPFILE | O_RDWR | O_CLOEXEC, 0600);
+  if (fd >= 0)
+    return fd;
+  char name[] = P_tmpdir "/dsm-child-XXXXXX";
+  fd = mkostemp(name, O_CLOEXEC);
+  if (fd >= 0)
+    unlink(name);
+  return fd;
+}
+
+// The last line the child wrote to its standard error (at most 300 characters), or "".
+std::string LastLine(int fd)
+{
+  if (fd < 0)
+    return {};
+  const off_t size = lseek(fd, 0, SEEK_END);
+  const off_t from = std::max<off_t>(0, size - 4096);
+  std::string text(size_t(size - from), '\0');
+  if (size <= 0 || pread(fd, text.data(), text.size(), from) != ssize_t(text.size()))
+    return {};
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' '))
+    text.pop_back();
+  text = text.substr(text.find_last_of('\n') == std::string::npos ? 0 : text.find_last_of('\n') + 1);
+  return text.size() > 300 ? text.substr(0, 300) + "..." : text;
+}
+
+// The child's end of a socket pair as its standard input and output; `errorFd` (if any) as its
+// standard error.
+pid_t Spawn(const std::string& program, int childEnd, int errorFd, const std::string& what)
 {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, childEnd, STDIN_FILENO);
   posix_spawn_file_actions_adddup2(&actions, childEnd, STDOUT_FILENO);
+  if (errorFd >= 0)
+    posix_spawn_file_actions_adddup2(&actions, errorFd, STDERR_FILENO);
   std::string name = program;
   char* argv[] = { name.data(), nullptr };
   pid_t child = -1;
@@ -101,14 +137,17 @@ std::vector<char> RunProgram(const std::string& program, const std::vector<char>
   if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0)
     throw InputError(what + ": cannot create a socket pair (" + std::strerror(errno) + ")");
   pid_t child = -1;
+  const int errorFd = CaptureFile(); // without one (no temporary folder) the child's stderr is ours
   try
   {
-    child = Spawn(program, ends[1], what);
+    child = Spawn(program, ends[1], errorFd, what);
   }
   catch (...)
   {
     close(ends[0]);
     close(ends[1]);
+    if (errorFd >= 0)
+      close(errorFd);
     throw;
   }
   close(ends[1]);
@@ -150,6 +189,10 @@ std::vector<char> RunProgram(const std::string& program, const std::vector<char>
     kill(child, SIGKILL);
   close(fd);
   const int status = Reap(child);
+  const std::string said = LastLine(errorFd);
+  if (errorFd >= 0)
+    close(errorFd);
+  const std::string saying = said.empty() ? "" : ": " + said;
   if (timedOut)
   {
     std::ostringstream s;
@@ -157,9 +200,9 @@ std::vector<char> RunProgram(const std::string& program, const std::vector<char>
     throw ProcessTimedOut(s.str());
   }
   if (WIFSIGNALED(status))
-    throw ProcessCrashed(what + " crashed (signal " + std::to_string(WTERMSIG(status)) + ")");
+    throw ProcessCrashed(what + " crashed (signal " + std::to_string(WTERMSIG(status)) + ")" + saying);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || bytes.empty())
-    throw InputError(what + " failed (exit status " + std::to_string(WEXITSTATUS(status)) + ")");
+    throw InputError(what + " failed (exit status " + std::to_string(WEXITSTATUS(status)) + ")" + saying);
   if (bytes[0] == 1)
     throw InputError(std::string(bytes.begin() + 1, bytes.end()));
   return std::vector<char>(bytes.begin() + 1, bytes.end());

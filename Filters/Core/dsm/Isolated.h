@@ -28,8 +28,9 @@ public:
 
 // Runs `program` with `request` on its standard input and returns the result it sends (see
 // ChildMain). InputError thrown in the child is rethrown here with its message; a child that
-// dies by a signal is ProcessCrashed, "<what> crashed (signal N)"; past `timeLimitSeconds`
-// (> 0) it is killed and ProcessTimedOut says so.
+// dies by a signal is ProcessCrashed, "<what> crashed (signal N): <the last line it wrote to its
+// standard error>" (which goes nowhere else); past `timeLimitSeconds` (> 0) it is killed and
+// ProcessTimedOut says so.
 std::vector<char> RunProgram(const std::string& program, const std::vector<char>& request, const std::string& what,
   double timeLimitSeconds = 0);
 
