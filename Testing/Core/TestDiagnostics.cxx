@@ -271,6 +271,31 @@ TEST(Diagnostics, D5WarnsWhereTheArcTurnsALittle)
   EXPECT_LT((found->Location - Vec3(0.5 * std::cos(94.35 * M_PI / 180), 0.5, 0.5)).norm(), TetSize(r));
 }
 
+TEST(Diagnostics, C4TwoSheetsMeetingTheBoundaryTwice)
+{
+  // A sphere sheet poking through the face x = 0.5 (a disk of radius 0.123 there) and the plane
+  // z = -0.1 across that disk: they meet the face at two points that no sheet separates (random
+  // cube seed 899, whose refinement found a boundary dual face of 2 sides).
+  const ChainRun r = RunConfiguration(Configuration("cube.off", Plane(0, 0, 0, 1, 0, 0) + "," +
+      Plane(0, 0.3, 0, 0, 1, 0) + "," + Plane(0, 0, -0.1, 0, 0, 1) + "," +
+      R"({"type": "sphere", "center": [0.13, 0.02, 0.01], "radius": 0.39})"));
+  const dsm::Diagnostic* found = nullptr;
+  for (const auto& d : r.Diagnostics)
+    if (d.Type == DiagnosticType::C4 && d.Message.find("the same two sheets meet the boundary at 2 locations") != std::string::npos)
+      found = &d;
+  ASSERT_NE(found, nullptr) << dsm::Describe(r.Diagnostics);
+  EXPECT_EQ(found->Sheets, (std::vector<int>{ 2, 3 }));
+  const double dy = std::sqrt(0.39 * 0.39 - 0.37 * 0.37 - 0.11 * 0.11);
+  const double error = std::min((found->Location - Vec3(0.5, 0.02 + dy, -0.1)).norm(), (found->Location - Vec3(0.5, 0.02 - dy, -0.1)).norm());
+  EXPECT_LT(error, TetSize(r)) << found->Message;
+  // A plane y = 0.02 between the two points separates them.
+  const ChainRun separated = RunConfiguration(Configuration("cube.off", Plane(0, 0, 0, 1, 0, 0) + "," +
+      Plane(0, 0.02, 0, 0, 1, 0) + "," + Plane(0, 0, -0.1, 0, 0, 1) + "," +
+      R"({"type": "sphere", "center": [0.13, 0.02, 0.01], "radius": 0.39})"));
+  for (const auto& d : separated.Diagnostics)
+    EXPECT_EQ(d.Message.find("meet the boundary at 2 locations"), std::string::npos) << d.Message;
+}
+
 TEST(Diagnostics, D6HexCornersWithThreeFacesOnASmoothBoundary)
 {
   // Three planes through the sphere's center: one layout hex whose eight corners each have

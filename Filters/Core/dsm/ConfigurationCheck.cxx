@@ -5,7 +5,12 @@
 #include "dsm/HexMeshValidator.h"
 #include "dsm/HexMeshTopology.h"
 
+#include "dsm/Tetrahedralize.h"
+
+#include <Eigen/LU>
+
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -69,6 +74,7 @@ public:
     CheckCrowdedIntersections();
     CheckRegionsHaveVertices();
     CheckRepeatedTriplets();
+    CheckRepeatedBoundaryPairs();
     if (!Thresholds.FeaturesKnown)
       return std::move(Result);
     if (!Features.Nodes.empty() || !Features.Arcs.empty())
@@ -259,6 +265,81 @@ private:
           " locations with no other sheet between them (" + where + ")");
     }
   }
+
+  // C4 on the boundary: two sheets and the boundary are three surfaces too. Where two sheets meet
+  // the boundary at two places with no sheet between, both points have one code, and the layout
+  // makes one boundary quad of two (random cube seed 899: a sphere sheet poking through a face
+  // and a plane across it make a boundary dual face of 2 sides, found only after the refinement).
+  // The points are found on the boundary triangles (the sheets are linear in each). Checked where
+  // C2-C4 hold otherwise.
+  void CheckRepeatedBoundaryPairs()
+  {
+    if (!CodesNameOneElement()) // a repeated triplet repeats its pairs too: not reported again
+      return;
+    std::map<ElementCode, std::vector<Vec3>> byCode;
+    for (const auto& tri : Mesh.BoundaryTriangles)
+    {
+      std::vector<int> crossing;
+      for (size_t k = 0; k < Values.size(); ++k)
+        if (Dual.PointCodes[tri[0]][k] != Dual.PointCodes[tri[1]][k] || Dual.PointCodes[tri[0]][k] != Dual.PointCodes[tri[2]][k])
+          crossing.push_back(int(k));
+      for (size_t a = 0; a < crossing.size(); ++a)
+        for (size_t b = a + 1; b < crossing.size(); ++b)
+          if (const auto point = BoundaryPairPoint(tri, crossing[a], crossing[b]))
+          {
+            auto& points = byCode[point->first];
+            const bool known = std::any_of(points.begin(), points.end(),
+              [&](const Vec3& q) { return (q - point->second).norm() <= 1e-9 * Diagonal(); });
+            if (!known)
+              points.push_back(point->second);
+          }
+    }
+    for (const auto& [code, points] : byCode)
+    {
+      if (points.size() < 2)
+        continue;
+      std::string where;
+      for (const Vec3& q : points)
+        where += (where.empty() ? "" : ", ") + FormatPoint(q);
+      std::vector<int> sheets;
+      for (size_t k = 0; k < code.size(); ++k)
+        if (code[k] == '0')
+          sheets.push_back(int(k));
+      Add(DiagnosticType::C4, points[0], sheets, {}, {},
+        "the same two sheets meet the boundary at " + std::to_string(points.size()) +
+          " locations with no other sheet between them (code " + code + ": " + where +
+          "), so one boundary layout quad would stand for both");
+    }
+  }
+
+  // Where sheets s and t both vanish inside the boundary triangle, with that point's code.
+  std::optional<std::pair<ElementCode, Vec3>> BoundaryPairPoint(const std::array<int, 3>& tri, int s, int t) const
+  {
+    Eigen::Matrix3d m;
+    for (int i = 0; i < 3; ++i)
+      m.col(i) << Values[size_t(s)][size_t(tri[i])], Values[size_t(t)][size_t(tri[i])], 1.0;
+    const Eigen::FullPivLU<Eigen::Matrix3d> lu(m);
+    if (!lu.isInvertible())
+      return std::nullopt;
+    const Vec3 lambda = lu.solve(Vec3(0, 0, 1));
+    if (lambda.minCoeff() < -1e-12)
+      return std::nullopt;
+    ElementCode code(Values.size(), '0');
+    for (size_t k = 0; k < Values.size(); ++k)
+      if (int(k) != s && int(k) != t)
+        code[k] = SignOf(lambda[0] * Values[k][size_t(tri[0])] + lambda[1] * Values[k][size_t(tri[1])] +
+          lambda[2] * Values[k][size_t(tri[2])]);
+    return std::make_pair(code,
+      Vec3(lambda[0] * Mesh.Points[size_t(tri[0])] + lambda[1] * Mesh.Points[size_t(tri[1])] + lambda[2] * Mesh.Points[size_t(tri[2])]));
+  }
+
+  double Diagonal() const
+  {
+    if (DiagonalLength < 0)
+      DiagonalLength = BoundingBoxDiagonal(Mesh.Points);
+    return DiagonalLength;
+  }
+  mutable double DiagonalLength = -1;
 
   struct Crossing
   {

@@ -15,7 +15,7 @@ enum class DiagnosticType
   C1, // two sheets intersect at an acute angle
   C2, // four or more sheets intersect at almost the same location
   C3, // a region bounded by sheets has no layout vertex
-  C4, // the same three sheets intersect more than once with no sheet between
+  C4, // the same three sheets (or two and the boundary) intersect more than once with no sheet between
   D1, // a boundary dual face encloses more than one feature node
   D2, // a boundary dual edge is crossed more than once by feature arcs (two arcs, or one arc twice)
   D3, // an arc runs through a boundary dual face that holds other features
