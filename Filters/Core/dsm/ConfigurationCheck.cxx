@@ -276,6 +276,7 @@ private:
   {
     if (!CodesNameOneElement()) // a repeated triplet repeats its pairs too: not reported again
       return;
+    const double tolerance = 1e-9 * BoundingBoxDiagonal(Mesh.Points); // one point found in two triangles
     std::map<ElementCode, std::vector<Vec3>> byCode;
     for (const auto& tri : Mesh.BoundaryTriangles)
     {
@@ -289,7 +290,7 @@ private:
           {
             auto& points = byCode[point->first];
             const bool known = std::any_of(points.begin(), points.end(),
-              [&](const Vec3& q) { return (q - point->second).norm() <= 1e-9 * Diagonal(); });
+              [&](const Vec3& q) { return (q - point->second).norm() <= tolerance; });
             if (!known)
               points.push_back(point->second);
           }
@@ -333,13 +334,16 @@ private:
       Vec3(lambda[0] * Mesh.Points[size_t(tri[0])] + lambda[1] * Mesh.Points[size_t(tri[1])] + lambda[2] * Mesh.Points[size_t(tri[2])]));
   }
 
-  double Diagonal() const
+  // The hex layout, built once for D5 and D6 (where the codes name one element each).
+  const HexLayout& Layout()
   {
-    if (DiagonalLength < 0)
-      DiagonalLength = BoundingBoxDiagonal(Mesh.Points);
-    return DiagonalLength;
+    if (!LayoutBuilt)
+      BuiltLayout = BuildHexLayout(Dual);
+    LayoutBuilt = true;
+    return BuiltLayout;
   }
-  mutable double DiagonalLength = -1;
+  HexLayout BuiltLayout;
+  bool LayoutBuilt = false;
 
   struct Crossing
   {
@@ -503,7 +507,7 @@ private:
   {
     if (!CodesNameOneElement() || Dual.TriplePoints.empty())
       return;
-    const HexLayout layout = BuildHexLayout(Dual);
+    const HexLayout& layout = Layout();
     std::set<EdgeKey> smoothEdgesOfOneHex;
     for (const LayoutEdge& e : ComputeLayoutEdges(layout))
       if (e.OnBoundary && e.Valence == 1 && !CrossedDualEdges.count(e.EdgeCode))
@@ -558,7 +562,7 @@ private:
   void CheckArcsAlongQuadCorners(const std::vector<std::vector<Crossing>>& crossingsOf)
   {
     std::set<ElementCode> quadCodes;
-    const HexLayout layout = BuildHexLayout(Dual);
+    const HexLayout& layout = Layout();
     for (const auto& quad : BoundaryQuads(layout.Hexes))
     {
       ElementCode code = layout.VertexCodes[quad[0]];
