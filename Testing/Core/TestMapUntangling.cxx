@@ -37,6 +37,25 @@ TEST(MapUntangling, AFanWhoseCenterLeftItsConvexBoundary)
   EXPECT_EQ(std::vector<Vec2>(uv.begin() + 1, uv.end()), boundary); // fixed values stay
 }
 
+TEST(MapUntangling, AVertexOnAnOpenFanIsRepairedWhereItIsNotSentAway)
+{
+  // Two triangles on a line of fixed vertices, their free corner below it and sliding along a
+  // vertical line: both fold. Above the line, the farther the vertex goes the larger both
+  // triangles' areas, so a search for the largest worst area runs on (at fandisk's hex corners,
+  // to 4e15); the worst shape (sine of the angle at the corner) has its best a finite height.
+  std::vector<Vec2> uv{ Vec2(0.5, -0.1), Vec2(0, 0), Vec2(1, 0), Vec2(2, 0) };
+  const std::vector<std::array<int, 3>> triangles{ { 0, 1, 2 }, { 0, 2, 3 } };
+  const std::vector<char> fixed{ 0, 1, 1, 1 };
+  std::vector<dsm::Freedom<2>> sliding(4, dsm::Freedom<2>::Zero());
+  sliding[0] = Vec2(0, 1) * Vec2(0, 1).transpose();
+  dsm::UntanglingOptions repairOnly;
+  repairOnly.Optimize = false;
+  EXPECT_EQ(dsm::UntangleMap<2>(uv, triangles, fixed, {}, repairOnly, sliding).Folded, 0);
+  EXPECT_DOUBLE_EQ(uv[0].x(), 0.5); // on its line
+  EXPECT_GT(uv[0].y(), 0);
+  EXPECT_LT(uv[0].y(), 2.0); // the triangles' size, not the search's reach
+}
+
 TEST(MapUntangling, ATetStarWhoseCenterLeftTheOctahedron)
 {
   // The octahedron's eight faces coned to its center, the center mapped past a vertex.

@@ -27,6 +27,18 @@ Mat<D> ImageEdges(const std::vector<Vec<D>>& x, const std::array<int, D + 1>& s)
   return edges;
 }
 
+// The signed measure over the product of the edge lengths from corner 0: in [-1, 1], whatever
+// the size (for a hex's corner tet, the scaled Jacobian at that corner); -1 for a collapsed edge.
+template <int D>
+double SignedQuality(const std::vector<Vec<D>>& x, const std::array<int, D + 1>& s)
+{
+  const Mat<D> edges = ImageEdges<D>(x, s);
+  double lengths = 1;
+  for (int k = 0; k < D; ++k)
+    lengths *= edges.col(k).norm();
+  return lengths > 0 ? edges.determinant() / lengths : -1.0;
+}
+
 // d det(J) / dJ.
 Mat<2> Cofactor(const Mat<2>& j)
 {
@@ -286,7 +298,10 @@ std::vector<int> GrowRegion(const std::vector<Vec<D>>& image, const std::vector<
 }
 
 // Vertex by vertex: each free vertex of a folded simplex moves (compass search) to raise the
-// worst signed measure around it, never folding a simplex that was not, within its freedom.
+// worst SignedQuality around it, never folding a simplex that was not, within its freedom and
+// the ball of its neighbours. Unbounded, the search can run off: the raw signed measure grows
+// as a vertex moves away from the faces opposite it, and one vertex's run widens its
+// neighbours' search steps, pass after pass (fandisk at 3 per side: a hex vertex sent to 4e15).
 template <int D>
 void RepairFoldsLocally(std::vector<Vec<D>>& image, const std::vector<std::array<int, D + 1>>& simplices,
   const std::vector<char>& fixed, const std::vector<std::vector<int>>& around, const std::vector<Freedom<D>>& sliding,
@@ -304,27 +319,41 @@ void RepairFoldsLocally(std::vector<Vec<D>>& image, const std::vector<std::array
     {
       if (!candidate[v])
         continue;
-      std::vector<double> before;
+      std::vector<char> wasFolded;
       double step = 0;
       int edges = 0;
+      Vec<D> center = Vec<D>::Zero();
       for (int s : around[v])
       {
-        before.push_back(ImageEdges<D>(image, simplices[s]).determinant());
+        wasFolded.push_back(IsFolded<D>(image, simplices[s], minimumQuality));
         for (int w : simplices[s])
           if (w != int(v))
           {
             step += (image[w] - image[v]).norm();
+            center += image[w];
             ++edges;
           }
       }
+      if (edges == 0)
+        continue;
+      // An injective place lies among the neighbours: the search stays in their ball.
+      center /= double(edges);
+      double reach = 0;
+      for (int s : around[v])
+        for (int w : simplices[s])
+          if (w != int(v))
+            reach = std::max(reach, (image[w] - center).norm());
       auto score = [&](const Vec<D>& x) {
+        if ((x - center).norm() > reach)
+          return -std::numeric_limits<double>::infinity();
         const Vec<D> old = image[v];
         image[v] = x;
         double worst = std::numeric_limits<double>::infinity();
         for (size_t i = 0; i < around[v].size(); ++i)
         {
-          const double q = ImageEdges<D>(image, simplices[around[v][i]]).determinant();
-          worst = std::min(worst, before[i] > 0 && q <= 0 ? -std::numeric_limits<double>::infinity() : q);
+          const auto& simplex = simplices[around[v][i]];
+          const bool folds = !wasFolded[i] && IsFolded<D>(image, simplex, minimumQuality);
+          worst = std::min(worst, folds ? -std::numeric_limits<double>::infinity() : SignedQuality<D>(image, simplex));
         }
         image[v] = old;
         return worst;
@@ -334,7 +363,7 @@ void RepairFoldsLocally(std::vector<Vec<D>>& image, const std::vector<std::array
         return sliding.empty() ? y : Vec<D>(start + sliding[v] * (y - start));
       };
       Vec<D> x = image[v];
-      if (edges > 0 && CompassSearch(x, 0.5 * step / edges, score, project))
+      if (CompassSearch(x, 0.5 * step / edges, score, project))
       {
         image[v] = x;
         ++moved;
@@ -349,14 +378,9 @@ void RepairFoldsLocally(std::vector<Vec<D>>& image, const std::vector<std::array
 template <int D>
 bool IsFolded(const std::vector<Vec<D>>& x, const std::array<int, D + 1>& s, double minimumQuality)
 {
-  const Mat<D> edges = ImageEdges<D>(x, s);
-  const double det = edges.determinant();
   if (minimumQuality <= 0)
-    return det <= 0;
-  double lengths = 1;
-  for (int k = 0; k < D; ++k)
-    lengths *= edges.col(k).norm();
-  return det <= minimumQuality * lengths;
+    return ImageEdges<D>(x, s).determinant() <= 0;
+  return SignedQuality<D>(x, s) <= minimumQuality;
 }
 
 std::vector<SimplexShape<3>> TetShapes(const std::vector<Vec3>& points, const std::vector<std::array<int, 4>>& tets)
