@@ -33,6 +33,19 @@ add_dependencies(dsm-random-tests dsm-tetgen)
 target_link_libraries(dsm-random-tests PRIVATE DualSheet::Core GTest::gtest_main)
 gtest_discover_tests(dsm-random-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS random TIMEOUT 1200)
 
+# Perturbation sweeps (issue 10): every sheet of a shipped mechanical design moved by up to a
+# quarter of a tet edge, 10 seeded variants; each that passes the checks meshes valid at 1, 2 and
+# 3 per side. The floor on the variants that pass the checks is today's count.
+foreach (sweep IN ITEMS "fandisk:2" "cross-plate:10" "pipe-ring:10")
+  string(REPLACE ":" ";" sweep "${sweep}")
+  list(GET sweep 0 model)
+  list(GET sweep 1 checked)
+  add_test(NAME sweep.${model}
+    COMMAND "${PROJECT_SOURCE_DIR}/scripts/perturbation-sweep" --build "${CMAKE_BINARY_DIR}" --min-checked ${checked}
+      "${DSM_DATA_DIR}/${model}.json")
+  set_tests_properties(sweep.${model} PROPERTIES LABELS sweep TIMEOUT 1800)
+endforeach ()
+
 # The sheet tools' widget representations, driven through their actions (no GUI).
 add_executable(dsm-widget-tests
   Widgets/TestFeatureGraphEditRepresentation.cxx

@@ -164,6 +164,36 @@ TEST(ReferencePolyhedronTable, ElevenTypesOneSignatureEach)
   EXPECT_EQ(signatures.size(), 11u);
 }
 
+TEST(ReferencePolyhedronTable, CornerHandednessIsTheFaceCyclesNotThePositions)
+{
+  // On the eleven convex types the face cycles and the positions agree at every corner, for
+  // every order of its edges; pushing a corner through the plane of its neighbours (a relaxed
+  // polyhedron that is not convex there) flips the positions' answer, not the cycles'.
+  for (const auto& p : dsm::ReferencePolyhedronTable())
+  {
+    const auto adjacency = dsm::Adjacency(p);
+    for (int corner = 0; corner < int(p.Corners.size()); ++corner)
+    {
+      const std::vector<int> n(adjacency.Neighbors[corner].begin(), adjacency.Neighbors[corner].end());
+      ASSERT_EQ(n.size(), 3u);
+      auto byPositions = [&](const dsm::ReferencePolyhedron& q, const std::array<int, 3>& e) {
+        const Vec3& c = q.Corners[corner];
+        return (q.Corners[e[0]] - c).cross(q.Corners[e[1]] - c).dot(q.Corners[e[2]] - c) > 0;
+      };
+      dsm::ReferencePolyhedron dented = p;
+      const Vec3 mean = (p.Corners[n[0]] + p.Corners[n[1]] + p.Corners[n[2]]) / 3;
+      dented.Corners[corner] = mean - 0.5 * (p.Corners[corner] - mean);
+      for (const std::array<int, 3>& ends : { std::array<int, 3>{ n[0], n[1], n[2] }, { n[0], n[2], n[1] }, { n[2], n[1], n[0] } })
+      {
+        EXPECT_EQ(dsm::CornerIsRightHanded(p, corner, ends), byPositions(p, ends));
+        EXPECT_NE(byPositions(dented, ends), byPositions(p, ends));
+        EXPECT_EQ(dsm::CornerIsRightHanded(dented, corner, ends), dsm::CornerIsRightHanded(p, corner, ends));
+      }
+    }
+    EXPECT_THROW(dsm::CornerIsRightHanded(p, 0, { 0, 0, 0 }), dsm::InputError);
+  }
+}
+
 TEST(ReferencePolyhedronTable, IsomorphismFindsRelabelledAndMirroredCells)
 {
   std::mt19937 random(7);

@@ -468,9 +468,10 @@ LatticeBlock BlockAt(const DualCellMap& cell, const PolyhedronAdjacency& adjacen
         block.AxisSheet[a] = s;
     block.End[a] = ends[a];
   }
-  const Vec3 c0 = poly.Corners[corner];
-  auto mid = [&](int a) { return Vec3(0.5 * (c0 + poly.Corners[block.End[a]])); };
-  if ((mid(0) - c0).cross(mid(1) - c0).dot(mid(2) - c0) < 0)
+  // From the face cycles, not the corners' positions: where a relaxed polyhedron is not convex
+  // at a corner, the positions say the opposite, and the block would be the mirror image of its
+  // neighbours (a lattice folded over itself: fandisk seeds 4 and 7 of the perturbation sweep).
+  if (!CornerIsRightHanded(poly, corner, block.End))
   {
     std::swap(block.AxisSheet[1], block.AxisSheet[2]);
     std::swap(block.End[1], block.End[2]);

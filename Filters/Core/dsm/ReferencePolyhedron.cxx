@@ -10,6 +10,21 @@
 
 namespace dsm
 {
+bool CornerIsRightHanded(const ReferencePolyhedron& polyhedron, int corner, const std::array<int, 3>& ends)
+{
+  for (const auto& cycle : polyhedron.Faces)
+    for (size_t k = 0; k < cycle.size(); ++k)
+      if (cycle[k] == corner)
+      {
+        const int before = cycle[(k + cycle.size() - 1) % cycle.size()], after = cycle[(k + 1) % cycle.size()];
+        const int from = int(std::find(ends.begin(), ends.end(), before) - ends.begin());
+        const int to = int(std::find(ends.begin(), ends.end(), after) - ends.begin());
+        if (from < 3 && to < 3)
+          return (to - from + 3) % 3 == 1;
+      }
+  throw InputError("reference polyhedron corner " + std::to_string(corner) + ": the given ends are not its neighbours");
+}
+
 PolyhedronAdjacency Adjacency(const ReferencePolyhedron& polyhedron)
 {
   PolyhedronAdjacency adjacency;

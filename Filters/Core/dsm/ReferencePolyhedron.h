@@ -35,6 +35,12 @@ struct PolyhedronAdjacency
 };
 PolyhedronAdjacency Adjacency(const ReferencePolyhedron& polyhedron);
 
+// Whether the edges from `corner` to its three neighbours `ends` (in this order) are
+// right-handed, by the face cycles (a face entering the corner from one end and leaving to the
+// next is right-handed), whatever the corners' positions. Throws InputError if `ends` are not
+// the corner's neighbours.
+bool CornerIsRightHanded(const ReferencePolyhedron& polyhedron, int corner, const std::array<int, 3>& ends);
+
 // `faces` index corners; `initial` gives a starting position per corner (e.g. the dual
 // vertices' positions). Throws InputError when a corner is not of degree 3 or an edge is not
 // shared by exactly two faces.
