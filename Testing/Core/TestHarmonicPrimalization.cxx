@@ -177,8 +177,8 @@ TEST(HarmonicPrimalization, FandiskKeepsEveryFeatureAfterTheFinalAdjustment)
   const dsm::HexMeshReport& after = p.Report;
   EXPECT_TRUE(after.Valid()) << after.Describe();
   EXPECT_EQ(after.BelowFloorCells, 0);
-  EXPECT_GT(after.MinScaledJacobian, 0.03); // the README's 0.036
-  EXPECT_GT(after.MeanScaledJacobian, 0.78); // the README's 0.79
+  EXPECT_GT(after.MinScaledJacobian, 0.022); // the README's 0.025
+  EXPECT_GT(after.MeanScaledJacobian, 0.80); // the README's 0.81
   EXPECT_EQ(after.FeatureNodes, 24);
   EXPECT_EQ(after.FeatureArcs, 34);
   EXPECT_EQ(after.FeatureNodesMissing + after.FeatureArcsMissing, 0) << after.Describe();

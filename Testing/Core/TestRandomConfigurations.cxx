@@ -51,6 +51,32 @@ TEST(RandomConfigurationChecks, ARegionMeetingTheBoundaryInTwoPiecesIsC3)
   EXPECT_NE(found->Message.find(", -0.5))"), std::string::npos) << found->Message;
 }
 
+// Sphere seed 380 (hrbf, plane, plane, cylinder), 3 per side everywhere: the untangling opened
+// its folds in the tangent planes of the sphere, and putting the vertices back on the sphere
+// closed them, round after round (4 hexes below the floor before and after, no vertex moved).
+// The repair now moves them on the sphere, and the optimization puts them back after each step.
+// (At its own subdivisions plus one, 500 hexes, one hex stays at -8e-4: see the README.)
+TEST(RandomConfigurationCases, FoldsOnASphereOpenOnTheSphereNotInItsTangentPlanes)
+{
+  const dsmtest::RandomCase c = dsmtest::MakeRandomCase(380);
+  ASSERT_EQ(c.Model->Surface, std::string("sphere.off")) << c.Summary;
+  const dsm::Domain& domain = dsmtest::RandomModelDomain(*c.Model);
+  std::vector<dsm::DualSheet> sheets;
+  for (const auto& spec : c.Configuration.Sheets)
+    sheets.push_back(dsm::MakeDualSheet(spec, domain.Surface));
+  const dsm::SheetValues values = dsm::EvaluateSheets(sheets, domain.Tets.Points);
+  const dsm::PrimalizationMaps maps = dsm::ComputePrimalizationMaps(
+    domain.Tets, values, dsm::SheetIds(sheets), domain.Features, c.Configuration.Thresholds);
+  const dsm::PrimalizationResult r =
+    dsm::PrimalizeWithMaps(maps, std::vector<std::array<int, 2>>(sheets.size(), { 3, 3 }), {});
+  ASSERT_TRUE(r.Accepted()) << r.Refusal;
+  EXPECT_GT(r.Adjustment.BelowFloorBefore, 0); // the lattice folds
+  dsm::HexMeshReport check = dsm::ValidateHexMesh(r.Mesh.Points, r.Mesh.Hexes);
+  dsm::CheckAgainstSurface(check, r.Mesh.Points, r.Mesh.Hexes, domain.Surface, domain.Features);
+  EXPECT_TRUE(check.Valid() && check.FeaturesKept()) << check.Describe();
+  EXPECT_EQ(r.Mesh.Hexes.size(), 1080u);
+}
+
 class RandomConfigurations : public ::testing::TestWithParam<uint32_t>
 {
 };

@@ -455,30 +455,59 @@ void ReleaseFlatCorners(const std::vector<Vec3>& points, const std::vector<std::
 }
 
 // Step 2 (see the header): global untangling of the hexes below the floor.
+Freedom<3> SlidingDirection(const VertexPlaces& places, const SurfaceDistance& distance, int v, const Vec3& x)
+{
+  switch (places.Places[size_t(v)])
+  {
+    case Kind::Interior: return Freedom<3>::Identity();
+    case Kind::Fixed: return Freedom<3>::Zero();
+    case Kind::Surface:
+    {
+      const Vec3 normal = distance.Normal(x);
+      return Freedom<3>::Identity() - normal * normal.transpose();
+    }
+    case Kind::Arc:
+    {
+      const Vec3 t = ClosestOnPolyline(places.Arcs[size_t(places.ArcOf[size_t(v)])], x).Direction;
+      return t * t.transpose();
+    }
+  }
+  return Freedom<3>::Zero();
+}
+
 std::vector<Freedom<3>> SlidingDirections(
   const std::vector<Vec3>& points, const VertexPlaces& places, const SurfaceDistance& distance)
 {
   std::vector<Freedom<3>> freedom(points.size());
   for (size_t v = 0; v < points.size(); ++v)
-    switch (places.Places[v])
-    {
-      case Kind::Interior: freedom[v].setIdentity(); break;
-      case Kind::Fixed: freedom[v].setZero(); break;
-      case Kind::Surface:
-      {
-        const Vec3 normal = distance.Normal(points[v]);
-        freedom[v] = Freedom<3>::Identity() - normal * normal.transpose();
-        break;
-      }
-      case Kind::Arc:
-      {
-        const Vec3 t = ClosestOnPolyline(places.Arcs[places.ArcOf[v]], points[v]).Direction;
-        freedom[v] = t * t.transpose();
-        break;
-      }
-    }
+    freedom[v] = SlidingDirection(places, distance, int(v), points[v]);
   return freedom;
 }
+
+// The surface and arcs as the untangler sees them (SlidingPlaces): a vertex released for the
+// round (ReleaseFlatCorners) moves freely and is put back on the closest point of the surface.
+class HexVertexPlaces final : public SlidingPlaces<3>
+{
+public:
+  HexVertexPlaces(const VertexPlaces& places, const SurfaceDistance& distance, const std::vector<Freedom<3>>& freedom)
+    : Places(places)
+    , Distance(distance)
+    , Released(freedom.size(), 0)
+  {
+    for (size_t v = 0; v < freedom.size(); ++v)
+      Released[v] = Places.Places[v] == Kind::Surface && freedom[v].trace() > 2.5;
+  }
+  Vec3 Project(int v, const Vec3& x) const override { return Places.Constrain(v, x, Distance); }
+  Freedom<3> Directions(int v, const Vec3& x) const override
+  {
+    return Released[size_t(v)] ? Freedom<3>::Identity() : SlidingDirection(Places, Distance, v, x);
+  }
+
+private:
+  const VertexPlaces& Places;
+  const SurfaceDistance& Distance;
+  std::vector<char> Released;
+};
 
 void UntangleHexes(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, const VertexPlaces& places,
   const SurfaceDistance& distance, const FinalAdjustmentOptions& options, SmoothingResult& result)
@@ -504,7 +533,8 @@ void UntangleHexes(std::vector<Vec3>& points, const std::vector<std::array<int, 
   {
     std::vector<Freedom<3>> freedom = SlidingDirections(points, places, distance);
     ReleaseFlatCorners(points, tets, places, untangling.MinimumQuality, freedom);
-    const UntanglingResult untangled = UntangleMap<3>(points, tets, fixed, shapes, untangling, freedom);
+    const HexVertexPlaces onPlaces(places, distance, freedom);
+    const UntanglingResult untangled = UntangleMap<3>(points, tets, fixed, shapes, untangling, freedom, &onPlaces);
     result.UntangledVertices = std::max(result.UntangledVertices, untangled.Moved);
     ++result.UntanglingRounds;
     // Back onto the surface and arcs: the planes and lines are tangent only where they touch.

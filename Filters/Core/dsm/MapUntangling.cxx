@@ -7,6 +7,7 @@
 #include "dsm/CompassSearch.h"
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace dsm
@@ -208,7 +209,8 @@ private:
 // risen by 2%: boundary values that admit no injective map (a rim through a fold) would
 // otherwise run every step.
 template <int D>
-int OptimizeRegion(RegionEnergy<D>& energy, const UntanglingOptions& options, int maximumSteps)
+int OptimizeRegion(RegionEnergy<D>& energy, const UntanglingOptions& options, int maximumSteps,
+  const std::function<void(Eigen::VectorXd&)>& retract)
 {
   LBFGSpp::LBFGSParam<double> param;
   param.epsilon = 1e-10;
@@ -238,6 +240,8 @@ int OptimizeRegion(RegionEnergy<D>& energy, const UntanglingOptions& options, in
       // The line search gave up (a flat or a steep valley): keep the best point it evaluated.
     }
     x = energy.BestX;
+    if (retract)
+      retract(x);
     const double after = energy(x, gradient);
     minDet = energy.MinimumDeterminant();
     if (minDet > 0 && std::abs(before - after) <= 1e-5 * after)
@@ -305,7 +309,7 @@ std::vector<int> GrowRegion(const std::vector<Vec<D>>& image, const std::vector<
 template <int D>
 void RepairFoldsLocally(std::vector<Vec<D>>& image, const std::vector<std::array<int, D + 1>>& simplices,
   const std::vector<char>& fixed, const std::vector<std::vector<int>>& around, const std::vector<Freedom<D>>& sliding,
-  double minimumQuality)
+  const SlidingPlaces<D>* places, double minimumQuality)
 {
   for (int pass = 0; pass < 20; ++pass)
   {
@@ -360,6 +364,8 @@ void RepairFoldsLocally(std::vector<Vec<D>>& image, const std::vector<std::array
       };
       const Vec<D> start = image[v];
       auto project = [&](const Vec<D>& y) -> Vec<D> {
+        if (places)
+          return places->Project(int(v), y);
         return sliding.empty() ? y : Vec<D>(start + sliding[v] * (y - start));
       };
       Vec<D> x = image[v];
@@ -449,8 +455,10 @@ int CountFolded(const std::vector<Eigen::Matrix<double, D, 1>>& image, const std
 template <int D>
 UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
   const std::vector<std::array<int, D + 1>>& simplices, const std::vector<char>& fixed,
-  const std::vector<SimplexShape<D>>& shapes, const UntanglingOptions& options, const std::vector<Freedom<D>>& sliding)
+  const std::vector<SimplexShape<D>>& shapes, const UntanglingOptions& options, const std::vector<Freedom<D>>& slidingAtStart,
+  const SlidingPlaces<D>* places)
 {
+  std::vector<Freedom<D>> sliding = slidingAtStart; // taken anew where vertices move on their places
   const double quality = options.MinimumQuality;
   UntanglingResult result;
   result.Folded = result.FoldedBefore = CountFolded<D>(image, simplices, fixed, quality);
@@ -462,7 +470,7 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
       around[v].push_back(int(s));
   // Mild folds (a vertex or two past a neighbour) go by moving single vertices, which leaves the
   // harmonic map as it is everywhere else.
-  RepairFoldsLocally<D>(image, simplices, fixed, around, sliding, quality);
+  RepairFoldsLocally<D>(image, simplices, fixed, around, sliding, places, quality);
   result.Folded = CountFolded<D>(image, simplices, fixed, quality);
   if (result.Folded == 0 || !options.Optimize || !options.Feasible)
     return result;
@@ -496,7 +504,19 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
         }
     }
     RegionEnergy<D> energy(image, simplices, region, variableOf, involved, shapes, sliding, options);
-    result.Steps += OptimizeRegion<D>(energy, options, whole ? options.MaximumSteps : options.StepsPerPartialRegion);
+    std::function<void(Eigen::VectorXd&)> retract;
+    if (places)
+      retract = [&](Eigen::VectorXd& x) {
+        for (size_t i = 0; i < region.size(); ++i)
+        {
+          const int v = region[i];
+          x.template segment<D>(D * i) = places->Project(v, x.template segment<D>(D * i));
+          if (!sliding.empty())
+            sliding[v] = places->Directions(v, x.template segment<D>(D * i));
+        }
+      };
+    result.Steps +=
+      OptimizeRegion<D>(energy, options, whole ? options.MaximumSteps : options.StepsPerPartialRegion, retract);
     result.Moved = int(region.size());
     const int folded = CountFolded<D>(image, simplices, fixed, quality);
     if (folded < result.Folded && (!whole || folded == 0))
@@ -513,9 +533,11 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
 }
 
 template UntanglingResult UntangleMap<2>(std::vector<Vec2>&, const std::vector<std::array<int, 3>>&,
-  const std::vector<char>&, const std::vector<SimplexShape<2>>&, const UntanglingOptions&, const std::vector<Freedom<2>>&);
+  const std::vector<char>&, const std::vector<SimplexShape<2>>&, const UntanglingOptions&, const std::vector<Freedom<2>>&,
+  const SlidingPlaces<2>*);
 template UntanglingResult UntangleMap<3>(std::vector<Vec3>&, const std::vector<std::array<int, 4>>&,
-  const std::vector<char>&, const std::vector<SimplexShape<3>>&, const UntanglingOptions&, const std::vector<Freedom<3>>&);
+  const std::vector<char>&, const std::vector<SimplexShape<3>>&, const UntanglingOptions&, const std::vector<Freedom<3>>&,
+  const SlidingPlaces<3>*);
 template int CountFolded<2>(const std::vector<Vec2>&, const std::vector<std::array<int, 3>>&, const std::vector<char>&, double);
 template int CountFolded<3>(const std::vector<Vec3>&, const std::vector<std::array<int, 4>>&, const std::vector<char>&, double);
 template bool IsFolded<2>(const std::vector<Vec2>&, const std::array<int, 3>&, double);

@@ -85,17 +85,30 @@ std::vector<SimplexShape<2>> TriangleShapes(
 template <int D>
 using Freedom = Eigen::Matrix<double, D, D>;
 
+// Curved places of sliding vertices (the hex stage's surface and arcs): Project puts a position
+// of vertex v onto its place, Directions gives its Freedom there.
+template <int D>
+struct SlidingPlaces
+{
+  virtual ~SlidingPlaces() = default;
+  virtual Eigen::Matrix<double, D, 1> Project(int v, const Eigen::Matrix<double, D, 1>& x) const = 0;
+  virtual Freedom<D> Directions(int v, const Eigen::Matrix<double, D, 1>& x) const = 0;
+};
+
 // `image`: the map's values per vertex; `fixed`: vertices with boundary values, which do not
 // move; `shapes`: per simplex, or empty for regular simplices (the article's choice);
 // `sliding`: per vertex its Freedom, or empty for every free vertex moving anywhere (the
-// gradient is projected, so L-BFGS stays in those planes and lines; a caller whose vertices
-// slide on curved places puts them back after). A simplex whose corners are all fixed is not
-// counted: nothing can move it.
+// gradient is projected, so L-BFGS stays in those planes and lines). With `places`, the
+// vertex-by-vertex repair moves sliding vertices on their places, and after each
+// regularization step they are put back on them and their directions taken anew. Without, a
+// caller whose vertices slide on curved places puts them back after, which can undo the repair:
+// a fold opened in the tangent planes of a sphere closed again on it, round after round (random
+// sphere seed 380 at 3 per side). A simplex whose corners are all fixed is not counted.
 template <int D>
 UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
   const std::vector<std::array<int, D + 1>>& simplices, const std::vector<char>& fixed,
   const std::vector<SimplexShape<D>>& shapes = {}, const UntanglingOptions& options = {},
-  const std::vector<Freedom<D>>& sliding = {});
+  const std::vector<Freedom<D>>& sliding = {}, const SlidingPlaces<D>* places = nullptr);
 
 // A simplex folded in the sense of UntanglingOptions::MinimumQuality.
 template <int D>
