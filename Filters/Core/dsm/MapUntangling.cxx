@@ -481,6 +481,7 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
   // none: partial attempts change the map near its folds only, where a failed whole-map
   // attempt would have distorted all of it.
   std::vector<Vec<D>> best = image;
+  std::vector<Freedom<D>> bestSliding = sliding; // the directions where `best` has its vertices
   size_t previous = 0;
   for (int rings = std::max(1, options.InitialRings);; rings *= 3)
   {
@@ -523,9 +524,13 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
     {
       result.Folded = folded;
       best = image;
+      bestSliding = sliding;
     }
     else
+    {
       image = best;
+      sliding = bestSliding;
+    }
     if (result.Folded == 0 || whole)
       break;
   }
