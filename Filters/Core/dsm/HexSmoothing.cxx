@@ -455,6 +455,8 @@ void ReleaseFlatCorners(const std::vector<Vec3>& points, const std::vector<std::
 }
 
 // Step 2 (see the header): global untangling of the hexes below the floor.
+// The directions vertex v may move in at x: anywhere, the surface's tangent plane, the arc's
+// tangent line, none.
 Freedom<3> SlidingDirection(const VertexPlaces& places, const SurfaceDistance& distance, int v, const Vec3& x)
 {
   switch (places.Places[size_t(v)])
