@@ -62,7 +62,14 @@ int main(int argc, char** argv)
     {
       ++failed;
       if (!save.empty())
-        dsm::SaveSheetConfiguration(c.Configuration, save + "/random-" + std::to_string(seed) + ".json");
+        try
+        {
+          dsm::SaveSheetConfiguration(c.Configuration, save + "/random-" + std::to_string(seed) + ".json");
+        }
+        catch (const dsm::InputError& e) // a folder that does not exist: say so, and go on
+        {
+          std::fprintf(stderr, "not saved: %s\n", e.what());
+        }
     }
   }
   std::printf("\n| model | candidates | pass the checks | valid | mean time [s] |\n|---|---:|---:|---:|---:|\n");
