@@ -203,18 +203,24 @@ struct RandomOutcome
   double Seconds = 0;
 };
 
+// The case's sheets on its model's domain.
+inline std::vector<dsm::DualSheet> RandomCaseSheets(const RandomCase& c, const dsm::Domain& domain)
+{
+  std::vector<dsm::DualSheet> sheets;
+  for (const auto& spec : c.Configuration.Sheets)
+    sheets.push_back(dsm::MakeDualSheet(spec, domain.Surface));
+  return sheets;
+}
+
 inline RandomOutcome RunRandomCase(const RandomCase& c)
 {
   RandomOutcome out;
   const auto start = std::chrono::steady_clock::now();
   const dsm::Domain& domain = RandomModelDomain(*c.Model);
-  std::vector<dsm::DualSheet> sheets;
+  const std::vector<dsm::DualSheet> sheets = RandomCaseSheets(c, domain);
   std::vector<std::array<int, 2>> subdivisions;
   for (const auto& spec : c.Configuration.Sheets)
-  {
-    sheets.push_back(dsm::MakeDualSheet(spec, domain.Surface));
     subdivisions.push_back({ spec.FrontSubdivisions, spec.BackSubdivisions });
-  }
   const dsm::SheetValues values = dsm::EvaluateSheets(sheets, domain.Tets.Points);
   const auto violations = dsm::Violations(
     dsm::CheckConfiguration(domain.Tets, values, dsm::SheetIds(sheets), domain.Features, c.Configuration.Thresholds));

@@ -36,9 +36,7 @@ TEST(RandomConfigurationChecks, ARegionMeetingTheBoundaryInTwoPiecesIsC3)
   const dsmtest::RandomCase c = dsmtest::MakeRandomCase(1189);
   ASSERT_EQ(c.Model->Surface, std::string("cylinder.off")) << c.Summary;
   const dsm::Domain& domain = dsmtest::RandomModelDomain(*c.Model);
-  std::vector<dsm::DualSheet> sheets;
-  for (const auto& spec : c.Configuration.Sheets)
-    sheets.push_back(dsm::MakeDualSheet(spec, domain.Surface));
+  const std::vector<dsm::DualSheet> sheets = dsmtest::RandomCaseSheets(c, domain);
   const auto diagnostics = dsm::CheckConfiguration(domain.Tets, dsm::EvaluateSheets(sheets, domain.Tets.Points),
     dsm::SheetIds(sheets), domain.Features, c.Configuration.Thresholds);
   const dsm::Diagnostic* found = nullptr;
@@ -61,9 +59,7 @@ TEST(RandomConfigurationCases, FoldsOnASphereOpenOnTheSphereNotInItsTangentPlane
   const dsmtest::RandomCase c = dsmtest::MakeRandomCase(380);
   ASSERT_EQ(c.Model->Surface, std::string("sphere.off")) << c.Summary;
   const dsm::Domain& domain = dsmtest::RandomModelDomain(*c.Model);
-  std::vector<dsm::DualSheet> sheets;
-  for (const auto& spec : c.Configuration.Sheets)
-    sheets.push_back(dsm::MakeDualSheet(spec, domain.Surface));
+  const std::vector<dsm::DualSheet> sheets = dsmtest::RandomCaseSheets(c, domain);
   const dsm::SheetValues values = dsm::EvaluateSheets(sheets, domain.Tets.Points);
   const dsm::PrimalizationMaps maps = dsm::ComputePrimalizationMaps(
     domain.Tets, values, dsm::SheetIds(sheets), domain.Features, c.Configuration.Thresholds);
