@@ -42,6 +42,8 @@ void Usage()
                "  --quality-threshold Q  the report counts the hexes below Q, beside its histogram (default 0.3)\n"
                "  --allow-missing-features  write a mesh that misses feature nodes or arcs (with a warning)\n"
                "  --max-hexes N        refuse subdivisions that make more than N hexes (default 2e7)\n"
+               "  --local-refinement R  where a dual face is not a disk after the conforming refinement,\n"
+               "                       refine the domain around it and retry, at most R times (default 3; 0: no)\n"
                "  --refused-mesh R.vtu  where the mesh is refused, write it to R.vtu to look at (cell arrays\n"
                "                       ScaledJacobian, LayoutCell, DualCell); the output is never written\n"
                "  --quiet              errors and warnings only\n"
@@ -54,19 +56,19 @@ struct Options
   dsmcli::DomainLimits Domain;
   double EdgeLength = 0, Floor = dsm::DefaultScaledJacobianFloor, MaxHexes = dsm::DefaultMaximumHexes;
   double QualityThreshold = dsm::DefaultQualityThreshold;
-  int Subdivisions = 0, Smoothing = 10;
+  int Subdivisions = 0, Smoothing = 10, LocalRefinement = 3;
   bool AllowMissingFeatures = false;
 };
 
 // -1 to go on, else the exit code (after the usage or the bad option's message).
 int Parse(int argc, char* argv[], Options& o)
 {
-  std::string edgeText, smoothText, subdivisionText, floorText, maxHexesText, thresholdText;
+  std::string edgeText, smoothText, subdivisionText, floorText, maxHexesText, thresholdText, localText;
   dsmcli::DomainLimitTexts domainTexts;
   auto options = domainTexts.Options();
   options.insert({ { "--edge-length", &edgeText }, { "--smooth", &smoothText }, { "--subdivisions", &subdivisionText },
     { "--min-scaled-jacobian", &floorText }, { "--refused-mesh", &o.RefusedPath }, { "--max-hexes", &maxHexesText },
-    { "--quality-threshold", &thresholdText } });
+    { "--quality-threshold", &thresholdText }, { "--local-refinement", &localText } });
   if (const int code = dsmcli::ParseArguments(argc, argv, o.Config, o.Output, options, Usage,
         { { "--allow-missing-features", &o.AllowMissingFeatures } });
       code >= 0)
@@ -74,6 +76,7 @@ int Parse(int argc, char* argv[], Options& o)
   const bool ok = dsmcli::ParseLength(edgeText, "--edge-length", o.EdgeLength) &&
     dsmcli::ParseDomainLimits(domainTexts, o.Domain) &&
     dsmcli::ParseInteger(smoothText, "--smooth", o.Smoothing, 0, 1000) &&
+    dsmcli::ParseInteger(localText, "--local-refinement", o.LocalRefinement, 0, 8) &&
     dsmcli::ParseInteger(subdivisionText, "--subdivisions", o.Subdivisions, 1, dsm::MaximumSubdivisions) &&
     dsmcli::ParseScaledJacobian(floorText, "--min-scaled-jacobian", o.Floor) &&
     dsmcli::ParseScaledJacobian(thresholdText, "--quality-threshold", o.QualityThreshold) &&
@@ -138,6 +141,7 @@ int Run(int argc, char* argv[])
   primalize->SetMinimumScaledJacobian(o.Floor);
   primalize->SetAllowMissingFeatures(o.AllowMissingFeatures);
   primalize->SetMaximumHexes(o.MaxHexes);
+  primalize->SetLocalRefinementRounds(o.LocalRefinement);
   primalize->SetQualityThreshold(o.QualityThreshold);
   vtkNew<vtkHexMeshValidator> validator;
   validator->SetMinimumScaledJacobian(o.Floor);

@@ -548,6 +548,10 @@
         <BooleanDomain name="bool" />
         <Documentation>A mesh that misses feature nodes or arcs is not output unless this is on (then a warning names them by node and arc ID).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="LocalRefinementRounds" command="SetLocalRefinementRounds" number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="8" />
+        <Documentation>Where the tets cannot represent a dual face (it is not a disk after every attempt of the conforming refinement), the domain's tets around it are split and the sheets evaluated again from their definitions, at most this many times; 0 reports the error instead. Sheets without a definition the configuration file can hold (a plain implicit function) are never refined so.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="MaximumHexes" command="SetMaximumHexes" number_of_elements="1" default_values="2e7" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1" />
         <Documentation>Subdivisions that would make more hexes than this are refused before the lattice is made.</Documentation>

@@ -375,6 +375,7 @@ SheetArrays ReadSheets(vtkUnstructuredGrid* domain)
   auto ids = vtkIntArray::SafeDownCast(fd->GetArray("DualSheetIds"));
   auto names = vtkStringArray::SafeDownCast(fd->GetAbstractArray("DualSheetNames"));
   auto subdivisions = vtkIntArray::SafeDownCast(fd->GetArray("DualSheetSubdivisions"));
+  auto specs = vtkStringArray::SafeDownCast(fd->GetAbstractArray("DualSheetSpecs"));
   if (!ids || !names || !subdivisions)
     return sheets;
   for (vtkIdType i = 0; i < ids->GetNumberOfValues(); ++i)
@@ -388,8 +389,23 @@ SheetArrays ReadSheets(vtkUnstructuredGrid* domain)
     sheets.Names.push_back(names->GetValue(i));
     sheets.Subdivisions.push_back({ subdivisions->GetTypedComponent(i, 0), subdivisions->GetTypedComponent(i, 1) });
     sheets.Values.emplace_back(values->GetPointer(0), values->GetPointer(0) + values->GetNumberOfValues());
+    sheets.Specs.push_back(specs && i < specs->GetNumberOfValues() ? specs->GetValue(i) : std::string());
   }
   return sheets;
+}
+
+SheetEvaluator SheetEvaluatorOf(const SheetArrays& sheets, const TetMesh& domain)
+{
+  std::vector<SheetSpec> specs;
+  for (size_t i = 0; i < sheets.Specs.size(); ++i)
+  {
+    if (sheets.Specs[i].empty())
+      return {};
+    specs.push_back(ParseSheetSpec(sheets.Specs[i], i));
+  }
+  SurfaceMesh boundary{ { domain.Points.begin(), domain.Points.begin() + domain.NumberOfSurfacePoints },
+    domain.BoundaryTriangles };
+  return EvaluatorOfSpecs(std::move(specs), std::move(boundary));
 }
 
 vtkSmartPointer<vtkPolyData> FromFeatureGraph(const FeatureGraph& graph, const std::vector<Vec3>& points)

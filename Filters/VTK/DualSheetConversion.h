@@ -56,7 +56,11 @@ struct SheetArrays
   std::vector<std::string> Names;
   std::vector<std::array<int, 2>> Subdivisions;
   SheetValues Values;
+  std::vector<std::string> Specs; // configuration JSON; empty where the sheet has none
 };
+// The domain's sheets evaluated at given points, from their specs and the domain's boundary; empty
+// when a sheet has no spec (an implicit function the file format has no type for).
+SheetEvaluator SheetEvaluatorOf(const SheetArrays& sheets, const TetMesh& domain);
 // Adds one sheet to a domain (throws InputError if the ID is already used).
 // `spec` is the sheet as configuration JSON (WriteSheetSpec), empty when it cannot be written
 // (an implicit function the file format has no type for).

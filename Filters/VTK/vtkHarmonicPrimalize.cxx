@@ -32,6 +32,7 @@ struct vtkHarmonicPrimalize::Cache
   dsm::SheetValues Values;
   dsm::PrimalizationMaps Maps;
   bool FeaturesKnown = true; // a feature graph was connected (the checks depend on it)
+  int LocalRefinementRounds = 0; // with which the maps were made
   bool Valid = false;
   std::string Timings;
 };
@@ -62,6 +63,7 @@ void vtkHarmonicPrimalize::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "MinimumScaledJacobian: " << this->MinimumScaledJacobian << "\n";
   os << indent << "AllowMissingFeatures: " << this->AllowMissingFeatures << "\n";
+  os << indent << "LocalRefinementRounds: " << this->LocalRefinementRounds << "\n";
   os << indent << "MaximumHexes: " << this->MaximumHexes << "\n";
   os << indent << "QualityThreshold: " << this->QualityThreshold << "\n";
   os << indent << "ReusedMaps: " << this->ReusedMaps << "\n";
@@ -125,18 +127,25 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     Cache& cache = *this->Maps;
     this->ReusedMaps = cache.Valid && cache.RawPoints == rawPoints && cache.RawCells == rawCells &&
       cache.Values == sheets.Values && cache.Maps.Features.Nodes == features.Nodes &&
-      cache.Maps.Features.Arcs == features.Arcs && cache.FeaturesKnown == (featureInput != nullptr);
+      cache.Maps.Features.Arcs == features.Arcs && cache.FeaturesKnown == (featureInput != nullptr) &&
+      (cache.Maps.DomainPointsAdded == 0 || cache.LocalRefinementRounds == this->LocalRefinementRounds);
     if (!this->ReusedMaps)
     {
       cache.Valid = false;
       dsm::ConfigurationThresholds thresholds = dsm::vtk::ReadThresholds(domain);
       thresholds.FeaturesKnown = featureInput != nullptr;
-      cache.Maps = dsm::ComputePrimalizationMaps(dsm::vtk::ToTetMesh(domain), sheets.Values, sheets.Ids, features,
-        thresholds, [this](double p) { this->UpdateProgress(0.9 * p); });
+      const dsm::TetMesh tets = dsm::vtk::ToTetMesh(domain);
+      dsm::LocalRefinementOptions local;
+      local.Rounds = this->LocalRefinementRounds;
+      if (local.Rounds > 0)
+        local.Evaluate = dsm::vtk::SheetEvaluatorOf(sheets, tets);
+      cache.Maps = dsm::ComputePrimalizationMaps(tets, sheets.Values, sheets.Ids, features, thresholds,
+        [this](double p) { this->UpdateProgress(0.9 * p); }, local);
       cache.RawPoints = std::move(rawPoints);
       cache.RawCells = std::move(rawCells);
       cache.Values = sheets.Values;
       cache.FeaturesKnown = thresholds.FeaturesKnown;
+      cache.LocalRefinementRounds = this->LocalRefinementRounds;
       cache.Valid = true;
     }
     dsm::PrimalizationOptions options;

@@ -49,6 +49,11 @@ public:
   // The report counts the hexes below this scaled Jacobian; it does not decide validity.
   vtkSetClampMacro(QualityThreshold, double, 0.0, 0.999);
   vtkGetMacro(QualityThreshold, double);
+  // Where the tets cannot represent a dual face (not a disk after every attempt of the
+  // conforming refinement), the domain is refined around it and the sheets evaluated again from
+  // their specs, at most this many times (dsm::LocalRefinementOptions); 0: the error is reported.
+  vtkSetClampMacro(LocalRefinementRounds, int, 0, 8);
+  vtkGetMacro(LocalRefinementRounds, int);
   vtkSetMacro(AllowMissingFeatures, bool);
   vtkGetMacro(AllowMissingFeatures, bool);
   vtkBooleanMacro(AllowMissingFeatures, bool);
@@ -75,6 +80,7 @@ protected:
   int SmoothingIterations = 10;
   double MinimumScaledJacobian; // dsm::DefaultScaledJacobianFloor, set in the constructor
   bool AllowMissingFeatures = false;
+  int LocalRefinementRounds = 3; // dsm::LocalRefinementOptions::Rounds
   double MaximumHexes = 2e7; // dsm::DefaultMaximumHexes
   double QualityThreshold = 0.3; // dsm::DefaultQualityThreshold
   bool ReusedMaps = false;

@@ -233,7 +233,8 @@ inline RandomOutcome RunRandomCase(const RandomCase& c)
   try
   {
     const dsm::PrimalizationMaps maps = dsm::ComputePrimalizationMaps(
-      domain.Tets, values, dsm::SheetIds(sheets), domain.Features, c.Configuration.Thresholds);
+      domain.Tets, values, dsm::SheetIds(sheets), domain.Features, c.Configuration.Thresholds, {},
+      dsm::LocalRefinementOptions{ dsm::EvaluatorOf(sheets) });
     for (int more : { 0, 1 })
     {
       auto these = subdivisions;

@@ -3,6 +3,7 @@
 #include "TestSupport.h"
 
 #include "dsm/AtomicWrite.h"
+#include "dsm/CellRefinement.h"
 #include "dsm/SurfaceCheck.h"
 #include "dsm/SurfaceIO.h"
 
@@ -11,6 +12,8 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <set>
+#include <map>
 #include <sstream>
 
 #include <unistd.h>
@@ -236,6 +239,48 @@ TEST(Tetrahedralize, KeepsTheSurfaceAndMeetsTheEdgeLength)
     area += 0.5 * (fine.Points[t[1]] - fine.Points[t[0]]).cross(fine.Points[t[2]] - fine.Points[t[0]]).norm();
   EXPECT_NEAR(volume, 1.0, 1e-9);
   EXPECT_NEAR(area, 6.0, 1e-9);
+}
+
+// Local refinement of the domain (dsm::RefineDomainAround): only around the place, conforming
+// (every inner triangle shared by two tets), positively oriented, the volume and the boundary as
+// they were.
+TEST(Tetrahedralize, LocalRefinementSplitsTheTetsAroundAPlaceOnly)
+{
+  const dsm::TetMesh before = dsm::Tetrahedralize(Cube(), { 0.2 });
+  dsm::TetMesh mesh = before;
+  const Vec3 place(0.1, 0.2, -0.1);
+  const double reach = 0.2;
+  const int added = dsm::RefineDomainAround(mesh, { place }, reach);
+  ASSERT_GT(added, 0);
+  EXPECT_LT(added, int(before.Points.size()));
+  ASSERT_EQ(mesh.Points.size(), before.Points.size() + size_t(added));
+  for (size_t i = 0; i < before.Points.size(); ++i)
+    ASSERT_EQ(mesh.Points[i], before.Points[i]);
+  EXPECT_EQ(mesh.BoundaryTriangles, before.BoundaryTriangles);
+  EXPECT_EQ(mesh.NumberOfSurfacePoints, before.NumberOfSurfacePoints);
+  for (size_t i = before.Points.size(); i < mesh.Points.size(); ++i)
+    EXPECT_LT((mesh.Points[i] - place).norm(), reach + 0.4) << "point " << i << " is far from the place";
+  double volume = 0;
+  std::map<std::array<int, 3>, int> uses;
+  for (const auto& t : mesh.Tets)
+  {
+    const Vec3& p = mesh.Points[t[0]];
+    const double v = (mesh.Points[t[1]] - p).cross(mesh.Points[t[2]] - p).dot(mesh.Points[t[3]] - p) / 6;
+    EXPECT_GT(v, 0);
+    volume += v;
+    for (const auto& f : dsm::TetFaces)
+      ++uses[dsm::SortedFace({ t[f[0]], t[f[1]], t[f[2]] })];
+  }
+  EXPECT_NEAR(volume, 1.0, 1e-9);
+  std::set<std::array<int, 3>> boundary;
+  for (const auto& t : mesh.BoundaryTriangles)
+    boundary.insert(dsm::SortedFace(t));
+  for (const auto& [face, count] : uses)
+    EXPECT_EQ(count, boundary.count(face) ? 1 : 2);
+  // Nothing near: nothing added.
+  dsm::TetMesh untouched = before;
+  EXPECT_EQ(dsm::RefineDomainAround(untouched, { Vec3(5, 5, 5) }, reach), 0);
+  EXPECT_EQ(untouched.Tets, before.Tets);
 }
 
 TEST(FeatureGraph, CubeHasEightNodesAndTwelveArcs)

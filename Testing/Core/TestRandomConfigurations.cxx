@@ -73,6 +73,43 @@ TEST(RandomConfigurationCases, FoldsOnASphereOpenOnTheSphereNotInItsTangentPlane
   EXPECT_EQ(r.Mesh.Hexes.size(), 1080u);
 }
 
+// Cylinder seed 1709, three planes: the sheets are linear, so their discretization is exact, and
+// still the conforming refinement's dual face +0- is not a disk (boundary pieces off its outer
+// loop) at every snap fraction, with and without facet splitting: the tets there are too coarse.
+// Without local refinement that is the error, naming the face and where; with it the domain's tets
+// around that place are split, and the case meshes valid with every feature.
+TEST(RandomConfigurationCases, ADualFaceTheTetsCannotRepresentIsMetByLocalRefinement)
+{
+  const dsmtest::RandomCase c = dsmtest::MakeRandomCase(1709);
+  ASSERT_EQ(c.Summary, std::string("cylinder.off: plane plane plane"));
+  const dsm::Domain& domain = dsmtest::RandomModelDomain(*c.Model);
+  const std::vector<dsm::DualSheet> sheets = dsmtest::RandomCaseSheets(c, domain);
+  const dsm::SheetValues values = dsm::EvaluateSheets(sheets, domain.Tets.Points);
+  const std::vector<int> ids = dsm::SheetIds(sheets);
+  try
+  {
+    dsm::ComputePrimalizationMaps(domain.Tets, values, ids, domain.Features, c.Configuration.Thresholds);
+    ADD_FAILURE() << "the coarse domain represented every dual face: this case no longer tests local refinement";
+  }
+  catch (const dsm::InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("dual face +0- is not a disk"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(" at ("), std::string::npos) << e.what();
+  }
+  const dsm::PrimalizationMaps maps = dsm::ComputePrimalizationMaps(domain.Tets, values, ids, domain.Features,
+    c.Configuration.Thresholds, {}, dsm::LocalRefinementOptions{ dsm::EvaluatorOf(sheets) });
+  EXPECT_GT(maps.DomainPointsAdded, 0);
+  EXPECT_LT(maps.DomainPointsAdded, int(domain.Tets.Points.size()) / 2); // local, not everywhere
+  EXPECT_NE(maps.Timings.find("domain refined locally (dual face +0- is not a disk"), std::string::npos) << maps.Timings;
+  const dsm::PrimalizationResult r =
+    dsm::PrimalizeWithMaps(maps, std::vector<std::array<int, 2>>(sheets.size(), { 2, 2 }), {});
+  ASSERT_TRUE(r.Accepted()) << r.Refusal;
+  dsm::HexMeshReport check = dsm::ValidateHexMesh(r.Mesh.Points, r.Mesh.Hexes);
+  dsm::CheckAgainstSurface(check, r.Mesh.Points, r.Mesh.Hexes, domain.Surface, domain.Features);
+  EXPECT_TRUE(check.Valid() && check.FeaturesKept()) << check.Describe();
+  EXPECT_GT(check.MinScaledJacobian, 0.1);
+}
+
 class RandomConfigurations : public ::testing::TestWithParam<uint32_t>
 {
 };

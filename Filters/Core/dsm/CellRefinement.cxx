@@ -29,6 +29,39 @@ std::set<Edge> BoundaryEdges(const std::vector<std::array<int, 4>>& tets)
         edges.insert(Sorted(f[k], f[(k + 1) % 3]));
   return edges;
 }
+
+// Splits each edge at its middle; every tet around it becomes two (a by m in one, b by m in the
+// other), every other edge of those tets stays an edge, so the edges to split are still there
+// when their turn comes. The new points are appended in the order of `edges`.
+void SplitEdgesAtMidpoints(std::vector<Vec3>& xyz, std::vector<std::array<int, 4>>& tets, const std::set<Edge>& edges)
+{
+  std::vector<std::vector<int>> tetsOf(xyz.size());
+  for (size_t t = 0; t < tets.size(); ++t)
+    for (int p : tets[t])
+      tetsOf[p].push_back(int(t));
+  for (const auto& [a, b] : edges)
+  {
+    std::vector<int> around;
+    for (int t : tetsOf[a])
+      if (std::find(tets[t].begin(), tets[t].end(), b) != tets[t].end())
+        around.push_back(t);
+    const int m = int(xyz.size());
+    xyz.push_back(0.5 * (xyz[a] + xyz[b]));
+    tetsOf.emplace_back();
+    for (int t : around)
+    {
+      std::array<int, 4> other = tets[t];
+      std::replace(tets[t].begin(), tets[t].end(), a, m); // keeps b
+      std::replace(other.begin(), other.end(), b, m);     // keeps a
+      const int added = int(tets.size());
+      tets.push_back(other);
+      tetsOf[a].erase(std::find(tetsOf[a].begin(), tetsOf[a].end(), t));
+      tetsOf[m].push_back(t);
+      for (int p : other)
+        tetsOf[p].push_back(added);
+    }
+  }
+}
 }
 
 int SplitInteriorEdgesBetweenBoundaryPoints(std::vector<Vec3>& xyz, std::vector<char>& onBoundary,
@@ -46,37 +79,31 @@ int SplitInteriorEdgesBetweenBoundaryPoints(std::vector<Vec3>& xyz, std::vector<
       if (onBoundary[edge[0]] && onBoundary[edge[1]] && !boundary.count(edge))
         split.insert(edge);
     }
-  // Tets around each point. Splitting edge ab turns each tet around it into two (a by m in one,
-  // b by m in the other); every other edge of those tets stays an edge, so the edges to split
-  // are still there when their turn comes.
-  std::vector<std::vector<int>> tetsOf(xyz.size());
-  for (size_t t = 0; t < tets.size(); ++t)
-    for (int p : tets[t])
-      tetsOf[p].push_back(int(t));
   const int before = int(xyz.size());
-  for (const auto& [a, b] : split)
-  {
-    std::vector<int> around;
-    for (int t : tetsOf[a])
-      if (std::find(tets[t].begin(), tets[t].end(), b) != tets[t].end())
-        around.push_back(t);
-    const int m = int(xyz.size());
-    xyz.push_back(0.5 * (xyz[a] + xyz[b]));
-    onBoundary.push_back(0);
-    tetsOf.emplace_back();
-    for (int t : around)
-    {
-      std::array<int, 4> other = tets[t];
-      std::replace(tets[t].begin(), tets[t].end(), a, m); // keeps b
-      std::replace(other.begin(), other.end(), b, m);     // keeps a
-      const int added = int(tets.size());
-      tets.push_back(other);
-      tetsOf[a].erase(std::find(tetsOf[a].begin(), tetsOf[a].end(), t));
-      tetsOf[m].push_back(t);
-      for (int p : other)
-        tetsOf[p].push_back(added);
-    }
-  }
+  SplitEdgesAtMidpoints(xyz, tets, split);
+  onBoundary.resize(xyz.size(), 0);
   return int(xyz.size()) - before;
+}
+
+int RefineDomainAround(TetMesh& mesh, const std::vector<Vec3>& where, double reach)
+{
+  std::set<Edge> boundary;
+  for (const auto& tri : mesh.BoundaryTriangles)
+    for (int k = 0; k < 3; ++k)
+      boundary.insert(Sorted(tri[k], tri[(k + 1) % 3]));
+  std::set<Edge> split;
+  const double reach2 = reach * reach;
+  for (const auto& t : mesh.Tets)
+  {
+    const Vec3 centroid = (mesh.Points[t[0]] + mesh.Points[t[1]] + mesh.Points[t[2]] + mesh.Points[t[3]]) / 4;
+    if (std::none_of(where.begin(), where.end(), [&](const Vec3& w) { return (w - centroid).squaredNorm() <= reach2; }))
+      continue;
+    for (const auto& e : TetEdges)
+      if (const Edge edge = Sorted(t[e[0]], t[e[1]]); !boundary.count(edge))
+        split.insert(edge);
+  }
+  const int before = int(mesh.Points.size());
+  SplitEdgesAtMidpoints(mesh.Points, mesh.Tets, split);
+  return int(mesh.Points.size()) - before;
 }
 }

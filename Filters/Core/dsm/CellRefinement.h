@@ -19,4 +19,12 @@ constexpr int CellRefinementRounds = 3;
 // (per tet; empty: all) are split. Returns how many points were added.
 int SplitInteriorEdgesBetweenBoundaryPoints(std::vector<Vec3>& xyz, std::vector<char>& onBoundary,
   std::vector<std::array<int, 4>>& tets, const std::vector<char>& where = {});
+
+// Local refinement of the domain (ours, not the paper's), where the tets cannot represent an
+// element (ResolutionError): every interior edge of the tets whose centroid lies within `reach`
+// of a point of `where` is split at its middle, with the tets around it (the mesh stays
+// conforming and positively oriented). Boundary edges are kept, so the boundary triangles, the
+// surface points (first) and the feature graph on them stay as they are; the new points are
+// appended. Returns how many were added.
+int RefineDomainAround(TetMesh& mesh, const std::vector<Vec3>& where, double reach);
 }

@@ -41,14 +41,6 @@ const char* ToString(DiagnosticType type)
 
 namespace
 {
-std::string FormatPoint(const Vec3& p)
-{
-  std::ostringstream s;
-  s.precision(4);
-  s << "(" << p[0] << ", " << p[1] << ", " << p[2] << ")";
-  return s.str();
-}
-
 std::string FormatIds(const char* what, const std::vector<int>& ids)
 {
   std::ostringstream s;

@@ -557,6 +557,8 @@ RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, con
   // What went wrong, for the error when every attempt failed: the first refined mesh `accept`
   // refused, the last crash and the last time-out, and the attempts by name.
   std::string refusal, crash, timeout, tried;
+  std::vector<Vec3> unresolved; // where every ResolutionError refusal was
+  bool refusedForResolution = false; // the first refusal was one
   const auto note = [&](const std::string& attempt) { tried += (tried.empty() ? "" : ", ") + attempt; };
   // Wider snapping first (it also removes pieces that pinch a dual face), then each without
   // facet splitting.
@@ -592,6 +594,15 @@ RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, con
           accept(refined);
         return refined;
       }
+      catch (const ResolutionError& e)
+      {
+        if (refusal.empty())
+          refusedForResolution = true;
+        unresolved.insert(unresolved.end(), e.Where.begin(), e.Where.end());
+        if (refusal.empty())
+          refusal = e.what();
+        note(name + " (refused)");
+      }
       catch (const InputError& e)
       {
         if (refusal.empty())
@@ -600,8 +611,13 @@ RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, con
       }
     }
   if (!refusal.empty())
-    throw InputError(refusal + " (the refinement tried with snap fractions " + tried +
-      (crash.empty() ? "" : "; the others: " + crash) + ")");
+  {
+    const std::string what = refusal + " (the refinement tried with snap fractions " + tried +
+      (crash.empty() ? "" : "; the others: " + crash) + ")";
+    if (refusedForResolution)
+      throw ResolutionError(what, unresolved);
+    throw InputError(what);
+  }
   if (!timeout.empty())
     throw InputError(timeout + "; tried snap fractions " + tried);
   throw ProcessCrashed(crash + " with snap fractions " + tried);

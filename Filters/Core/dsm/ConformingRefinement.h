@@ -60,7 +60,8 @@ ConformingPlc BuildConformingPlc(const TetMesh& mesh, const SheetValues& values,
 // with -Y. The same ladder serves a refined mesh the caller refuses (a dual face that is not a
 // disk: near-degenerate pieces pinch it, and wider snapping removes them).
 // `accept` (optional) may refuse a refined mesh by throwing InputError; the next attempt is
-// then made, and if none is accepted, the first refusal is thrown.
+// then made, and if none is accepted, the first refusal is thrown (a ResolutionError with the
+// places of every attempt's, if the first refusal was one).
 RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, const RefinementOptions& options = {},
   const ProgressCallback& progress = {}, const std::function<void(const RefinedMesh&)>& accept = {});
 }

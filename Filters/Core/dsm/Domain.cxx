@@ -33,6 +33,11 @@ SheetValues EvaluateSheets(const std::vector<DualSheet>& sheets, const std::vect
   return values;
 }
 
+SheetEvaluator EvaluatorOf(std::vector<DualSheet> sheets)
+{
+  return [sheets = std::move(sheets)](const std::vector<Vec3>& points) { return EvaluateSheets(sheets, points); };
+}
+
 std::vector<int> SheetIds(const std::vector<DualSheet>& sheets)
 {
   std::vector<int> ids;

@@ -33,5 +33,6 @@ Domain PrepareDomain(SurfaceMesh surface, const std::string& name, const DomainO
   const ProgressCallback& progress = {});
 
 SheetValues EvaluateSheets(const std::vector<DualSheet>& sheets, const std::vector<Vec3>& points);
+SheetEvaluator EvaluatorOf(std::vector<DualSheet> sheets); // EvaluateSheets on given points
 std::vector<int> SheetIds(const std::vector<DualSheet>& sheets);
 }

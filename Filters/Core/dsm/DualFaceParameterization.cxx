@@ -232,8 +232,9 @@ std::vector<DualFaceMap> GroupIntoDualFaces(const RefinedMesh& refined)
 }
 
 // The face's boundary loop: its directed edges without their reverse. Empty for a closed sheet
-// piece without dual edges.
-std::vector<int> BoundaryLoop(const DualFaceMap& face)
+// piece without dual edges. A face that is not a disk throws ResolutionError at the points where
+// it is pinched or where its other boundary pieces are: the domain may be refined there.
+std::vector<int> BoundaryLoop(const DualFaceMap& face, const std::vector<Vec3>& points)
 {
   std::map<EdgeKey, int> directed;
   for (const auto& t : face.Triangles)
@@ -244,7 +245,9 @@ std::vector<int> BoundaryLoop(const DualFaceMap& face)
     if (!directed.count({ e.second, e.first }))
     {
       if (next.count(e.first))
-        throw InputError("dual face " + face.Code + " is not a disk (its boundary touches itself)");
+        throw ResolutionError("dual face " + face.Code + " is not a disk (its boundary touches itself at " +
+            FormatPoint(points[e.first]) + ")",
+          { points[e.first] });
       next[e.first] = e.second;
     }
   if (next.empty())
@@ -263,8 +266,16 @@ std::vector<int> BoundaryLoop(const DualFaceMap& face)
       throw InputError("dual face " + face.Code + " has a broken boundary");
   }
   if (loop.size() != next.size())
-    throw InputError("dual face " + face.Code + " is not a disk (" + std::to_string(next.size() - loop.size()) +
-      " boundary edges off its outer loop)");
+  {
+    const std::set<int> onLoop(loop.begin(), loop.end());
+    std::vector<Vec3> off;
+    for (const auto& [from, to] : next)
+      if (!onLoop.count(from))
+        off.push_back(points[from]);
+    throw ResolutionError("dual face " + face.Code + " is not a disk (" + std::to_string(next.size() - loop.size()) +
+        " boundary edges off its outer loop, one at " + FormatPoint(off.front()) + ")",
+      off);
+  }
   return loop;
 }
 
@@ -547,7 +558,7 @@ void SolveFaceMap(const std::vector<Vec3>& points, const std::unordered_map<int,
 // One dual face onto its reference polygon (section 6.1); false for a piece with nothing to map.
 bool ParameterizeDualFace(const FaceMesh& mesh, DualFaceMap& face, const UntanglingOptions& untangling)
 {
-  std::vector<int> loop = BoundaryLoop(face);
+  std::vector<int> loop = BoundaryLoop(face, mesh.Points());
   if (loop.empty())
     return false;
   std::vector<int> carrier = LoopCarriers(mesh, face, loop);
@@ -577,25 +588,39 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
   // Dual faces are independent: both cores (vtkSMPTools through dsm::ParallelFor).
   std::vector<char> keep(all.size(), 0);
   std::vector<std::string> errors(all.size());
+  std::vector<std::vector<Vec3>> unresolved(all.size()); // ResolutionError's places
   ParallelFor(0, static_cast<long long>(all.size()), [&](long long begin, long long end) {
     for (long long f = begin; f < end; ++f)
       try
       {
         keep[f] = ParameterizeDualFace(mesh, all[f], untangling);
       }
+      catch (const ResolutionError& e)
+      {
+        errors[f] = e.what();
+        unresolved[f] = e.Where;
+      }
       catch (const InputError& e)
       {
         errors[f] = e.what();
       }
   });
+  // The first error; if it is a resolution error, with the places of every face's.
+  const auto failed = std::find_if(errors.begin(), errors.end(), [](const std::string& e) { return !e.empty(); });
+  if (failed != errors.end())
+  {
+    const size_t first = size_t(failed - errors.begin());
+    if (unresolved[first].empty())
+      throw InputError(*failed);
+    std::vector<Vec3> where;
+    for (const auto& places : unresolved)
+      where.insert(where.end(), places.begin(), places.end());
+    throw ResolutionError(*failed, where);
+  }
   std::vector<DualFaceMap> result;
   for (size_t f = 0; f < all.size(); ++f)
-  {
-    if (!errors[f].empty())
-      throw InputError(errors[f]);
     if (keep[f])
       result.push_back(std::move(all[f]));
-  }
   if (progress)
     progress(1.0);
   return result;

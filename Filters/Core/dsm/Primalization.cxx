@@ -2,7 +2,9 @@
 #include "dsm/Primalization.h"
 
 #include "dsm/ConfigurationCheck.h"
+#include "dsm/CellRefinement.h"
 #include "dsm/ConformingRefinement.h"
+#include "dsm/Tetrahedralize.h"
 
 #include <chrono>
 #include <sstream>
@@ -44,31 +46,90 @@ ProgressCallback Part(const ProgressCallback& progress, double from, double to)
     return {};
   return [progress, from, to](double p) { progress(from + (to - from) * p); };
 }
-}
 
-PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValues& values,
-  const std::vector<int>& sheetIds, const FeatureGraph& features, const ConfigurationThresholds& thresholds,
-  const ProgressCallback& progress)
+// The check (section 4.1.1: only a valid configuration is primalized), then the conforming
+// refinement with the 2D maps as its acceptance: a refined mesh with a dual face that is not a
+// disk (or another defect the 2D maps find) is ours, not the design's, and the refinement's next
+// attempt is made (ConformingRefinement.h). Returns the check's and the 2D maps' seconds.
+std::array<double, 2> CheckRefineAndMapFaces(const TetMesh& mesh, const SheetValues& values, const std::vector<int>& sheetIds,
+  const FeatureGraph& features, const ConfigurationThresholds& thresholds, const ProgressCallback& progress,
+  PrimalizationMaps& maps)
 {
-  PrimalizationMaps maps;
-  StageClock clock(maps.Timings);
-  // Only a valid configuration is primalized (paper section 4.1.1).
+  const auto checkStart = std::chrono::steady_clock::now();
   const auto violations = Violations(CheckConfiguration(mesh, values, sheetIds, features, thresholds));
   if (!violations.empty())
     throw InputError("the sheet configuration is invalid:\n" + Describe(violations));
-  clock.Lap("topology check");
-  // A refined mesh with a dual face that is not a disk (or another defect the 2D maps find) is
-  // ours, not the design's: the refinement's next attempt is made (ConformingRefinement.h).
+  const double checkSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - checkStart).count();
   double faceSeconds = 0;
   maps.Refined = RefineConforming(mesh, values, {}, Part(progress, 0, 0.45), [&](const RefinedMesh& refined) {
     const auto start = std::chrono::steady_clock::now();
     maps.Faces = ParameterizeDualFaces(refined, features, Part(progress, 0.45, 0.55));
     faceSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   });
-  clock.Lap("refinement (7.1)", faceSeconds);
+  return { checkSeconds, faceSeconds };
+}
+
+// Splits the domain's tets around `e`'s places and evaluates the sheets at the new points.
+// Returns how many were added.
+int RefineLocally(TetMesh& mesh, SheetValues& values, const ResolutionError& e, double reach,
+  const SheetEvaluator& evaluate)
+{
+  const size_t first = mesh.Points.size();
+  const int added = RefineDomainAround(mesh, e.Where, reach);
+  const SheetValues more = evaluate({ mesh.Points.begin() + long(first), mesh.Points.end() });
+  for (size_t s = 0; s < values.size(); ++s)
+  {
+    if (more.size() != values.size() || more[s].size() != mesh.Points.size() - first)
+      throw std::logic_error("local refinement: the sheet evaluator gave the wrong number of values");
+    values[s].insert(values[s].end(), more[s].begin(), more[s].end());
+  }
+  return added;
+}
+}
+
+PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValues& values,
+  const std::vector<int>& sheetIds, const FeatureGraph& features, const ConfigurationThresholds& thresholds,
+  const ProgressCallback& progress, const LocalRefinementOptions& local)
+{
+  PrimalizationMaps maps;
+  StageClock clock(maps.Timings);
+  // The domain as given, until local refinement needs a copy of its own.
+  TetMesh finer;
+  SheetValues finerValues;
+  const TetMesh* domain = &mesh;
+  const SheetValues* domainValues = &values;
+  std::array<double, 2> seconds{ 0, 0 }; // the last round's check and 2D maps
+  for (int round = 0;; ++round)
+    try
+    {
+      seconds = CheckRefineAndMapFaces(*domain, *domainValues, sheetIds, features, thresholds, progress, maps);
+      break;
+    }
+    catch (const ResolutionError& e)
+    {
+      if (!local.Evaluate || round >= local.Rounds || e.Where.empty())
+        throw InputError(std::string(e.what()) +
+          (round > 0 ? "; after " + std::to_string(round) + " local refinements of the domain" : std::string()));
+      if (round == 0)
+      {
+        finer = mesh;
+        finerValues = values;
+        domain = &finer;
+        domainValues = &finerValues;
+      }
+      const int added = RefineLocally(finer, finerValues, e, local.Reach * MeanEdgeLength(mesh), local.Evaluate);
+      maps.DomainPointsAdded += added;
+      const std::string what = e.what();
+      maps.Timings += "domain refined locally (" + what.substr(0, what.find(" (the refinement")) + "): " +
+        std::to_string(added) + " points added\n";
+      if (added == 0)
+        throw InputError(what + "; no tets to refine there");
+    }
+  clock.Add("topology check", seconds[0]);
+  clock.Lap("refinement (7.1)", seconds[0] + seconds[1]);
   maps.Timings += "refined mesh " + std::to_string(maps.Refined.Tets.Points.size()) + " points, " +
     std::to_string(maps.Refined.Tets.Tets.size()) + " tets\n";
-  clock.Add("2D parameterization (6.1)", faceSeconds);
+  clock.Add("2D parameterization (6.1)", seconds[1]);
   maps.Cells = ParameterizeDualCells(maps.Refined, maps.Faces, Part(progress, 0.55, 1));
   clock.Lap("3D parameterization (6.2, 6.3)");
   int refinedCells = 0, added = 0, before = 0, after = 0;
@@ -82,7 +143,7 @@ PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValue
   maps.Timings += "3D maps refined where they fold: " + std::to_string(refinedCells) + " of " +
     std::to_string(maps.Cells.size()) + " dual cells, " + std::to_string(added) + " points added; inverted map tets " +
     std::to_string(before) + " -> " + std::to_string(after) + "\n";
-  maps.Boundary = { mesh.Points, mesh.BoundaryTriangles };
+  maps.Boundary = { domain->Points, domain->BoundaryTriangles };
   maps.Features = features;
   return maps;
 }

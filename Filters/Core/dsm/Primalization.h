@@ -33,6 +33,17 @@ struct PrimalizationOptions
   double QualityThreshold = DefaultQualityThreshold;
 };
 
+// Local refinement of the domain (ours, not the paper's) where the tets cannot represent a dual
+// face (a ResolutionError: a face that is not a disk after every attempt of the conforming
+// refinement): the tets around it are split (RefineDomainAround), the sheets evaluated at the
+// new points, and the check, the refinement and the 2D maps redone on the finer domain.
+struct LocalRefinementOptions
+{
+  SheetEvaluator Evaluate; // empty: no local refinement, the error is thrown as it is
+  int Rounds = 3;          // at most this many, each around what the last could not represent
+  double Reach = 1.5;      // around each place, in mean tet edges of the domain
+};
+
 // What re-subdivision reuses. The maps depend on the tets, the sheets' values and the features.
 struct PrimalizationMaps
 {
@@ -42,6 +53,7 @@ struct PrimalizationMaps
   SurfaceMesh Boundary; // the domain's boundary: the input surface
   FeatureGraph Features;
   std::string Timings;  // one line per stage
+  int DomainPointsAdded = 0; // by local refinement
 };
 
 struct PrimalizationResult
@@ -60,9 +72,10 @@ struct PrimalizationResult
 
 // Checks the configuration first, with the configuration's thresholds (InputError listing the
 // violations: only a valid one is primalized), then refines and maps. `progress` goes from 0 to 1.
+// A ResolutionError is met by local refinement (`local`) if it can evaluate the sheets.
 PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValues& values,
   const std::vector<int>& sheetIds, const FeatureGraph& features, const ConfigurationThresholds& thresholds = {},
-  const ProgressCallback& progress = {});
+  const ProgressCallback& progress = {}, const LocalRefinementOptions& local = {});
 
 // The sheets' subdivisions as `options` decide them (override, target edge length or the
 // sheets' own); throws InputError for a count past MaximumSubdivisions.

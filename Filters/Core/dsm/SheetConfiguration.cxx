@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/SheetConfiguration.h"
 
+#include "dsm/Domain.h"
+
 #include "dsm/AtomicWrite.h"
 
 #include <nlohmann/json.hpp>
@@ -465,6 +467,18 @@ DualSheet MakeDualSheet(const SheetSpec& s, const SurfaceMesh& boundary)
     throw InputError("unknown sheet type '" + s.Type + "'");
   return sheet;
 }
+
+SheetEvaluator EvaluatorOfSpecs(std::vector<SheetSpec> specs, SurfaceMesh boundary)
+{
+  auto sheets = std::make_shared<std::vector<DualSheet>>();
+  return [specs = std::move(specs), boundary = std::move(boundary), sheets](const std::vector<Vec3>& points) {
+    if (sheets->empty())
+      for (const SheetSpec& spec : specs)
+        sheets->push_back(MakeDualSheet(spec, boundary));
+    return EvaluateSheets(*sheets, points);
+  };
+}
+
 void SaveSheetConfiguration(const SheetConfiguration& configuration, const std::string& path)
 {
   const std::string folder = std::filesystem::absolute(path).parent_path().string();

@@ -52,4 +52,7 @@ SheetSpec ParseSheetSpec(const std::string& json, size_t index);
 
 // The offset sheet needs the boundary; the others do not use it.
 DualSheet MakeDualSheet(const SheetSpec& spec, const SurfaceMesh& boundary);
+// The sheets `specs` describe, evaluated at given points; each is made (MakeDualSheet) on the
+// first call, so that a caller that never evaluates (no local refinement) pays nothing.
+SheetEvaluator EvaluatorOfSpecs(std::vector<SheetSpec> specs, SurfaceMesh boundary);
 }

@@ -12,6 +12,9 @@ namespace dsm
 {
 // Sheet values, one vector per sheet, one value per tet-mesh point.
 using SheetValues = std::vector<std::vector<double>>;
+// The sheets' values at points (per sheet, in the order of the sheet IDs; per point): what local
+// refinement of the domain evaluates at its new points.
+using SheetEvaluator = std::function<SheetValues(const std::vector<Vec3>& points)>;
 
 // A dual vertex: the intersection of three sheets, a future layout hex.
 struct TriplePoint

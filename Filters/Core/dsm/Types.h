@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <functional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -24,6 +25,29 @@ class InputError : public std::runtime_error
 public:
   using std::runtime_error::runtime_error;
 };
+
+// An element the tets cannot represent (a dual face that is not a disk): ours, not the design's,
+// when the sheets themselves are fine there. `Where` are points near the defect, around which the
+// domain may be refined (ComputePrimalizationMaps' LocalRefinement).
+class ResolutionError : public InputError
+{
+public:
+  ResolutionError(const std::string& what, std::vector<Vec3> where)
+    : InputError(what)
+    , Where(std::move(where))
+  {
+  }
+  std::vector<Vec3> Where;
+};
+
+// "(x, y, z)" with 4 significant digits, for messages.
+inline std::string FormatPoint(const Vec3& p)
+{
+  std::ostringstream s;
+  s.precision(4);
+  s << "(" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+  return s.str();
+}
 
 // A triangle's vertex IDs in increasing order: the same key from either side.
 inline std::array<int, 3> SortedFace(std::array<int, 3> t)
