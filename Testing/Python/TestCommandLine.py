@@ -189,6 +189,19 @@ check(result.returncode == 1 and "not a readable" in result.stderr, "dsm-validat
 code, out = run_mesher(data("cross-plate.json"), "-o", temp("cross-smooth0.vtu"), "--smooth", "0")
 check(code == 0 and "VALID hex mesh: 40 hexes" in out and "feature nodes missing 0 of 24, feature arcs missing 0 of 36" in out
       and "0 -> 0 after untangling" in out, "dsm-mesh --smooth 0 on the cross plate: valid, every feature")
+# Local refinement of the domain (issue 10): three near-axis planes on the cylinder, whose dual
+# face +0- the tets of 0.05 cannot represent (not a disk at every snap fraction). With local
+# refinement off that is the error, with the face and where; by default the domain is refined
+# there, the sheets evaluated from their definitions in the domain, and the mesh is valid.
+code, out = run_mesher(data("cylinder-three-planes.json"), "-o", temp("three-planes-off.vtu"), "--local-refinement", "0")
+check(code == 1 and "dual face +0- is not a disk" in out and "one at (" in out and "not refined locally" in out
+      and not os.path.exists(temp("three-planes-off.vtu")),
+      "dsm-mesh --local-refinement 0: a dual face the tets cannot represent is an error naming it and where")
+code, out = run_mesher(data("cylinder-three-planes.json"), "-o", temp("three-planes.vtu"))
+check(code == 0 and "domain refined locally (dual face +0- is not a disk" in out and "VALID hex mesh: 64 hexes" in out
+      and "feature arcs missing 0 of 2" in out,
+      "dsm-mesh: the domain is refined locally around it, and the mesh is valid with both rims")
+check(validate(XMLUnstructuredGridReader(FileName=[temp("three-planes.vtu")]))[0], "ParaView reads it back as a valid hex mesh")
 # Tolerances follow the model's size: the unit cube scaled by 1e-6 meshes like the unit cube
 # (every triangle used to be "degenerate").
 with open(data("cube.off")) as f:

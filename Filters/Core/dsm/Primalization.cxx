@@ -109,7 +109,9 @@ PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValue
     {
       if (!local.Evaluate || round >= local.Rounds || e.Where.empty())
         throw InputError(std::string(e.what()) +
-          (round > 0 ? "; after " + std::to_string(round) + " local refinements of the domain" : std::string()));
+          (round > 0          ? "; after " + std::to_string(round) + " local refinements of the domain there"
+            : local.Evaluate ? std::string()
+                             : "; the domain is not refined locally (that is off, or a sheet has no definition to evaluate)"));
       if (round == 0)
       {
         finer = mesh;
