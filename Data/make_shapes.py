@@ -203,3 +203,44 @@ NONTRIVIAL = {
 }
 for signature, normals in NONTRIVIAL.items():
     halfspace_polyhedron("polyhedron-%d-%d-%d.off" % signature, normals)
+
+
+def pocket_plate(name="pocket-plate.off", xs=(-0.5, -0.3, 0.3, 0.5), ys=(-0.3, -0.15, 0.15, 0.3),
+                 zs=(-0.1, -0.07, 0.1), cell=0.025):
+    """A plate 1 x 0.6 x 0.2 with a pocket 0.6 x 0.3 from the top whose floor is 0.03 thick: the
+    union of the 3 x 3 x 2 blocks between the breaks but the top middle one. The floor is thinner
+    than one tet of the default size (the bounding-box diagonal / 25 = 0.047), as in CGAL's part.off.
+    Each interval between breaks is cut into steps of at most `cell`, the same on every face that
+    meets it, so that the surface is conforming."""
+    breaks = (xs, ys, zs)
+    steps = [[[lo + (hi - lo) * k / max(1, math.ceil((hi - lo) / cell - 1e-9)) for k in range(max(1, math.ceil((hi - lo) / cell - 1e-9)) + 1)]
+              for lo, hi in zip(axis, axis[1:])] for axis in breaks]
+    def solid(block):
+        if any(b < 0 or b >= len(breaks[a]) - 1 for a, b in enumerate(block)):
+            return False
+        return tuple(block) != (1, 1, 1)
+    b = Builder()
+    for axis in range(3):
+        u, v = (axis + 1) % 3, (axis + 2) % 3
+        for k in range(len(breaks[axis])):
+            for i in range(len(breaks[u]) - 1):
+                for j in range(len(breaks[v]) - 1):
+                    below, above = [0] * 3, [0] * 3
+                    below[axis], below[u], below[v] = k - 1, i, j
+                    above[axis], above[u], above[v] = k, i, j
+                    if solid(below) == solid(above):
+                        continue
+                    outward = 1 if solid(below) else -1  # along +axis when the solid is below
+                    su, sv = steps[u][i], steps[v][j]
+                    for a in range(len(su) - 1):
+                        for c in range(len(sv) - 1):
+                            def at(p, q):
+                                point = [0.0] * 3
+                                point[axis], point[u], point[v] = breaks[axis][k], p, q
+                                return tuple(point)
+                            quad = [at(su[a], sv[c]), at(su[a + 1], sv[c]), at(su[a + 1], sv[c + 1]), at(su[a], sv[c + 1])]
+                            b.quad(*(quad if outward > 0 else quad[::-1]))
+    write_off(name, b.points, b.triangles)
+
+
+pocket_plate()

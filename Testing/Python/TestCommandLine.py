@@ -3,6 +3,7 @@
 import importlib.machinery
 import json
 import os
+import re
 import subprocess
 
 from paraview.simple import *
@@ -202,6 +203,13 @@ check(code == 0 and "domain refined locally (dual face +0- is not a disk" in out
       and "feature arcs missing 0 of 2" in out,
       "dsm-mesh: the domain is refined locally around it, and the mesh is valid with both rims")
 check(validate(XMLUnstructuredGridReader(FileName=[temp("three-planes.vtu")]))[0], "ParaView reads it back as a valid hex mesh")
+# A thin-walled part of our own (Data/pocket-plate.off, make_shapes.py): a plate with a pocket whose
+# floor, 0.03 thick, is thinner than one tet of the default size (0.047), with a sheet inside it.
+code, out = run_mesher(data("pocket-plate.json"), "-o", temp("pocket-plate.vtu"), "--subdivisions", "2")
+quality = re.search(r"scaled Jacobian min (\S+), mean (\S+),", out)
+check(code == 0 and "VALID hex mesh: 1088 hexes" in out and "feature nodes missing 0 of 16, feature arcs missing 0 of 24" in out
+      and quality and float(quality.group(1)) > 0.3 and float(quality.group(2)) > 0.86,
+      "dsm-mesh: the pocket plate, floor thinner than a tet, is valid with all 16 nodes and 24 arcs, min > 0.3, mean > 0.86")
 # Tolerances follow the model's size: the unit cube scaled by 1e-6 meshes like the unit cube
 # (every triangle used to be "degenerate").
 with open(data("cube.off")) as f:
