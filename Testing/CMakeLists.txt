@@ -36,7 +36,7 @@ gtest_discover_tests(dsm-random-tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ran
 # Perturbation sweeps (issue 10): every sheet of a shipped mechanical design moved by up to a
 # quarter of a tet edge, 10 seeded variants; each that passes the checks meshes valid at 1, 2 and
 # 3 per side. The floor on the variants that pass the checks is today's count.
-foreach (sweep IN ITEMS "fandisk:2" "cross-plate:10" "pipe-ring:10" "pocket-plate:10")
+foreach (sweep IN ITEMS "fandisk:2" "cross-plate:10" "pipe-ring:10" "pocket-plate:10" "joint:10")
   string(REPLACE ":" ";" sweep "${sweep}")
   list(GET sweep 0 model)
   list(GET sweep 1 checked)

@@ -122,13 +122,17 @@ TEST(HarmonicPrimalization, SphereWithOffsetSheet)
 }
 
 // Mechanical parts with their shipped configurations, every feature kept: CGAL's cross-shaped
-// plate (the plus sign's five squares, one layer) and its pipe (a tube, genus 1: a cylinder
-// sheet in the wall and three planes make a ring of four layout hexes).
+// plate (the plus sign's five squares, one layer), its pipe (a tube, genus 1: a cylinder sheet in
+// the wall and three planes make a ring of four layout hexes), our pocket plate (a floor thinner
+// than a tet, a sheet inside it) and CGAL's joint (genus 2: a cylinder sheet around each hole).
+// The quality floors are the README's figures less a small margin.
 struct PartCase
 {
   const char* Configuration;
   size_t LayoutHexes, LayoutVertices, Sheets;
   int FeatureNodes, FeatureArcs;
+  double MinScaledJacobian, MeanScaledJacobian;
+  double SurfaceCoverage; // the chords of curved faces leave some of the surface out
 };
 
 class MechanicalParts : public ::testing::TestWithParam<PartCase>
@@ -143,19 +147,32 @@ TEST_P(MechanicalParts, ValidMeshesThatKeepEveryFeature)
   EXPECT_EQ(r.Layout.Hexes.size(), c.LayoutHexes);
   EXPECT_EQ(r.Layout.Points.size(), c.LayoutVertices);
   ASSERT_EQ(r.Sheets.size(), c.Sheets);
-  const Primalized p = Primalize(r, std::vector<std::array<int, 2>>(c.Sheets, { 2, 2 }));
+  // The whole chain as the filter runs it (dsm::Primalize, default options).
+  const dsm::PrimalizationResult p = dsm::Primalize(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets),
+    std::vector<std::array<int, 2>>(c.Sheets, { 2, 2 }), r.Domain.Features);
+  ASSERT_TRUE(p.Accepted()) << p.Refusal;
   EXPECT_EQ(p.Mesh.Hexes.size(), c.LayoutHexes * 64);
-  EXPECT_TRUE(p.Report.Valid()) << p.Report.Describe();
-  EXPECT_EQ(p.Report.FeatureNodes, c.FeatureNodes);
-  EXPECT_EQ(p.Report.FeatureArcs, c.FeatureArcs);
-  EXPECT_EQ(p.Report.FeatureNodesMissing + p.Report.FeatureArcsMissing, 0);
-  EXPECT_LT(p.Report.BoundaryDistance, 0.005);
-  EXPECT_LT(p.Report.SurfaceCoverage, 0.01);
-  EXPECT_GT(p.Report.MinScaledJacobian, 0.5);
+  // Checked again, independently of the primalization's own report.
+  dsm::HexMeshReport check = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
+  dsm::CheckAgainstSurface(check, p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features);
+  EXPECT_TRUE(check.Valid()) << check.Describe();
+  EXPECT_EQ(check.FeatureNodes, c.FeatureNodes);
+  EXPECT_EQ(check.FeatureArcs, c.FeatureArcs);
+  EXPECT_EQ(check.FeatureNodesMissing + check.FeatureArcsMissing, 0) << check.Describe();
+  EXPECT_LT(check.BoundaryDistance, 0.005);
+  EXPECT_LT(check.SurfaceCoverage, c.SurfaceCoverage);
+  EXPECT_GT(check.MinScaledJacobian, c.MinScaledJacobian);
+  EXPECT_GT(check.MeanScaledJacobian, c.MeanScaledJacobian);
+  std::cout << c.Configuration << ": " << p.Mesh.Hexes.size() << " hexes, min scaled Jacobian "
+            << check.MinScaledJacobian << ", mean " << check.MeanScaledJacobian << ", surface coverage "
+            << check.SurfaceCoverage << std::endl;
 }
 
 INSTANTIATE_TEST_SUITE_P(Data, MechanicalParts,
-  ::testing::Values(PartCase{ "cross-plate.json", 5, 24, 7, 24, 36 }, PartCase{ "pipe-ring.json", 4, 16, 4, 0, 4 }),
+  ::testing::Values(PartCase{ "cross-plate.json", 5, 24, 7, 24, 36, 0.5, 0.8, 0.01 },
+    PartCase{ "pipe-ring.json", 4, 16, 4, 0, 4, 0.5, 0.8, 0.01 },
+    PartCase{ "pocket-plate.json", 17, 48, 8, 16, 24, 0.3, 0.86, 0.001 },
+    PartCase{ "joint.json", 19, 50, 8, 12, 22, 0.3, 0.8, 0.015 }),
   [](const ::testing::TestParamInfo<PartCase>& info) { return TestNameOf(info.param.Configuration); });
 
 // CGAL's fandisk with the shipped feature-preserving design (Data/fandisk.json): the lattice
