@@ -169,10 +169,10 @@ TEST_P(MechanicalParts, ValidMeshesThatKeepEveryFeature)
 }
 
 INSTANTIATE_TEST_SUITE_P(Data, MechanicalParts,
-  ::testing::Values(PartCase{ "cross-plate.json", 5, 24, 7, 24, 36, 0.5, 0.8, 0.01 },
-    PartCase{ "pipe-ring.json", 4, 16, 4, 0, 4, 0.5, 0.8, 0.01 },
-    PartCase{ "pocket-plate.json", 17, 48, 8, 16, 24, 0.3, 0.86, 0.001 },
-    PartCase{ "joint.json", 19, 50, 8, 12, 22, 0.3, 0.8, 0.015 }),
+  ::testing::Values(PartCase{ "cross-plate.json", 5, 24, 7, 24, 36, 0.999, 0.9995, 0.01 },
+    PartCase{ "pipe-ring.json", 4, 16, 4, 0, 4, 0.975, 0.975, 0.01 },
+    PartCase{ "pocket-plate.json", 17, 48, 8, 16, 24, 0.95, 0.995, 0.001 },
+    PartCase{ "joint.json", 19, 50, 8, 12, 22, 0.64, 0.94, 0.015 }),
   [](const ::testing::TestParamInfo<PartCase>& info) { return TestNameOf(info.param.Configuration); });
 
 // CGAL's fandisk with the shipped feature-preserving design (Data/fandisk.json): the lattice
@@ -194,8 +194,8 @@ TEST(HarmonicPrimalization, FandiskKeepsEveryFeatureAfterTheFinalAdjustment)
   const dsm::HexMeshReport& after = p.Report;
   EXPECT_TRUE(after.Valid()) << after.Describe();
   EXPECT_EQ(after.BelowFloorCells, 0);
-  EXPECT_GT(after.MinScaledJacobian, 0.022); // the README's 0.025
-  EXPECT_GT(after.MeanScaledJacobian, 0.80); // the README's 0.81
+  EXPECT_GT(after.MinScaledJacobian, 0.03); // the README's 0.036
+  EXPECT_GT(after.MeanScaledJacobian, 0.95); // the README's 0.956
   EXPECT_EQ(after.FeatureNodes, 24);
   EXPECT_EQ(after.FeatureArcs, 34);
   EXPECT_EQ(after.FeatureNodesMissing + after.FeatureArcsMissing, 0) << after.Describe();
@@ -264,7 +264,7 @@ TEST(Primalization, RefusesAMeshBelowTheFloorAndReusesItsMaps)
   ASSERT_EQ(again.Mesh.Points.size(), accepted.Mesh.Points.size());
   for (size_t v = 0; v < again.Mesh.Points.size(); ++v)
     ASSERT_EQ(again.Mesh.Points[v], accepted.Mesh.Points[v]) << v;
-  // A floor above the O-grid's worst hex (0.81): refused, saying how many are below it.
+  // A floor above the O-grid's worst hex (0.84): refused, saying how many are below it.
   dsm::PrimalizationOptions strict;
   strict.Adjustment.ScaledJacobianFloor = 0.95;
   const dsm::PrimalizationResult refused = dsm::PrimalizeWithMaps(maps, subdivisions, strict);
@@ -322,9 +322,35 @@ TEST(HexSmoothing, ImprovesTheOGridAndKeepsItValidAndOnItsFeatures)
             << p.Report.MeanScaledJacobian << " -> " << after.MeanScaledJacobian << std::endl;
   EXPECT_TRUE(after.Valid()) << after.Describe();
   EXPECT_GE(after.MinScaledJacobian, p.Report.MinScaledJacobian);
+  EXPECT_GT(after.MinScaledJacobian, 0.84);  // the README's 0.85
+  EXPECT_GT(after.MeanScaledJacobian, 0.955); // the README's 0.96
   EXPECT_EQ(after.FeatureArcsMissing, 0);
   EXPECT_LT(after.BoundaryDistance, 1e-6);
   EXPECT_LT(after.SurfaceCoverage, 0.05); // chords of the cylinder's rims
+}
+
+// Step 3 of the final adjustment (the untangler's energy continued as a smoother): on the
+// O-grid it raises the mean, never lowers the worst hex, keeps the rims; without it the mesh is
+// worse on both counts.
+TEST(HexSmoothing, ShapeOptimizationRaisesTheMeanAndNeverLowersTheWorst)
+{
+  const ChainRun r = RunConfiguration(Configuration("cylinder.off", CylinderOGridSheets()));
+  const Primalized p = Primalize(r, std::vector<std::array<int, 2>>(5, { 2, 2 }));
+  std::vector<dsm::Vec3> with = p.Mesh.Points, without = p.Mesh.Points;
+  dsm::FinalAdjustmentOptions options, off;
+  off.ShapeOptimizationRounds = 0;
+  const auto result = dsm::SmoothHexMesh(with, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features, options);
+  const auto plain = dsm::SmoothHexMesh(without, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features, off);
+  EXPECT_GT(result.ShapeRoundsKept, 0);
+  EXPECT_EQ(plain.ShapeRoundsKept, 0);
+  EXPECT_GT(result.MeanAfterShapeOptimization, result.MeanBeforeShapeOptimization + 0.01);
+  dsm::HexMeshReport a = dsm::ValidateHexMesh(with, p.Mesh.Hexes), b = dsm::ValidateHexMesh(without, p.Mesh.Hexes);
+  dsm::CheckAgainstSurface(a, with, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features);
+  EXPECT_TRUE(a.Valid() && a.FeaturesKept()) << a.Describe();
+  EXPECT_GE(a.MinScaledJacobian, b.MinScaledJacobian);
+  EXPECT_GT(a.MeanScaledJacobian, b.MeanScaledJacobian);
+  std::cout << "with shape optimization: min " << a.MinScaledJacobian << ", mean " << a.MeanScaledJacobian
+            << "; without: min " << b.MinScaledJacobian << ", mean " << b.MeanScaledJacobian << std::endl;
 }
 
 TEST(HexSmoothing, UntanglesFoldedHexesAndSaysWhereTheyWere)

@@ -159,7 +159,7 @@ check(result.returncode == 0 and len(bins) == 11 and bins[0]["bin"] == "<=0" and
 result = subprocess.run([validate_tool, temp("ogrid-mesh.vtu"), "--quality-threshold", "1"], capture_output=True, text=True)
 check(result.returncode == 1 and "--quality-threshold: '1' is not a number in [0, 1)" in result.stderr,
       "dsm-validate: a quality threshold out of range exits 1 and names the option")
-# Strict validity: hexes below the scaled-Jacobian floor are degenerate (the O-grid's min is 0.81).
+# Strict validity: hexes below the scaled-Jacobian floor are degenerate (the O-grid's min is 0.84).
 result = subprocess.run([validate_tool, temp("ogrid-mesh.vtu"), "--min-scaled-jacobian", "0.9"], capture_output=True, text=True)
 check(result.returncode == 1 and "INVALID hex mesh" in result.stdout and "below the floor 0.9" in result.stdout,
       "dsm-validate: a floor above the worst hex makes the mesh invalid")

@@ -556,16 +556,91 @@ void UntangleHexes(std::vector<Vec3>& points, const std::vector<std::array<int, 
   result.BelowFloorAfterUntangling = best.Below;
 }
 
+double MeanScaledJacobian(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes)
+{
+  double sum = 0;
+  for (const auto& hex : hexes)
+    sum += HexScaledJacobian(points, hex);
+  return hexes.empty() ? 0 : sum / double(hexes.size());
+}
+
+// The hexes that a move of all vertices left below `worst` (the worst before it) get their eight
+// vertices back from `kept`, until none is below it: the worst hex of a mesh bound by its
+// geometry (fandisk's corners of 177 degrees) stays as it was, and the rest keep the move.
+void KeepTheWorstFromDropping(std::vector<Vec3>& points, const std::vector<Vec3>& kept,
+  const std::vector<std::array<int, 8>>& hexes, double worst)
+{
+  for (bool reverted = true; reverted;)
+  {
+    reverted = false;
+    for (const auto& hex : hexes)
+      if (MoveQuality(points, hex) < worst)
+        for (int v : hex)
+          if (points[v] != kept[v])
+          {
+            points[v] = kept[v];
+            reverted = true;
+          }
+  }
+}
+
+// Step 3 (see the header): shape optimization of the valid mesh by the untangler's energy.
+void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, const VertexPlaces& places,
+  const SurfaceDistance& distance, const FinalAdjustmentOptions& options, SmoothingResult& result)
+{
+  result.MeanBeforeShapeOptimization = result.MeanAfterShapeOptimization = MeanScaledJacobian(points, hexes);
+  std::vector<char> fixed(points.size(), 0);
+  for (size_t v = 0; v < points.size(); ++v)
+    fixed[v] = places.Places[v] == Kind::Fixed;
+  std::vector<std::array<int, 4>> tets;
+  std::vector<SimplexShape<3>> shapes;
+  for (int round = 0; round < options.ShapeOptimizationRounds; ++round)
+  {
+    const MeshQuality before = QualityOf(points, hexes, options.ScaledJacobianFloor);
+    if (before.Below > 0)
+      return; // not valid: what the untangler could not open, this does not touch
+    const std::vector<Vec3> kept = points;
+    CornerTets(points, hexes, tets, shapes);
+    const std::vector<Freedom<3>> freedom = SlidingDirections(points, places, distance);
+    const HexVertexPlaces onPlaces(places, distance, freedom);
+    if (SmoothMap<3>(points, tets, fixed, shapes, options.Untangling, freedom, &onPlaces,
+          options.ShapeOptimizationIterations) == 0)
+    {
+      points = kept;
+      return;
+    }
+    for (size_t v = 0; v < points.size(); ++v)
+      points[v] = places.Constrain(int(v), points[v], distance);
+    KeepTheWorstFromDropping(points, kept, hexes, before.Minimum);
+    const MeshQuality after = QualityOf(points, hexes, options.ScaledJacobianFloor);
+    const double mean = MeanScaledJacobian(points, hexes);
+    if (after.Below > 0 || after.Minimum < before.Minimum || mean <= result.MeanAfterShapeOptimization)
+    {
+      points = kept;
+      return;
+    }
+    result.MeanAfterShapeOptimization = mean;
+    ++result.ShapeRoundsKept;
+  }
+}
+
+// Steps 3 to 5 (see the header) on the vertices `only` (all if empty); step 3, the shape
+// optimization, only with `shapes` (the whole mesh's final adjustment). Where it keeps a round,
+// the Laplacian sweeps are left out: after it they lower what it raised (fandisk at 2 per side:
+// mean 0.92 -> 0.90, 1st percentile 0.33 -> 0.17), and before it they leave it a worse start
+// (mean 0.90 instead of 0.92).
 SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const VertexPlaces& places, const SurfaceDistance& distance, int iterations, const std::vector<int>& only,
-  double worstHexTarget, SmoothingResult& result)
+  double worstHexTarget, SmoothingResult& result, const FinalAdjustmentOptions* shapes = nullptr)
 {
   const size_t n = points.size();
   std::vector<char> movable(n, only.empty() ? 1 : 0);
   for (int v : only)
     movable[v] = 1;
   auto worst = [&](int v) { return places.Worst(v, points, hexes); };
-  for (int it = 0; it < iterations; ++it)
+  if (shapes)
+    OptimizeShapes(points, hexes, places, distance, *shapes, result);
+  for (int it = 0; it < (result.ShapeRoundsKept > 0 ? 0 : iterations); ++it)
     for (size_t v = 0; v < n; ++v)
     {
       if (!movable[v] || places.Places[v] == Kind::Fixed)
@@ -624,7 +699,7 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
   places.Classify(points, surface, features);
   const std::vector<Vec3> recovered = points;
   UntangleHexes(points, hexes, places, distance, options, result);
-  Smooth(points, hexes, places, distance, options.SmoothingIterations, {}, options.WorstHexTarget, result);
+  Smooth(points, hexes, places, distance, options.SmoothingIterations, {}, options.WorstHexTarget, result, &options);
   const MeshQuality untangled = QualityOf(points, hexes, options.ScaledJacobianFloor);
   if (untangled.Below == 0 || result.UntanglingRounds == 0)
     return result;
@@ -634,7 +709,7 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
   // which the untangling's tangent planes cannot (a corner lying flat on one face).
   std::vector<Vec3> alone = recovered;
   SmoothingResult other = result;
-  Smooth(alone, hexes, places, distance, options.SmoothingIterations, {}, options.WorstHexTarget, other);
+  Smooth(alone, hexes, places, distance, options.SmoothingIterations, {}, options.WorstHexTarget, other, &options);
   if (QualityOf(alone, hexes, options.ScaledJacobianFloor).BetterThan(untangled))
   {
     points = std::move(alone);

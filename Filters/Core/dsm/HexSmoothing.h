@@ -6,12 +6,16 @@
 //    are untangled at once by the maps' energy (MapUntangling.h) on every hex's corner tets,
 //    boundary vertices sliding on the surface, arc vertices along their arcs, nodes fixed
 //    (UntangleHexes; a robustness step beyond the paper, whose section 8 leaves folds open);
-// 3. Laplacian smoothing that keeps the same places and takes a move only if the worst scaled
-//    Jacobian around the vertex does not drop, so a valid element never becomes invalid;
-// 4. the vertices of hexes that stay poor are optimized one by one for the worst scaled
+// 3. shape optimization: step 2's energy continued on the valid mesh as a smoother (SmoothMap),
+//    all free vertices at once on the same places; the hexes a round leaves below the worst hex
+//    before it get their vertices back, and a round is kept only if the mean rises;
+// 4. where step 3 could not run (hexes below the floor) or kept nothing: Laplacian smoothing
+//    that keeps the same places and takes a move only if the worst scaled Jacobian around the
+//    vertex does not drop, so a valid element never becomes invalid;
+// 5. the vertices of hexes that stay poor are optimized one by one for the worst scaled
 //    Jacobian around them.
-// Steps 1, 2 and 4 run whatever the smoothing iterations (0 turns off step 3 only). Where step 2
-// leaves hexes below the floor, steps 3 and 4 alone are also tried and the better mesh kept.
+// Steps 1, 2, 3 and 5 run whatever the smoothing iterations (0 turns off step 4 only). Where step 2
+// leaves hexes below the floor, steps 3 to 5 alone are also tried and the better mesh kept.
 #pragma once
 
 #include "dsm/FeatureGraph.h"
@@ -26,7 +30,7 @@ UntanglingOptions HexUntangling();
 
 struct FinalAdjustmentOptions
 {
-  int SmoothingIterations = 10; // Laplacian sweeps (step 3)
+  int SmoothingIterations = 10; // Laplacian sweeps (step 4)
   // Step 2's goal: every hex corner at or above this scaled Jacobian (the validator's floor).
   double ScaledJacobianFloor = DefaultScaledJacobianFloor;
   // Step 2 rounds: untangle in the tangent planes, put the sliding vertices back on the surface
@@ -35,7 +39,14 @@ struct FinalAdjustmentOptions
   // Step 2 stops after this many rounds in a row without fewer hexes below the floor (a fold
   // held by its constraints would otherwise take every round, each as long as the first).
   int UntanglingStallRounds = 2;
-  // Step 4 optimizes the vertices of hexes below this scaled Jacobian.
+  // Step 3: rounds (each ends by putting the sliding vertices back on their places, and the
+  // next takes their planes and the hexes' rest shapes anew) of at most this many L-BFGS
+  // iterations; it stops at the first round that does not raise the mean; 0 rounds turn it off.
+  // Fandisk at 2 per side, mean / 1st percentile / final adjustment: 3 rounds 0.92 / 0.33 / 1.4 s,
+  // 8 rounds 0.956 / 0.36 / 2.7 s (the same at 12: it has stopped); 100 iterations a round 0.89.
+  int ShapeOptimizationRounds = 8;
+  int ShapeOptimizationIterations = 200;
+  // Step 5 optimizes the vertices of hexes below this scaled Jacobian.
   double WorstHexTarget = 0.3;
   UntanglingOptions Untangling = HexUntangling(); // step 2's energy and stopping rules
 };
@@ -46,7 +57,10 @@ struct SmoothingResult
   int AcceptedMoves = 0, RejectedMoves = 0;
   // Hexes below the floor before and after step 2, its rounds and the vertices it moved.
   int BelowFloorBefore = 0, BelowFloorAfterUntangling = 0, UntanglingRounds = 0, UntangledVertices = 0;
-  // False when the untangling left hexes below the floor and steps 3 and 4 alone, from the
+  // Step 3's rounds kept, and the mean scaled Jacobian before and after them.
+  int ShapeRoundsKept = 0;
+  double MeanBeforeShapeOptimization = 0, MeanAfterShapeOptimization = 0;
+  // False when the untangling left hexes below the floor and steps 3 to 5 alone, from the
   // recovered lattice, did better: that mesh is the result.
   bool UntanglingKept = true;
 };
@@ -54,7 +68,7 @@ struct SmoothingResult
 SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const SurfaceMesh& surface, const FeatureGraph& features, const FinalAdjustmentOptions& options);
 
-// Steps 3 and 4 only, on the vertices `only` (local smoothing after a drag); the others stay.
+// Steps 4 and 5 only, on the vertices `only` (local smoothing after a drag); the others stay.
 // With `only` empty, the whole final adjustment with `iterations` sweeps and default options.
 SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const SurfaceMesh& surface, const FeatureGraph& features, int iterations, const std::vector<int>& only = {});

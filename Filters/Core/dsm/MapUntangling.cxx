@@ -261,6 +261,50 @@ int OptimizeRegion(RegionEnergy<D>& energy, const UntanglingOptions& options, in
   return step;
 }
 
+// A region's variables: each vertex's index among them (-1: not in the region) and the
+// simplices that touch the region.
+struct RegionIndex
+{
+  std::vector<int> VariableOf, Involved;
+};
+
+RegionIndex IndexRegion(size_t vertices, size_t simplices, const std::vector<int>& region,
+  const std::vector<std::vector<int>>& around)
+{
+  RegionIndex index{ std::vector<int>(vertices, -1), {} };
+  std::vector<char> seen(simplices, 0);
+  for (size_t i = 0; i < region.size(); ++i)
+  {
+    index.VariableOf[region[i]] = int(i);
+    for (int s : around[region[i]])
+      if (!seen[s])
+      {
+        seen[s] = 1;
+        index.Involved.push_back(s);
+      }
+  }
+  return index;
+}
+
+// Puts the region's sliding vertices back on their places and takes their directions anew
+// (none without places).
+template <int D>
+std::function<void(Eigen::VectorXd&)> Retraction(
+  const std::vector<int>& region, const SlidingPlaces<D>* places, std::vector<Freedom<D>>& sliding)
+{
+  if (!places)
+    return {};
+  return [&region, places, &sliding](Eigen::VectorXd& x) {
+    for (size_t i = 0; i < region.size(); ++i)
+    {
+      const int v = region[i];
+      x.template segment<D>(D * i) = places->Project(v, x.template segment<D>(D * i));
+      if (!sliding.empty())
+        sliding[v] = places->Directions(v, x.template segment<D>(D * i));
+    }
+  };
+}
+
 // Free vertices within `rings` simplex rings of the folded simplices.
 template <int D>
 std::vector<int> GrowRegion(const std::vector<Vec<D>>& image, const std::vector<std::array<int, D + 1>>& simplices,
@@ -492,30 +536,9 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
       break;
     previous = region.size();
     const bool whole = region.size() == freeVertices;
-    std::vector<int> variableOf(image.size(), -1), involved;
-    std::vector<char> seen(simplices.size(), 0);
-    for (size_t i = 0; i < region.size(); ++i)
-    {
-      variableOf[region[i]] = int(i);
-      for (int s : around[region[i]])
-        if (!seen[s])
-        {
-          seen[s] = 1;
-          involved.push_back(s);
-        }
-    }
-    RegionEnergy<D> energy(image, simplices, region, variableOf, involved, shapes, sliding, options);
-    std::function<void(Eigen::VectorXd&)> retract;
-    if (places)
-      retract = [&](Eigen::VectorXd& x) {
-        for (size_t i = 0; i < region.size(); ++i)
-        {
-          const int v = region[i];
-          x.template segment<D>(D * i) = places->Project(v, x.template segment<D>(D * i));
-          if (!sliding.empty())
-            sliding[v] = places->Directions(v, x.template segment<D>(D * i));
-        }
-      };
+    const RegionIndex index = IndexRegion(image.size(), simplices.size(), region, around);
+    RegionEnergy<D> energy(image, simplices, region, index.VariableOf, index.Involved, shapes, sliding, options);
+    const std::function<void(Eigen::VectorXd&)> retract = Retraction<D>(region, places, sliding);
     result.Steps +=
       OptimizeRegion<D>(energy, options, whole ? options.MaximumSteps : options.StepsPerPartialRegion, retract);
     result.Moved = int(region.size());
@@ -537,12 +560,62 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
   return result;
 }
 
+template <int D>
+int SmoothMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector<std::array<int, D + 1>>& simplices,
+  const std::vector<char>& fixed, const std::vector<SimplexShape<D>>& shapes, const UntanglingOptions& options,
+  const std::vector<Freedom<D>>& slidingAtStart, const SlidingPlaces<D>* places, int iterations)
+{
+  std::vector<Freedom<D>> sliding = slidingAtStart;
+  std::vector<std::vector<int>> around(image.size());
+  for (size_t s = 0; s < simplices.size(); ++s)
+    for (int v : simplices[s])
+      around[v].push_back(int(s));
+  std::vector<int> region;
+  for (size_t v = 0; v < image.size(); ++v)
+    if (!fixed[v] && !around[v].empty())
+      region.push_back(int(v));
+  if (region.empty() || CountFolded<D>(image, simplices, fixed, 0) > 0)
+    return 0;
+  const RegionIndex index = IndexRegion(image.size(), simplices.size(), region, around);
+  RegionEnergy<D> energy(image, simplices, region, index.VariableOf, index.Involved, shapes, sliding, options);
+  // The regularization at its floor: chi(det) is det where the map is injective, and the
+  // energy's barrier at det = 0 keeps it so.
+  energy.Eps = 1e-10;
+  LBFGSpp::LBFGSParam<double> param;
+  param.epsilon = 1e-8;
+  param.epsilon_rel = 0;
+  param.past = 1;
+  param.delta = 1e-9;
+  param.max_iterations = iterations;
+  LBFGSpp::LBFGSSolver<double> solver(param);
+  Eigen::VectorXd x = energy.Variables(), gradient;
+  double fx = energy(x, gradient);
+  energy.Best = fx;
+  energy.BestX = x;
+  int used = 0;
+  try
+  {
+    used = solver.minimize(energy, x, fx);
+  }
+  catch (const std::exception&)
+  {
+    // The line search gave up: keep the best point it evaluated.
+  }
+  x = energy.BestX;
+  if (const auto retract = Retraction<D>(region, places, sliding))
+    retract(x);
+  energy.Apply(x);
+  return used;
+}
+
 template UntanglingResult UntangleMap<2>(std::vector<Vec2>&, const std::vector<std::array<int, 3>>&,
   const std::vector<char>&, const std::vector<SimplexShape<2>>&, const UntanglingOptions&, const std::vector<Freedom<2>>&,
   const SlidingPlaces<2>*);
 template UntanglingResult UntangleMap<3>(std::vector<Vec3>&, const std::vector<std::array<int, 4>>&,
   const std::vector<char>&, const std::vector<SimplexShape<3>>&, const UntanglingOptions&, const std::vector<Freedom<3>>&,
   const SlidingPlaces<3>*);
+template int SmoothMap<3>(std::vector<Vec3>&, const std::vector<std::array<int, 4>>&, const std::vector<char>&,
+  const std::vector<SimplexShape<3>>&, const UntanglingOptions&, const std::vector<Freedom<3>>&, const SlidingPlaces<3>*, int);
 template int CountFolded<2>(const std::vector<Vec2>&, const std::vector<std::array<int, 3>>&, const std::vector<char>&, double);
 template int CountFolded<3>(const std::vector<Vec3>&, const std::vector<std::array<int, 4>>&, const std::vector<char>&, double);
 template bool IsFolded<2>(const std::vector<Vec2>&, const std::array<int, 3>&, double);

@@ -110,6 +110,17 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
   const std::vector<SimplexShape<D>>& shapes = {}, const UntanglingOptions& options = {},
   const std::vector<Freedom<D>>& sliding = {}, const SlidingPlaces<D>* places = nullptr);
 
+// The untangler's energy continued on an injective map as a smoother, as Garanzha et al. do
+// after untangling: every free vertex at once, the regularization at its floor (the energy is
+// then the Winslow-type energy, whose barrier at det J = 0 keeps the map injective), at most
+// `iterations` L-BFGS iterations, sliding vertices put back on their places at the end. Nothing
+// moves on a map that is not injective (that is UntangleMap's). Returns the iterations run. The
+// caller judges the result (the hex stage keeps it only if no hex got worse than the worst).
+template <int D>
+int SmoothMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector<std::array<int, D + 1>>& simplices,
+  const std::vector<char>& fixed, const std::vector<SimplexShape<D>>& shapes, const UntanglingOptions& options,
+  const std::vector<Freedom<D>>& sliding, const SlidingPlaces<D>* places, int iterations);
+
 // A simplex folded in the sense of UntanglingOptions::MinimumQuality.
 template <int D>
 bool IsFolded(const std::vector<Eigen::Matrix<double, D, 1>>& image, const std::array<int, D + 1>& simplex,
