@@ -36,8 +36,9 @@ void Usage()
                "  --edge-length H      subdivide every sheet side for hex edges of about H\n"
                "  --subdivisions N     N subdivisions on both sides of every sheet (default: the file's)\n"
             << dsmcli::DomainLimitUsage
-            << "  --smooth S           S sweeps of feature-preserving smoothing (default 10; 0: none; feature\n"
-               "                       recovery and untangling run anyway)\n"
+            << "  --smooth S           S sweeps of feature-preserving smoothing where the shape optimization keeps\n"
+               "                       nothing (default 10; 0: none; feature recovery and untangling run anyway)\n"
+               "  --shape-optimization R  at most R rounds of shape optimization of the valid mesh (default 8; 0: off)\n"
                "  --min-scaled-jacobian F  hexes below F are degenerate: no mesh is written (default 0.001)\n"
                "  --quality-threshold Q  the report counts the hexes below Q, beside its histogram (default 0.3)\n"
                "  --allow-missing-features  write a mesh that misses feature nodes or arcs (with a warning)\n"
@@ -56,19 +57,20 @@ struct Options
   dsmcli::DomainLimits Domain;
   double EdgeLength = 0, Floor = dsm::DefaultScaledJacobianFloor, MaxHexes = dsm::DefaultMaximumHexes;
   double QualityThreshold = dsm::DefaultQualityThreshold;
-  int Subdivisions = 0, Smoothing = 10, LocalRefinement = 3;
+  int Subdivisions = 0, Smoothing = 10, LocalRefinement = 3, ShapeRounds = 8;
   bool AllowMissingFeatures = false;
 };
 
 // -1 to go on, else the exit code (after the usage or the bad option's message).
 int Parse(int argc, char* argv[], Options& o)
 {
-  std::string edgeText, smoothText, subdivisionText, floorText, maxHexesText, thresholdText, localText;
+  std::string edgeText, smoothText, subdivisionText, floorText, maxHexesText, thresholdText, localText, shapeText;
   dsmcli::DomainLimitTexts domainTexts;
   auto options = domainTexts.Options();
   options.insert({ { "--edge-length", &edgeText }, { "--smooth", &smoothText }, { "--subdivisions", &subdivisionText },
     { "--min-scaled-jacobian", &floorText }, { "--refused-mesh", &o.RefusedPath }, { "--max-hexes", &maxHexesText },
-    { "--quality-threshold", &thresholdText }, { "--local-refinement", &localText } });
+    { "--quality-threshold", &thresholdText }, { "--local-refinement", &localText },
+    { "--shape-optimization", &shapeText } });
   if (const int code = dsmcli::ParseArguments(argc, argv, o.Config, o.Output, options, Usage,
         { { "--allow-missing-features", &o.AllowMissingFeatures } });
       code >= 0)
@@ -77,6 +79,7 @@ int Parse(int argc, char* argv[], Options& o)
     dsmcli::ParseDomainLimits(domainTexts, o.Domain) &&
     dsmcli::ParseInteger(smoothText, "--smooth", o.Smoothing, 0, 1000) &&
     dsmcli::ParseInteger(localText, "--local-refinement", o.LocalRefinement, 0, 8) &&
+    dsmcli::ParseInteger(shapeText, "--shape-optimization", o.ShapeRounds, 0, 100) &&
     dsmcli::ParseInteger(subdivisionText, "--subdivisions", o.Subdivisions, 1, dsm::MaximumSubdivisions) &&
     dsmcli::ParseScaledJacobian(floorText, "--min-scaled-jacobian", o.Floor) &&
     dsmcli::ParseScaledJacobian(thresholdText, "--quality-threshold", o.QualityThreshold) &&
@@ -138,6 +141,7 @@ int Run(int argc, char* argv[])
   primalize->SetSubdivisionOverride(o.Subdivisions);
   primalize->SetTargetEdgeLength(o.EdgeLength);
   primalize->SetSmoothingIterations(o.Smoothing);
+  primalize->SetShapeOptimizationRounds(o.ShapeRounds);
   primalize->SetMinimumScaledJacobian(o.Floor);
   primalize->SetAllowMissingFeatures(o.AllowMissingFeatures);
   primalize->SetMaximumHexes(o.MaxHexes);

@@ -538,7 +538,11 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="SmoothingIterations" command="SetSmoothingIterations" number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="0" max="1000" />
-        <Documentation>Final adjustment (section 4.3): sweeps of smoothing that keep boundary vertices on the surface and feature vertices on their arcs, and never lower the worst scaled Jacobian around a vertex. 0 turns off these sweeps only: feature recovery and the untangling of hexes below the Minimum Scaled Jacobian always run.</Documentation>
+        <Documentation>Final adjustment (section 4.3): sweeps of smoothing that keep boundary vertices on the surface and feature vertices on their arcs, and never lower the worst scaled Jacobian around a vertex; they run only where the shape optimization keeps nothing (a mesh with hexes still below the Minimum Scaled Jacobian). 0 turns off these sweeps only: feature recovery and the untangling of hexes below the Minimum Scaled Jacobian always run.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ShapeOptimizationRounds" command="SetShapeOptimizationRounds" number_of_elements="1" default_values="8">
+        <IntRangeDomain name="range" min="0" max="100" />
+        <Documentation>Final adjustment: rounds of shape optimization of the valid mesh (the untangling's energy continued as a smoother, all vertices at once, each on its surface or arc), each of at most 200 L-BFGS iterations; it stops at the first round that does not raise the mean scaled Jacobian and never lowers the worst. 0 turns it off (then the smoothing sweeps run).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MinimumScaledJacobian" command="SetMinimumScaledJacobian" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.999" />

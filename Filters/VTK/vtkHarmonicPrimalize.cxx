@@ -61,6 +61,7 @@ void vtkHarmonicPrimalize::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SubdivisionOverride: " << this->SubdivisionOverride << "\n";
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "ShapeOptimizationRounds: " << this->ShapeOptimizationRounds << "\n";
   os << indent << "MinimumScaledJacobian: " << this->MinimumScaledJacobian << "\n";
   os << indent << "AllowMissingFeatures: " << this->AllowMissingFeatures << "\n";
   os << indent << "LocalRefinementRounds: " << this->LocalRefinementRounds << "\n";
@@ -152,6 +153,7 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     options.TargetEdgeLength = this->TargetEdgeLength;
     options.SubdivisionOverride = this->SubdivisionOverride;
     options.Adjustment.SmoothingIterations = this->SmoothingIterations;
+    options.Adjustment.ShapeOptimizationRounds = this->ShapeOptimizationRounds;
     options.Adjustment.ScaledJacobianFloor = this->MinimumScaledJacobian;
     options.AllowMissingFeatures = this->AllowMissingFeatures;
     options.MaximumHexes = this->MaximumHexes;

@@ -37,6 +37,10 @@ public:
   // worst scaled Jacobian around a vertex; 0 keeps the lattice as mapped.
   vtkSetClampMacro(SmoothingIterations, int, 0, 1000);
   vtkGetMacro(SmoothingIterations, int);
+  // Final adjustment: rounds of shape optimization of the valid mesh (the untangling's energy
+  // continued as a smoother); 0 turns it off (dsm::FinalAdjustmentOptions::ShapeOptimizationRounds).
+  vtkSetClampMacro(ShapeOptimizationRounds, int, 0, 100);
+  vtkGetMacro(ShapeOptimizationRounds, int);
 
   // Strict validity: hexes with a scaled Jacobian below MinimumScaledJacobian are degenerate and
   // the mesh is not output; nor is a mesh that misses feature nodes or arcs unless
@@ -78,6 +82,7 @@ protected:
   int SubdivisionOverride = 0;
   double TargetEdgeLength = 0;
   int SmoothingIterations = 10;
+  int ShapeOptimizationRounds = 8; // dsm::FinalAdjustmentOptions::ShapeOptimizationRounds
   double MinimumScaledJacobian; // dsm::DefaultScaledJacobianFloor, set in the constructor
   bool AllowMissingFeatures = false;
   int LocalRefinementRounds = 3; // dsm::LocalRefinementOptions::Rounds

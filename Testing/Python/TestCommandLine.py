@@ -208,8 +208,14 @@ check(validate(XMLUnstructuredGridReader(FileName=[temp("three-planes.vtu")]))[0
 code, out = run_mesher(data("pocket-plate.json"), "-o", temp("pocket-plate.vtu"), "--subdivisions", "2")
 quality = re.search(r"scaled Jacobian min (\S+), mean (\S+),", out)
 check(code == 0 and "VALID hex mesh: 1088 hexes" in out and "feature nodes missing 0 of 16, feature arcs missing 0 of 24" in out
-      and quality and float(quality.group(1)) > 0.3 and float(quality.group(2)) > 0.86,
-      "dsm-mesh: the pocket plate, floor thinner than a tet, is valid with all 16 nodes and 24 arcs, min > 0.3, mean > 0.86")
+      and quality and float(quality.group(1)) > 0.95 and float(quality.group(2)) > 0.995,
+      "dsm-mesh: the pocket plate, floor thinner than a tet, is valid with all 16 nodes and 24 arcs, min > 0.95, mean > 0.995")
+code, out = run_mesher(data("pocket-plate.json"), "-o", temp("pocket-plate-plain.vtu"), "--subdivisions", "2",
+                       "--shape-optimization", "0")
+plain = re.search(r"scaled Jacobian min (\S+), mean (\S+),", out)
+check(code == 0 and "VALID hex mesh: 1088 hexes" in out and plain and float(plain.group(1)) < 0.5 and float(plain.group(2)) < 0.9,
+      "dsm-mesh --shape-optimization 0: valid, but the worst hex and the mean are far lower (%s, %s)"
+      % (plain.group(1) if plain else "-", plain.group(2) if plain else "-"))
 # Tolerances follow the model's size: the unit cube scaled by 1e-6 meshes like the unit cube
 # (every triangle used to be "degenerate").
 with open(data("cube.off")) as f:
