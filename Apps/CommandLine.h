@@ -23,6 +23,7 @@
 #include <vtkIntArray.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkVariant.h>
@@ -34,6 +35,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstdarg>
 #include <chrono>
 #include <cmath>
@@ -159,6 +161,16 @@ private:
 
 // Installs MessageWindow and silences VTK's logger on stderr (it would print every message a
 // second time, with a timestamp and thread name).
+// Debian's ParaView builds VTK's threaded SMP backend but starts on the sequential one: the tools
+// use the threads unless VTK_SMP_BACKEND_IN_USE chooses (the result is the same, point for point;
+// fandisk at 2 per side 9.9 s -> 8.7 s).
+inline void UseTheCores()
+{
+  const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
+  if (!(chosen && *chosen) && std::string(vtkSMPTools::GetBackend()) == "Sequential")
+    vtkSMPTools::SetBackend("STDThread");
+}
+
 inline void InstallMessages()
 {
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);

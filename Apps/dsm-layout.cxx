@@ -48,6 +48,7 @@ int Run(int argc, char* argv[])
     (!diagnosticsFile.empty() && !dsmcli::HasExtension(diagnosticsFile, { ".vtp" })))
     return 1;
   dsmcli::InstallMessages();
+  dsmcli::UseTheCores();
   dsmcli::Output().Report["tool"] = "dsm-layout";
   dsmcli::Output().Report["configuration"] = config;
 

@@ -123,6 +123,7 @@ int Run(int argc, char* argv[])
   if (const int code = Parse(argc, argv, o); code >= 0)
     return code;
   dsmcli::InstallMessages();
+  dsmcli::UseTheCores();
   dsmcli::Output().Report["tool"] = "dsm-mesh";
   dsmcli::Output().Report["configuration"] = o.Config;
 

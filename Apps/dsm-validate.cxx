@@ -18,6 +18,7 @@
 int main(int argc, char* argv[])
 {
   dsmcli::InstallMessages();
+  dsmcli::UseTheCores();
   std::string path;
   double floor = dsm::DefaultScaledJacobianFloor, threshold = dsm::DefaultQualityThreshold;
   bool usage = false;

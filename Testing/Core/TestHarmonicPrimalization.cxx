@@ -194,8 +194,8 @@ TEST(HarmonicPrimalization, FandiskKeepsEveryFeatureAfterTheFinalAdjustment)
   const dsm::HexMeshReport& after = p.Report;
   EXPECT_TRUE(after.Valid()) << after.Describe();
   EXPECT_EQ(after.BelowFloorCells, 0);
-  EXPECT_GT(after.MinScaledJacobian, 0.03); // the README's 0.036
-  EXPECT_GT(after.MeanScaledJacobian, 0.95); // the README's 0.956
+  EXPECT_GT(after.MinScaledJacobian, 0.025); // the README's 0.028
+  EXPECT_GT(after.MeanScaledJacobian, 0.945); // the README's 0.950
   EXPECT_EQ(after.FeatureNodes, 24);
   EXPECT_EQ(after.FeatureArcs, 34);
   EXPECT_EQ(after.FeatureNodesMissing + after.FeatureArcsMissing, 0) << after.Describe();

@@ -43,7 +43,8 @@ struct FinalAdjustmentOptions
   // next takes their planes and the hexes' rest shapes anew) of at most this many L-BFGS
   // iterations; it stops at the first round that does not raise the mean; 0 rounds turn it off.
   // Fandisk at 2 per side, mean / 1st percentile / final adjustment: 3 rounds 0.92 / 0.33 / 1.4 s,
-  // 8 rounds 0.956 / 0.36 / 2.7 s (the same at 12: it has stopped); 100 iterations a round 0.89.
+  // 8 rounds 0.956 / 0.36 / 2.7 s (the same at 12: it has stopped); 100 iterations a round 0.89
+  // (measured with the energy summed in one block, on one core).
   int ShapeOptimizationRounds = 8;
   int ShapeOptimizationIterations = 200;
   // Step 5 optimizes the vertices of hexes below this scaled Jacobian.

@@ -152,29 +152,27 @@ public:
     return worst;
   }
 
+  // The energy and its gradient, in blocks of simplices over the cores (dsm::ParallelFor), each
+  // block with a gradient of its own, summed after in block order: the blocks follow the count
+  // of simplices, not of cores, so a run gives the same result whatever the cores.
   double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& gradient)
   {
     Apply(x);
-    gradient.setZero(x.size());
-    double energy = 0;
-    for (size_t i = 0; i < Involved.size(); ++i)
+    const long long count = static_cast<long long>(Involved.size());
+    const int blocks = int(std::min<long long>(8, 1 + count / 4096));
+    std::vector<Eigen::VectorXd> blockGradient(size_t(blocks), Eigen::VectorXd::Zero(x.size()));
+    std::vector<double> blockEnergy(size_t(blocks), 0.0);
+    ParallelFor(0, blocks, [&](long long first, long long end) {
+      for (long long b = first; b < end; ++b)
+        blockEnergy[size_t(b)] =
+          AddSimplices(count * b / blocks, count * (b + 1) / blocks, blockGradient[size_t(b)]);
+    });
+    gradient = std::move(blockGradient[0]);
+    double energy = blockEnergy[0];
+    for (int b = 1; b < blocks; ++b)
     {
-      const auto& s = Simplices[Involved[i]];
-      const Mat<D> j = ImageEdges<D>(Image, s) * InverseRest[i];
-      const double det = j.determinant(), chi = Chi(det, Eps), dchi = ChiDerivative(det, Eps);
-      const double frobenius = j.squaredNorm(), chiPower = std::pow(chi, 2.0 / D);
-      const double shape = frobenius / chiPower, volume = (det * det + 1) / chi;
-      energy += Weight[i] * ((1 - Theta) * shape + Theta * volume);
-      const Mat<D> cofactor = Cofactor(j);
-      const Mat<D> dShape = 2 * j / chiPower - (2.0 / D) * shape / chi * dchi * cofactor;
-      const Mat<D> dVolume = (2 * det / chi - volume / chi * dchi) * cofactor;
-      const Mat<D> dEdges = Weight[i] * ((1 - Theta) * dShape + Theta * dVolume) * InverseRest[i].transpose();
-      const Vec<D> sum = dEdges.rowwise().sum();
-      if (VariableOf[s[0]] >= 0)
-        gradient.template segment<D>(D * VariableOf[s[0]]) -= sum;
-      for (int k = 1; k <= D; ++k)
-        if (VariableOf[s[k]] >= 0)
-          gradient.template segment<D>(D * VariableOf[s[k]]) += dEdges.col(k - 1);
+      gradient += blockGradient[size_t(b)];
+      energy += blockEnergy[size_t(b)];
     }
     if (!Slide.empty())
       for (size_t i = 0; i < Region.size(); ++i)
@@ -183,6 +181,33 @@ public:
     {
       Best = energy;
       BestX = x;
+    }
+    return energy;
+  }
+
+  // The energy of the involved simplices [first, end), their gradient added to `gradient`.
+  double AddSimplices(long long first, long long end, Eigen::VectorXd& gradient) const
+  {
+    double energy = 0;
+    for (long long i = first; i < end; ++i)
+    {
+      const auto& s = Simplices[Involved[size_t(i)]];
+      const Mat<D> j = ImageEdges<D>(Image, s) * InverseRest[size_t(i)];
+      const double det = j.determinant(), chi = Chi(det, Eps), dchi = ChiDerivative(det, Eps);
+      const double frobenius = j.squaredNorm(), chiPower = std::pow(chi, 2.0 / D);
+      const double shape = frobenius / chiPower, volume = (det * det + 1) / chi;
+      energy += Weight[size_t(i)] * ((1 - Theta) * shape + Theta * volume);
+      const Mat<D> cofactor = Cofactor(j);
+      const Mat<D> dShape = 2 * j / chiPower - (2.0 / D) * shape / chi * dchi * cofactor;
+      const Mat<D> dVolume = (2 * det / chi - volume / chi * dchi) * cofactor;
+      const Mat<D> dEdges =
+        Weight[size_t(i)] * ((1 - Theta) * dShape + Theta * dVolume) * InverseRest[size_t(i)].transpose();
+      const Vec<D> sum = dEdges.rowwise().sum();
+      if (VariableOf[s[0]] >= 0)
+        gradient.template segment<D>(D * VariableOf[s[0]]) -= sum;
+      for (int k = 1; k <= D; ++k)
+        if (VariableOf[s[k]] >= 0)
+          gradient.template segment<D>(D * VariableOf[s[k]]) += dEdges.col(k - 1);
     }
     return energy;
   }
