@@ -127,6 +127,14 @@ PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValue
       if (added == 0)
         throw InputError(what + "; no tets to refine there");
     }
+    catch (const InputError& e)
+    {
+      if (round == 0)
+        throw;
+      // Found on the finer domain: a violation the coarse tets hid, or what the 2D maps refuse.
+      throw InputError(std::string(e.what()) + " (after " + std::to_string(round) +
+        " local refinement" + (round > 1 ? "s" : "") + " of the domain, for a dual face the tets could not represent)");
+    }
   clock.Add("topology check", seconds[0]);
   clock.Lap("refinement (7.1)", seconds[0] + seconds[1]);
   maps.Timings += "refined mesh " + std::to_string(maps.Refined.Tets.Points.size()) + " points, " +
