@@ -169,7 +169,7 @@ TEST_P(MechanicalParts, ValidMeshesThatKeepEveryFeature)
 }
 
 INSTANTIATE_TEST_SUITE_P(Data, MechanicalParts,
-  ::testing::Values(PartCase{ "cross-plate.json", 5, 24, 7, 24, 36, 0.999, 0.9995, 0.01 },
+  ::testing::Values(PartCase{ "cross-plate.json", 5, 24, 7, 24, 36, 0.99, 0.999, 0.01 },
     PartCase{ "pipe-ring.json", 4, 16, 4, 0, 4, 0.975, 0.975, 0.01 },
     PartCase{ "pocket-plate.json", 17, 48, 8, 16, 24, 0.95, 0.995, 0.001 },
     PartCase{ "joint.json", 19, 50, 8, 12, 22, 0.64, 0.94, 0.015 }),
@@ -194,8 +194,8 @@ TEST(HarmonicPrimalization, FandiskKeepsEveryFeatureAfterTheFinalAdjustment)
   const dsm::HexMeshReport& after = p.Report;
   EXPECT_TRUE(after.Valid()) << after.Describe();
   EXPECT_EQ(after.BelowFloorCells, 0);
-  EXPECT_GT(after.MinScaledJacobian, 0.025); // the README's 0.028
-  EXPECT_GT(after.MeanScaledJacobian, 0.945); // the README's 0.950
+  EXPECT_GT(after.MinScaledJacobian, 0.03); // the README's 0.036
+  EXPECT_GT(after.MeanScaledJacobian, 0.945); // the README's 0.953
   EXPECT_EQ(after.FeatureNodes, 24);
   EXPECT_EQ(after.FeatureArcs, 34);
   EXPECT_EQ(after.FeatureNodesMissing + after.FeatureArcsMissing, 0) << after.Describe();

@@ -54,9 +54,9 @@ hexes = [table.GetColumnByName("Hexes").GetValue(i) for i in range(table.GetNumb
 print("fandisk histogram (<=0, 0-0.1, ..., 0.9-1):", hexes)
 fifth = field(fetch(quality), "Percentile5ScaledJacobian")
 first = field(fetch(quality), "Percentile1ScaledJacobian")
-check(first > 0.35, "fandisk: 1st percentile of the scaled Jacobian > 0.35 (README 0.37; got %.3f)" % first)
-check(len(hexes) == 11 and sum(hexes) == 2496 and hexes[0] == 0 and sum(hexes[:4]) <= 16 and hexes[10] >= 2180
-      and fifth > 0.66, "fandisk: no hex <= 0, at most 16 below 0.3 (README 13), at least 2180 above 0.9 (2231), 5th percentile > 0.66 (0.69)"
+check(first > 0.36, "fandisk: 1st percentile of the scaled Jacobian > 0.36 (README 0.38; got %.3f)" % first)
+check(len(hexes) == 11 and sum(hexes) == 2496 and hexes[0] == 0 and sum(hexes[:4]) <= 12 and hexes[10] >= 2200
+      and fifth > 0.68, "fandisk: no hex <= 0, at most 12 below 0.3 (README 9), at least 2200 above 0.9 (2245), 5th percentile > 0.68 (0.71)"
       " (got %s, %.3f)" % (hexes, fifth))
 chart = CreateView("XYBarChartView")
 chart.ViewSize = [600, 450]

@@ -585,22 +585,55 @@ void KeepTheWorstFromDropping(std::vector<Vec3>& points, const std::vector<Vec3>
 }
 
 // Step 3 (see the header): shape optimization of the valid mesh by the untangler's energy.
+// The hexes below `target` and those within `rings` rings of hexes around them: their vertices
+// move (but for the fixed ones), the other hexes' vertices stay. Empty when no hex is below it.
+std::vector<std::array<int, 8>> HexesToOptimize(const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 8>>& hexes, double target, int rings, std::vector<char>& moves)
+{
+  moves.assign(points.size(), 0);
+  for (const auto& hex : hexes)
+    if (HexScaledJacobian(points, hex) < target)
+      for (int v : hex)
+        moves[v] = 1;
+  std::vector<std::array<int, 8>> near;
+  for (int ring = 0; ring <= rings; ++ring)
+  {
+    near.clear();
+    std::vector<char> grown = moves;
+    for (const auto& hex : hexes)
+      if (std::any_of(hex.begin(), hex.end(), [&](int v) { return moves[v] != 0; }))
+      {
+        near.push_back(hex);
+        for (int v : hex)
+          grown[v] = 1;
+      }
+    if (ring < rings)
+      moves = std::move(grown);
+  }
+  return near;
+}
+
 void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, const VertexPlaces& places,
   const SurfaceDistance& distance, const FinalAdjustmentOptions& options, SmoothingResult& result)
 {
   result.MeanBeforeShapeOptimization = result.MeanAfterShapeOptimization = MeanScaledJacobian(points, hexes);
-  std::vector<char> fixed(points.size(), 0);
-  for (size_t v = 0; v < points.size(); ++v)
-    fixed[v] = places.Places[v] == Kind::Fixed;
   std::vector<std::array<int, 4>> tets;
   std::vector<SimplexShape<3>> shapes;
+  std::vector<char> moves;
   for (int round = 0; round < options.ShapeOptimizationRounds; ++round)
   {
     const MeshQuality before = QualityOf(points, hexes, options.ScaledJacobianFloor);
     if (before.Below > 0)
       return; // not valid: what the untangler could not open, this does not touch
+    const std::vector<std::array<int, 8>> near =
+      HexesToOptimize(points, hexes, options.ShapeOptimizationTarget, options.ShapeOptimizationRings, moves);
+    if (near.empty())
+      return;
+    std::vector<char> fixed(points.size(), 1);
+    for (size_t v = 0; v < points.size(); ++v)
+      fixed[v] = !moves[v] || places.Places[v] == Kind::Fixed;
     const std::vector<Vec3> kept = points;
-    CornerTets(points, hexes, tets, shapes);
+    CornerTets(points, near, tets, shapes);
     const std::vector<Freedom<3>> freedom = SlidingDirections(points, places, distance);
     const HexVertexPlaces onPlaces(places, distance, freedom);
     if (SmoothMap<3>(points, tets, fixed, shapes, options.Untangling, freedom, &onPlaces,
@@ -610,7 +643,8 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
       return;
     }
     for (size_t v = 0; v < points.size(); ++v)
-      points[v] = places.Constrain(int(v), points[v], distance);
+      if (!fixed[v])
+        points[v] = places.Constrain(int(v), points[v], distance);
     KeepTheWorstFromDropping(points, kept, hexes, before.Minimum);
     const MeshQuality after = QualityOf(points, hexes, options.ScaledJacobianFloor);
     const double mean = MeanScaledJacobian(points, hexes);

@@ -47,6 +47,13 @@ struct FinalAdjustmentOptions
   // (measured with the energy summed in one block, on one core).
   int ShapeOptimizationRounds = 8;
   int ShapeOptimizationIterations = 200;
+  // Each round moves the vertices of the hexes below this scaled Jacobian and of those within
+  // this many rings of hexes around them, so that its cost follows the hexes that are not yet
+  // near-perfect, not the mesh. The O-grid at 8 per side, 41k hexes: 24 s of final adjustment
+  // over the whole mesh, 8.5 s so (min / mean 0.855 / 0.997 and 0.860 / 0.996); a target of 0.9
+  // took 2.8 s but left the cross plate at 0.95 / 0.996 instead of 0.99998 / 0.999997.
+  double ShapeOptimizationTarget = 0.99;
+  int ShapeOptimizationRings = 2;
   // Step 5 optimizes the vertices of hexes below this scaled Jacobian.
   double WorstHexTarget = 0.3;
   UntanglingOptions Untangling = HexUntangling(); // step 2's energy and stopping rules
