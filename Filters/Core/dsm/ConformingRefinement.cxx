@@ -597,10 +597,11 @@ RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, con
       catch (const ResolutionError& e)
       {
         if (refusal.empty())
-          refusedForResolution = true;
-        unresolved.insert(unresolved.end(), e.Where.begin(), e.Where.end());
-        if (refusal.empty())
+        {
           refusal = e.what();
+          refusedForResolution = true;
+        }
+        unresolved.insert(unresolved.end(), e.Where.begin(), e.Where.end());
         note(name + " (refused)");
       }
       catch (const InputError& e)

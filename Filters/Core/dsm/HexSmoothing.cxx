@@ -157,6 +157,7 @@ struct MeshQuality
 {
   int Below = 0;
   double Minimum = 1;
+  double Mean = 0;
   bool BetterThan(const MeshQuality& other) const
   {
     return Below < other.Below || (Below == other.Below && Minimum > other.Minimum);
@@ -171,7 +172,10 @@ MeshQuality QualityOf(const std::vector<Vec3>& points, const std::vector<std::ar
     const double q = HexScaledJacobian(points, hex);
     quality.Below += q < floor ? 1 : 0;
     quality.Minimum = std::min(quality.Minimum, q);
+    quality.Mean += q;
   }
+  if (!hexes.empty())
+    quality.Mean /= double(hexes.size());
   return quality;
 }
 
@@ -556,14 +560,6 @@ void UntangleHexes(std::vector<Vec3>& points, const std::vector<std::array<int, 
   result.BelowFloorAfterUntangling = best.Below;
 }
 
-double MeanScaledJacobian(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes)
-{
-  double sum = 0;
-  for (const auto& hex : hexes)
-    sum += HexScaledJacobian(points, hex);
-  return hexes.empty() ? 0 : sum / double(hexes.size());
-}
-
 // The hexes that a move of all vertices left below `worst` (the worst before it) get their eight
 // vertices back from `kept`, until none is below it: the worst hex of a mesh bound by its
 // geometry (fandisk's corners of 177 degrees) stays as it was, and the rest keep the move.
@@ -595,28 +591,28 @@ std::vector<std::array<int, 8>> HexesToOptimize(const std::vector<Vec3>& points,
     if (HexScaledJacobian(points, hex) < target)
       for (int v : hex)
         moves[v] = 1;
-  std::vector<std::array<int, 8>> near;
-  for (int ring = 0; ring <= rings; ++ring)
+  const auto touched = [&](const std::array<int, 8>& hex) {
+    return std::any_of(hex.begin(), hex.end(), [&](int v) { return moves[v] != 0; });
+  };
+  for (int ring = 0; ring < rings; ++ring)
   {
-    near.clear();
     std::vector<char> grown = moves;
     for (const auto& hex : hexes)
-      if (std::any_of(hex.begin(), hex.end(), [&](int v) { return moves[v] != 0; }))
-      {
-        near.push_back(hex);
+      if (touched(hex))
         for (int v : hex)
           grown[v] = 1;
-      }
-    if (ring < rings)
-      moves = std::move(grown);
+    moves = std::move(grown);
   }
+  std::vector<std::array<int, 8>> near;
+  std::copy_if(hexes.begin(), hexes.end(), std::back_inserter(near), touched);
   return near;
 }
 
 void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, const VertexPlaces& places,
   const SurfaceDistance& distance, const FinalAdjustmentOptions& options, SmoothingResult& result)
 {
-  result.MeanBeforeShapeOptimization = result.MeanAfterShapeOptimization = MeanScaledJacobian(points, hexes);
+  result.MeanBeforeShapeOptimization = result.MeanAfterShapeOptimization =
+    QualityOf(points, hexes, options.ScaledJacobianFloor).Mean;
   std::vector<std::array<int, 4>> tets;
   std::vector<SimplexShape<3>> shapes;
   std::vector<char> moves;
@@ -629,12 +625,17 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
       HexesToOptimize(points, hexes, options.ShapeOptimizationTarget, options.ShapeOptimizationRings, moves);
     if (near.empty())
       return;
-    std::vector<char> fixed(points.size(), 1);
+    std::vector<char> fixed(points.size(), 0);
+    // Only the moving vertices' directions are used: the others' stay zero (no surface queries).
+    std::vector<Freedom<3>> freedom(points.size(), Freedom<3>::Zero());
     for (size_t v = 0; v < points.size(); ++v)
+    {
       fixed[v] = !moves[v] || places.Places[v] == Kind::Fixed;
+      if (!fixed[v])
+        freedom[v] = SlidingDirection(places, distance, int(v), points[v]);
+    }
     const std::vector<Vec3> kept = points;
     CornerTets(points, near, tets, shapes);
-    const std::vector<Freedom<3>> freedom = SlidingDirections(points, places, distance);
     const HexVertexPlaces onPlaces(places, distance, freedom);
     if (SmoothMap<3>(points, tets, fixed, shapes, options.Untangling, freedom, &onPlaces,
           options.ShapeOptimizationIterations) == 0)
@@ -645,15 +646,14 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
     for (size_t v = 0; v < points.size(); ++v)
       if (!fixed[v])
         points[v] = places.Constrain(int(v), points[v], distance);
-    KeepTheWorstFromDropping(points, kept, hexes, before.Minimum);
+    KeepTheWorstFromDropping(points, kept, near, before.Minimum); // only `near` has moved vertices
     const MeshQuality after = QualityOf(points, hexes, options.ScaledJacobianFloor);
-    const double mean = MeanScaledJacobian(points, hexes);
-    if (after.Below > 0 || after.Minimum < before.Minimum || mean <= result.MeanAfterShapeOptimization)
+    if (after.Below > 0 || after.Minimum < before.Minimum || after.Mean <= result.MeanAfterShapeOptimization)
     {
       points = kept;
       return;
     }
-    result.MeanAfterShapeOptimization = mean;
+    result.MeanAfterShapeOptimization = after.Mean;
     ++result.ShapeRoundsKept;
   }
 }
@@ -674,7 +674,8 @@ SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<i
   auto worst = [&](int v) { return places.Worst(v, points, hexes); };
   if (shapes)
     OptimizeShapes(points, hexes, places, distance, *shapes, result);
-  for (int it = 0; it < (result.ShapeRoundsKept > 0 ? 0 : iterations); ++it)
+  const int sweeps = result.ShapeRoundsKept > 0 ? 0 : iterations;
+  for (int it = 0; it < sweeps; ++it)
     for (size_t v = 0; v < n; ++v)
     {
       if (!movable[v] || places.Places[v] == Kind::Fixed)
@@ -808,3 +809,4 @@ VertexMove MoveHexVertex(std::vector<Vec3>& points, const std::vector<std::array
   return move;
 }
 }
+

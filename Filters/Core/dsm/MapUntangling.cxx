@@ -80,6 +80,30 @@ double ChiDerivative(double det, double eps)
   return 0.5 + det / (2 * std::sqrt(eps * eps + det * det));
 }
 
+// The simplices at each vertex.
+template <int D>
+std::vector<std::vector<int>> SimplicesAround(size_t vertices, const std::vector<std::array<int, D + 1>>& simplices)
+{
+  std::vector<std::vector<int>> around(vertices);
+  for (size_t s = 0; s < simplices.size(); ++s)
+    for (int v : simplices[s])
+      around[v].push_back(int(s));
+  return around;
+}
+
+// L-BFGS stopping at a gradient norm of `epsilon`, a relative energy change of `delta` over one
+// iteration, or after `iterations`.
+LBFGSpp::LBFGSParam<double> SolverParameters(double epsilon, double delta, int iterations)
+{
+  LBFGSpp::LBFGSParam<double> param;
+  param.epsilon = epsilon;
+  param.epsilon_rel = 0;
+  param.past = 1;
+  param.delta = delta;
+  param.max_iterations = iterations;
+  return param;
+}
+
 // The energy of the free vertices of one region; the others stay where they are.
 template <int D>
 class RegionEnergy
@@ -237,13 +261,8 @@ template <int D>
 int OptimizeRegion(RegionEnergy<D>& energy, const UntanglingOptions& options, int maximumSteps,
   const std::function<void(Eigen::VectorXd&)>& retract)
 {
-  LBFGSpp::LBFGSParam<double> param;
-  param.epsilon = 1e-10;
-  param.epsilon_rel = 0;
-  param.past = 1;
-  param.delta = 1e-12;
-  param.max_iterations = options.MaximumIterationsPerStep;
-  LBFGSpp::LBFGSSolver<double> solver(param);
+  const LBFGSpp::LBFGSParam<double> param = SolverParameters(1e-10, 1e-12, options.MaximumIterationsPerStep);
+  LBFGSpp::LBFGSSolver<double> solver(param); // it keeps a reference to `param`
   Eigen::VectorXd x = energy.Variables(), gradient;
   double minDet = energy.MinimumDeterminant();
   energy.Eps = std::sqrt(1e-12 + 0.04 * std::pow(std::min(minDet, 0.0), 2));
@@ -533,10 +552,7 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
   result.Folded = result.FoldedBefore = CountFolded<D>(image, simplices, fixed, quality);
   if (result.Folded == 0)
     return result;
-  std::vector<std::vector<int>> around(image.size());
-  for (size_t s = 0; s < simplices.size(); ++s)
-    for (int v : simplices[s])
-      around[v].push_back(int(s));
+  const std::vector<std::vector<int>> around = SimplicesAround<D>(image.size(), simplices);
   // Mild folds (a vertex or two past a neighbour) go by moving single vertices, which leaves the
   // harmonic map as it is everywhere else.
   RepairFoldsLocally<D>(image, simplices, fixed, around, sliding, places, quality);
@@ -591,10 +607,7 @@ int SmoothMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector
   const std::vector<Freedom<D>>& slidingAtStart, const SlidingPlaces<D>* places, int iterations)
 {
   std::vector<Freedom<D>> sliding = slidingAtStart;
-  std::vector<std::vector<int>> around(image.size());
-  for (size_t s = 0; s < simplices.size(); ++s)
-    for (int v : simplices[s])
-      around[v].push_back(int(s));
+  const std::vector<std::vector<int>> around = SimplicesAround<D>(image.size(), simplices);
   std::vector<int> region;
   for (size_t v = 0; v < image.size(); ++v)
     if (!fixed[v] && !around[v].empty())
@@ -606,17 +619,10 @@ int SmoothMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector
   // The regularization at its floor: chi(det) is det where the map is injective, and the
   // energy's barrier at det = 0 keeps it so.
   energy.Eps = 1e-10;
-  LBFGSpp::LBFGSParam<double> param;
-  param.epsilon = 1e-8;
-  param.epsilon_rel = 0;
-  param.past = 1;
-  param.delta = 1e-9;
-  param.max_iterations = iterations;
-  LBFGSpp::LBFGSSolver<double> solver(param);
+  const LBFGSpp::LBFGSParam<double> param = SolverParameters(1e-8, 1e-9, iterations);
+  LBFGSpp::LBFGSSolver<double> solver(param); // it keeps a reference to `param`
   Eigen::VectorXd x = energy.Variables(), gradient;
-  double fx = energy(x, gradient);
-  energy.Best = fx;
-  energy.BestX = x;
+  double fx = energy(x, gradient); // also the best point so far
   int used = 0;
   try
   {
