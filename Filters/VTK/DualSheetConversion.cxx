@@ -844,6 +844,22 @@ std::string ErrorMessage(const std::exception& e)
   return std::string("internal error (a defect of the plugin; please report it with its input): ") + e.what();
 }
 
+ProgressCallback ProgressOf(vtkAlgorithm* algorithm, double from, double to)
+{
+  return [algorithm, from, to](double p) {
+    algorithm->UpdateProgress(from + (to - from) * p);
+    if (algorithm->GetAbortExecute())
+      throw Aborted();
+  };
+}
+
+int Stopped(vtkAlgorithm* algorithm)
+{
+  ClearOutputs(algorithm);
+  algorithm->SetAbortExecute(0);
+  return 1;
+}
+
 void ClearOutputs(vtkAlgorithm* algorithm)
 {
   for (int port = 0; port < algorithm->GetNumberOfOutputPorts(); ++port)

@@ -107,6 +107,15 @@ vtkSmartPointer<vtkUnstructuredGrid> FromHexMesh(const std::vector<Vec3>& points
 // What a filter's RequestData says for any exception that reaches it: an InputError as it is,
 // running out of memory as such, anything else as an internal error (a defect of ours).
 std::string ErrorMessage(const std::exception& e);
+// A Core progress callback for `algorithm`, mapped onto [from, to] of its progress: it reports
+// the progress and, where the algorithm's abort is set (ParaView's abort, a progress observer),
+// throws dsm::Aborted, which the filter meets with Stopped.
+ProgressCallback ProgressOf(vtkAlgorithm* algorithm, double from = 0, double to = 1);
+
+// A run stopped on request: empty outputs, no error, and the abort cleared so that the next
+// update runs (ParaView 5.11's executive does not clear it). Returns RequestData's 1.
+int Stopped(vtkAlgorithm* algorithm);
+
 // Every output of `algorithm` emptied: a failed filter shows nothing rather than stale data.
 void ClearOutputs(vtkAlgorithm* algorithm);
 

@@ -45,7 +45,7 @@ int vtkDualSheetConfigurationReader::RequestData(vtkInformation*, vtkInformation
       this->TargetEdgeLength > 0 ? this->TargetEdgeLength : config.TargetEdgeLength, config.FeatureEdits,
       this->MaximumTets, this->TetGenTimeLimit };
     const dsm::Domain domain = dsm::PrepareDomain(dsm::vtk::ReadSurfaceFile(config.SurfacePath), config.SurfacePath,
-      options, [this](double p) { this->UpdateProgress(0.8 * p); });
+      options, dsm::vtk::ProgressOf(this, 0, 0.8));
     dsm::vtk::SetDomainOutputs(domain, options, outputVector);
     vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
     for (size_t i = 0; i < config.Sheets.size(); ++i)
@@ -62,6 +62,10 @@ int vtkDualSheetConfigurationReader::RequestData(vtkInformation*, vtkInformation
     thresholds->InsertNextValue(config.Thresholds.MinimumAngleDegrees);
     thresholds->InsertNextValue(config.Thresholds.C2Distance);
     output->GetFieldData()->AddArray(thresholds);
+  }
+  catch (const dsm::Aborted&)
+  {
+    return dsm::vtk::Stopped(this);
   }
   catch (const std::exception& e)
   {

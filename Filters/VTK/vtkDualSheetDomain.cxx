@@ -91,8 +91,12 @@ int vtkDualSheetDomain::RequestData(vtkInformation*, vtkInformationVector** inpu
     const dsm::DomainOptions options{ this->FeatureAngle, this->TargetEdgeLength, *this->FeatureEdits, this->MaximumTets,
       this->TetGenTimeLimit };
     const dsm::Domain domain = dsm::PrepareDomain(std::move(surface), "input surface", options,
-      [this](double p) { this->UpdateProgress(p); });
+      dsm::vtk::ProgressOf(this));
     dsm::vtk::SetDomainOutputs(domain, options, outputVector);
+  }
+  catch (const dsm::Aborted&)
+  {
+    return dsm::vtk::Stopped(this);
   }
   catch (const std::exception& e)
   {

@@ -63,7 +63,7 @@ int vtkDualSheetIntersect::RequestData(vtkInformation*, vtkInformationVector** i
     dsm::ExtractionOptions options;
     options.Patches = this->ComputeSheetPatches;
     const dsm::DualStructure dual = dsm::ExtractDualStructure(mesh, sheets.Values, options,
-      [this](double p) { this->UpdateProgress(0.8 * p); });
+      dsm::vtk::ProgressOf(this, 0, 0.8));
     const std::vector<dsm::Diagnostic> diagnostics =
       dsm::CheckConfiguration(mesh, sheets.Values, sheets.Ids, dual, features, thresholds);
     this->UpdateProgress(0.9);
@@ -91,6 +91,10 @@ int vtkDualSheetIntersect::RequestData(vtkInformation*, vtkInformationVector** i
     if (!violations.empty())
       vtkWarningMacro("The sheet configuration is invalid (" << violations.size() << " violation(s)):\n"
                                                             << dsm::Describe(violations));
+  }
+  catch (const dsm::Aborted&)
+  {
+    return dsm::vtk::Stopped(this);
   }
   catch (const std::exception& e)
   {

@@ -42,7 +42,7 @@ int vtkDualSheetRefine::RequestData(vtkInformation*, vtkInformationVector** inpu
     options.SnapFraction = this->SnapFraction;
     options.RadiusEdgeRatio = this->RadiusEdgeRatio;
     const dsm::RefinedMesh refined =
-      dsm::RefineConforming(mesh, sheets.Values, options, [this](double p) { this->UpdateProgress(p); });
+      dsm::RefineConforming(mesh, sheets.Values, options, dsm::vtk::ProgressOf(this));
 
     output->ShallowCopy(dsm::vtk::FromTetMesh(refined.Tets));
     vtkNew<vtkIntArray> cell;
@@ -78,6 +78,10 @@ int vtkDualSheetRefine::RequestData(vtkInformation*, vtkInformationVector** inpu
     facets->SetPolys(polys);
     facets->GetCellData()->AddArray(sheet);
     facets->GetCellData()->AddArray(facetCode);
+  }
+  catch (const dsm::Aborted&)
+  {
+    return dsm::vtk::Stopped(this);
   }
   catch (const std::exception& e)
   {

@@ -109,6 +109,7 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
   this->Report.clear();
   try
   {
+    dsm::vtk::ProgressOf(this)(0); // an abort set before the run starts
     vtkUnstructuredGrid* domain = vtkUnstructuredGrid::GetData(inputVector[0]);
     if (!domain || domain->GetNumberOfPoints() == 0)
       throw dsm::InputError("the domain is empty (connect a domain with sheets)");
@@ -141,7 +142,7 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
       if (local.Rounds > 0)
         local.Evaluate = dsm::vtk::SheetEvaluatorOf(sheets, tets);
       cache.Maps = dsm::ComputePrimalizationMaps(tets, sheets.Values, sheets.Ids, features, thresholds,
-        [this](double p) { this->UpdateProgress(0.9 * p); }, local);
+        dsm::vtk::ProgressOf(this, 0, dsm::MapsShareOfProgress), local);
       cache.RawPoints = std::move(rawPoints);
       cache.RawCells = std::move(rawCells);
       cache.Values = sheets.Values;
@@ -159,7 +160,7 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     options.MaximumHexes = this->MaximumHexes;
     options.QualityThreshold = this->QualityThreshold;
     const dsm::PrimalizationResult result = dsm::PrimalizeWithMaps(cache.Maps, sheets.Subdivisions, options,
-      [this](double p) { this->UpdateProgress(0.9 + 0.1 * p); });
+      dsm::vtk::ProgressOf(this, this->ReusedMaps ? 0 : dsm::MapsShareOfProgress, 1));
     cache.Timings = (this->ReusedMaps ? std::string("maps reused\n") : cache.Maps.Timings) + result.Timings;
     this->Report = result.Report.Describe();
     if (!result.Accepted())
@@ -175,6 +176,10 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     reused->SetName("ReusedMaps");
     reused->InsertNextValue(this->ReusedMaps ? 1 : 0);
     output->GetFieldData()->AddArray(reused);
+  }
+  catch (const dsm::Aborted&)
+  {
+    return dsm::vtk::Stopped(this);
   }
   catch (const std::exception& e)
   {

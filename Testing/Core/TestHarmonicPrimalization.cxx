@@ -117,6 +117,8 @@ TEST(HarmonicPrimalization, SphereWithOffsetSheet)
   EXPECT_TRUE(p.Report.Valid()) << p.Report.Describe();
   EXPECT_LT(p.Report.BoundaryDistance, 0.005);
   EXPECT_LT(p.Report.SurfaceCoverage, 0.05); // the sphere's chords
+  EXPECT_GT(p.Report.MinScaledJacobian, 0.74);  // the README's 0.758 (Data/sphere-offset.json)
+  EXPECT_GT(p.Report.MeanScaledJacobian, 0.88); // the README's 0.896
   std::cout << "sphere: min scaled Jacobian " << p.Report.MinScaledJacobian << ", mean "
             << p.Report.MeanScaledJacobian << std::endl;
 }

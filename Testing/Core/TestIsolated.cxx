@@ -5,6 +5,7 @@
 
 #include "dsm/Isolated.h"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <stdexcept>
@@ -98,6 +99,27 @@ TEST(Isolated, AChildPastItsTimeLimitIsStopped)
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
 }
 
+TEST(Isolated, AnAbortWhileWaitingKillsTheChildAndComesOut)
+{
+  // The hanging child, aborted at the third call of `whileWaiting` (about 0.2 s in).
+  int calls = 0;
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THROW(dsm::RunProgram(DSM_ISOLATED_TEST_CHILD, { 'h' }, "the test child", 0,
+                 [&] {
+                   if (++calls == 3)
+                     throw dsm::Aborted();
+                 }),
+    dsm::Aborted);
+  EXPECT_EQ(calls, 3);
+  // RunProgram has reaped it (a child still running would have kept it waiting).
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  // `whileWaiting` with a result that comes: called, and the result is the child's.
+  calls = 0;
+  EXPECT_EQ(dsm::RunProgram(DSM_ISOLATED_TEST_CHILD, { 'e', 'x' }, "the test child", 0, [&] { ++calls; }),
+    std::vector<char>{ 'x' });
+  EXPECT_GE(calls, 1);
+}
+
 TEST(Isolated, AMissingProgramIsAnError)
 {
   EXPECT_THROW(dsm::RunProgram("/nonexistent/dsm-tetgen", {}, "TetGen"), dsm::InputError);
@@ -140,4 +162,37 @@ TEST(Parallel, AnExceptionInAChunkComesOutOfParallelForOnItsThread)
   }));
   EXPECT_EQ(values, std::vector<int>(10, 2));
   dsm::SetParallelFor({});
+}
+
+TEST(Parallel, ParallelForWithProgressReportsEachSliceAndStopsAtAnAbort)
+{
+  std::vector<int> done(100, 0);
+  std::vector<double> seen;
+  dsm::ParallelForWithProgress(
+    0, 100,
+    [&](long long b, long long e) {
+      for (long long i = b; i < e; ++i)
+        ++done[size_t(i)];
+    },
+    [&](double p) { seen.push_back(p); }, 10);
+  EXPECT_EQ(done, std::vector<int>(100, 1));
+  ASSERT_EQ(seen.size(), 10u);
+  EXPECT_DOUBLE_EQ(seen.front(), 0.1);
+  EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+  // An abort at the third report: the slices after it do not run.
+  std::fill(done.begin(), done.end(), 0);
+  int reports = 0;
+  EXPECT_THROW(dsm::ParallelForWithProgress(
+                 0, 100,
+                 [&](long long b, long long e) {
+                   for (long long i = b; i < e; ++i)
+                     ++done[size_t(i)];
+                 },
+                 [&](double) {
+                   if (++reports == 3)
+                     throw dsm::Aborted();
+                 },
+                 10),
+    dsm::Aborted);
+  EXPECT_EQ(std::count(done.begin(), done.end(), 1), 30);
 }

@@ -462,7 +462,10 @@ RefinedMesh RefineOnce(const TetMesh& mesh, const SheetValues& values, const Ref
   const double limit = options.TimeLimitSeconds > 0
     ? options.TimeLimitSeconds
     : std::max(AutomaticMinimumSeconds, AutomaticSecondsPerPoint * double(plc.Points.size()));
-  TetGenOutput out = RunTetGen(in, switches, "refining the tet mesh along the sheets", limit);
+  std::function<void()> whileWaiting;
+  if (progress)
+    whileWaiting = [&progress] { progress(0.3); };
+  TetGenOutput out = RunTetGen(in, switches, "refining the tet mesh along the sheets", limit, whileWaiting);
   if (progress) progress(0.9);
 
   TetMesh& tets = refined.Tets;

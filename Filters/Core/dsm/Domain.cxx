@@ -17,6 +17,8 @@ Domain PrepareDomain(SurfaceMesh surface, const std::string& name, const DomainO
   tetgen.TargetEdgeLength = options.TargetEdgeLength;
   tetgen.MaximumTets = options.MaximumTets;
   tetgen.TimeLimitSeconds = options.TetGenTimeLimit;
+  if (progress)
+    tetgen.WhileWaiting = [&progress] { progress(0.2); };
   d.Tets = Tetrahedralize(surface, tetgen);
   if (progress) progress(0.8);
   d.Field = ComputeOrientationField(surface, d.Features);

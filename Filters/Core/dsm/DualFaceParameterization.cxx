@@ -585,11 +585,12 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
   for (const auto& arc : mesh.Arcs)
     mesh.OnFeature.insert(arc.begin(), arc.end());
   std::vector<DualFaceMap> all = GroupIntoDualFaces(refined);
-  // Dual faces are independent: both cores (vtkSMPTools through dsm::ParallelFor).
+  // Dual faces are independent: both cores (vtkSMPTools through dsm::ParallelFor), in slices
+  // with progress between them.
   std::vector<char> keep(all.size(), 0);
   std::vector<std::string> errors(all.size());
   std::vector<std::vector<Vec3>> unresolved(all.size()); // ResolutionError's places
-  ParallelFor(0, static_cast<long long>(all.size()), [&](long long begin, long long end) {
+  ParallelForWithProgress(0, static_cast<long long>(all.size()), [&](long long begin, long long end) {
     for (long long f = begin; f < end; ++f)
       try
       {
@@ -604,7 +605,7 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
       {
         errors[f] = e.what();
       }
-  });
+  }, progress, 10);
   // The first error; if it is a resolution error, with the places of every face's.
   const auto failed = std::find_if(errors.begin(), errors.end(), [](const std::string& e) { return !e.empty(); });
   if (failed != errors.end())
@@ -621,8 +622,6 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
   for (size_t f = 0; f < all.size(); ++f)
     if (keep[f])
       result.push_back(std::move(all[f]));
-  if (progress)
-    progress(1.0);
   return result;
 }
 }

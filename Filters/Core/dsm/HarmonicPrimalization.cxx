@@ -343,24 +343,26 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
     std::iota(local.begin(), local.end(), 0);
     cell.Locator = std::make_shared<ParameterLocator>(cell.UVW, cell.Tets, local, "dual cell " + cell.Code);
   };
-  // Dual cells are independent: both cores (vtkSMPTools through dsm::ParallelFor).
+  // Dual cells are independent: both cores (vtkSMPTools through dsm::ParallelFor), in slices
+  // with progress between them.
   std::vector<std::string> errors(cells.size());
-  ParallelFor(0, static_cast<long long>(cells.size()), [&](long long begin, long long end) {
-    for (long long c = begin; c < end; ++c)
-      try
-      {
-        parameterize(size_t(c));
-      }
-      catch (const InputError& e)
-      {
-        errors[c] = e.what();
-      }
-  });
+  ParallelForWithProgress(
+    0, static_cast<long long>(cells.size()),
+    [&](long long begin, long long end) {
+      for (long long c = begin; c < end; ++c)
+        try
+        {
+          parameterize(size_t(c));
+        }
+        catch (const InputError& e)
+        {
+          errors[c] = e.what();
+        }
+    },
+    progress, 10);
   for (const std::string& e : errors)
     if (!e.empty())
       throw InputError(e);
-  if (progress)
-    progress(1.0);
   return cells;
 }
 
@@ -518,7 +520,7 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
   std::unordered_map<std::string, int> handles;
   for (size_t c = 0; c < cells.size(); ++c)
   {
-    if (progress)
+    if (progress && c % std::max<size_t>(1, cells.size() / 10) == 0)
       progress(double(c) / cells.size());
     const DualCellMap& cell = cells[c];
     const ReferencePolyhedron& poly = cell.Polyhedron;

@@ -9,6 +9,7 @@
 #include "dsm/Tetrahedralize.h"
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
 #include <map>
 #include <set>
@@ -24,6 +25,11 @@ enum class Kind
   Arc,
   Fixed
 };
+
+double SecondsSince(const std::chrono::steady_clock::time_point& start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 Vec3 OnPolyline(const std::vector<Vec3>& line, const Vec3& x)
 {
@@ -609,7 +615,8 @@ std::vector<std::array<int, 8>> HexesToOptimize(const std::vector<Vec3>& points,
 }
 
 void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, const VertexPlaces& places,
-  const SurfaceDistance& distance, const FinalAdjustmentOptions& options, SmoothingResult& result)
+  const SurfaceDistance& distance, const FinalAdjustmentOptions& options, SmoothingResult& result,
+  const ProgressCallback& progress)
 {
   result.MeanBeforeShapeOptimization = result.MeanAfterShapeOptimization =
     QualityOf(points, hexes, options.ScaledJacobianFloor).Mean;
@@ -655,6 +662,8 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
     }
     result.MeanAfterShapeOptimization = after.Mean;
     ++result.ShapeRoundsKept;
+    if (progress)
+      progress(double(round + 1) / options.ShapeOptimizationRounds);
   }
 }
 
@@ -665,15 +674,19 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
 // (mean 0.90 instead of 0.92).
 SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const VertexPlaces& places, const SurfaceDistance& distance, int iterations, const std::vector<int>& only,
-  double worstHexTarget, SmoothingResult& result, const FinalAdjustmentOptions* shapes = nullptr)
+  double worstHexTarget, SmoothingResult& result, const FinalAdjustmentOptions* shapes = nullptr,
+  const ProgressCallback& progress = {})
 {
   const size_t n = points.size();
   std::vector<char> movable(n, only.empty() ? 1 : 0);
   for (int v : only)
     movable[v] = 1;
   auto worst = [&](int v) { return places.Worst(v, points, hexes); };
+  auto start = std::chrono::steady_clock::now();
   if (shapes)
-    OptimizeShapes(points, hexes, places, distance, *shapes, result);
+    OptimizeShapes(points, hexes, places, distance, *shapes, result, ProgressPart(progress, 0, 0.9));
+  result.ShapeSeconds += SecondsSince(start);
+  start = std::chrono::steady_clock::now();
   const int sweeps = result.ShapeRoundsKept > 0 ? 0 : iterations;
   for (int it = 0; it < sweeps; ++it)
     for (size_t v = 0; v < n; ++v)
@@ -707,6 +720,7 @@ SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<i
     }
   OptimizeWorstHexes(points, hexes, places, distance, movable, worstHexTarget, result);
   result.MinScaledJacobianAfter = MinScaledJacobian(points, hexes);
+  result.SmoothingSeconds += SecondsSince(start);
   return result;
 }
 }
@@ -719,13 +733,15 @@ UntanglingOptions HexUntangling()
 }
 
 SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
-  const SurfaceMesh& surface, const FeatureGraph& features, const FinalAdjustmentOptions& options)
+  const SurfaceMesh& surface, const FeatureGraph& features, const FinalAdjustmentOptions& options,
+  const ProgressCallback& progress)
 {
   if (options.SmoothingIterations < 0 || options.UntanglingRounds < 0 || options.UntanglingStallRounds < 1 ||
     !(options.ScaledJacobianFloor >= 0) ||
     !(options.ScaledJacobianFloor < 1))
     throw InputError("final adjustment: smoothing iterations and untangling rounds must be >= 0, stall rounds >= 1 and the scaled "
                      "Jacobian floor in [0, 1)");
+  auto start = std::chrono::steady_clock::now();
   const SurfaceDistance distance(surface);
   VertexPlaces places(points, hexes, surface, features);
   SmoothingResult result;
@@ -733,8 +749,16 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
   RecoverFeatures(points, hexes, places, surface, features, distance);
   places.Classify(points, surface, features);
   const std::vector<Vec3> recovered = points;
+  result.RecoverySeconds = SecondsSince(start);
+  if (progress)
+    progress(0.05);
+  start = std::chrono::steady_clock::now();
   UntangleHexes(points, hexes, places, distance, options, result);
-  Smooth(points, hexes, places, distance, options.SmoothingIterations, {}, options.WorstHexTarget, result, &options);
+  result.UntanglingSeconds = SecondsSince(start);
+  if (progress)
+    progress(0.15);
+  Smooth(points, hexes, places, distance, options.SmoothingIterations, {}, options.WorstHexTarget, result, &options,
+    ProgressPart(progress, 0.15, 0.9));
   const MeshQuality untangled = QualityOf(points, hexes, options.ScaledJacobianFloor);
   if (untangled.Below == 0 || result.UntanglingRounds == 0)
     return result;
@@ -744,7 +768,10 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
   // which the untangling's tangent planes cannot (a corner lying flat on one face).
   std::vector<Vec3> alone = recovered;
   SmoothingResult other = result;
-  Smooth(alone, hexes, places, distance, options.SmoothingIterations, {}, options.WorstHexTarget, other, &options);
+  Smooth(alone, hexes, places, distance, options.SmoothingIterations, {}, options.WorstHexTarget, other, &options,
+    ProgressPart(progress, 0.9, 1));
+  result.ShapeSeconds = other.ShapeSeconds; // both tries, whichever is kept
+  result.SmoothingSeconds = other.SmoothingSeconds;
   if (QualityOf(alone, hexes, options.ScaledJacobianFloor).BetterThan(untangled))
   {
     points = std::move(alone);

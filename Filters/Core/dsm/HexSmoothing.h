@@ -72,10 +72,14 @@ struct SmoothingResult
   // False when the untangling left hexes below the floor and steps 3 to 5 alone, from the
   // recovered lattice, did better: that mesh is the result.
   bool UntanglingKept = true;
+  // Seconds of steps 1 (with the surface queries' set-up), 2, 3 and 4-5 (both tries, summed).
+  double RecoverySeconds = 0, UntanglingSeconds = 0, ShapeSeconds = 0, SmoothingSeconds = 0;
 };
 
+// `progress` after each step and each round of step 3.
 SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
-  const SurfaceMesh& surface, const FeatureGraph& features, const FinalAdjustmentOptions& options);
+  const SurfaceMesh& surface, const FeatureGraph& features, const FinalAdjustmentOptions& options,
+  const ProgressCallback& progress = {});
 
 // Steps 4 and 5 only, on the vertices `only` (local smoothing after a drag); the others stay.
 // With `only` empty, the whole final adjustment with `iterations` sweeps and default options.

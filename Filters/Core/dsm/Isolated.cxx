@@ -131,7 +131,7 @@ int Reap(pid_t child)
 }
 
 std::vector<char> RunProgram(const std::string& program, const std::vector<char>& request, const std::string& what,
-  double timeLimitSeconds)
+  double timeLimitSeconds, const std::function<void()>& whileWaiting)
 {
   int ends[2];
   if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0)
@@ -158,6 +158,7 @@ std::vector<char> RunProgram(const std::string& program, const std::vector<char>
   std::vector<char> bytes;
   const auto start = std::chrono::steady_clock::now();
   bool timedOut = false;
+  std::exception_ptr stopped; // what `whileWaiting` threw
   while (sent)
   {
     int wait = -1;
@@ -170,6 +171,19 @@ std::vector<char> RunProgram(const std::string& program, const std::vector<char>
         break;
       }
       wait = int(std::ceil(left * 1000));
+    }
+    if (whileWaiting)
+    {
+      try
+      {
+        whileWaiting();
+      }
+      catch (...)
+      {
+        stopped = std::current_exception();
+        break;
+      }
+      wait = wait < 0 ? 100 : std::min(wait, 100);
     }
     pollfd p{ fd, POLLIN, 0 };
     const int ready = poll(&p, 1, wait);
@@ -185,13 +199,15 @@ std::vector<char> RunProgram(const std::string& program, const std::vector<char>
       break;
     bytes.insert(bytes.end(), buffer, buffer + n);
   }
-  if (timedOut)
+  if (timedOut || stopped)
     kill(child, SIGKILL);
   close(fd);
   const int status = Reap(child);
   const std::string said = LastLine(errorFd);
   if (errorFd >= 0)
     close(errorFd);
+  if (stopped)
+    std::rethrow_exception(stopped);
   const std::string saying = said.empty() ? "" : ": " + said;
   if (timedOut)
   {

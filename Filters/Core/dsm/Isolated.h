@@ -30,9 +30,10 @@ public:
 // ChildMain). InputError thrown in the child is rethrown here with its message; a child that
 // dies by a signal is ProcessCrashed, "<what> crashed (signal N): <the last line it wrote to its
 // standard error>" (which goes nowhere else); past `timeLimitSeconds` (> 0) it is killed and
-// ProcessTimedOut says so.
+// ProcessTimedOut says so. `whileWaiting` (if any) is called about every 0.1 s until the result
+// is in; what it throws (Aborted) kills the child and is thrown again here.
 std::vector<char> RunProgram(const std::string& program, const std::vector<char>& request, const std::string& what,
-  double timeLimitSeconds = 0);
+  double timeLimitSeconds = 0, const std::function<void()>& whileWaiting = {});
 
 // The main of such a program: reads the request, watches its standard input so that it exits
 // when the parent does (the parent keeps it open until the result is in), runs `work` and sends

@@ -177,25 +177,34 @@ public:
   }
 
   // The energy and its gradient, in blocks of simplices over the cores (dsm::ParallelFor), each
-  // block with a gradient of its own, summed after in block order: the blocks follow the count
-  // of simplices, not of cores, so a run gives the same result whatever the cores.
+  // block with a gradient of its own over the variables it touches, summed after in block order:
+  // the blocks follow the count of simplices, not of cores, so a run gives the same result
+  // whatever the cores.
   double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& gradient)
   {
     Apply(x);
     const long long count = static_cast<long long>(Involved.size());
     const int blocks = int(std::min<long long>(8, 1 + count / 4096));
-    std::vector<Eigen::VectorXd> blockGradient(size_t(blocks), Eigen::VectorXd::Zero(x.size()));
+    if (BlockVariables.size() != size_t(blocks))
+      FindBlockVariables(blocks);
+    std::vector<Eigen::VectorXd> blockGradient(static_cast<size_t>(blocks));
     std::vector<double> blockEnergy(size_t(blocks), 0.0);
     ParallelFor(0, blocks, [&](long long first, long long end) {
       for (long long b = first; b < end; ++b)
+      {
+        const auto [from, to] = BlockVariables[size_t(b)];
+        blockGradient[size_t(b)] = Eigen::VectorXd::Zero(D * std::max(0, to - from));
         blockEnergy[size_t(b)] =
-          AddSimplices(count * b / blocks, count * (b + 1) / blocks, blockGradient[size_t(b)]);
+          AddSimplices(count * b / blocks, count * (b + 1) / blocks, blockGradient[size_t(b)], from);
+      }
     });
-    gradient = std::move(blockGradient[0]);
-    double energy = blockEnergy[0];
-    for (int b = 1; b < blocks; ++b)
+    gradient = Eigen::VectorXd::Zero(x.size());
+    double energy = 0;
+    for (int b = 0; b < blocks; ++b)
     {
-      gradient += blockGradient[size_t(b)];
+      const auto [from, to] = BlockVariables[size_t(b)];
+      if (to > from)
+        gradient.segment(D * from, D * (to - from)) += blockGradient[size_t(b)];
       energy += blockEnergy[size_t(b)];
     }
     if (!Slide.empty())
@@ -209,8 +218,9 @@ public:
     return energy;
   }
 
-  // The energy of the involved simplices [first, end), their gradient added to `gradient`.
-  double AddSimplices(long long first, long long end, Eigen::VectorXd& gradient) const
+  // The energy of the involved simplices [first, end), their gradient added to `gradient`, whose
+  // first entries are those of variable vertex `offset`.
+  double AddSimplices(long long first, long long end, Eigen::VectorXd& gradient, int offset) const
   {
     double energy = 0;
     for (long long i = first; i < end; ++i)
@@ -228,12 +238,32 @@ public:
         Weight[size_t(i)] * ((1 - Theta) * dShape + Theta * dVolume) * InverseRest[size_t(i)].transpose();
       const Vec<D> sum = dEdges.rowwise().sum();
       if (VariableOf[s[0]] >= 0)
-        gradient.template segment<D>(D * VariableOf[s[0]]) -= sum;
+        gradient.template segment<D>(D * (VariableOf[s[0]] - offset)) -= sum;
       for (int k = 1; k <= D; ++k)
         if (VariableOf[s[k]] >= 0)
-          gradient.template segment<D>(D * VariableOf[s[k]]) += dEdges.col(k - 1);
+          gradient.template segment<D>(D * (VariableOf[s[k]] - offset)) += dEdges.col(k - 1);
     }
     return energy;
+  }
+
+  // Each block's range [from, to) of variable vertices (a block's simplices lie close together
+  // in the mesh's order, so its gradient is a short segment, not a vector of all variables).
+  void FindBlockVariables(int blocks)
+  {
+    const long long count = static_cast<long long>(Involved.size());
+    BlockVariables.assign(size_t(blocks), { std::numeric_limits<int>::max(), 0 });
+    for (int b = 0; b < blocks; ++b)
+    {
+      auto& [from, to] = BlockVariables[size_t(b)];
+      for (long long i = count * b / blocks; i < count * (b + 1) / blocks; ++i)
+        for (int v : Simplices[Involved[size_t(i)]])
+          if (VariableOf[v] >= 0)
+          {
+            from = std::min(from, VariableOf[v]);
+            to = std::max(to, VariableOf[v] + 1);
+          }
+      from = std::min(from, to);
+    }
   }
 
   double Eps = 1e-6;
@@ -250,6 +280,7 @@ private:
   double Theta, MinimumQuality;
   std::vector<double> Weight;
   std::vector<Mat<D>> InverseRest;
+  std::vector<std::pair<int, int>> BlockVariables;
 };
 
 // Minimizes the region's energy with the article's decreasing regularization; returns the steps.

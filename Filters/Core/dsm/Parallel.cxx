@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/Types.h"
 
+#include <algorithm>
 #include <exception>
 #include <mutex>
 
@@ -49,5 +50,22 @@ void ParallelFor(long long begin, long long end, const std::function<void(long l
   });
   if (first)
     std::rethrow_exception(first);
+}
+
+void ParallelForWithProgress(long long begin, long long end, const std::function<void(long long, long long)>& body,
+  const ProgressCallback& progress, int steps)
+{
+  if (!progress)
+  {
+    ParallelFor(begin, end, body);
+    return;
+  }
+  const long long count = end - begin;
+  steps = int(std::max<long long>(1, std::min<long long>(steps, count)));
+  for (int s = 0; s < steps; ++s)
+  {
+    ParallelFor(begin + count * s / steps, begin + count * (s + 1) / steps, body);
+    progress(double(s + 1) / steps);
+  }
 }
 }

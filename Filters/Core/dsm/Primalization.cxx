@@ -40,13 +40,6 @@ private:
   std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
 };
 
-ProgressCallback Part(const ProgressCallback& progress, double from, double to)
-{
-  if (!progress)
-    return {};
-  return [progress, from, to](double p) { progress(from + (to - from) * p); };
-}
-
 // The check (section 4.1.1: only a valid configuration is primalized), then the conforming
 // refinement with the 2D maps as its acceptance: a refined mesh with a dual face that is not a
 // disk (or another defect the 2D maps find) is ours, not the design's, and the refinement's next
@@ -56,14 +49,18 @@ std::array<double, 2> CheckRefineAndMapFaces(const TetMesh& mesh, const SheetVal
   PrimalizationMaps& maps)
 {
   const auto checkStart = std::chrono::steady_clock::now();
+  if (progress)
+    progress(0);
   const auto violations = Violations(CheckConfiguration(mesh, values, sheetIds, features, thresholds));
+  if (progress)
+    progress(0.02);
   if (!violations.empty())
     throw InputError("the sheet configuration is invalid:\n" + Describe(violations));
   const double checkSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - checkStart).count();
   double faceSeconds = 0;
-  maps.Refined = RefineConforming(mesh, values, {}, Part(progress, 0, 0.45), [&](const RefinedMesh& refined) {
+  maps.Refined = RefineConforming(mesh, values, {}, ProgressPart(progress, 0.02, 0.55), [&](const RefinedMesh& refined) {
     const auto start = std::chrono::steady_clock::now();
-    maps.Faces = ParameterizeDualFaces(refined, features, Part(progress, 0.45, 0.55));
+    maps.Faces = ParameterizeDualFaces(refined, features, ProgressPart(progress, 0.55, 0.72));
     faceSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   });
   return { checkSeconds, faceSeconds };
@@ -140,7 +137,7 @@ PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValue
   maps.Timings += "refined mesh " + std::to_string(maps.Refined.Tets.Points.size()) + " points, " +
     std::to_string(maps.Refined.Tets.Tets.size()) + " tets\n";
   clock.Add("2D parameterization (6.1)", seconds[1]);
-  maps.Cells = ParameterizeDualCells(maps.Refined, maps.Faces, Part(progress, 0.55, 1));
+  maps.Cells = ParameterizeDualCells(maps.Refined, maps.Faces, ProgressPart(progress, 0.72, 1));
   clock.Lap("3D parameterization (6.2, 6.3)");
   int refinedCells = 0, added = 0, before = 0, after = 0;
   for (const DualCellMap& cell : maps.Cells)
@@ -189,21 +186,24 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
             "Maximum Hexes)";
     throw InputError(what.str());
   }
-  result.Mesh = GenerateHexLattice(maps.Refined, maps.Cells, subdivisions, Part(progress, 0, 0.5));
+  result.Mesh = GenerateHexLattice(maps.Refined, maps.Cells, subdivisions, ProgressPart(progress, 0, 0.02));
   clock.Lap("lattice (6.3, 7.2)");
   // The final adjustment runs with no smoothing too: it recovers features and untangles.
   const FinalAdjustmentOptions& adjustment = options.Adjustment;
-  result.Adjustment = SmoothHexMesh(result.Mesh.Points, result.Mesh.Hexes, maps.Boundary, maps.Features, adjustment);
+  result.Adjustment = SmoothHexMesh(
+    result.Mesh.Points, result.Mesh.Hexes, maps.Boundary, maps.Features, adjustment, ProgressPart(progress, 0.02, 0.95));
   clock.Lap("final adjustment (4.3)");
+  if (progress)
+    progress(0.95); // validation next
   const SmoothingResult& a = result.Adjustment;
   std::ostringstream line;
   line << "hexes below the floor " << a.BelowFloorBefore << " -> " << a.BelowFloorAfterUntangling << " after untangling ("
        << a.UntanglingRounds << " rounds, " << a.UntangledVertices << " vertices"
        << (a.UntanglingKept ? "" : "; not kept: the one-by-one moves alone did better") << ")\nmin scaled Jacobian "
-       << a.MinScaledJacobianBefore << " -> " << a.MinScaledJacobianAfter << "\n";
+       << a.MinScaledJacobianBefore << " -> " << a.MinScaledJacobianAfter << "\nsteps of the final adjustment: recovery "
+       << a.RecoverySeconds << " s, untangling " << a.UntanglingSeconds << " s, shape optimization " << a.ShapeSeconds
+       << " s, smoothing and worst hexes " << a.SmoothingSeconds << " s\n";
   result.Timings += line.str();
-  if (progress)
-    progress(0.9);
   result.Report = ValidateHexMesh(result.Mesh.Points, result.Mesh.Hexes, adjustment.ScaledJacobianFloor, options.QualityThreshold);
   if (!result.Report.Valid())
   {
@@ -234,8 +234,9 @@ PrimalizationResult Primalize(const TetMesh& mesh, const SheetValues& values, co
   const PrimalizationOptions& options, const ConfigurationThresholds& thresholds, const ProgressCallback& progress)
 {
   const PrimalizationMaps maps =
-    ComputePrimalizationMaps(mesh, values, sheetIds, features, thresholds, Part(progress, 0, 0.9));
-  PrimalizationResult result = PrimalizeWithMaps(maps, sheetSubdivisions, options, Part(progress, 0.9, 1));
+    ComputePrimalizationMaps(mesh, values, sheetIds, features, thresholds, ProgressPart(progress, 0, MapsShareOfProgress));
+  PrimalizationResult result =
+    PrimalizeWithMaps(maps, sheetSubdivisions, options, ProgressPart(progress, MapsShareOfProgress, 1));
   result.Timings = maps.Timings + result.Timings;
   return result;
 }

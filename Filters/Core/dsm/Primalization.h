@@ -87,6 +87,11 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
   const std::vector<std::array<int, 2>>& sheetSubdivisions, const PrimalizationOptions& options,
   const ProgressCallback& progress = {});
 
+// The maps' share of a whole run's progress (fandisk at 2 per side: 9 s of maps, 3 s after).
+// Progress is reported between stages and slices of them; a callback that throws Aborted stops
+// the run there (and a TetGen child with it).
+constexpr double MapsShareOfProgress = 0.75;
+
 // Both steps.
 PrimalizationResult Primalize(const TetMesh& mesh, const SheetValues& values, const std::vector<int>& sheetIds,
   const std::vector<std::array<int, 2>>& sheetSubdivisions, const FeatureGraph& features,

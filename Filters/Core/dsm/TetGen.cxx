@@ -129,10 +129,10 @@ std::string TetGenProgram()
 }
 
 TetGenOutput RunTetGen(const TetGenInput& input, const std::string& switches, const std::string& what,
-  double timeLimitSeconds)
+  double timeLimitSeconds, const std::function<void()>& whileWaiting)
 {
   const std::vector<char> bytes =
-    RunProgram(TetGenProgram(), Request(input, switches, what), what + " (TetGen)", timeLimitSeconds);
+    RunProgram(TetGenProgram(), Request(input, switches, what), what + " (TetGen)", timeLimitSeconds, whileWaiting);
   ByteReader r(bytes);
   TetGenOutput out;
   const auto points = r.Get<double>();

@@ -26,9 +26,9 @@ struct TetGenOutput
 };
 
 // Throws InputError naming `what` when TetGen fails, crashes, drops an input point or runs past
-// `timeLimitSeconds` (> 0).
+// `timeLimitSeconds` (> 0). `whileWaiting`: see RunProgram (an Aborted it throws stops TetGen).
 TetGenOutput RunTetGen(const TetGenInput& input, const std::string& switches, const std::string& what,
-  double timeLimitSeconds = 0);
+  double timeLimitSeconds = 0, const std::function<void()>& whileWaiting = {});
 
 // What dsm-tetgen runs on a request RunTetGen sends.
 std::vector<char> RunTetGenHere(const std::vector<char>& request);

@@ -110,7 +110,7 @@ TetMesh Tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeOptions& 
     in.Facets.push_back({ t[0], t[1], t[2] });
   std::ostringstream switches;
   switches << "pq" << options.RadiusEdgeRatio << "a" << maxVolume << "zQ";
-  TetGenOutput out = RunTetGen(in, switches.str(), "tetrahedralizing the surface", options.TimeLimitSeconds);
+  TetGenOutput out = RunTetGen(in, switches.str(), "tetrahedralizing the surface", options.TimeLimitSeconds, options.WhileWaiting);
 
   TetMesh mesh;
   mesh.NumberOfSurfacePoints = static_cast<int>(surface.Points.size());

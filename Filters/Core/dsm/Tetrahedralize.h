@@ -18,6 +18,8 @@ struct TetrahedralizeOptions
   double MaximumTets = DefaultMaximumTets;
   // > 0: TetGen is stopped past this many seconds (an InputError says so).
   double TimeLimitSeconds = 0;
+  // Called about every 0.1 s while TetGen runs (progress, and an abort: see RunProgram).
+  std::function<void()> WhileWaiting;
 };
 
 // Boundary preserved: the input surface points come first and in order; TetGen may split

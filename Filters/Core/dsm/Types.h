@@ -26,6 +26,17 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+// A run stopped on request: a progress callback throws it (the filters, when ParaView's abort
+// is set) and it passes every stage unchanged; not an error of the input.
+class Aborted : public std::runtime_error
+{
+public:
+  Aborted()
+    : std::runtime_error("aborted on request")
+  {
+  }
+};
+
 // An element the tets cannot represent (a dual face that is not a disk): ours, not the design's,
 // when the sheets themselves are fine there. `Where` are points near the defect, around which the
 // domain may be refined (ComputePrimalizationMaps' LocalRefinement).
@@ -92,4 +103,18 @@ using ParallelForFunction =
   std::function<void(long long begin, long long end, const std::function<void(long long, long long)>&)>;
 void SetParallelFor(ParallelForFunction function);
 void ParallelFor(long long begin, long long end, const std::function<void(long long, long long)>& body);
+
+// The same in `steps` consecutive slices, with `progress` (the fraction of [begin, end) done)
+// called on the caller's thread after each: progress in proportion, and an Aborted it throws
+// stops the loop at the next slice.
+// `progress` mapped onto [from, to] of a caller's range (empty if it is).
+inline ProgressCallback ProgressPart(const ProgressCallback& progress, double from, double to)
+{
+  if (!progress)
+    return {};
+  return [progress, from, to](double p) { progress(from + (to - from) * p); };
+}
+
+void ParallelForWithProgress(long long begin, long long end, const std::function<void(long long, long long)>& body,
+  const ProgressCallback& progress, int steps = 20);
 }
