@@ -330,8 +330,10 @@ inline int ReadAndCheck(const std::string& config, const DomainLimits& limits, v
 // (each fills its string) and the `flags` (each set when given); --quiet and --json set the
 // output mode. Returns -1 to go on, else the
 // exit code: 0 after --help, 1 for a bad command line.
+// `outputOptional` (if any) is a flag that, set, lets -o be left out.
 inline int ParseArguments(int argc, char* argv[], std::string& config, std::string& output,
-  const std::map<std::string, std::string*>& values, void (*usage)(), const std::map<std::string, bool*>& flags = {})
+  const std::map<std::string, std::string*>& values, void (*usage)(), const std::map<std::string, bool*>& flags = {},
+  const bool* outputOptional = nullptr)
 {
   for (int i = 1; i < argc; ++i)
   {
@@ -361,7 +363,7 @@ inline int ParseArguments(int argc, char* argv[], std::string& config, std::stri
       return 1;
     }
   }
-  if (config.empty() || output.empty())
+  if (config.empty() || (output.empty() && !(outputOptional && *outputOptional)))
   {
     usage();
     return 1;

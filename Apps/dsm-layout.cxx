@@ -2,6 +2,8 @@
 // dsm-layout: sheet configuration -> validated hex layout, the same filter chain the ParaView
 // plugin runs. Exit codes: 0 valid layout written, 1 bad input, 2 invalid sheet configuration.
 #include "CommandLine.h"
+#include "dsm/FeatureGraph.h"
+#include "dsm/SheetConfiguration.h"
 #include "dsm/Tetrahedralize.h"
 #include "DualSheetConversion.h"
 #include "vtkDualSheetConfigurationReader.h"
@@ -27,30 +29,73 @@ namespace
 void Usage()
 {
   std::cerr << "usage: dsm-layout CONFIG.json -o LAYOUT.vtu [--diagnostics DIAG.vtp] [options]\n"
+               "       dsm-layout CONFIG.json --features [--json]\n"
                "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D6) and writes its hex layout.\n"
                "  --diagnostics D.vtp  the checks' diagnostics as points with their type, message and IDs\n"
+               "  --features           first list the surface's feature nodes and arcs (IDs, positions, lengths,\n"
+               "                       crease angles, the surface patches beside each arc); without -o, only that\n"
             << dsmcli::DomainLimitUsage
             << "  --quiet              errors and warnings only\n"
                "  --json               one JSON report on stdout at the end (the other lines go to stderr)\n";
 }
 
+// The configuration's surface and feature graph (no tets: quick), listed; false after saying why
+// it could not be read.
+bool ListFeatures(const std::string& config)
+{
+  try
+  {
+    const dsm::SheetConfiguration c = dsm::ReadSheetConfiguration(config);
+    const dsm::SurfaceMesh surface = dsm::vtk::ReadSurfaceFile(c.SurfacePath);
+    const dsm::FeatureSummary summary =
+      dsm::SummarizeFeatures(surface, dsm::ExtractFeatureGraph(surface, c.FeatureAngle, c.FeatureEdits));
+    dsmcli::Say("%s", dsm::DescribeFeatures(summary).c_str());
+    nlohmann::json& out = dsmcli::Output().Report["features"];
+    out["patches"] = summary.Patches;
+    out["nodes"] = nlohmann::json::array();
+    out["arcs"] = nlohmann::json::array();
+    for (const auto& n : summary.Nodes)
+      out["nodes"].push_back({ { "id", out["nodes"].size() }, { "surface_vertex", n.Vertex },
+        { "position", { n.Position[0], n.Position[1], n.Position[2] } }, { "arcs", n.Arcs } });
+    for (const auto& a : summary.Arcs)
+      out["arcs"].push_back({ { "id", out["arcs"].size() }, { "closed_loop", a.Nodes[0] < 0 && a.Nodes[1] < 0 },
+        { "nodes", a.Nodes }, { "start", { a.Start[0], a.Start[1], a.Start[2] } },
+        { "end", { a.End[0], a.End[1], a.End[2] } }, { "length", a.Length }, { "edges", a.Edges },
+        { "crease_degrees", { { "min", a.MinCreaseDegrees }, { "mean", a.MeanCreaseDegrees }, { "max", a.MaxCreaseDegrees } } },
+        { "patches", a.Patches } });
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    dsmcli::Complain("error: %s\n", dsm::vtk::ErrorMessage(e).c_str());
+    return false;
+  }
+}
+
 int Run(int argc, char* argv[])
 {
   std::string config, output, diagnosticsFile;
+  bool features = false;
   dsmcli::DomainLimitTexts limitTexts;
   auto options = limitTexts.Options();
   options["--diagnostics"] = &diagnosticsFile;
-  if (const int code = dsmcli::ParseArguments(argc, argv, config, output, options, Usage); code >= 0)
+  if (const int code =
+        dsmcli::ParseArguments(argc, argv, config, output, options, Usage, { { "--features", &features } }, &features);
+      code >= 0)
     return code;
   dsmcli::DomainLimits limits;
   if (!dsmcli::ParseDomainLimits(limitTexts, limits) ||
-    !dsmcli::HasExtension(output, { ".vtu" }) ||
+    (!output.empty() && !dsmcli::HasExtension(output, { ".vtu" })) ||
     (!diagnosticsFile.empty() && !dsmcli::HasExtension(diagnosticsFile, { ".vtp" })))
     return 1;
   dsmcli::InstallMessages();
   dsmcli::UseTheCores();
   dsmcli::Output().Report["tool"] = "dsm-layout";
   dsmcli::Output().Report["configuration"] = config;
+  if (features && !ListFeatures(config))
+    return 1;
+  if (output.empty())
+    return 0;
 
   vtkNew<vtkDualSheetConfigurationReader> reader;
   vtkNew<vtkDualSheetIntersect> intersect;

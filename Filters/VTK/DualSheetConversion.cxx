@@ -503,6 +503,41 @@ vtkSmartPointer<vtkPolyData> FromOrientationField(const OrientationField& field,
   return pd;
 }
 
+// The feature summary (dsm/FeatureGraph.h) as cell arrays of the feature graph's cells (its
+// nodes, then its arcs), for the spreadsheet view: the arcs' length, crease angle, end nodes and
+// patches, the nodes' arc counts.
+void AddFeatureSummary(vtkPolyData* pd, const FeatureSummary& summary)
+{
+  auto length = NamedArray<vtkDoubleArray>("Length");
+  auto crease = NamedArray<vtkDoubleArray>("CreaseAngle", 3); // min, mean, max [degrees]
+  auto ends = NamedArray<vtkIntArray>("EndNodes", 2);
+  auto patches = NamedArray<vtkIntArray>("Patches", 2);
+  auto arcs = NamedArray<vtkIntArray>("ArcCount");
+  for (const auto& node : summary.Nodes)
+  {
+    length->InsertNextValue(0);
+    crease->InsertNextTypedTuple(std::array<double, 3>{ 0, 0, 0 }.data());
+    ends->InsertNextTypedTuple(std::array<int, 2>{ -1, -1 }.data());
+    patches->InsertNextTypedTuple(std::array<int, 2>{ -1, -1 }.data());
+    arcs->InsertNextValue(int(node.Arcs.size()));
+  }
+  for (const auto& arc : summary.Arcs)
+  {
+    length->InsertNextValue(arc.Length);
+    crease->InsertNextTypedTuple(
+      std::array<double, 3>{ arc.MinCreaseDegrees, arc.MeanCreaseDegrees, arc.MaxCreaseDegrees }.data());
+    ends->InsertNextTypedTuple(arc.Nodes.data());
+    patches->InsertNextTypedTuple(arc.Patches.data());
+    arcs->InsertNextValue(0);
+  }
+  for (vtkAbstractArray* a : { static_cast<vtkAbstractArray*>(length), static_cast<vtkAbstractArray*>(crease),
+         static_cast<vtkAbstractArray*>(ends), static_cast<vtkAbstractArray*>(patches), static_cast<vtkAbstractArray*>(arcs) })
+    pd->GetCellData()->AddArray(a);
+  auto count = NamedArray<vtkIntArray>("SurfacePatches");
+  count->InsertNextValue(summary.Patches);
+  pd->GetFieldData()->AddArray(count);
+}
+
 void SetDomainOutputs(const Domain& domain, const DomainOptions& options, vtkInformationVector* outputs)
 {
   vtkUnstructuredGrid* grid = vtkUnstructuredGrid::GetData(outputs, 0);
@@ -514,7 +549,9 @@ void SetDomainOutputs(const Domain& domain, const DomainOptions& options, vtkInf
   auto text = NamedArray<vtkStringArray>("DomainSettings");
   text->InsertNextValue(WriteSheetConfiguration(settings, ""));
   grid->GetFieldData()->AddArray(text);
-  vtkPolyData::GetData(outputs, 1)->ShallowCopy(FromFeatureGraph(domain.Features, domain.Surface.Points));
+  vtkSmartPointer<vtkPolyData> graph = FromFeatureGraph(domain.Features, domain.Surface.Points);
+  AddFeatureSummary(graph, SummarizeFeatures(domain.Surface, domain.Features));
+  vtkPolyData::GetData(outputs, 1)->ShallowCopy(graph);
   vtkPolyData::GetData(outputs, 2)->ShallowCopy(FromOrientationField(domain.Field, domain.Surface));
 }
 

@@ -296,6 +296,62 @@ TEST(FeatureGraph, CubeHasEightNodesAndTwelveArcs)
   }
 }
 
+TEST(FeatureGraph, SummaryOfTheCube)
+{
+  const auto cube = Cube();
+  const dsm::FeatureSummary s = dsm::SummarizeFeatures(cube, dsm::ExtractFeatureGraph(cube, 30));
+  EXPECT_EQ(s.Patches, 6);
+  ASSERT_EQ(s.Nodes.size(), 8u);
+  ASSERT_EQ(s.Arcs.size(), 12u);
+  std::vector<int> sides(6, 0);
+  for (const auto& arc : s.Arcs)
+  {
+    EXPECT_NEAR(arc.Length, 1.0, 1e-12);
+    EXPECT_EQ(arc.Edges, 8);
+    EXPECT_NEAR(arc.MinCreaseDegrees, 90, 1e-9); // convex
+    EXPECT_NEAR(arc.MaxCreaseDegrees, 90, 1e-9);
+    EXPECT_GE(arc.Nodes[0], 0);
+    EXPECT_NE(arc.Nodes[0], arc.Nodes[1]);
+    EXPECT_NE(arc.Patches[0], arc.Patches[1]);
+    for (int p : arc.Patches)
+      ++sides[size_t(p)];
+  }
+  EXPECT_EQ(sides, std::vector<int>(6, 4)); // each face is bounded by four arcs
+  for (const auto& node : s.Nodes)
+    EXPECT_EQ(node.Arcs.size(), 3u);
+  // Every triangle of one face in one patch.
+  for (size_t t = 0; t < cube.Triangles.size(); ++t)
+    for (size_t u = 0; u < cube.Triangles.size(); ++u)
+    {
+      const auto normal = [&](size_t i) {
+        const auto& tri = cube.Triangles[i];
+        return (cube.Points[tri[1]] - cube.Points[tri[0]]).cross(cube.Points[tri[2]] - cube.Points[tri[0]]).normalized();
+      };
+      if (u > t && normal(t).dot(normal(u)) > 0.99)
+        EXPECT_EQ(s.TrianglePatch[t], s.TrianglePatch[u]);
+    }
+  const std::string text = dsm::DescribeFeatures(s);
+  EXPECT_NE(text.find("8 feature nodes, 12 feature arcs, 6 surface patches"), std::string::npos) << text;
+}
+
+TEST(FeatureGraph, SummarySaysWhereThePocketIsConcave)
+{
+  // Our pocket plate: the box's 12 edges and the pocket's 4 rim edges are convex, its 4 floor
+  // and 4 corner edges concave; 6 box faces (the top one around the opening) and 5 pocket faces.
+  const auto plate = dsm::ReadOFF(DataPath("pocket-plate.off"));
+  const dsm::FeatureSummary s = dsm::SummarizeFeatures(plate, dsm::ExtractFeatureGraph(plate, 30));
+  EXPECT_EQ(s.Patches, 11);
+  ASSERT_EQ(s.Arcs.size(), 24u);
+  int convex = 0, concave = 0;
+  for (const auto& arc : s.Arcs)
+  {
+    convex += std::abs(arc.MeanCreaseDegrees - 90) < 1e-6 ? 1 : 0;
+    concave += std::abs(arc.MeanCreaseDegrees + 90) < 1e-6 ? 1 : 0;
+  }
+  EXPECT_EQ(convex, 16);
+  EXPECT_EQ(concave, 8);
+}
+
 TEST(FeatureGraph, CylinderRimsAreClosedLoops)
 {
   const auto g = dsm::ExtractFeatureGraph(dsm::ReadOFF(DataPath("cylinder.off")), 30);

@@ -177,6 +177,33 @@ INSTANTIATE_TEST_SUITE_P(Data, MechanicalParts,
     PartCase{ "joint.json", 19, 50, 8, 12, 22, 0.64, 0.94, 0.015 }),
   [](const ::testing::TestParamInfo<PartCase>& info) { return TestNameOf(info.param.Configuration); });
 
+// CGAL's joint at the size of the paper's published mesh (2,010 hexes, min 0.249, mean 0.927):
+// hex edges of about 0.052 (dsm-mesh --edge-length 0.052) give 1,944, every feature kept. The
+// quality issue asks for min >= 0.35 and mean >= 0.93 there; the floors are the README's
+// figures (0.657, 0.969) less a small margin.
+TEST(HarmonicPrimalization, JointAtThePapersSizeBeatsItsPublishedMesh)
+{
+  const ChainRun r = RunDataConfiguration("joint.json");
+  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  dsm::PrimalizationOptions options;
+  options.TargetEdgeLength = 0.052;
+  const dsm::PrimalizationResult p = dsm::Primalize(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets),
+    std::vector<std::array<int, 2>>(r.Sheets.size(), { 2, 2 }), r.Domain.Features, options);
+  ASSERT_TRUE(p.Accepted()) << p.Refusal;
+  EXPECT_GT(p.Mesh.Hexes.size(), 1800u);
+  EXPECT_LT(p.Mesh.Hexes.size(), 2200u);
+  dsm::HexMeshReport check = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
+  dsm::CheckAgainstSurface(check, p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, r.Domain.Features);
+  EXPECT_TRUE(check.Valid()) << check.Describe();
+  EXPECT_EQ(check.FeatureNodes, 12);
+  EXPECT_EQ(check.FeatureArcs, 22);
+  EXPECT_EQ(check.FeatureNodesMissing + check.FeatureArcsMissing, 0) << check.Describe();
+  EXPECT_GT(check.MinScaledJacobian, 0.63);
+  EXPECT_GT(check.MeanScaledJacobian, 0.96);
+  std::cout << "joint at edge 0.052: " << p.Mesh.Hexes.size() << " hexes, min " << check.MinScaledJacobian << ", mean "
+            << check.MeanScaledJacobian << std::endl;
+}
+
 // CGAL's fandisk with the shipped feature-preserving design (Data/fandisk.json): the lattice
 // has folds where thin layers meet the creases; the whole chain as the filter runs it
 // (dsm::Primalize, default options) must give a valid mesh with every feature.

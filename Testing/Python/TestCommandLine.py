@@ -36,6 +36,25 @@ check(not os.path.exists(temp("c4.vtu")), "and writes no layout")
 diagnostics = XMLPolyDataReader(FileName=[temp("c4-diagnostics.vtp")])
 check(fetch(diagnostics).GetNumberOfPoints() == 1, "the diagnostics file holds the C4 marker")
 
+# --features: the feature graph a designer places sheets by, without tets (no -o needed).
+result = subprocess.run([tool, data("fandisk.json"), "--features", "--json"], stdout=subprocess.PIPE,
+                        stderr=subprocess.PIPE, text=True)
+features = json.loads(result.stdout)["features"] if result.returncode == 0 else {}
+arcs, nodes = features.get("arcs", []), features.get("nodes", [])
+check(len(nodes) == 24 and len(arcs) == 34 and features.get("patches") == 12,
+      "dsm-layout --features: fandisk's 24 nodes, 34 arcs, 12 patches (%d, %d, %s)"
+      % (len(nodes), len(arcs), features.get("patches")))
+# Each arc's ends are nodes that list it, its length is the sum of its edges' lengths (positive).
+check(all(a["closed_loop"] or all(a["id"] in nodes[n]["arcs"] for n in a["nodes"]) for a in arcs)
+      and all(a["length"] > 0 and a["edges"] > 0 for a in arcs)
+      and all(-180 <= a["crease_degrees"]["min"] <= a["crease_degrees"]["max"] <= 180 for a in arcs),
+      "each arc's end nodes list it; lengths and crease angles are sane")
+code, out = run(data("fandisk.json"), "--features")
+check(code == 0 and "24 feature nodes, 34 feature arcs, 12 surface patches" in out and "crease angle" in out,
+      "and as a table on the terminal")
+check(fetch(DualSheetConfigurationReader(FileName=data("fandisk.json")), 1).GetCellData().GetArray("Patches")
+      is not None, "the same figures are arrays of the reader's feature graph output (Length, CreaseAngle, Patches)")
+
 # Fandisk with its sheets moved by the perturbation sweep: seed 7 is valid, and its straight-sided
 # layout preview has an inverted hex: not an INVALID report. Seed 0 turns three sheets' meeting
 # point near the bottom face into a layout hex whose boundary quads have flat corners on arcs 7

@@ -6,7 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <iomanip>
+#include <limits>
 #include <set>
+#include <sstream>
 
 namespace dsm
 {
@@ -138,5 +141,185 @@ FeatureGraph ExtractFeatureGraph(const SurfaceMesh& surface, double featureAngle
       walk(a, b);
   }
   return graph;
+}
+
+namespace
+{
+using EdgeKey = std::pair<int, int>;
+
+EdgeKey KeyOf(int a, int b)
+{
+  return { std::min(a, b), std::max(a, b) };
+}
+
+// Each undirected surface edge's triangles.
+std::map<EdgeKey, std::vector<int>> TrianglesOfEdges(const SurfaceMesh& surface)
+{
+  std::map<EdgeKey, std::vector<int>> edgeFaces;
+  for (size_t t = 0; t < surface.Triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      edgeFaces[KeyOf(surface.Triangles[t][k], surface.Triangles[t][(k + 1) % 3])].push_back(int(t));
+  return edgeFaces;
+}
+
+std::set<EdgeKey> ArcEdges(const FeatureGraph& features)
+{
+  std::set<EdgeKey> edges;
+  for (const auto& arc : features.Arcs)
+    for (size_t i = 0; i + 1 < arc.size(); ++i)
+      edges.insert(KeyOf(arc[i], arc[i + 1]));
+  return edges;
+}
+
+Vec3 NormalOf(const SurfaceMesh& surface, int t)
+{
+  const auto& tri = surface.Triangles[size_t(t)];
+  const Vec3& a = surface.Points[size_t(tri[0])];
+  return (surface.Points[size_t(tri[1])] - a).cross(surface.Points[size_t(tri[2])] - a).normalized();
+}
+
+// The third vertex of triangle t, across edge (a, b).
+int Opposite(const SurfaceMesh& surface, int t, int a, int b)
+{
+  for (int v : surface.Triangles[size_t(t)])
+    if (v != a && v != b)
+      return v;
+  return -1;
+}
+}
+
+std::vector<int> SurfacePatches(const SurfaceMesh& surface, const FeatureGraph& features)
+{
+  const auto edgeFaces = TrianglesOfEdges(surface);
+  const std::set<EdgeKey> arcEdges = ArcEdges(features);
+  std::vector<int> patch(surface.Triangles.size(), -1);
+  int patches = 0;
+  for (size_t seed = 0; seed < surface.Triangles.size(); ++seed)
+  {
+    if (patch[seed] >= 0)
+      continue;
+    std::vector<int> front{ int(seed) };
+    patch[seed] = patches;
+    while (!front.empty())
+    {
+      const int t = front.back();
+      front.pop_back();
+      const auto& tri = surface.Triangles[size_t(t)];
+      for (int k = 0; k < 3; ++k)
+      {
+        const EdgeKey e = KeyOf(tri[k], tri[(k + 1) % 3]);
+        if (arcEdges.count(e))
+          continue;
+        for (int n : edgeFaces.at(e))
+          if (patch[size_t(n)] < 0)
+          {
+            patch[size_t(n)] = patches;
+            front.push_back(n);
+          }
+      }
+    }
+    ++patches;
+  }
+  return patch;
+}
+
+FeatureSummary SummarizeFeatures(const SurfaceMesh& surface, const FeatureGraph& features)
+{
+  FeatureSummary summary;
+  summary.TrianglePatch = SurfacePatches(surface, features);
+  for (int p : summary.TrianglePatch)
+    summary.Patches = std::max(summary.Patches, p + 1);
+  const auto edgeFaces = TrianglesOfEdges(surface);
+  summary.Nodes.resize(features.Nodes.size());
+  for (size_t n = 0; n < features.Nodes.size(); ++n)
+  {
+    summary.Nodes[n].Vertex = features.Nodes[n];
+    summary.Nodes[n].Position = surface.Points[size_t(features.Nodes[n])];
+  }
+  for (size_t a = 0; a < features.Arcs.size(); ++a)
+  {
+    const auto& arc = features.Arcs[a];
+    FeatureSummary::Arc out;
+    out.Start = surface.Points[size_t(arc.front())];
+    out.End = surface.Points[size_t(arc.back())];
+    if (!features.IsClosedLoop(a))
+      out.Nodes = { features.NodeOfVertex(arc.front()), features.NodeOfVertex(arc.back()) };
+    for (int n : out.Nodes)
+      if (n >= 0)
+        summary.Nodes[size_t(n)].Arcs.push_back(int(a));
+    out.MinCreaseDegrees = std::numeric_limits<double>::infinity();
+    out.MaxCreaseDegrees = -std::numeric_limits<double>::infinity();
+    double weighted = 0;
+    for (size_t i = 0; i + 1 < arc.size(); ++i)
+    {
+      const int u = arc[i], v = arc[i + 1];
+      const double length = (surface.Points[size_t(v)] - surface.Points[size_t(u)]).norm();
+      out.Length += length;
+      ++out.Edges;
+      const auto it = edgeFaces.find(KeyOf(u, v));
+      if (it == edgeFaces.end() || it->second.size() != 2)
+        continue;
+      // The triangle with u -> v in its order is on the arc's left.
+      int left = it->second[0], right = it->second[1];
+      const auto& tri = surface.Triangles[size_t(left)];
+      bool forward = false;
+      for (int k = 0; k < 3; ++k)
+        forward |= tri[k] == u && tri[(k + 1) % 3] == v;
+      if (!forward)
+        std::swap(left, right);
+      const Vec3 n0 = NormalOf(surface, left), n1 = NormalOf(surface, right);
+      double angle = std::atan2(n0.cross(n1).norm(), n0.dot(n1)) * 180 / M_PI;
+      // Concave where the right triangle's far vertex lies outside (above) the left one's plane.
+      const int far = Opposite(surface, right, u, v);
+      if (far >= 0 && n0.dot(surface.Points[size_t(far)] - surface.Points[size_t(u)]) > 0)
+        angle = -angle;
+      out.MinCreaseDegrees = std::min(out.MinCreaseDegrees, angle);
+      out.MaxCreaseDegrees = std::max(out.MaxCreaseDegrees, angle);
+      weighted += angle * length;
+      if (i == 0)
+        out.Patches = { summary.TrianglePatch[size_t(left)], summary.TrianglePatch[size_t(right)] };
+    }
+    if (out.Length > 0)
+      out.MeanCreaseDegrees = weighted / out.Length;
+    if (!(out.MinCreaseDegrees <= out.MaxCreaseDegrees))
+      out.MinCreaseDegrees = out.MaxCreaseDegrees = 0;
+    summary.Arcs.push_back(out);
+  }
+  return summary;
+}
+
+std::string DescribeFeatures(const FeatureSummary& summary)
+{
+  std::ostringstream text;
+  text.setf(std::ios::fixed);
+  text.precision(4);
+  text << summary.Nodes.size() << " feature nodes, " << summary.Arcs.size() << " feature arcs, " << summary.Patches
+       << " surface patches\n";
+  text << "node  surface vertex  position                          arcs\n";
+  for (size_t n = 0; n < summary.Nodes.size(); ++n)
+  {
+    const auto& node = summary.Nodes[n];
+    text << std::setw(4) << n << "  " << std::setw(14) << node.Vertex << "  (" << std::setw(8) << node.Position[0] << ", "
+         << std::setw(8) << node.Position[1] << ", " << std::setw(8) << node.Position[2] << ")  ";
+    for (size_t i = 0; i < node.Arcs.size(); ++i)
+      text << (i ? " " : "") << node.Arcs[i];
+    text << "\n";
+  }
+  text << "arc  nodes      length  edges  crease angle min / mean / max [deg]  patches\n";
+  text.precision(1);
+  for (size_t a = 0; a < summary.Arcs.size(); ++a)
+  {
+    const auto& arc = summary.Arcs[a];
+    std::ostringstream nodes;
+    if (arc.Nodes[0] < 0 && arc.Nodes[1] < 0)
+      nodes << "loop";
+    else
+      nodes << arc.Nodes[0] << "-" << arc.Nodes[1];
+    text << std::setw(3) << a << "  " << std::left << std::setw(9) << nodes.str() << std::right << std::setprecision(4)
+         << std::setw(7) << arc.Length << "  " << std::setw(5) << arc.Edges << "  " << std::setprecision(1) << std::setw(7)
+         << arc.MinCreaseDegrees << " / " << std::setw(6) << arc.MeanCreaseDegrees << " / " << std::setw(6)
+         << arc.MaxCreaseDegrees << "            " << arc.Patches[0] << " | " << arc.Patches[1] << "\n";
+  }
+  return text.str();
 }
 }

@@ -28,4 +28,39 @@ struct FeatureGraph
 // range, or a node that cannot be removed.
 FeatureGraph ExtractFeatureGraph(const SurfaceMesh& surface, double featureAngleDegrees,
   const FeatureGraphEdits& edits = {});
+
+// The surface split by the feature arcs into patches (the faces a solver's boundary conditions
+// go on): per triangle its patch ID, patches numbered in the order of their first triangle.
+std::vector<int> SurfacePatches(const SurfaceMesh& surface, const FeatureGraph& features);
+
+// What a designer needs to know of the features to place sheets (dsm-layout --features, the
+// feature graph output's arrays): per node its position and arcs; per arc its end nodes, length,
+// crease angle (between the faces' normals, what feature_angle compares; negative where the
+// surface is concave there) and the two patches beside it.
+struct FeatureSummary
+{
+  struct Node
+  {
+    int Vertex = -1;
+    Vec3 Position = Vec3::Zero();
+    std::vector<int> Arcs;
+  };
+  struct Arc
+  {
+    std::array<int, 2> Nodes{ -1, -1 }; // end nodes; -1 -1 for a closed loop
+    Vec3 Start = Vec3::Zero(), End = Vec3::Zero();
+    int Edges = 0;
+    double Length = 0;
+    double MinCreaseDegrees = 0, MaxCreaseDegrees = 0, MeanCreaseDegrees = 0; // mean by length
+    std::array<int, 2> Patches{ -1, -1 }; // on its left and right (the same where one patch wraps)
+  };
+  std::vector<Node> Nodes;
+  std::vector<Arc> Arcs;
+  std::vector<int> TrianglePatch; // SurfacePatches
+  int Patches = 0;
+};
+FeatureSummary SummarizeFeatures(const SurfaceMesh& surface, const FeatureGraph& features);
+
+// The summary as two tables (nodes, arcs) of text.
+std::string DescribeFeatures(const FeatureSummary& summary);
 }
