@@ -365,6 +365,9 @@ ConfigurationThresholds ReadThresholds(vtkUnstructuredGrid* domain)
       thresholds.MinimumAngleDegrees = fromFile->GetValue(0);
       thresholds.C2Distance = fromFile->GetValue(1);
     }
+  if (auto names = vtkStringArray::SafeDownCast(domain->GetFieldData()->GetAbstractArray("DualSheetNames")))
+    for (vtkIdType i = 0; i < names->GetNumberOfValues(); ++i)
+      thresholds.SheetNames.push_back(names->GetValue(i));
   return thresholds;
 }
 

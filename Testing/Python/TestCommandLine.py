@@ -31,7 +31,8 @@ check(validate(written)[0], "and is a valid hex mesh")
 
 code, out = run(data("cylinder-c4.json"), "-o", temp("c4.vtu"), "--diagnostics", temp("c4-diagnostics.vtp"))
 check(code == 2, "an invalid configuration exits 2 (got %d)" % code)
-check("C4" in out and "sheets 0, 1, 2" in out and "INVALID sheet configuration" in out, "with the diagnostic")
+check("C4" in out and "sheets 0 'core', 1 'x=0', 2 'mid'" in out and "INVALID sheet configuration" in out,
+      "with the diagnostic, naming the sheets by ID and name")
 check(not os.path.exists(temp("c4.vtu")), "and writes no layout")
 diagnostics = XMLPolyDataReader(FileName=[temp("c4-diagnostics.vtp")])
 check(fetch(diagnostics).GetNumberOfPoints() == 1, "the diagnostics file holds the C4 marker")
@@ -86,7 +87,7 @@ check(result.returncode == 0 and result.stdout == "" and result.stderr == "" and
 code, out = run(temp("fandisk-nudged-0.json"), "-o", temp("nudged-0.vtu"))
 flat = [line for line in out.splitlines() if line.startswith("D5: ")]
 check(code == 2 and len(flat) == 2 and "feature arc 7 " in flat[0] + flat[1] and "feature arc 31 " in flat[0] + flat[1]
-      and all("180.0 degrees" in line for line in flat) and "sheets 10, 11" in out,
+      and all("180.0 degrees" in line for line in flat) and "sheets 10 'left wall x=-0.435', 11 'between the two creases'" in out,
       "dsm-layout: flat corners of a boundary layout quad are D5 violations with the arcs and sheets (exit %d)" % code)
 
 # D2 counts crossings: fandisk's earlier sheet 6 (theta 128) is crossed twice by arc 11 on one
@@ -98,7 +99,7 @@ with open(temp("fandisk-theta128.json"), "w") as f:
     json.dump(old_design, f)
 code, out = run(temp("fandisk-theta128.json"), "-o", temp("theta128.vtu"))
 d2 = [line for line in out.splitlines() if line.startswith("D2: ")]
-check(code == 2 and len(d2) == 1 and "is crossed 2 times by feature arc 11; sheet 6; feature arc 11; at (" in d2[0],
+check(code == 2 and len(d2) == 1 and "is crossed 2 times by feature arc 11; sheet 6 'fan sector theta=122'; feature arc 11; at (" in d2[0],
       "dsm-layout: an arc crossing one boundary dual edge twice is a D2 violation naming the arc and the sheet (%s)" % d2)
 
 with open(temp("bad.json"), "w") as f:

@@ -113,7 +113,8 @@ sheets = diagnostics.GetPointData().GetAbstractArray("SheetIds")
 found = [i for i in range(diagnostics.GetNumberOfPoints()) if types.GetValue(i) == "C4"]
 check(len(found) == 1 and sheets.GetValue(found[0]) == "0 1 2", "C4 reported on sheets 0 1 2 as data")
 message = " ".join(intersect5_messages)
-check("C4" in message and "sheets 0, 1, 2" in message, "C4 reported as a readable message")
+check("C4" in message and "sheets 0 'core', 1 'x=0', 2 'mid'" in message,
+      "C4 reported as a readable message, the sheets by ID and name")
 layout5 = HexLayoutExtract(Input=OutputPort(intersect5, 0))
 layout5_messages = dsmtest.watch(layout5)
 check(fetch(layout5).GetNumberOfCells() == 0, "no layout for an invalid configuration")

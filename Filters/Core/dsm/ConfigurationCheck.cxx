@@ -93,22 +93,39 @@ private:
     });
   }
 
-  std::vector<int> SheetIds(std::vector<int> indices) const
+  static std::vector<int> Sorted(std::vector<int> indices)
   {
     std::sort(indices.begin(), indices.end());
     indices.erase(std::unique(indices.begin(), indices.end()), indices.end());
-    for (int& i : indices)
-      i = Ids[i];
     return indices;
+  }
+
+  // "sheets 0 'boss wall', 3 'slab'" (IDs, and names where the thresholds give them).
+  std::string SheetList(const std::vector<int>& sortedIndices) const
+  {
+    std::ostringstream s;
+    s << (sortedIndices.size() == 1 ? "sheet " : "sheets ");
+    for (size_t k = 0; k < sortedIndices.size(); ++k)
+    {
+      const size_t i = size_t(sortedIndices[k]);
+      s << (k ? ", " : "") << Ids[i];
+      if (i < Thresholds.SheetNames.size() && !Thresholds.SheetNames[i].empty())
+        s << " '" << Thresholds.SheetNames[i] << "'";
+    }
+    return s.str();
   }
 
   void Add(DiagnosticType type, const Vec3& location, std::vector<int> sheetIndices, std::vector<int> arcs,
     std::vector<int> nodes, const std::string& what, bool warning = false)
   {
-    Diagnostic d{ type, location, SheetIds(std::move(sheetIndices)), std::move(arcs), std::move(nodes), {}, warning };
+    const std::vector<int> indices = Sorted(std::move(sheetIndices));
+    std::vector<int> ids;
+    for (int i : indices)
+      ids.push_back(Ids[size_t(i)]);
+    Diagnostic d{ type, location, ids, std::move(arcs), std::move(nodes), {}, warning };
     std::ostringstream s;
     s << ToString(type) << (warning ? " warning: " : ": ") << what;
-    if (!d.Sheets.empty()) s << "; " << FormatIds("sheet", d.Sheets);
+    if (!d.Sheets.empty()) s << "; " << SheetList(indices);
     if (!d.Arcs.empty()) s << "; " << FormatIds("feature arc", d.Arcs);
     if (!d.Nodes.empty()) s << "; " << FormatIds("feature node", d.Nodes);
     s << "; at " << FormatPoint(location);

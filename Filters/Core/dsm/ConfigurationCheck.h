@@ -51,6 +51,9 @@ struct ConfigurationThresholds
   // False where no feature graph is given (a filter's optional input left empty): D1-D6 need
   // one, since without it a cube's corners would look like D6's smooth ones.
   bool FeaturesKnown = true;
+  // Not a threshold: how the messages name the sheets, per sheet (in the order of the values);
+  // a message then says "sheet 3 'slab'". Empty: by ID only.
+  std::vector<std::string> SheetNames;
 };
 
 // Violations and warnings. `features` may be empty (a smooth surface: D6 only). Sheet indices in the dual structure map to
