@@ -391,6 +391,40 @@ TEST(FeatureGraph, Edits)
   EXPECT_THROW(dsm::ExtractFeatureGraph(cube, 30, bad), dsm::InputError);
 }
 
+TEST(FeatureGraph, RemovedArcsGoWithTheNodesTheyLeaveBehind)
+{
+  // Fandisk's arc 11 ends in the middle of a face (node 7, one arc); removing it removes node 7,
+  // and node 6 (arcs 2, 11, 12) is then between two arcs only: it goes, merging arcs 2 and 12.
+  const auto fandisk = dsm::ReadOFF(DataPath("external/fandisk.off"));
+  const auto before = dsm::ExtractFeatureGraph(fandisk, 30);
+  ASSERT_EQ(before.Arcs.size(), 34u);
+  dsm::FeatureGraphEdits edits;
+  edits.RemovedArcs = { 11 };
+  const auto after = dsm::ExtractFeatureGraph(fandisk, 30, edits);
+  EXPECT_EQ(after.Nodes.size(), 22u);
+  EXPECT_EQ(after.Arcs.size(), 32u);
+  for (int v : before.Arcs[11])
+    for (const auto& arc : after.Arcs)
+      if (v != before.Arcs[11].front())
+        EXPECT_EQ(std::count(arc.begin(), arc.end(), v), 0) << "vertex " << v << " of the removed arc is on an arc";
+  // Through the configuration, and an ID past the arcs is an error that says how many there are.
+  const dsm::SheetConfiguration c = dsm::ParseSheetConfiguration(
+    R"({"format": "dual-sheets", "version": 1, "surface": "x.off", "feature_edits": {"removed_arcs": [11]},
+        "sheets": [{"type": "plane", "origin": [0, 0, 0], "normal": [1, 0, 0]}]})", DataPath(""), "test");
+  EXPECT_EQ(c.FeatureEdits.RemovedArcs, std::vector<int>{ 11 });
+  EXPECT_NE(dsm::WriteSheetConfiguration(c, "").find("\"removed_arcs\""), std::string::npos);
+  edits.RemovedArcs = { 34 };
+  try
+  {
+    dsm::ExtractFeatureGraph(fandisk, 30, edits);
+    ADD_FAILURE() << "no error";
+  }
+  catch (const dsm::InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("removed arc 34 is not an arc (0..33"), std::string::npos) << e.what();
+  }
+}
+
 TEST(FeatureGraph, Fandisk)
 {
   // Counts checked by looking at Testing/Baselines/FandiskFeatures.png: at the default 30

@@ -19,8 +19,18 @@ int FeatureGraph::NodeOfVertex(int vertex) const
   return it != Nodes.end() && *it == vertex ? static_cast<int>(it - Nodes.begin()) : -1;
 }
 
-FeatureGraph ExtractFeatureGraph(const SurfaceMesh& surface, double featureAngleDegrees,
-  const FeatureGraphEdits& edits)
+namespace
+{
+using Edge = std::pair<int, int>;
+
+Edge KeyOf(int a, int b)
+{
+  return { std::min(a, b), std::max(a, b) };
+}
+
+// The graph with the edges `removed` (of removed arcs) taken out of the sharp ones.
+FeatureGraph Extract(const SurfaceMesh& surface, double featureAngleDegrees, const FeatureGraphEdits& edits,
+  const std::set<Edge>& removed)
 {
   const int nv = static_cast<int>(surface.Points.size());
   auto requireVertex = [&](int v, const char* what) {
@@ -30,8 +40,7 @@ FeatureGraph ExtractFeatureGraph(const SurfaceMesh& surface, double featureAngle
         " is not a surface vertex (0.." + std::to_string(nv - 1) + ")");
     }
   };
-  using Edge = std::pair<int, int>;
-  auto key = [](int a, int b) { return Edge{ std::min(a, b), std::max(a, b) }; };
+  const auto key = KeyOf;
 
   std::map<Edge, std::vector<int>> edgeFaces;
   std::vector<Vec3> normals(surface.Triangles.size());
@@ -63,6 +72,8 @@ FeatureGraph ExtractFeatureGraph(const SurfaceMesh& surface, double featureAngle
     }
     sharp.insert(key(e[0], e[1]));
   }
+  for (const Edge& e : removed)
+    sharp.erase(e);
 
   std::vector<std::vector<int>> adjacent(nv);
   for (const auto& [a, b] : sharp)
@@ -142,29 +153,44 @@ FeatureGraph ExtractFeatureGraph(const SurfaceMesh& surface, double featureAngle
   }
   return graph;
 }
+}
+
+FeatureGraph ExtractFeatureGraph(const SurfaceMesh& surface, double featureAngleDegrees,
+  const FeatureGraphEdits& edits)
+{
+  if (edits.RemovedArcs.empty())
+    return Extract(surface, featureAngleDegrees, edits, {});
+  FeatureGraphEdits others = edits;
+  others.RemovedArcs.clear();
+  const FeatureGraph before = Extract(surface, featureAngleDegrees, others, {});
+  std::set<Edge> removed;
+  for (int a : edits.RemovedArcs)
+  {
+    if (a < 0 || size_t(a) >= before.Arcs.size())
+      throw InputError("feature graph edit: removed arc " + std::to_string(a) + " is not an arc (0.." +
+        std::to_string(int(before.Arcs.size()) - 1) + ", as dsm-layout --features lists them)");
+    const auto& arc = before.Arcs[size_t(a)];
+    for (size_t i = 0; i + 1 < arc.size(); ++i)
+      removed.insert(KeyOf(arc[i], arc[i + 1]));
+  }
+  return Extract(surface, featureAngleDegrees, edits, removed);
+}
 
 namespace
 {
-using EdgeKey = std::pair<int, int>;
-
-EdgeKey KeyOf(int a, int b)
-{
-  return { std::min(a, b), std::max(a, b) };
-}
-
 // Each undirected surface edge's triangles.
-std::map<EdgeKey, std::vector<int>> TrianglesOfEdges(const SurfaceMesh& surface)
+std::map<Edge, std::vector<int>> TrianglesOfEdges(const SurfaceMesh& surface)
 {
-  std::map<EdgeKey, std::vector<int>> edgeFaces;
+  std::map<Edge, std::vector<int>> edgeFaces;
   for (size_t t = 0; t < surface.Triangles.size(); ++t)
     for (int k = 0; k < 3; ++k)
       edgeFaces[KeyOf(surface.Triangles[t][k], surface.Triangles[t][(k + 1) % 3])].push_back(int(t));
   return edgeFaces;
 }
 
-std::set<EdgeKey> ArcEdges(const FeatureGraph& features)
+std::set<Edge> ArcEdges(const FeatureGraph& features)
 {
-  std::set<EdgeKey> edges;
+  std::set<Edge> edges;
   for (const auto& arc : features.Arcs)
     for (size_t i = 0; i + 1 < arc.size(); ++i)
       edges.insert(KeyOf(arc[i], arc[i + 1]));
@@ -191,7 +217,7 @@ int Opposite(const SurfaceMesh& surface, int t, int a, int b)
 std::vector<int> SurfacePatches(const SurfaceMesh& surface, const FeatureGraph& features)
 {
   const auto edgeFaces = TrianglesOfEdges(surface);
-  const std::set<EdgeKey> arcEdges = ArcEdges(features);
+  const std::set<Edge> arcEdges = ArcEdges(features);
   std::vector<int> patch(surface.Triangles.size(), -1);
   int patches = 0;
   for (size_t seed = 0; seed < surface.Triangles.size(); ++seed)
@@ -207,7 +233,7 @@ std::vector<int> SurfacePatches(const SurfaceMesh& surface, const FeatureGraph& 
       const auto& tri = surface.Triangles[size_t(t)];
       for (int k = 0; k < 3; ++k)
       {
-        const EdgeKey e = KeyOf(tri[k], tri[(k + 1) % 3]);
+        const Edge e = KeyOf(tri[k], tri[(k + 1) % 3]);
         if (arcEdges.count(e))
           continue;
         for (int n : edgeFaces.at(e))

@@ -14,6 +14,9 @@ struct FeatureGraphEdits
   std::vector<int> AddedNodes;                   // vertices on arcs made into nodes (splits the arc)
   std::vector<int> RemovedNodes;                 // nodes of exactly two arcs (merges them)
   std::vector<int> IsolatedNodes;                // nodes on no arc
+  // Arcs dropped, by their IDs in the graph the other edits give (as dsm-layout --features lists
+  // it); the nodes they leave with two arcs or none go too.
+  std::vector<int> RemovedArcs;
 };
 
 struct FeatureGraph

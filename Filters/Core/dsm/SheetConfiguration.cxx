@@ -312,7 +312,7 @@ SheetConfiguration ParseSheetConfiguration(const std::string& text, const std::s
   if (r.Has("feature_edits"))
   {
     const Reader e(json.at("feature_edits"), name + ", feature_edits");
-    e.OnlyKeys({ "arc_edges", "nodes", "removed_nodes", "isolated_nodes" });
+    e.OnlyKeys({ "arc_edges", "nodes", "removed_nodes", "isolated_nodes", "removed_arcs" });
     if (e.Has("arc_edges"))
     {
       const Json& edges = json.at("feature_edits").at("arc_edges");
@@ -329,6 +329,7 @@ SheetConfiguration ParseSheetConfiguration(const std::string& text, const std::s
     if (e.Has("nodes")) c.FeatureEdits.AddedNodes = e.Integers(e.Required("nodes"), "nodes");
     if (e.Has("removed_nodes")) c.FeatureEdits.RemovedNodes = e.Integers(e.Required("removed_nodes"), "removed_nodes");
     if (e.Has("isolated_nodes")) c.FeatureEdits.IsolatedNodes = e.Integers(e.Required("isolated_nodes"), "isolated_nodes");
+    if (e.Has("removed_arcs")) c.FeatureEdits.RemovedArcs = e.Integers(e.Required("removed_arcs"), "removed_arcs");
   }
   if (r.Has("thresholds"))
   {
@@ -411,7 +412,8 @@ std::string WriteSheetConfiguration(const SheetConfiguration& c, const std::stri
   if (c.TargetEdgeLength > 0)
     json["target_edge_length"] = c.TargetEdgeLength;
   const auto& e = c.FeatureEdits;
-  if (!e.AddedArcEdges.empty() || !e.AddedNodes.empty() || !e.RemovedNodes.empty() || !e.IsolatedNodes.empty())
+  if (!e.AddedArcEdges.empty() || !e.AddedNodes.empty() || !e.RemovedNodes.empty() || !e.IsolatedNodes.empty() ||
+    !e.RemovedArcs.empty())
   {
     Json edits;
     edits["arc_edges"] = Json::array();
@@ -420,6 +422,8 @@ std::string WriteSheetConfiguration(const SheetConfiguration& c, const std::stri
     edits["nodes"] = e.AddedNodes;
     edits["removed_nodes"] = e.RemovedNodes;
     edits["isolated_nodes"] = e.IsolatedNodes;
+    if (!e.RemovedArcs.empty())
+      edits["removed_arcs"] = e.RemovedArcs;
     json["feature_edits"] = edits;
   }
   json["thresholds"] = { { "min_angle", c.Thresholds.MinimumAngleDegrees }, { "c2_distance", c.Thresholds.C2Distance } };
