@@ -70,6 +70,28 @@ TEST(Diagnostics, ValidConfigurationsReportNone)
   EXPECT_TRUE(RunConfiguration(Configuration("cube.off", CenterPlanes())).Diagnostics.empty());
 }
 
+TEST(Diagnostics, ASheetOnABoundaryFaceIsAWarningNamingIt)
+{
+  // The cube's three center planes and a fourth through its face x = 0.5.
+  const ChainRun r = RunConfiguration(Configuration("cube.off", CenterPlanes() + "," + Plane(0.5, 0, 0, 1, 0, 0)));
+  const auto on = std::find_if(r.Warnings.begin(), r.Warnings.end(),
+    [](const dsm::Diagnostic& d) { return d.Type == DiagnosticType::SheetOnBoundary; });
+  ASSERT_NE(on, r.Warnings.end()) << dsm::Describe(r.Warnings);
+  EXPECT_EQ(on->Sheets, std::vector<int>{ 3 });
+  EXPECT_LT((on->Location - Vec3(0.5, 0, 0)).norm(), 1e-9); // the face's middle
+  EXPECT_NE(on->Message.find("(area 1)"), std::string::npos) << on->Message;
+  // A warning, and the only one: the other planes cut the cube.
+  EXPECT_EQ(std::count_if(r.Warnings.begin(), r.Warnings.end(),
+              [](const dsm::Diagnostic& d) { return d.Type == DiagnosticType::SheetOnBoundary; }),
+    1);
+  EXPECT_TRUE(std::none_of(r.Diagnostics.begin(), r.Diagnostics.end(),
+    [](const dsm::Diagnostic& d) { return d.Type == DiagnosticType::SheetOnBoundary; }));
+  // A plane a tet edge inside is not on the boundary.
+  const ChainRun inside = RunConfiguration(Configuration("cube.off", CenterPlanes() + "," + Plane(0.4, 0, 0, 1, 0, 0)));
+  EXPECT_TRUE(std::none_of(inside.Warnings.begin(), inside.Warnings.end(),
+    [](const dsm::Diagnostic& d) { return d.Type == DiagnosticType::SheetOnBoundary; }));
+}
+
 TEST(Diagnostics, C1AcuteAngle)
 {
   const double a = 10 * M_PI / 180;

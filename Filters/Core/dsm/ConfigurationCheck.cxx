@@ -35,6 +35,7 @@ const char* ToString(DiagnosticType type)
     case DiagnosticType::D5: return "D5";
     case DiagnosticType::D6: return "D6";
     case DiagnosticType::SheetOutsideVolume: return "SheetOutsideVolume";
+    case DiagnosticType::SheetOnBoundary: return "SheetOnBoundary";
   }
   return "?";
 }
@@ -62,6 +63,7 @@ public:
   std::vector<Diagnostic> Run()
   {
     CheckSheetsCutVolume();
+    CheckSheetsOnBoundary();
     CheckAngles();
     CheckCrowdedIntersections();
     CheckRegionsHaveVertices();
@@ -131,6 +133,43 @@ private:
     s << "; at " << FormatPoint(location);
     d.Message = s.str();
     Result.push_back(std::move(d));
+  }
+
+  // A sheet on a boundary face (a plane through a cube's face) has its function 0 there: the
+  // sign extraction takes such points to one side, so the sheet neither cuts the volume there nor
+  // bounds a region, whatever the user meant. Warned per sheet, with the area and its middle.
+  void CheckSheetsOnBoundary()
+  {
+    for (size_t s = 0; s < Values.size(); ++s)
+    {
+      const auto& v = Values[s];
+      double largest = 0;
+      for (double x : v)
+        largest = std::max(largest, std::abs(x));
+      const double tolerance = Thresholds.OnBoundaryTolerance * largest;
+      double area = 0;
+      Vec3 weighted = Vec3::Zero();
+      int triangles = 0;
+      for (const auto& tri : Mesh.BoundaryTriangles)
+      {
+        if (!(std::abs(v[size_t(tri[0])]) <= tolerance && std::abs(v[size_t(tri[1])]) <= tolerance &&
+              std::abs(v[size_t(tri[2])]) <= tolerance))
+          continue;
+        const Vec3 &a = Mesh.Points[size_t(tri[0])], &b = Mesh.Points[size_t(tri[1])], &c = Mesh.Points[size_t(tri[2])];
+        const double at = 0.5 * (b - a).cross(c - a).norm();
+        area += at;
+        weighted += at * (a + b + c) / 3;
+        ++triangles;
+      }
+      if (triangles == 0)
+        continue;
+      std::ostringstream what;
+      what << "the sheet lies on the boundary over " << triangles << " boundary triangles (area " << area
+           << "): there it neither cuts the volume nor bounds a region; move it inside by a tet edge or more, or "
+              "remove it if that face needs no layer of its own";
+      Add(DiagnosticType::SheetOnBoundary, area > 0 ? Vec3(weighted / area) : Mesh.Points[size_t(Mesh.BoundaryTriangles[0][0])],
+        { int(s) }, {}, {}, what.str(), true);
+    }
   }
 
   void CheckSheetsCutVolume()

@@ -26,7 +26,8 @@ enum class DiagnosticType
   D5,
   // Ours: a hex's corner with three faces on a smooth part of the boundary (flat when subdivided).
   D6,
-  SheetOutsideVolume // a sheet that does not cut the volume: no dual face at all
+  SheetOutsideVolume, // a sheet that does not cut the volume: no dual face at all
+  SheetOnBoundary     // a warning: a sheet lies on part of the boundary, where it cuts nothing
 };
 const char* ToString(DiagnosticType type);
 
@@ -48,6 +49,9 @@ struct ConfigurationThresholds
   // the default scaled Jacobian floor, a violation). 0 turns both off.
   double MinimumAngleDegrees = 20;
   double C2Distance = 0;           // <= 0: the mean tet edge length
+  // SheetOnBoundary: a boundary triangle whose three corners have a sheet value within this
+  // fraction of the sheet's largest |value| in the domain lies on the sheet.
+  double OnBoundaryTolerance = 1e-6;
   // False where no feature graph is given (a filter's optional input left empty): D1-D6 need
   // one, since without it a cube's corners would look like D6's smooth ones.
   bool FeaturesKnown = true;
