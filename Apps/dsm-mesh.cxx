@@ -3,6 +3,10 @@
 // chain the ParaView plugin runs. Exit codes: 0 mesh written, 1 bad input or no valid mesh,
 // 2 invalid sheet configuration.
 #include "CommandLine.h"
+#include "dsm/FeatureGraph.h"
+#include "DualSheetConversion.h"
+#include "dsm/MeshExport.h"
+#include "dsm/SheetConfiguration.h"
 #include "dsm/HexMeshValidator.h"
 #include "dsm/Primalization.h"
 #include "dsm/Tetrahedralize.h"
@@ -30,9 +34,11 @@ namespace
 {
 void Usage()
 {
-  std::cerr << "usage: dsm-mesh CONFIG.json -o MESH.vtu|MESH.exo [--edge-length H | --subdivisions N] [--tet-edge-length T]\n"
+  std::cerr << "usage: dsm-mesh CONFIG.json -o MESH.vtu|.exo|.msh|.inp [--edge-length H | --subdivisions N] [--tet-edge-length T]\n"
                "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D6), primalizes it into an\n"
-               "  all-hex mesh, validates the mesh and writes it (.vtu, or Exodus II for .exo/.e).\n"
+               "  all-hex mesh, validates the mesh and writes it (.vtu; Exodus II for .exo/.e; Gmsh MSH 4.1\n"
+               "  for .msh and Abaqus for .inp, both with a named set per surface patch, patch_<ID>, and per\n"
+               "  boundary group of the configuration's \"boundary_groups\").\n"
                "  --edge-length H      subdivide every sheet side for hex edges of about H\n"
                "  --subdivisions N     N subdivisions on both sides of every sheet (default: the file's)\n"
             << dsmcli::DomainLimitUsage
@@ -84,15 +90,49 @@ int Parse(int argc, char* argv[], Options& o)
     dsmcli::ParseScaledJacobian(floorText, "--min-scaled-jacobian", o.Floor) &&
     dsmcli::ParseScaledJacobian(thresholdText, "--quality-threshold", o.QualityThreshold) &&
     dsmcli::ParseLimit(maxHexesText, "--max-hexes", o.MaxHexes) &&
-    dsmcli::HasExtension(o.Output, { ".vtu", ".exo", ".e" }) &&
+    dsmcli::HasExtension(o.Output, { ".vtu", ".exo", ".e", ".msh", ".inp" }) &&
     (o.RefusedPath.empty() || dsmcli::HasExtension(o.RefusedPath, { ".vtu" }));
   return ok ? -1 : 1;
 }
 
+// The validated mesh with its boundary sets, to Gmsh (.msh) or Abaqus (.inp): the patches are
+// those of the configuration's surface and feature graph (read again: no tets). 0 when written.
+int WriteSolverMesh(const std::string& config, const std::string& output, vtkHexMeshValidator* validator)
+{
+  try
+  {
+    auto* grid = vtkUnstructuredGrid::SafeDownCast(validator->GetOutputDataObject(0));
+    const std::vector<dsm::Vec3> points = dsm::vtk::FromPoints(grid->GetPoints());
+    const std::vector<std::array<int, 8>> hexes = dsm::vtk::HexCells(grid);
+    const dsm::SheetConfiguration c = dsm::ReadSheetConfiguration(config);
+    const dsm::SurfaceMesh surface = dsm::vtk::ReadSurfaceFile(c.SurfacePath);
+    const std::vector<int> patches =
+      dsm::SurfacePatches(surface, dsm::ExtractFeatureGraph(surface, c.FeatureAngle, c.FeatureEdits));
+    const dsm::BoundaryGroups boundary = dsm::FindBoundaryGroups(points, hexes, surface, patches, c.BoundaryGroups);
+    if (dsmcli::EndsWith(output, ".msh"))
+      dsm::WriteGmsh(output, points, hexes, boundary);
+    else
+      dsm::WriteAbaqus(output, points, hexes, boundary);
+    dsmcli::Say("wrote %s (%zu hexes, %zu boundary faces on %d surface patches, %zu boundary groups)\n", output.c_str(),
+      hexes.size(), boundary.Faces.size(), boundary.Patches, boundary.Groups.size());
+    dsmcli::Output().Report["written"].push_back(output);
+    dsmcli::Output().Report["boundary"] = { { "patches", boundary.Patches }, { "faces", boundary.Faces.size() },
+      { "groups", boundary.Groups } };
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    dsmcli::Complain("error: %s\n", dsm::vtk::ErrorMessage(e).c_str());
+    return 1;
+  }
+}
+
 // The validated mesh to .vtu, or to Exodus II (its point and cell variables; the field data, the
 // validator's figures, is dropped). 0 when written.
-int WriteMesh(const std::string& output, vtkHexMeshValidator* validator)
+int WriteMesh(const std::string& config, const std::string& output, vtkHexMeshValidator* validator)
 {
+  if (dsmcli::EndsWith(output, ".msh") || dsmcli::EndsWith(output, ".inp"))
+    return WriteSolverMesh(config, output, validator);
   if (!dsmcli::EndsWith(output, ".exo") && !dsmcli::EndsWith(output, ".e"))
     return dsmcli::WriteGrid(output, validator->GetOutputPort()) ? 0 : 1;
   vtkNew<vtkUnstructuredGrid> numeric;
@@ -172,7 +212,7 @@ int Run(int argc, char* argv[])
   // The validator sees the file alone; the primalization also checked it against the input.
   if (!validator->GetValid())
     return 1;
-  return WriteMesh(o.Output, validator);
+  return WriteMesh(o.Config, o.Output, validator);
 }
 }
 

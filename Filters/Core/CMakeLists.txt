@@ -20,6 +20,7 @@ add_library(DualSheetCore STATIC
   dsm/HexSmoothing.cxx
   dsm/Primalization.cxx
   dsm/LayoutPreview.cxx
+  dsm/MeshExport.cxx
   dsm/MapUntangling.cxx
   dsm/HexMeshValidator.cxx
   dsm/Isolated.cxx

@@ -3,8 +3,10 @@
 #include "TestSupport.h"
 
 #include "dsm/HarmonicPrimalization.h"
+#include "dsm/HexMeshTopology.h"
 #include "dsm/HexSmoothing.h"
 #include "dsm/LayoutPreview.h"
+#include "dsm/MeshExport.h"
 #include "dsm/Polyline.h"
 #include "dsm/Primalization.h"
 
@@ -92,6 +94,36 @@ TEST(HarmonicPrimalization, CubeTwoPlanesPerAxis)
   EXPECT_TRUE(p.Report.Valid()) << p.Report.Describe();
   EXPECT_GT(p.Report.MinScaledJacobian, 0.99);
   EXPECT_EQ(p.Report.FeatureNodesMissing + p.Report.FeatureArcsMissing, 0);
+}
+
+TEST(MeshExport, EachCubeFaceIsOnePatchOfItsQuads)
+{
+  const ChainRun r = RunConfiguration(Configuration("cube.off", TwoPlanesPerAxis()));
+  const Primalized p = CubeLattice(r);
+  const std::vector<int> patches = dsm::SurfacePatches(r.Domain.Surface, r.Domain.Features);
+  const dsm::BoundaryGroups b =
+    dsm::FindBoundaryGroups(p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, patches, { { "sides", { 0, 1 } } });
+  EXPECT_EQ(b.Patches, 6);
+  ASSERT_EQ(b.Faces.size(), 6u * 64);
+  std::vector<int> perPatch(6, 0);
+  for (const auto& f : b.Faces)
+  {
+    ++perPatch[size_t(f.Patch)];
+    // The quad's outward normal is its patch's: the patch of the input triangles it lies on.
+    const auto& hex = p.Mesh.Hexes[size_t(f.Hex)];
+    const auto corner = [&](int k) { return p.Mesh.Points[size_t(hex[size_t(dsm::HexFaces[f.Face][k])])]; };
+    const dsm::Vec3 normal = (corner(2) - corner(0)).cross(corner(3) - corner(1)).normalized();
+    const dsm::Vec3 centroid = (corner(0) + corner(1) + corner(2) + corner(3)) / 4;
+    EXPECT_NEAR(centroid.cwiseAbs().maxCoeff(), 0.5, 1e-9);
+    int axis = 0;
+    centroid.cwiseAbs().maxCoeff(&axis);
+    EXPECT_NEAR(std::abs(normal[axis]), 1, 1e-9);
+  }
+  EXPECT_EQ(perPatch, std::vector<int>(6, 64));
+  EXPECT_THROW(dsm::FindBoundaryGroups(p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, patches, { { "top", { 6 } } }),
+    dsm::InputError);
+  EXPECT_THROW(dsm::FindBoundaryGroups(p.Mesh.Points, p.Mesh.Hexes, r.Domain.Surface, patches, { { "a b", { 0 } } }),
+    dsm::InputError);
 }
 
 TEST(HarmonicPrimalization, CylinderOGrid)

@@ -160,6 +160,53 @@ code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("ogrid-mesh.exo")
 exodus = ExodusIIReader(FileName=[temp("ogrid-mesh.exo")])
 exodus.UpdatePipeline()
 check(code == 0 and exodus.GetDataInformation().GetNumberOfCells() == 80, "Exodus II output reads back: 80 hexes")
+
+# Solver formats with boundary sets, read by meshio (not ours): the pocket plate's 11 surface
+# patches (6 box faces, the top one around the opening, and the pocket's floor and 4 walls) and
+# the configuration's groups. Each patch's quads lie in one plane (its face), and a group is the
+# union of its patches.
+with open(data("pocket-plate.json")) as f:
+    plate = json.load(f)
+plate["surface"] = data(plate["surface"])
+plate["boundary_groups"] = {"pocket": [1, 5, 6, 7, 9], "walls": [0, 2]}
+with open(temp("plate-groups.json"), "w") as f:
+    json.dump(plate, f)
+import numpy
+
+
+def quad_normal(points, quad):
+    n = numpy.cross(points[quad[2]] - points[quad[0]], points[quad[3]] - points[quad[1]])
+    return n / numpy.linalg.norm(n)
+
+
+code, out = run_mesher(temp("plate-groups.json"), "-o", temp("plate.msh"))
+msh = meshio.read(temp("plate.msh")) if code == 0 else None
+patches = sorted(k for k in (msh.cell_sets if msh else {}) if k.startswith("patch_"))
+check(code == 0 and len(patches) == 11 and {"volume", "pocket", "walls"} <= set(msh.cell_sets),
+      "dsm-mesh -o .msh: meshio reads the volume, 11 patch_<ID> sets and the two groups (%s)" % patches)
+if msh:
+    quads = [block.data for block in msh.cells if block.type == "quad"]
+    faces = {name: numpy.concatenate([quads[i - 1][ids] for i, ids in enumerate(msh.cell_sets[name]) if i > 0 and len(ids)])
+             for name in patches + ["pocket", "walls"]}
+    flat = all(max(1 - abs(numpy.dot(quad_normal(msh.points, q), quad_normal(msh.points, faces[name][0])))
+                   for q in faces[name]) < 1e-9 for name in patches)
+    union = sum(len(faces["patch_%d" % p]) for p in (1, 5, 6, 7, 9)) == len(faces["pocket"])
+    hexes = sum(len(block.data) for block in msh.cells if block.type == "hexahedron")
+    check(flat and union and hexes == 136 and sum(len(faces[p]) for p in patches) == 184,
+          "each patch's quads lie in one plane, 'pocket' is its five patches, 184 boundary quads on 136 hexes")
+code, out = run_mesher(temp("plate-groups.json"), "-o", temp("plate.inp"))
+inp = meshio.read(temp("plate.inp")) if code == 0 else None
+check(inp is not None and len(inp.points) == len(msh.points) and {"pocket", "walls", "patch_0", "patch_10"} <= set(inp.point_sets)
+      and sum(len(b.data) for b in inp.cells if b.type == "hexahedron") == 136
+      and len(inp.point_sets["walls"]) == len(set(inp.point_sets["patch_0"]) | set(inp.point_sets["patch_2"])),
+      "dsm-mesh -o .inp: meshio reads 136 C3D8 elements and a node set per patch and group")
+plate["boundary_groups"] = {"inlet": [11]}
+with open(temp("plate-bad-group.json"), "w") as f:
+    json.dump(plate, f)
+code, out = run_mesher(temp("plate-bad-group.json"), "-o", temp("plate-bad.msh"))
+check(code == 1 and "boundary group 'inlet': patch 11 does not exist (the surface has 11 patches" in out
+      and not os.path.exists(temp("plate-bad.msh")), "a group naming a patch that does not exist: exit 1, named, nothing written")
+
 validate_tool = os.path.join(ARGS.bin, "dsm-validate")
 for path in (temp("ogrid-mesh.vtu"), temp("ogrid-mesh.exo")):
     result = subprocess.run([validate_tool, path], capture_output=True, text=True)
@@ -283,9 +330,9 @@ code, out = run_mesher(data("cube-3-planes.json"), "-o", temp("bad-option.vtu"),
 check(code == 1 and "needs 5e+299 subdivisions" in out and "at most 64" in out, "dsm-mesh --edge-length 1e-300: the estimate, refused")
 code, out = run(data("cube-3-planes.json"), "-o", temp("layout.vtu"), "--tet-edge-length", "-1")
 check(code == 1 and "--tet-edge-length" in out, "dsm-layout --tet-edge-length -1 exits 1")
-for name in ("x.msh", "x.inp", "x"):
+for name in ("x.cgns", "x.su2", "x"):
     code, out = run_mesher(data("cube-3-planes.json"), "-o", temp(name))
-    check(code == 1 and "writes .vtu, .exo, .e files only" in out and not os.path.exists(temp(name)),
+    check(code == 1 and "writes .vtu, .exo, .e, .msh, .inp files only" in out and not os.path.exists(temp(name)),
           "dsm-mesh -o %s: an output it does not write is an error" % name)
 code, out = run(data("cube-3-planes.json"), "-o", temp("layout.exo"))
 check(code == 1 and "writes .vtu files only" in out, "dsm-layout writes .vtu only")

@@ -295,7 +295,7 @@ SheetConfiguration ParseSheetConfiguration(const std::string& text, const std::s
   }
   Reader r(json, name);
   r.OnlyKeys({ "format", "version", "surface", "feature_angle", "target_edge_length", "feature_edits", "thresholds",
-    "sheets" });
+    "sheets", "boundary_groups" });
   if (r.String("format") != "dual-sheets")
     r.Fail("key 'format' must be \"dual-sheets\"");
   const double version = r.Number("version");
@@ -330,6 +330,15 @@ SheetConfiguration ParseSheetConfiguration(const std::string& text, const std::s
     if (e.Has("removed_nodes")) c.FeatureEdits.RemovedNodes = e.Integers(e.Required("removed_nodes"), "removed_nodes");
     if (e.Has("isolated_nodes")) c.FeatureEdits.IsolatedNodes = e.Integers(e.Required("isolated_nodes"), "isolated_nodes");
     if (e.Has("removed_arcs")) c.FeatureEdits.RemovedArcs = e.Integers(e.Required("removed_arcs"), "removed_arcs");
+  }
+  if (r.Has("boundary_groups"))
+  {
+    const Json& groups = json.at("boundary_groups");
+    if (!groups.is_object())
+      r.Fail("key 'boundary_groups' must be an object of name: [patch IDs]");
+    const Reader g(groups, name + ", boundary_groups");
+    for (const auto& [group, patches] : groups.items())
+      c.BoundaryGroups[group] = g.Integers(patches, group.c_str());
   }
   if (r.Has("thresholds"))
   {
@@ -427,6 +436,8 @@ std::string WriteSheetConfiguration(const SheetConfiguration& c, const std::stri
     json["feature_edits"] = edits;
   }
   json["thresholds"] = { { "min_angle", c.Thresholds.MinimumAngleDegrees }, { "c2_distance", c.Thresholds.C2Distance } };
+  if (!c.BoundaryGroups.empty())
+    json["boundary_groups"] = c.BoundaryGroups;
   json["sheets"] = Json::array();
   for (const SheetSpec& s : c.Sheets)
     json["sheets"].push_back(SheetJson(s));

@@ -4,6 +4,8 @@
 // Data/README.md.
 #pragma once
 
+#include <map>
+
 #include "dsm/ConfigurationCheck.h"
 #include "dsm/FeatureGraph.h"
 #include "dsm/SheetFunctions.h"
@@ -34,6 +36,8 @@ struct SheetConfiguration
   FeatureGraphEdits FeatureEdits;
   ConfigurationThresholds Thresholds;
   std::vector<SheetSpec> Sheets;
+  // Named groups of surface patches for the solver formats' boundary sets (MeshExport.h).
+  std::map<std::string, std::vector<int>> BoundaryGroups;
 };
 
 // Throws InputError naming the key and the sheet (index, ID and name) at fault. The surface

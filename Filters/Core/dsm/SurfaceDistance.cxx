@@ -67,6 +67,12 @@ Vec3 SurfaceDistance::Closest(const Vec3& p) const
   return { c.x(), c.y(), c.z() };
 }
 
+int SurfaceDistance::ClosestTriangle(const Vec3& p) const
+{
+  const auto hit = Tree_->Aabb.closest_point_and_primitive(Tree::Kernel::Point_3(p[0], p[1], p[2]));
+  return int(hit.second - Tree_->Soup.cbegin());
+}
+
 Vec3 SurfaceDistance::Normal(const Vec3& p) const
 {
   const auto hit = Tree_->Aabb.closest_point_and_primitive(Tree::Kernel::Point_3(p[0], p[1], p[2]));

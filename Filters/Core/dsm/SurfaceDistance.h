@@ -23,6 +23,8 @@ public:
   // Thread-safe once constructed.
   double Distance(const Vec3& p) const;
   Vec3 Closest(const Vec3& p) const;
+  // The index of the triangle closest to p.
+  int ClosestTriangle(const Vec3& p) const;
   // The unit normal of the triangle closest to p (its vertex order's orientation).
   Vec3 Normal(const Vec3& p) const;
   bool Inside(const Vec3& p) const; // only with Queries::DistanceAndInside
