@@ -164,7 +164,7 @@ TEST(Parallel, AnExceptionInAChunkComesOutOfParallelForOnItsThread)
   dsm::SetParallelFor({});
 }
 
-TEST(Parallel, ParallelForWithProgressReportsEachSliceAndStopsAtAnAbort)
+TEST(Parallel, ParallelForWithProgressReportsEachStepAndStopsAtAnAbort)
 {
   std::vector<int> done(100, 0);
   std::vector<double> seen;
@@ -179,7 +179,7 @@ TEST(Parallel, ParallelForWithProgressReportsEachSliceAndStopsAtAnAbort)
   ASSERT_EQ(seen.size(), 10u);
   EXPECT_DOUBLE_EQ(seen.front(), 0.1);
   EXPECT_DOUBLE_EQ(seen.back(), 1.0);
-  // An abort at the third report: the slices after it do not run.
+  // An abort at the third report: the items after it do not run.
   std::fill(done.begin(), done.end(), 0);
   int reports = 0;
   EXPECT_THROW(dsm::ParallelForWithProgress(

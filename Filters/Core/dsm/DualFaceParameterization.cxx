@@ -585,8 +585,8 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
   for (const auto& arc : mesh.Arcs)
     mesh.OnFeature.insert(arc.begin(), arc.end());
   std::vector<DualFaceMap> all = GroupIntoDualFaces(refined);
-  // Dual faces are independent: both cores (vtkSMPTools through dsm::ParallelFor), in slices
-  // with progress between them.
+  // Dual faces are independent: both cores (vtkSMPTools through dsm::ParallelFor), with
+  // progress as they are done.
   std::vector<char> keep(all.size(), 0);
   std::vector<std::string> errors(all.size());
   std::vector<std::vector<Vec3>> unresolved(all.size()); // ResolutionError's places

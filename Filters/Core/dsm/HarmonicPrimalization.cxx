@@ -343,8 +343,8 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
     std::iota(local.begin(), local.end(), 0);
     cell.Locator = std::make_shared<ParameterLocator>(cell.UVW, cell.Tets, local, "dual cell " + cell.Code);
   };
-  // Dual cells are independent: both cores (vtkSMPTools through dsm::ParallelFor), in slices
-  // with progress between them.
+  // Dual cells are independent: both cores (vtkSMPTools through dsm::ParallelFor), with
+  // progress as they are done.
   std::vector<std::string> errors(cells.size());
   ParallelForWithProgress(
     0, static_cast<long long>(cells.size()),

@@ -2,8 +2,10 @@
 #include "dsm/Types.h"
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <mutex>
+#include <thread>
 
 namespace dsm
 {
@@ -60,12 +62,37 @@ void ParallelForWithProgress(long long begin, long long end, const std::function
     ParallelFor(begin, end, body);
     return;
   }
+  // One loop (no barriers between slices): the items done are counted on every thread, and the
+  // caller's thread, which takes part in the loop, reports each step of them. What the report
+  // throws (Aborted) stops the items not yet begun.
   const long long count = end - begin;
-  steps = int(std::max<long long>(1, std::min<long long>(steps, count)));
-  for (int s = 0; s < steps; ++s)
-  {
-    ParallelFor(begin + count * s / steps, begin + count * (s + 1) / steps, body);
-    progress(double(s + 1) / steps);
-  }
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<long long> done{ 0 };
+  std::atomic<bool> stop{ false };
+  std::exception_ptr stopped; // set on the caller's thread only
+  long long reported = 0;     // steps reported, on the caller's thread only
+  ParallelFor(begin, end, [&](long long first, long long last) {
+    for (long long i = first; i < last && !stop; ++i)
+    {
+      body(i, i + 1);
+      const long long step = (++done) * steps / std::max<long long>(1, count);
+      if (std::this_thread::get_id() != caller || step <= reported)
+        continue;
+      reported = step;
+      try
+      {
+        progress(double(done) / double(count));
+      }
+      catch (...)
+      {
+        stopped = std::current_exception();
+        stop = true;
+      }
+    }
+  });
+  if (stopped)
+    std::rethrow_exception(stopped);
+  if (reported < steps)
+    progress(1.0); // the last items were done on other threads
 }
 }
