@@ -62,9 +62,11 @@ void ParallelForWithProgress(long long begin, long long end, const std::function
     ParallelFor(begin, end, body);
     return;
   }
-  // One loop (no barriers between slices): the items done are counted on every thread, and the
-  // caller's thread, which takes part in the loop, reports each step of them. What the report
-  // throws (Aborted) stops the items not yet begun.
+  // One loop (slices with barriers between them cost fandisk's 2D maps 0.3-0.7 s): the items
+  // done are counted on every thread, and the caller's thread reports each step where it takes
+  // part in the loop (a sequential backend; VTK 9.2's STDThread pool runs the loop on its own
+  // threads, and then only the end is reported). What the report throws (Aborted) stops the
+  // items not yet begun.
   const long long count = end - begin;
   const std::thread::id caller = std::this_thread::get_id();
   std::atomic<long long> done{ 0 };
