@@ -28,6 +28,23 @@ Edge KeyOf(int a, int b)
   return { std::min(a, b), std::max(a, b) };
 }
 
+// Each undirected surface edge's triangles.
+std::map<Edge, std::vector<int>> TrianglesOfEdges(const SurfaceMesh& surface)
+{
+  std::map<Edge, std::vector<int>> edgeFaces;
+  for (size_t t = 0; t < surface.Triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      edgeFaces[KeyOf(surface.Triangles[t][k], surface.Triangles[t][(k + 1) % 3])].push_back(int(t));
+  return edgeFaces;
+}
+
+Vec3 NormalOf(const SurfaceMesh& surface, int t)
+{
+  const auto& tri = surface.Triangles[size_t(t)];
+  const Vec3& a = surface.Points[size_t(tri[0])];
+  return (surface.Points[size_t(tri[1])] - a).cross(surface.Points[size_t(tri[2])] - a).normalized();
+}
+
 // The graph with the edges `removed` (of removed arcs) taken out of the sharp ones.
 FeatureGraph Extract(const SurfaceMesh& surface, double featureAngleDegrees, const FeatureGraphEdits& edits,
   const std::set<Edge>& removed)
@@ -42,16 +59,10 @@ FeatureGraph Extract(const SurfaceMesh& surface, double featureAngleDegrees, con
   };
   const auto key = KeyOf;
 
-  std::map<Edge, std::vector<int>> edgeFaces;
+  const std::map<Edge, std::vector<int>> edgeFaces = TrianglesOfEdges(surface);
   std::vector<Vec3> normals(surface.Triangles.size());
   for (size_t t = 0; t < surface.Triangles.size(); ++t)
-  {
-    const auto& tri = surface.Triangles[t];
-    const Vec3& a = surface.Points[tri[0]];
-    normals[t] = (surface.Points[tri[1]] - a).cross(surface.Points[tri[2]] - a).normalized();
-    for (int k = 0; k < 3; ++k)
-      edgeFaces[key(tri[k], tri[(k + 1) % 3])].push_back(static_cast<int>(t));
-  }
+    normals[t] = NormalOf(surface, int(t));
   const double cosThreshold = std::cos(featureAngleDegrees * M_PI / 180.0);
   std::set<Edge> sharp;
   for (const auto& [edge, faces] : edgeFaces)
@@ -178,16 +189,6 @@ FeatureGraph ExtractFeatureGraph(const SurfaceMesh& surface, double featureAngle
 
 namespace
 {
-// Each undirected surface edge's triangles.
-std::map<Edge, std::vector<int>> TrianglesOfEdges(const SurfaceMesh& surface)
-{
-  std::map<Edge, std::vector<int>> edgeFaces;
-  for (size_t t = 0; t < surface.Triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k)
-      edgeFaces[KeyOf(surface.Triangles[t][k], surface.Triangles[t][(k + 1) % 3])].push_back(int(t));
-  return edgeFaces;
-}
-
 std::set<Edge> ArcEdges(const FeatureGraph& features)
 {
   std::set<Edge> edges;
@@ -195,13 +196,6 @@ std::set<Edge> ArcEdges(const FeatureGraph& features)
     for (size_t i = 0; i + 1 < arc.size(); ++i)
       edges.insert(KeyOf(arc[i], arc[i + 1]));
   return edges;
-}
-
-Vec3 NormalOf(const SurfaceMesh& surface, int t)
-{
-  const auto& tri = surface.Triangles[size_t(t)];
-  const Vec3& a = surface.Points[size_t(tri[0])];
-  return (surface.Points[size_t(tri[1])] - a).cross(surface.Points[size_t(tri[2])] - a).normalized();
 }
 
 // The third vertex of triangle t, across edge (a, b).

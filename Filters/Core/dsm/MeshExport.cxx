@@ -41,6 +41,15 @@ std::vector<std::pair<std::string, std::vector<int>>> NamedSets(const BoundaryGr
   return sets;
 }
 
+// The boundary faces by patch and side (HexFaces index): [patch * 6 + side] -> indices into Faces.
+std::vector<std::vector<size_t>> FacesBySide(const BoundaryGroups& boundary)
+{
+  std::vector<std::vector<size_t>> bySide(size_t(boundary.Patches) * 6);
+  for (size_t i = 0; i < boundary.Faces.size(); ++i)
+    bySide[size_t(boundary.Faces[i].Patch) * 6 + size_t(boundary.Faces[i].Face)].push_back(i);
+  return bySide;
+}
+
 void WriteTo(const std::string& path, const std::function<void(std::ostream&)>& body)
 {
   WriteAtomically(path, [&](const std::string& name) {
@@ -139,18 +148,22 @@ void WriteGmsh(const std::string& path, const std::vector<Vec3>& points, const s
         out << " " << v + 1;
       out << "\n";
     }
+    // The faces are sorted by patch (FindBoundaryGroups): one block per patch, in one pass.
+    size_t next = 0;
     for (int p = 0; p < boundary.Patches; ++p)
     {
-      const auto count = std::count_if(boundary.Faces.begin(), boundary.Faces.end(), [&](const auto& f) { return f.Patch == p; });
-      out << "2 " << p + 1 << " 3 " << count << "\n";
-      for (const auto& f : boundary.Faces)
-        if (f.Patch == p)
-        {
-          out << tag++;
-          for (int k = 0; k < 4; ++k)
-            out << " " << hexes[size_t(f.Hex)][size_t(HexFaces[f.Face][k])] + 1;
-          out << "\n";
-        }
+      size_t last = next;
+      while (last < boundary.Faces.size() && boundary.Faces[last].Patch == p)
+        ++last;
+      out << "2 " << p + 1 << " 3 " << last - next << "\n";
+      for (; next < last; ++next)
+      {
+        const auto& f = boundary.Faces[next];
+        out << tag++;
+        for (int k = 0; k < 4; ++k)
+          out << " " << hexes[size_t(f.Hex)][size_t(HexFaces[f.Face][k])] + 1;
+        out << "\n";
+      }
     }
     out << "$EndElements\n";
   });
@@ -177,13 +190,13 @@ void WriteAbaqus(const std::string& path, const std::vector<Vec3>& points, const
       out << "\n";
     }
     // Per patch and face side (Abaqus's S1-S6 are HexFaces 0-5 of VTK's order), an element set.
+    const std::vector<std::vector<size_t>> bySide = FacesBySide(boundary);
     for (int p = 0; p < boundary.Patches; ++p)
       for (int side = 0; side < 6; ++side)
       {
         std::vector<int> elements;
-        for (const auto& f : boundary.Faces)
-          if (f.Patch == p && f.Face == side)
-            elements.push_back(f.Hex + 1);
+        for (size_t i : bySide[size_t(p) * 6 + size_t(side)])
+          elements.push_back(boundary.Faces[i].Hex + 1);
         if (elements.empty())
           continue;
         out << "*ELSET, ELSET=" << PatchName(p) << "_S" << side + 1 << "\n";
@@ -198,15 +211,11 @@ void WriteAbaqus(const std::string& path, const std::vector<Vec3>& points, const
       for (int p : patches)
         for (int side = 0; side < 6; ++side)
         {
-          bool any = false;
-          for (const auto& f : boundary.Faces)
-            if (f.Patch == p && f.Face == side)
-            {
-              any = true;
-              for (int k = 0; k < 4; ++k)
-                nodes.insert(hexes[size_t(f.Hex)][size_t(HexFaces[f.Face][k])] + 1);
-            }
-          if (any)
+          const auto& faces = bySide[size_t(p) * 6 + size_t(side)];
+          for (size_t i : faces)
+            for (int k = 0; k < 4; ++k)
+              nodes.insert(hexes[size_t(boundary.Faces[i].Hex)][size_t(HexFaces[side][k])] + 1);
+          if (!faces.empty())
             sides << PatchName(p) << "_S" << side + 1 << ", S" << side + 1 << "\n";
         }
       if (nodes.empty())
