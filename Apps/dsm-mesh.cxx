@@ -1,12 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// dsm-mesh: sheet configuration -> validated all-hex mesh (.vtu or Exodus II), the same filter
+// dsm-mesh: sheet configuration -> validated all-hex mesh (.vtu or a solver format), the same filter
 // chain the ParaView plugin runs. Exit codes: 0 mesh written, 1 bad input or no valid mesh,
 // 2 invalid sheet configuration.
 #include "CommandLine.h"
-#include "dsm/FeatureGraph.h"
-#include "DualSheetConversion.h"
-#include "dsm/MeshExport.h"
-#include "dsm/SheetConfiguration.h"
 #include "dsm/HexMeshValidator.h"
 #include "dsm/Primalization.h"
 #include "dsm/Tetrahedralize.h"
@@ -15,11 +11,8 @@
 #include "vtkHarmonicPrimalize.h"
 #include "vtkHexLayoutExtract.h"
 #include "vtkHexMeshValidator.h"
+#include "vtkHexMeshWriter.h"
 
-#include <vtkCellData.h>
-#include <vtkExodusIIWriter.h>
-#include <vtkFieldData.h>
-#include <vtkPointData.h>
 #include <vtkNew.h>
 #include <vtkOutputWindow.h>
 #include <vtkTrivialProducer.h>
@@ -34,11 +27,12 @@ namespace
 {
 void Usage()
 {
-  std::cerr << "usage: dsm-mesh CONFIG.json -o MESH.vtu|.exo|.msh|.inp [--edge-length H | --subdivisions N] [--tet-edge-length T]\n"
+  std::cerr << "usage: dsm-mesh CONFIG.json -o MESH.vtu|.exo|.msh|.inp|.cgns [--edge-length H | --subdivisions N] [--tet-edge-length T]\n"
                "  Reads a dual-sheet configuration, checks it (C1-C4, D1-D6), primalizes it into an\n"
-               "  all-hex mesh, validates the mesh and writes it (.vtu; Exodus II for .exo/.e; Gmsh MSH 4.1\n"
-               "  for .msh and Abaqus for .inp, both with a named set per surface patch, patch_<ID>, and per\n"
-               "  boundary group of the configuration's \"boundary_groups\").\n"
+               "  all-hex mesh, validates the mesh and writes it: .vtu, or for a solver Exodus II (.exo/.e,\n"
+               "  side sets and node sets), Gmsh MSH 4.1 (.msh, physical groups), Abaqus (.inp, *SURFACE and\n"
+               "  *NSET) or CGNS (.cgns, boundary conditions), each with a named set per surface patch,\n"
+               "  patch_<ID>, and per boundary group of the configuration's \"boundary_groups\".\n"
                "  --edge-length H      subdivide every sheet side for hex edges of about H\n"
                "  --subdivisions N     N subdivisions on both sides of every sheet (default: the file's)\n"
             << dsmcli::DomainLimitUsage
@@ -90,70 +84,28 @@ int Parse(int argc, char* argv[], Options& o)
     dsmcli::ParseScaledJacobian(floorText, "--min-scaled-jacobian", o.Floor) &&
     dsmcli::ParseScaledJacobian(thresholdText, "--quality-threshold", o.QualityThreshold) &&
     dsmcli::ParseLimit(maxHexesText, "--max-hexes", o.MaxHexes) &&
-    dsmcli::HasExtension(o.Output, { ".vtu", ".exo", ".e", ".msh", ".inp" }) &&
+    dsmcli::HasExtension(o.Output, { ".vtu", ".exo", ".e", ".msh", ".inp", ".cgns" }) &&
     (o.RefusedPath.empty() || dsmcli::HasExtension(o.RefusedPath, { ".vtu" }));
   return ok ? -1 : 1;
 }
 
-// The validated mesh with its boundary sets, to Gmsh (.msh) or Abaqus (.inp): the patches are
-// those of the configuration's surface and feature graph (read again: no tets). 0 when written.
-int WriteSolverMesh(const std::string& config, const std::string& output, vtkHexMeshValidator* validator)
+// The validated mesh to .vtu, or with its boundary sets to a solver format (vtkHexMeshWriter:
+// Exodus II, Gmsh, Abaqus, CGNS). 0 when written.
+int WriteMesh(const std::string& output, vtkHexMeshValidator* validator)
 {
-  try
-  {
-    auto* grid = vtkUnstructuredGrid::SafeDownCast(validator->GetOutputDataObject(0));
-    const std::vector<dsm::Vec3> points = dsm::vtk::FromPoints(grid->GetPoints());
-    const std::vector<std::array<int, 8>> hexes = dsm::vtk::HexCells(grid);
-    const dsm::SheetConfiguration c = dsm::ReadSheetConfiguration(config);
-    const dsm::SurfaceMesh surface = dsm::vtk::ReadSurfaceFile(c.SurfacePath);
-    const std::vector<int> patches =
-      dsm::SurfacePatches(surface, dsm::ExtractFeatureGraph(surface, c.FeatureAngle, c.FeatureEdits));
-    const dsm::BoundaryGroups boundary = dsm::FindBoundaryGroups(points, hexes, surface, patches, c.BoundaryGroups);
-    if (dsmcli::EndsWith(output, ".msh"))
-      dsm::WriteGmsh(output, points, hexes, boundary);
-    else
-      dsm::WriteAbaqus(output, points, hexes, boundary);
-    dsmcli::Say("wrote %s (%zu hexes, %zu boundary faces on %d surface patches, %zu boundary groups)\n", output.c_str(),
-      hexes.size(), boundary.Faces.size(), boundary.Patches, boundary.Groups.size());
-    dsmcli::Output().Report["written"].push_back(output);
-    dsmcli::Output().Report["boundary"] = { { "patches", boundary.Patches }, { "faces", boundary.Faces.size() },
-      { "groups", boundary.Groups } };
-    return 0;
-  }
-  catch (const std::exception& e)
-  {
-    dsmcli::Complain("error: %s\n", dsm::vtk::ErrorMessage(e).c_str());
-    return 1;
-  }
-}
-
-// The validated mesh to .vtu, or to Exodus II (its point and cell variables; the field data, the
-// validator's figures, is dropped). 0 when written.
-int WriteMesh(const std::string& config, const std::string& output, vtkHexMeshValidator* validator)
-{
-  if (dsmcli::EndsWith(output, ".msh") || dsmcli::EndsWith(output, ".inp"))
-    return WriteSolverMesh(config, output, validator);
-  if (!dsmcli::EndsWith(output, ".exo") && !dsmcli::EndsWith(output, ".e"))
+  if (!vtkHexMeshWriter::CanWrite(output.c_str()))
     return dsmcli::WriteGrid(output, validator->GetOutputPort()) ? 0 : 1;
-  vtkNew<vtkUnstructuredGrid> numeric;
-  numeric->ShallowCopy(validator->GetOutputDataObject(0));
-  for (vtkDataSetAttributes* attributes : { static_cast<vtkDataSetAttributes*>(numeric->GetPointData()),
-         static_cast<vtkDataSetAttributes*>(numeric->GetCellData()) })
-    for (int a = attributes->GetNumberOfArrays() - 1; a >= 0; --a)
-      if (!attributes->GetArray(a))
-        attributes->RemoveArray(a);
-  numeric->GetFieldData()->Initialize();
-  const bool written = dsmcli::WriteFile(output, [&](const std::string& name) {
-    vtkNew<vtkExodusIIWriter> writer;
-    writer->SetInputData(numeric);
-    writer->SetFileName(name.c_str());
-    writer->WriteAllTimeStepsOff();
-    return writer->Write() != 0 && writer->GetErrorCode() == 0;
-  });
-  if (!written)
+  vtkNew<vtkHexMeshWriter> writer;
+  writer->SetInputConnection(validator->GetOutputPort());
+  writer->SetFileName(output.c_str());
+  if (writer->Write() == 0 || writer->GetErrorCode() != 0)
     return 1;
-  dsmcli::Say("wrote %s\n", output.c_str());
+  dsmcli::Say("wrote %s (%zu hexes, %lld boundary faces on %d surface patches, %d boundary groups)\n", output.c_str(),
+    size_t(vtkUnstructuredGrid::SafeDownCast(validator->GetOutputDataObject(0))->GetNumberOfCells()),
+    static_cast<long long>(writer->GetBoundaryFaces()), writer->GetPatches(), writer->GetGroups());
   dsmcli::Output().Report["written"].push_back(output);
+  dsmcli::Output().Report["boundary"] = { { "patches", writer->GetPatches() }, { "faces", writer->GetBoundaryFaces() },
+    { "groups", writer->GetGroups() } };
   return 0;
 }
 
@@ -212,7 +164,7 @@ int Run(int argc, char* argv[])
   // The validator sees the file alone; the primalization also checked it against the input.
   if (!validator->GetValid())
     return 1;
-  return WriteMesh(o.Config, o.Output, validator);
+  return WriteMesh(o.Output, validator);
 }
 }
 

@@ -693,5 +693,28 @@
         <WriterFactory extensions="json" file_description="Dual Sheet Configuration" />
       </Hints>
     </WriterProxy>
+    <WriterProxy name="HexMeshWriter" class="vtkHexMeshWriter" label="Dual Sheet Hex Mesh for Solvers">
+      <Documentation short_help="Saves a hex mesh with its boundary patches and groups for a solver.">
+        Writes the output of Harmonic Primalize (or of the Hex Mesh Validator after it) with its boundary: every
+        surface patch (the input surface split by the feature arcs; IDs as the feature graph's Patches array and
+        dsm-layout --features list them) as a named set patch_ID, and every group of the configuration's
+        "boundary_groups" by its name. The format follows the extension: .exo/.e Exodus II (element block "volume",
+        side sets and node sets), .msh Gmsh 4.1 (physical groups), .inp Abaqus (*SURFACE and *NSET), .cgns CGNS
+        (boundary conditions by family).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid" /></DataTypeDomain>
+        <Documentation>A hex mesh from Harmonic Primalize (it carries the cell array BoundaryPatch).</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The file to write; its extension chooses the format.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <Property name="Input" show="0" />
+        <Property name="FileName" show="0" />
+        <WriterFactory extensions="exo e msh inp cgns" file_description="Dual Sheet Hex Mesh for Solvers" />
+      </Hints>
+    </WriterProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -38,6 +38,7 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <sstream>
 
 namespace dsm
 {
@@ -809,6 +810,77 @@ vtkSmartPointer<vtkUnstructuredGrid> FromHexMesh(const std::vector<Vec3>& points
   }
   grid->GetCellData()->AddArray(ScaledJacobianArray(grid));
   return grid;
+}
+
+void AddBoundaryGroupNames(vtkFieldData* fieldData, const std::map<std::string, std::vector<int>>& groups)
+{
+  if (groups.empty())
+    return;
+  auto text = NamedArray<vtkStringArray>("BoundaryGroups");
+  for (const auto& [name, patches] : groups)
+  {
+    std::string row = name;
+    for (int p : patches)
+      row += " " + std::to_string(p);
+    text->InsertNextValue(row);
+  }
+  fieldData->AddArray(text);
+}
+
+std::map<std::string, std::vector<int>> ReadBoundaryGroupNames(vtkFieldData* fieldData)
+{
+  std::map<std::string, std::vector<int>> groups;
+  auto text = fieldData ? vtkStringArray::SafeDownCast(fieldData->GetAbstractArray("BoundaryGroups")) : nullptr;
+  for (vtkIdType i = 0; text && i < text->GetNumberOfValues(); ++i)
+  {
+    std::istringstream row(text->GetValue(i));
+    std::string name;
+    row >> name;
+    std::vector<int>& patches = groups[name];
+    for (int p; row >> p;)
+      patches.push_back(p);
+    if (name.empty() || !row.eof())
+      throw InputError("field array BoundaryGroups, row " + std::to_string(i) + ": not a name and patch IDs ('" +
+        text->GetValue(i) + "')");
+  }
+  return groups;
+}
+
+void AddBoundaryPatches(vtkUnstructuredGrid* hexMesh, const BoundaryGroups& boundary)
+{
+  auto patch = NamedArray<vtkIntArray>("BoundaryPatch", 6);
+  patch->SetNumberOfTuples(hexMesh->GetNumberOfCells());
+  patch->FillValue(-1);
+  for (const auto& face : boundary.Faces)
+    patch->SetTypedComponent(face.Hex, face.Face, face.Patch);
+  hexMesh->GetCellData()->AddArray(patch);
+  auto count = NamedArray<vtkIntArray>("BoundaryPatchCount");
+  count->InsertNextValue(boundary.Patches);
+  hexMesh->GetFieldData()->AddArray(count);
+}
+
+BoundaryGroups ToBoundaryGroups(vtkUnstructuredGrid* hexMesh)
+{
+  auto patch = vtkIntArray::SafeDownCast(hexMesh->GetCellData()->GetArray("BoundaryPatch"));
+  auto count = vtkIntArray::SafeDownCast(hexMesh->GetFieldData()->GetArray("BoundaryPatchCount"));
+  if (!patch || patch->GetNumberOfComponents() != 6 || !count || count->GetNumberOfValues() != 1)
+    throw InputError("the hex mesh has no boundary patches (cell array BoundaryPatch and field array "
+                     "BoundaryPatchCount, which Harmonic Primalize adds)");
+  BoundaryGroups boundary;
+  boundary.Patches = count->GetValue(0);
+  for (vtkIdType h = 0; h < patch->GetNumberOfTuples(); ++h)
+    for (int f = 0; f < 6; ++f)
+      if (const int p = patch->GetTypedComponent(h, f); p >= 0)
+      {
+        if (p >= boundary.Patches)
+          throw InputError("hex " + std::to_string(h) + ": boundary patch " + std::to_string(p) + " of only " +
+            std::to_string(boundary.Patches));
+        boundary.Faces.push_back({ int(h), f, p });
+      }
+  std::stable_sort(boundary.Faces.begin(), boundary.Faces.end(), [](const auto& a, const auto& b) { return a.Patch < b.Patch; });
+  boundary.Groups = ReadBoundaryGroupNames(hexMesh->GetFieldData());
+  CheckBoundaryGroups(boundary.Groups, boundary.Patches);
+  return boundary;
 }
 
 vtkSmartPointer<vtkUnstructuredGrid> FromHexLayout(const HexLayout& layout)

@@ -11,6 +11,7 @@
 #include "dsm/Domain.h"
 #include "dsm/HexLayout.h"
 #include "dsm/HexMeshValidator.h"
+#include "dsm/MeshExport.h"
 #include "dsm/OrientationField.h"
 
 #include <vtkAlgorithm.h>
@@ -22,6 +23,7 @@ class vtkDoubleArray;
 class vtkInformationVector;
 class vtkMultiBlockDataSet;
 class vtkPoints;
+class vtkFieldData;
 class vtkPolyData;
 class vtkSignedCharArray;
 class vtkUnstructuredGrid;
@@ -103,6 +105,15 @@ vtkSmartPointer<vtkSignedCharArray> ElementCodeArray(
 std::vector<ElementCode> ElementCodes(vtkDataArray* array);
 // VTK_HEXAHEDRON cells with their ScaledJacobian.
 vtkSmartPointer<vtkUnstructuredGrid> FromHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes);
+// Boundary patches and groups (dsm/MeshExport.h) on a hex mesh: cell array "BoundaryPatch", per hex
+// 6 components (HexFaces order), the surface patch of each boundary face, -1 inside; field array
+// "BoundaryPatchCount"; the configuration's groups as field array "BoundaryGroups", one string per
+// group, its name then its patch IDs ("wall 0 1 2"), which the domain carries from the reader.
+void AddBoundaryGroupNames(vtkFieldData* fieldData, const std::map<std::string, std::vector<int>>& groups);
+std::map<std::string, std::vector<int>> ReadBoundaryGroupNames(vtkFieldData* fieldData);
+void AddBoundaryPatches(vtkUnstructuredGrid* hexMesh, const BoundaryGroups& boundary);
+// Throws InputError when the grid has no BoundaryPatch array (not a mesh from Harmonic Primalize).
+BoundaryGroups ToBoundaryGroups(vtkUnstructuredGrid* hexMesh);
 // Hex cells of a grid (VTK_HEXAHEDRON); other cell types are counted in the report.
 // What a filter's RequestData says for any exception that reaches it: an InputError as it is,
 // running out of memory as such, anything else as an internal error (a defect of ours).

@@ -2,6 +2,7 @@
 #include "vtkDualSheetConfigurationReader.h"
 
 #include "DualSheetConversion.h"
+#include "dsm/FeatureGraph.h"
 #include "dsm/SheetConfiguration.h"
 
 #include <vtkDoubleArray.h>
@@ -10,6 +11,8 @@
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
 #include <vtkUnstructuredGrid.h>
+
+#include <algorithm>
 
 vtkStandardNewMacro(vtkDualSheetConfigurationReader);
 
@@ -44,8 +47,15 @@ int vtkDualSheetConfigurationReader::RequestData(vtkInformation*, vtkInformation
     const dsm::DomainOptions options{ config.FeatureAngle,
       this->TargetEdgeLength > 0 ? this->TargetEdgeLength : config.TargetEdgeLength, config.FeatureEdits,
       this->MaximumTets, this->TetGenTimeLimit };
-    const dsm::Domain domain = dsm::PrepareDomain(dsm::vtk::ReadSurfaceFile(config.SurfacePath), config.SurfacePath,
-      options, dsm::vtk::ProgressOf(this, 0, 0.8));
+    dsm::SurfaceMesh surface = dsm::vtk::ReadSurfaceFile(config.SurfacePath);
+    if (!config.BoundaryGroups.empty()) // a wrong patch ID is found before the tets are made
+    {
+      const std::vector<int> patches =
+        dsm::SurfacePatches(surface, dsm::ExtractFeatureGraph(surface, config.FeatureAngle, config.FeatureEdits));
+      dsm::CheckBoundaryGroups(config.BoundaryGroups, patches.empty() ? 0 : *std::max_element(patches.begin(), patches.end()) + 1);
+    }
+    const dsm::Domain domain =
+      dsm::PrepareDomain(std::move(surface), config.SurfacePath, options, dsm::vtk::ProgressOf(this, 0, 0.8));
     dsm::vtk::SetDomainOutputs(domain, options, outputVector);
     vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
     for (size_t i = 0; i < config.Sheets.size(); ++i)
@@ -62,6 +72,7 @@ int vtkDualSheetConfigurationReader::RequestData(vtkInformation*, vtkInformation
     thresholds->InsertNextValue(config.Thresholds.MinimumAngleDegrees);
     thresholds->InsertNextValue(config.Thresholds.C2Distance);
     output->GetFieldData()->AddArray(thresholds);
+    dsm::vtk::AddBoundaryGroupNames(output->GetFieldData(), config.BoundaryGroups);
   }
   catch (const dsm::Aborted&)
   {

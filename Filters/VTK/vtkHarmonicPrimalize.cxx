@@ -98,6 +98,8 @@ vtkSmartPointer<vtkUnstructuredGrid> MeshGrid(const dsm::PrimalizationResult& re
   grid->GetCellData()->AddArray(dsm::vtk::ElementCodeArray("DualCell", hexes.HexDualCell, sheetIds));
   grid->GetCellData()->AddArray(layoutCellId);
   grid->GetPointData()->AddArray(dsm::vtk::ElementCodeArray("LayoutElement", hexes.PointLayoutElement, sheetIds));
+  if (result.Accepted())
+    dsm::vtk::AddBoundaryPatches(grid, result.Boundary);
   return grid;
 }
 }
@@ -172,6 +174,9 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     if (!result.Warning.empty())
       vtkWarningMacro(<< result.Warning);
     output->ShallowCopy(MeshGrid(result, sheets.Ids));
+    // The configuration's boundary groups go with the mesh to the solver formats (vtkHexMeshWriter).
+    if (vtkAbstractArray* groups = domain->GetFieldData()->GetAbstractArray("BoundaryGroups"))
+      output->GetFieldData()->AddArray(groups);
     vtkNew<vtkIntArray> reused;
     reused->SetName("ReusedMaps");
     reused->InsertNextValue(this->ReusedMaps ? 1 : 0);

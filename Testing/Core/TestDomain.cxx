@@ -5,8 +5,10 @@
 #include "dsm/AtomicWrite.h"
 #include "dsm/CellRefinement.h"
 #include "dsm/SurfaceCheck.h"
+#include "dsm/SurfaceDistance.h"
 #include "dsm/SurfaceIO.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -350,6 +352,36 @@ TEST(FeatureGraph, SummarySaysWhereThePocketIsConcave)
   }
   EXPECT_EQ(convex, 16);
   EXPECT_EQ(concave, 8);
+}
+
+// The patch IDs a user reads in dsm-layout --features (the input surface) are those the hex mesh's
+// boundary sets get (the domain's boundary, where TetGen split triangles and the arcs' edges), and
+// they do not depend on the order of the triangles.
+TEST(FeatureGraph, PatchNumbersAreTheSameOnTheDomainsBoundaryAndInAnyTriangleOrder)
+{
+  const auto plate = dsm::ReadOFF(DataPath("pocket-plate.off"));
+  const dsm::Domain d = dsm::PrepareDomain(plate, "pocket plate", { 30, 0.05 });
+  const std::vector<int> onSurface = dsm::SurfacePatches(d.Surface, d.Features);
+  const dsm::SurfaceMesh boundary{ d.Tets.Points, d.Tets.BoundaryTriangles };
+  int added = 0;
+  for (const auto& tri : boundary.Triangles)
+    for (int v : tri)
+      added += v >= int(plate.Points.size());
+  ASSERT_GT(added, 0) << "TetGen put no points on the boundary: the test would not test the arcs' split edges";
+  const std::vector<int> onBoundary = dsm::SurfacePatches(boundary, d.Features);
+  EXPECT_EQ(*std::max_element(onBoundary.begin(), onBoundary.end()), 10);
+  const dsm::SurfaceDistance distance(d.Surface);
+  for (size_t t = 0; t < boundary.Triangles.size(); ++t)
+  {
+    const auto& tri = boundary.Triangles[t];
+    const dsm::Vec3 centroid = (boundary.Points[size_t(tri[0])] + boundary.Points[size_t(tri[1])] + boundary.Points[size_t(tri[2])]) / 3;
+    ASSERT_EQ(onBoundary[t], onSurface[size_t(distance.ClosestTriangle(centroid))]) << "domain boundary triangle " << t;
+  }
+  dsm::SurfaceMesh reversed = plate;
+  std::reverse(reversed.Triangles.begin(), reversed.Triangles.end());
+  std::vector<int> again = dsm::SurfacePatches(reversed, d.Features);
+  std::reverse(again.begin(), again.end());
+  EXPECT_EQ(again, onSurface);
 }
 
 TEST(FeatureGraph, CylinderRimsAreClosedLoops)

@@ -168,7 +168,12 @@ check(code == 0 and exodus.GetDataInformation().GetNumberOfCells() == 80, "Exodu
 with open(data("pocket-plate.json")) as f:
     plate = json.load(f)
 plate["surface"] = data(plate["surface"])
-plate["boundary_groups"] = {"pocket": [1, 5, 6, 7, 9], "walls": [0, 2]}
+# The pocket's patches are those beside a concave arc (its floor's and corners' edges), as the
+# features listing gives them: the IDs a user reads there are the IDs of the mesh's sets.
+listing = json.loads(subprocess.run([os.path.join(ARGS.bin, "dsm-layout"), data("pocket-plate.json"), "--features", "--json"],
+                                    stdout=subprocess.PIPE, text=True).stdout)["features"]
+pocket = sorted({p for arc in listing["arcs"] if arc["crease_degrees"]["mean"] < 0 for p in arc["patches"]})
+plate["boundary_groups"] = {"pocket": pocket, "walls": [0, 2]}
 with open(temp("plate-groups.json"), "w") as f:
     json.dump(plate, f)
 import numpy
@@ -190,16 +195,38 @@ if msh:
              for name in patches + ["pocket", "walls"]}
     flat = all(max(1 - abs(numpy.dot(quad_normal(msh.points, q), quad_normal(msh.points, faces[name][0])))
                    for q in faces[name]) < 1e-9 for name in patches)
-    union = sum(len(faces["patch_%d" % p]) for p in (1, 5, 6, 7, 9)) == len(faces["pocket"])
+    union = sum(len(faces["patch_%d" % p]) for p in pocket) == len(faces["pocket"])
+    top = msh.points[:, 2].max()
+    in_pocket = len(pocket) == 5 and all(msh.points[q, 2].mean() < top - 1e-6 for q in faces["pocket"])
     hexes = sum(len(block.data) for block in msh.cells if block.type == "hexahedron")
-    check(flat and union and hexes == 136 and sum(len(faces[p]) for p in patches) == 184,
-          "each patch's quads lie in one plane, 'pocket' is its five patches, 184 boundary quads on 136 hexes")
+    check(flat and union and in_pocket and hexes == 136 and sum(len(faces[p]) for p in patches) == 184,
+          "each patch's quads lie in one plane, 'pocket' is the five patches %s the listing puts beside concave arcs, "
+          "all below the top, 184 boundary quads on 136 hexes" % pocket)
 code, out = run_mesher(temp("plate-groups.json"), "-o", temp("plate.inp"))
 inp = meshio.read(temp("plate.inp")) if code == 0 else None
 check(inp is not None and len(inp.points) == len(msh.points) and {"pocket", "walls", "patch_0", "patch_10"} <= set(inp.point_sets)
       and sum(len(b.data) for b in inp.cells if b.type == "hexahedron") == 136
       and len(inp.point_sets["walls"]) == len(set(inp.point_sets["patch_0"]) | set(inp.point_sets["patch_2"])),
       "dsm-mesh -o .inp: meshio reads 136 C3D8 elements and a node set per patch and group")
+code, out = run_mesher(temp("plate-groups.json"), "-o", temp("plate.cgns"))
+from vtkmodules.vtkIOCGNSReader import vtkCGNSReader
+cgns = vtkCGNSReader()
+cgns.SetFileName(temp("plate.cgns"))
+cgns.UpdateInformation()
+cgns.LoadBndPatchOn()
+cgns.Update()
+bc = {}
+blocks = [cgns.GetOutput()]
+while blocks:
+    b = blocks.pop()
+    for i in range(b.GetNumberOfBlocks()):
+        if b.GetBlock(i) and b.GetBlock(i).IsA("vtkMultiBlockDataSet"):
+            blocks.append(b.GetBlock(i))
+        elif b.GetBlock(i):
+            bc[b.GetMetaData(i).Get(b.NAME())] = b.GetBlock(i).GetNumberOfCells()
+check(code == 0 and bc.get("Internal") == 136 and bc.get("pocket") == len(faces["pocket"]) and bc.get("walls") == len(faces["walls"])
+      and sum(n for name, n in bc.items() if name.startswith("patch_")) == 184,
+      "dsm-mesh -o .cgns: VTK's CGNS reader finds 136 hexes, the 11 patches' 184 quads and both groups as boundary patches")
 plate["boundary_groups"] = {"inlet": [11]}
 with open(temp("plate-bad-group.json"), "w") as f:
     json.dump(plate, f)
@@ -330,9 +357,9 @@ code, out = run_mesher(data("cube-3-planes.json"), "-o", temp("bad-option.vtu"),
 check(code == 1 and "needs 5e+299 subdivisions" in out and "at most 64" in out, "dsm-mesh --edge-length 1e-300: the estimate, refused")
 code, out = run(data("cube-3-planes.json"), "-o", temp("layout.vtu"), "--tet-edge-length", "-1")
 check(code == 1 and "--tet-edge-length" in out, "dsm-layout --tet-edge-length -1 exits 1")
-for name in ("x.cgns", "x.su2", "x"):
+for name in ("x.med", "x.su2", "x"):
     code, out = run_mesher(data("cube-3-planes.json"), "-o", temp(name))
-    check(code == 1 and "writes .vtu, .exo, .e, .msh, .inp files only" in out and not os.path.exists(temp(name)),
+    check(code == 1 and "writes .vtu, .exo, .e, .msh, .inp, .cgns files only" in out and not os.path.exists(temp(name)),
           "dsm-mesh -o %s: an output it does not write is an error" % name)
 code, out = run(data("cube-3-planes.json"), "-o", temp("layout.exo"))
 check(code == 1 and "writes .vtu files only" in out, "dsm-layout writes .vtu only")

@@ -48,6 +48,85 @@ check(hexes == 640 and len(saved.cells) == 1 and layout_codes.shape == (640, 5) 
       % (hexes, layout_codes.shape))
 check("VALID hex mesh: 640 hexes" in dsmtest.report_of(mesh), "the report is the Report property")
 
+# Save Data to the solver formats (Dual Sheet Hex Mesh for Solvers, chosen by the extension), read
+# back by readers that are not ours: the O-grid's boundary quads on the cylinder's 3 surface
+# patches (the two caps, the side), as sets named patch_0..2, in Gmsh (meshio), Exodus II
+# (VTK's IOSS reader: side sets, which it makes into quads from element and side numbers) and CGNS
+# (VTK's CGNS reader: boundary patches).
+from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
+surface = vtkDataSetSurfaceFilter()
+surface.SetInputData(fetch(mesh))
+surface.Update()
+boundary_quads = surface.GetOutput().GetNumberOfCells()
+face_patch = fetch(mesh).GetCellData().GetArray("BoundaryPatch")
+patch_values = [face_patch.GetComponent(h, k) for h in range(face_patch.GetNumberOfTuples()) for k in range(6)]
+check(sorted(set(patch_values)) == [-1, 0, 1, 2] and len(patch_values) - patch_values.count(-1) == boundary_quads
+      and field(fetch(mesh), "BoundaryPatchCount") == 3,
+      "the hex mesh carries each boundary face's patch: 3 patches on the %d boundary quads" % boundary_quads)
+
+
+def patch_sizes(named):
+    return {k: v for k, v in named.items() if k.startswith("patch_")}
+
+
+# .msh is this writer's alone, so Save Data takes it by the extension; ParaView's own writers also
+# take .exo and .cgns, so there the writer is named (as the Save Data dialog's file type does).
+SaveData(dsmtest.temp("ogrid-saved.msh"), proxy=mesh)
+for extension in ("exo", "cgns"):
+    writer = servermanager._getPyProxy(servermanager.ProxyManager().NewProxy("writers", "HexMeshWriter"))
+    writer.Input = mesh
+    writer.FileName = dsmtest.temp("ogrid-saved." + extension)
+    writer.UpdatePipeline()
+saved_msh = meshio.read(dsmtest.temp("ogrid-saved.msh"))
+gmsh_sets = patch_sizes({name: sum(len(ids) for ids in blocks) for name, blocks in saved_msh.cell_sets.items()})
+check(sorted(gmsh_sets) == ["patch_0", "patch_1", "patch_2"] and sum(gmsh_sets.values()) == boundary_quads,
+      "Save Data .msh: meshio reads 3 patch sets of the %d boundary quads (%s)" % (boundary_quads, gmsh_sets))
+from vtkmodules.vtkIOIOSS import vtkIOSSReader
+from vtkmodules.vtkCommonDataModel import vtkPartitionedDataSetCollection
+ioss = vtkIOSSReader()
+ioss.SetFileName(dsmtest.temp("ogrid-saved.exo"))
+ioss.UpdateInformation()
+for kind in (ioss.SIDESET, ioss.NODESET):
+    selection = ioss.GetEntitySelection(kind)
+    for i in range(selection.GetNumberOfArrays()):
+        selection.EnableArray(selection.GetArrayName(i))
+ioss.Update()
+collection = ioss.GetOutputDataObject(0)
+exodus_sets = {}
+for i in range(collection.GetNumberOfPartitionedDataSets()):
+    block = collection.GetPartitionedDataSet(i).GetPartition(0)
+    name = collection.GetMetaData(i).Get(vtkPartitionedDataSetCollection.NAME())
+    kind = "side" if block.GetCellData().GetArray("element_side") else "node" if name != "volume" else "volume"
+    exodus_sets[(kind, name)] = block
+sides = {name: b.GetNumberOfCells() for (kind, name), b in exodus_sets.items() if kind == "side"}
+quads_only = all(b.GetCellType(c) == 9 for (kind, _), b in exodus_sets.items() if kind == "side" for c in range(b.GetNumberOfCells()))
+check(sides == gmsh_sets and quads_only and exodus_sets[("volume", "volume")].GetNumberOfCells() == 640
+      and sorted(name for kind, name in exodus_sets if kind == "node") == ["patch_0", "patch_1", "patch_2"],
+      "Save Data .exo: the IOSS reader finds the block 'volume' (640 hexes), side sets of quads and node sets by patch name (%s)" % sides)
+from vtkmodules.vtkIOCGNSReader import vtkCGNSReader
+cgns = vtkCGNSReader()
+cgns.SetFileName(dsmtest.temp("ogrid-saved.cgns"))
+cgns.UpdateInformation()
+cgns.LoadBndPatchOn()
+cgns.Update()
+
+
+def named_blocks(blocks, found):
+    for i in range(blocks.GetNumberOfBlocks()):
+        name = blocks.GetMetaData(i).Get(blocks.NAME())
+        found.setdefault(name, []).append(blocks.GetBlock(i))
+        if blocks.GetBlock(i) and blocks.GetBlock(i).IsA("vtkMultiBlockDataSet"):
+            named_blocks(blocks.GetBlock(i), found)
+    return found
+
+
+cgns_blocks = named_blocks(cgns.GetOutput(), {})
+patches_block = cgns_blocks["Patches"][0]
+cgns_sets = {patches_block.GetMetaData(i).Get(patches_block.NAME()): patches_block.GetBlock(i).GetNumberOfCells()
+             for i in range(patches_block.GetNumberOfBlocks())}
+check(cgns_sets == gmsh_sets and cgns_blocks["Internal"][0].GetNumberOfCells() == 640,
+      "Save Data .cgns: the CGNS reader finds 640 hexes and the boundary patches by name (%s)" % cgns_sets)
+
 # Layout preview: the hex edges on the sheets and the boundary; the z sheet's loop, front and back.
 preview = HexLayoutPreview(Input=cube_mesh, SelectedSheet=2)
 quads = fetch(preview, 0)

@@ -8,6 +8,7 @@
 #include <map>
 #include <iomanip>
 #include <limits>
+#include <numeric>
 #include <set>
 #include <sstream>
 
@@ -189,13 +190,51 @@ FeatureGraph ExtractFeatureGraph(const SurfaceMesh& surface, double featureAngle
 
 namespace
 {
-std::set<Edge> ArcEdges(const FeatureGraph& features)
+// Each arc as the surface's edges along it, in order (u -> w): the arc's own edges on the input
+// surface; on a finer triangulation of it (the domain's boundary, where TetGen put points on the
+// arcs' edges) the runs of edges through the points on each of them. Throws InputError for an arc
+// edge that no run of surface edges follows.
+std::vector<std::vector<Edge>> ArcPaths(const SurfaceMesh& surface, const FeatureGraph& features)
 {
-  std::set<Edge> edges;
-  for (const auto& arc : features.Arcs)
-    for (size_t i = 0; i + 1 < arc.size(); ++i)
-      edges.insert(KeyOf(arc[i], arc[i + 1]));
-  return edges;
+  std::map<int, std::set<int>> neighbors;
+  for (const auto& tri : surface.Triangles)
+    for (int k = 0; k < 3; ++k)
+    {
+      neighbors[tri[k]].insert(tri[(k + 1) % 3]);
+      neighbors[tri[(k + 1) % 3]].insert(tri[k]);
+    }
+  // A point on the edge: off its line by a rounding error of its length (TetGen's points on it).
+  constexpr double OnEdge = 1e-9;
+  std::vector<std::vector<Edge>> paths(features.Arcs.size());
+  for (size_t a = 0; a < features.Arcs.size(); ++a)
+    for (size_t i = 0; i + 1 < features.Arcs[a].size(); ++i)
+    {
+      const int u = features.Arcs[a][i], v = features.Arcs[a][i + 1];
+      const Vec3 from = surface.Points[size_t(u)], along = surface.Points[size_t(v)] - from;
+      const double length2 = along.squaredNorm();
+      for (int at = u; at != v;)
+      {
+        const double reached = (surface.Points[size_t(at)] - from).dot(along) / length2;
+        int next = -1;
+        double nearest = 2;
+        for (int w : neighbors[at])
+        {
+          const Vec3 d = surface.Points[size_t(w)] - from;
+          const double t = w == v ? 1 : d.dot(along) / length2;
+          if (t > reached && t < nearest && (w == v || (d - t * along).squaredNorm() < OnEdge * OnEdge * length2))
+          {
+            next = w;
+            nearest = t;
+          }
+        }
+        if (next < 0)
+          throw InputError("feature arc " + std::to_string(a) + ": its edge from vertex " + std::to_string(u) + " to " +
+            std::to_string(v) + " is not along the surface's edges, so the surface patches beside it are not known");
+        paths[a].push_back({ at, next });
+        at = next;
+      }
+    }
+  return paths;
 }
 
 // The third vertex of triangle t, across edge (a, b).
@@ -208,10 +247,34 @@ int Opposite(const SurfaceMesh& surface, int t, int a, int b)
 }
 }
 
+// The triangles left and right of the surface edge u -> v (the left one has u -> v in its order);
+// -1 -1 unless the edge has exactly two.
+std::array<int, 2> SidesOf(const SurfaceMesh& surface, const std::map<Edge, std::vector<int>>& edgeFaces, int u, int v)
+{
+  const auto it = edgeFaces.find(KeyOf(u, v));
+  if (it == edgeFaces.end() || it->second.size() != 2)
+    return { -1, -1 };
+  std::array<int, 2> sides{ it->second[0], it->second[1] };
+  const auto& tri = surface.Triangles[size_t(sides[0])];
+  bool forward = false;
+  for (int k = 0; k < 3; ++k)
+    forward |= tri[k] == u && tri[(k + 1) % 3] == v;
+  if (!forward)
+    std::swap(sides[0], sides[1]);
+  return sides;
+}
+
+// Patches as flood fill finds them, renumbered by where they first touch the arcs (left, then
+// right of each arc's first edge, arcs in ID order), then those beside no arc by their smallest
+// vertex: numbers that do not depend on the triangles' order or on points TetGen added.
 std::vector<int> SurfacePatches(const SurfaceMesh& surface, const FeatureGraph& features)
 {
   const auto edgeFaces = TrianglesOfEdges(surface);
-  const std::set<Edge> arcEdges = ArcEdges(features);
+  const std::vector<std::vector<Edge>> paths = ArcPaths(surface, features);
+  std::set<Edge> arcEdges;
+  for (const auto& path : paths)
+    for (const Edge& e : path)
+      arcEdges.insert(KeyOf(e.first, e.second));
   std::vector<int> patch(surface.Triangles.size(), -1);
   int patches = 0;
   for (size_t seed = 0; seed < surface.Triangles.size(); ++seed)
@@ -240,6 +303,30 @@ std::vector<int> SurfacePatches(const SurfaceMesh& surface, const FeatureGraph& 
     }
     ++patches;
   }
+  using Key = std::pair<long long, long long>; // (first arc side, smallest vertex)
+  std::vector<Key> keys(size_t(patches), { std::numeric_limits<long long>::max(), std::numeric_limits<long long>::max() });
+  for (size_t a = 0; a < paths.size(); ++a)
+    if (!paths[a].empty())
+    {
+      const auto sides = SidesOf(surface, edgeFaces, paths[a][0].first, paths[a][0].second);
+      for (int s = 0; s < 2; ++s)
+        if (sides[size_t(s)] >= 0)
+        {
+          Key& key = keys[size_t(patch[size_t(sides[size_t(s)])])];
+          key.first = std::min(key.first, static_cast<long long>(2 * a + size_t(s)));
+        }
+    }
+  for (size_t t = 0; t < surface.Triangles.size(); ++t)
+    for (int v : surface.Triangles[t])
+      keys[size_t(patch[t])].second = std::min(keys[size_t(patch[t])].second, static_cast<long long>(v));
+  std::vector<int> order(static_cast<size_t>(patches));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return keys[size_t(a)] < keys[size_t(b)]; });
+  std::vector<int> renumbered(static_cast<size_t>(patches));
+  for (int i = 0; i < patches; ++i)
+    renumbered[size_t(order[size_t(i)])] = i;
+  for (int& p : patch)
+    p = renumbered[size_t(p)];
   return patch;
 }
 
@@ -276,17 +363,9 @@ FeatureSummary SummarizeFeatures(const SurfaceMesh& surface, const FeatureGraph&
       const double length = (surface.Points[size_t(v)] - surface.Points[size_t(u)]).norm();
       out.Length += length;
       ++out.Edges;
-      const auto it = edgeFaces.find(KeyOf(u, v));
-      if (it == edgeFaces.end() || it->second.size() != 2)
+      const auto [left, right] = SidesOf(surface, edgeFaces, u, v);
+      if (left < 0)
         continue;
-      // The triangle with u -> v in its order is on the arc's left.
-      int left = it->second[0], right = it->second[1];
-      const auto& tri = surface.Triangles[size_t(left)];
-      bool forward = false;
-      for (int k = 0; k < 3; ++k)
-        forward |= tri[k] == u && tri[(k + 1) % 3] == v;
-      if (!forward)
-        std::swap(left, right);
       const Vec3 n0 = NormalOf(surface, left), n1 = NormalOf(surface, right);
       double angle = std::atan2(n0.cross(n1).norm(), n0.dot(n1)) * 180 / M_PI;
       // Concave where the right triangle's far vertex lies outside (above) the left one's plane.

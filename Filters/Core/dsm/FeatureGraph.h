@@ -33,7 +33,9 @@ FeatureGraph ExtractFeatureGraph(const SurfaceMesh& surface, double featureAngle
   const FeatureGraphEdits& edits = {});
 
 // The surface split by the feature arcs into patches (the faces a solver's boundary conditions
-// go on): per triangle its patch ID, patches numbered in the order of their first triangle.
+// go on): per triangle its patch ID. Patches are numbered by the arcs they lie beside (left, then
+// right of arc 0's first edge, then arc 1's, ...), those beside no arc after, by smallest vertex:
+// the same numbers on the input surface and on the domain's boundary (TetGen's points added).
 std::vector<int> SurfacePatches(const SurfaceMesh& surface, const FeatureGraph& features);
 
 // What a designer needs to know of the features to place sheets (dsm-layout --features, the

@@ -5,19 +5,48 @@
 
 namespace dsm
 {
+namespace
+{
+QuadKey KeyOfFace(const std::array<int, 8>& hex, int face)
+{
+  QuadKey key;
+  for (int k = 0; k < 4; ++k)
+    key[k] = hex[HexFaces[face][k]];
+  std::sort(key.begin(), key.end());
+  return key;
+}
+}
+
 std::map<QuadKey, std::vector<HexFaceUse>> CollectHexFaces(const std::vector<std::array<int, 8>>& hexes)
 {
   std::map<QuadKey, std::vector<HexFaceUse>> faces;
   for (size_t h = 0; h < hexes.size(); ++h)
     for (int f = 0; f < 6; ++f)
-    {
-      QuadKey key;
-      for (int k = 0; k < 4; ++k)
-        key[k] = hexes[h][HexFaces[f][k]];
-      std::sort(key.begin(), key.end());
-      faces[key].push_back({ int(h), f });
-    }
+      faces[KeyOfFace(hexes[h], f)].push_back({ int(h), f });
   return faces;
+}
+
+std::vector<HexFaceUse> BoundaryFaceUses(const std::vector<std::array<int, 8>>& hexes)
+{
+  std::vector<std::pair<QuadKey, HexFaceUse>> faces;
+  faces.reserve(6 * hexes.size());
+  for (size_t h = 0; h < hexes.size(); ++h)
+    for (int f = 0; f < 6; ++f)
+      faces.push_back({ KeyOfFace(hexes[h], f), { int(h), f } });
+  std::sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<HexFaceUse> boundary;
+  for (size_t i = 0; i < faces.size();)
+  {
+    size_t j = i + 1;
+    while (j < faces.size() && faces[j].first == faces[i].first)
+      ++j;
+    if (j - i == 1)
+      boundary.push_back(faces[i].second);
+    i = j;
+  }
+  std::sort(boundary.begin(), boundary.end(),
+    [](const HexFaceUse& a, const HexFaceUse& b) { return a.Hex != b.Hex ? a.Hex < b.Hex : a.Face < b.Face; });
+  return boundary;
 }
 
 std::vector<std::array<int, 4>> BoundaryQuads(const std::vector<std::array<int, 8>>& hexes)

@@ -27,6 +27,9 @@ struct HexFaceUse
 };
 
 std::map<QuadKey, std::vector<HexFaceUse>> CollectHexFaces(const std::vector<std::array<int, 8>>& hexes);
+// The faces used by one hex only (the boundary), sorted by hex and face: by sorting, not a map,
+// so that a million hexes take a second.
+std::vector<HexFaceUse> BoundaryFaceUses(const std::vector<std::array<int, 8>>& hexes);
 // The quads used by one hex, outward, as point IDs.
 std::vector<std::array<int, 4>> BoundaryQuads(const std::vector<std::array<int, 8>>& hexes);
 std::map<EdgeKey, int> CountHexEdges(const std::vector<std::array<int, 8>>& hexes);

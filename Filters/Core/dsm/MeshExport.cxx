@@ -30,17 +30,6 @@ std::string PatchName(int patch)
   return "patch_" + std::to_string(patch);
 }
 
-// The named sets in the order they are written: the patches, then the groups, each with its patches.
-std::vector<std::pair<std::string, std::vector<int>>> NamedSets(const BoundaryGroups& boundary)
-{
-  std::vector<std::pair<std::string, std::vector<int>>> sets;
-  for (int p = 0; p < boundary.Patches; ++p)
-    sets.push_back({ PatchName(p), { p } });
-  for (const auto& [name, patches] : boundary.Groups)
-    sets.push_back({ name, patches });
-  return sets;
-}
-
 // The boundary faces by patch and side (HexFaces index): [patch * 6 + side] -> indices into Faces.
 std::vector<std::vector<size_t>> FacesBySide(const BoundaryGroups& boundary)
 {
@@ -86,32 +75,54 @@ void GmshEntities(std::ostream& out, const std::vector<Vec3>& points, const Boun
 }
 }
 
-BoundaryGroups FindBoundaryGroups(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
-  const SurfaceMesh& surface, const std::vector<int>& trianglePatch, const std::map<std::string, std::vector<int>>& groups)
+std::vector<std::pair<std::string, std::vector<int>>> NamedSets(const BoundaryGroups& boundary)
+{
+  std::vector<std::pair<std::string, std::vector<int>>> sets;
+  for (int p = 0; p < boundary.Patches; ++p)
+    sets.push_back({ PatchName(p), { p } });
+  for (const auto& [name, patches] : boundary.Groups)
+    sets.push_back({ name, patches });
+  return sets;
+}
+
+std::vector<int> NodesOnPatches(const BoundaryGroups& boundary, const std::vector<int>& patches,
+  const std::vector<std::array<int, 8>>& hexes)
+{
+  const std::set<int> members(patches.begin(), patches.end());
+  std::set<int> nodes;
+  for (const auto& f : boundary.Faces)
+    if (members.count(f.Patch))
+      for (int k = 0; k < 4; ++k)
+        nodes.insert(hexes[size_t(f.Hex)][size_t(HexFaces[f.Face][k])]);
+  return { nodes.begin(), nodes.end() };
+}
+
+void CheckBoundaryGroups(const std::map<std::string, std::vector<int>>& groups, int patches)
+{
+  for (const auto& [name, members] : groups)
+  {
+    if (!IsPlainName(name) || name.rfind("patch_", 0) == 0 || name == "volume")
+      throw InputError("boundary group '" + name +
+        "': a name of letters, digits, '_' and '-', not 'volume' nor starting with 'patch_'");
+    for (int p : members)
+      if (p < 0 || p >= patches)
+        throw InputError("boundary group '" + name + "': patch " + std::to_string(p) + " does not exist (the surface has " +
+          std::to_string(patches) + " patches, 0.." + std::to_string(patches - 1) +
+          "; dsm-layout --features lists them beside the arcs)");
+  }
+}
+
+BoundaryGroups FindBoundaryFaces(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
+  const SurfaceMesh& surface, const std::vector<int>& trianglePatch)
 {
   if (trianglePatch.size() != surface.Triangles.size())
     throw InputError("boundary groups: one patch per surface triangle is needed");
   BoundaryGroups boundary;
   for (int p : trianglePatch)
     boundary.Patches = std::max(boundary.Patches, p + 1);
-  for (const auto& [name, patches] : groups)
-  {
-    if (!IsPlainName(name) || name.rfind("patch_", 0) == 0 || name == "volume")
-      throw InputError("boundary group '" + name +
-        "': a name of letters, digits, '_' and '-', not 'volume' nor starting with 'patch_'");
-    for (int p : patches)
-      if (p < 0 || p >= boundary.Patches)
-        throw InputError("boundary group '" + name + "': patch " + std::to_string(p) + " does not exist (the surface has " +
-          std::to_string(boundary.Patches) + " patches, 0.." + std::to_string(boundary.Patches - 1) +
-          "; dsm-layout --features lists them beside the arcs)");
-  }
-  boundary.Groups = groups;
   const SurfaceDistance distance(surface);
-  for (const auto& [quad, uses] : CollectHexFaces(hexes))
+  for (const HexFaceUse& use : BoundaryFaceUses(hexes))
   {
-    if (uses.size() != 1)
-      continue;
-    const auto& use = uses.front();
     Vec3 centroid = Vec3::Zero();
     for (int k = 0; k < 4; ++k)
       centroid += points[size_t(hexes[size_t(use.Hex)][size_t(HexFaces[use.Face][k])])] / 4;
@@ -119,6 +130,20 @@ BoundaryGroups FindBoundaryGroups(const std::vector<Vec3>& points, const std::ve
   }
   std::sort(boundary.Faces.begin(), boundary.Faces.end(),
     [](const auto& a, const auto& b) { return std::tie(a.Patch, a.Hex, a.Face) < std::tie(b.Patch, b.Hex, b.Face); });
+  return boundary;
+}
+
+BoundaryGroups FindBoundaryGroups(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
+  const SurfaceMesh& surface, const std::vector<int>& trianglePatch, const std::map<std::string, std::vector<int>>& groups)
+{
+  if (trianglePatch.size() != surface.Triangles.size())
+    throw InputError("boundary groups: one patch per surface triangle is needed");
+  int patches = 0;
+  for (int p : trianglePatch)
+    patches = std::max(patches, p + 1);
+  CheckBoundaryGroups(groups, patches);
+  BoundaryGroups boundary = FindBoundaryFaces(points, hexes, surface, trianglePatch);
+  boundary.Groups = groups;
   return boundary;
 }
 
@@ -207,21 +232,17 @@ void WriteAbaqus(const std::string& path, const std::vector<Vec3>& points, const
     for (const auto& [name, patches] : NamedSets(boundary))
     {
       std::ostringstream sides;
-      std::set<int> nodes;
       for (int p : patches)
         for (int side = 0; side < 6; ++side)
-        {
-          const auto& faces = bySide[size_t(p) * 6 + size_t(side)];
-          for (size_t i : faces)
-            for (int k = 0; k < 4; ++k)
-              nodes.insert(hexes[size_t(boundary.Faces[i].Hex)][size_t(HexFaces[side][k])] + 1);
-          if (!faces.empty())
+          if (!bySide[size_t(p) * 6 + size_t(side)].empty())
             sides << PatchName(p) << "_S" << side + 1 << ", S" << side + 1 << "\n";
-        }
+      std::vector<int> nodes = NodesOnPatches(boundary, patches, hexes);
       if (nodes.empty())
         continue;
+      for (int& n : nodes)
+        ++n;
       out << "*SURFACE, TYPE=ELEMENT, NAME=" << name << "\n" << sides.str() << "*NSET, NSET=" << name << "\n";
-      list(out, std::vector<int>(nodes.begin(), nodes.end()));
+      list(out, nodes);
     }
   });
 }

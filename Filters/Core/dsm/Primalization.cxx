@@ -224,6 +224,9 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
     result.Report.FeaturesRequired = false;
     result.Warning = "the mesh misses features of the input (let through):\n" + result.Report.Describe();
   }
+  result.Boundary = FindBoundaryFaces(
+    result.Mesh.Points, result.Mesh.Hexes, maps.Boundary, SurfacePatches(maps.Boundary, maps.Features));
+  clock.Lap("boundary patches");
   if (progress)
     progress(1);
   return result;

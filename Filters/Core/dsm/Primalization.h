@@ -10,6 +10,7 @@
 #include "dsm/HarmonicPrimalization.h"
 #include "dsm/HexMeshValidator.h"
 #include "dsm/HexSmoothing.h"
+#include "dsm/MeshExport.h"
 
 namespace dsm
 {
@@ -67,6 +68,9 @@ struct PrimalizationResult
   std::string Refusal;
   // Set when missing features were let through (AllowMissingFeatures).
   std::string Warning;
+  // Of an accepted mesh: its boundary faces on the surface patches (SurfacePatches of the domain's
+  // boundary and features), for the solver formats; no groups (those are the configuration's).
+  BoundaryGroups Boundary;
   bool Accepted() const { return Refusal.empty(); }
 };
 
