@@ -287,13 +287,17 @@ inline void ReportDiagnostics(vtkPolyData* diagnostics)
     return values;
   };
   auto* warning = vtkIntArray::SafeDownCast(data->GetArray("Warning"));
+  auto* cause = vtkIntArray::SafeDownCast(data->GetArray("CauseSheetId"));
   for (vtkIdType i = 0; i < diagnostics->GetNumberOfPoints(); ++i)
   {
     double p[3];
     diagnostics->GetPoint(i, p);
-    list.push_back({ { "type", text("Type", i) }, { "warning", warning && warning->GetValue(i) != 0 },
+    nlohmann::json item = { { "type", text("Type", i) }, { "warning", warning && warning->GetValue(i) != 0 },
       { "message", text("Message", i) }, { "sheets", ids("SheetIds", i) }, { "arcs", ids("ArcIds", i) },
-      { "nodes", ids("NodeIds", i) }, { "location", { p[0], p[1], p[2] } } });
+      { "nodes", ids("NodeIds", i) }, { "location", { p[0], p[1], p[2] } } };
+    if (cause && cause->GetValue(i) >= 0)
+      item["probable_cause_sheet"] = cause->GetValue(i); // this violation names the sheet in most of them
+    list.push_back(std::move(item));
   }
 }
 

@@ -7,6 +7,7 @@ find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
 
 add_library(DualSheetCore STATIC
   dsm/ConfigurationCheck.cxx
+  dsm/RegionWidth.cxx
   dsm/ConformingRefinement.cxx
   dsm/Domain.cxx
   dsm/DualFaceParameterization.cxx

@@ -365,6 +365,11 @@ ConfigurationThresholds ReadThresholds(vtkUnstructuredGrid* domain)
     {
       thresholds.MinimumAngleDegrees = fromFile->GetValue(0);
       thresholds.C2Distance = fromFile->GetValue(1);
+      if (fromFile->GetNumberOfValues() >= 4)
+      {
+        thresholds.ThinRegionTets = fromFile->GetValue(2);
+        thresholds.NodeNearSheetTets = fromFile->GetValue(3);
+      }
     }
   if (auto names = vtkStringArray::SafeDownCast(domain->GetFieldData()->GetAbstractArray("DualSheetNames")))
     for (vtkIdType i = 0; i < names->GetNumberOfValues(); ++i)
@@ -726,8 +731,10 @@ vtkSmartPointer<vtkPolyData> FromDiagnostics(const std::vector<Diagnostic>& diag
   auto nodes = NamedArray<vtkStringArray>("NodeIds");
   auto typeId = NamedArray<vtkIntArray>("TypeId");
   auto warning = NamedArray<vtkIntArray>("Warning"); // 1: a limit on quality, not a violation
+  auto cause = NamedArray<vtkIntArray>("CauseSheetId"); // Diagnostic::Cause
   for (const Diagnostic& d : diagnostics)
   {
+    cause->InsertNextValue(d.Cause);
     positions.push_back(d.Location);
     type->InsertNextValue(ToString(d.Type));
     typeId->InsertNextValue(int(d.Type));
@@ -738,7 +745,7 @@ vtkSmartPointer<vtkPolyData> FromDiagnostics(const std::vector<Diagnostic>& diag
     nodes->InsertNextValue(JoinIds(d.Nodes));
   }
   auto pd = PointCloud(positions);
-  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ type, typeId, warning, message, sheets, arcs, nodes })
+  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ type, typeId, warning, cause, message, sheets, arcs, nodes })
     pd->GetPointData()->AddArray(a);
   return pd;
 }

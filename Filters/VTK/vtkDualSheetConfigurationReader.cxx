@@ -71,6 +71,8 @@ int vtkDualSheetConfigurationReader::RequestData(vtkInformation*, vtkInformation
     thresholds->SetName("DualSheetThresholds");
     thresholds->InsertNextValue(config.Thresholds.MinimumAngleDegrees);
     thresholds->InsertNextValue(config.Thresholds.C2Distance);
+    thresholds->InsertNextValue(config.Thresholds.ThinRegionTets);
+    thresholds->InsertNextValue(config.Thresholds.NodeNearSheetTets);
     output->GetFieldData()->AddArray(thresholds);
     dsm::vtk::AddBoundaryGroupNames(output->GetFieldData(), config.BoundaryGroups);
   }

@@ -83,14 +83,16 @@ int vtkDualSheetIntersect::RequestData(vtkInformation*, vtkInformationVector** i
     }
     this->NumberOfDiagnostics = static_cast<int>(violations.size());
     this->NumberOfWarnings = static_cast<int>(warnings.size());
-    if (!warnings.empty())
-      vtkWarningMacro("The sheet configuration is valid, with " << warnings.size() << " warning(s):\n"
-                                                               << dsm::Describe(warnings));
     // An invalid configuration is a step of design, not a failure of this filter: its outputs
     // hold the dual structure and the diagnostics (Hex Layout Extract refuses to build on it).
     if (!violations.empty())
       vtkWarningMacro("The sheet configuration is invalid (" << violations.size() << " violation(s)):\n"
                                                             << dsm::Describe(violations));
+    if (!warnings.empty())
+    {
+      const char* lead = violations.empty() ? "The sheet configuration is valid, with " : "And ";
+      vtkWarningMacro(<< lead << warnings.size() << " warning(s):\n" << dsm::Describe(warnings));
+    }
   }
   catch (const dsm::Aborted&)
   {

@@ -92,6 +92,90 @@ TEST(Diagnostics, ASheetOnABoundaryFaceIsAWarningNamingIt)
     [](const dsm::Diagnostic& d) { return d.Type == DiagnosticType::SheetOnBoundary; }));
 }
 
+// Warnings before the long run: a plane 0.03 under the cube's top face leaves a layer thinner
+// than two tets between it and the face (one warning for the four regions the center planes cut
+// it into), and the top corners closer to it than a tet edge. The center planes alone warn of
+// nothing.
+TEST(Diagnostics, AThinLayerAndANodeNearASheetAreWarningsWithRemedies)
+{
+  const ChainRun clear = RunConfiguration(Configuration("cube.off", CenterPlanes()));
+  EXPECT_TRUE(clear.Warnings.empty()) << dsm::Describe(clear.Warnings);
+  const ChainRun r = RunConfiguration(Configuration("cube.off", CenterPlanes() + "," + Plane(0, 0, 0.47, 0, 0, 1)));
+  const double tet = TetSize(r);
+  ASSERT_LT(0.03, 2 * tet);
+  std::vector<const dsm::Diagnostic*> thin, near;
+  for (const auto& d : r.Warnings)
+  {
+    if (d.Type == DiagnosticType::ThinRegion)
+      thin.push_back(&d);
+    if (d.Type == DiagnosticType::NodeNearSheet)
+      near.push_back(&d);
+  }
+  ASSERT_EQ(thin.size(), 1u) << dsm::Describe(r.Warnings);
+  EXPECT_EQ(thin[0]->Sheets, std::vector<int>{ 3 });
+  EXPECT_GT(thin[0]->Location.z(), 0.47 - 1e-9);
+  const std::string& m = thin[0]->Message;
+  EXPECT_NE(m.find("the layer between sheet 3 and the boundary is 0.0"), std::string::npos) << m;
+  EXPECT_NE(m.find("(4 regions between the sheets"), std::string::npos) << m;
+  EXPECT_NE(m.find("move the sheet at least"), std::string::npos) << m;
+  EXPECT_NE(m.find("or use a tet edge of"), std::string::npos) << m;
+  // The four top corners, each 0.03 from the plane.
+  std::set<Vec3, bool (*)(const Vec3&, const Vec3&)> corners(
+    [](const Vec3& a, const Vec3& b) { return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3); });
+  for (const auto* d : near)
+  {
+    EXPECT_EQ(d->Sheets, std::vector<int>{ 3 });
+    ASSERT_EQ(d->Nodes.size(), 1u);
+    EXPECT_NEAR(d->Location.z(), 0.5, 1e-9);
+    EXPECT_NE(d->Message.find("is 0.03 from sheet 3"), std::string::npos) << d->Message;
+    corners.insert(d->Location);
+  }
+  EXPECT_EQ(near.size(), 4u) << dsm::Describe(r.Warnings);
+  EXPECT_EQ(corners.size(), 4u);
+  // Warnings, not violations: the configuration stays valid.
+  EXPECT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+}
+
+// A cylinder sheet a little larger than the cube's half width cuts out through its side faces:
+// one cause, many violations. It comes first, named as the probable cause, and the others that
+// name it are marked; the codes are spelled out as the sheets a region lies in front of and behind.
+// (The names are checked through dsm-layout: this harness gives the checks none.)
+TEST(Diagnostics, OneSheetInMostViolationsIsNamedAsTheirProbableCause)
+{
+  const std::string big = R"({"type": "cylinder", "name": "big", "center": [0,0,0], "axis": [0,0,1], "radius": 0.55})";
+  const ChainRun r = RunConfiguration(Configuration("cube.off", Plane(0, 0, 0, 1, 0, 0) + "," + Plane(0, 0, 0, 0, 1, 0) +
+    "," + Plane(0, 0, -0.2, 0, 0, 1) + "," + Plane(0, 0, 0.2, 0, 0, 1) + "," + big));
+  ASSERT_GE(r.Diagnostics.size(), 6u);
+  size_t naming = 0;
+  for (const auto& d : r.Diagnostics)
+    naming += std::count(d.Sheets.begin(), d.Sheets.end(), 4) ? 1 : 0;
+  ASSERT_GE(2 * naming, r.Diagnostics.size());
+  const std::string first = r.Diagnostics[0].Message;
+  EXPECT_NE(first.find("; probable cause: sheet 4, in " + std::to_string(naming) + " of " +
+              std::to_string(r.Diagnostics.size()) + " violations"),
+    std::string::npos)
+    << first;
+  for (size_t i = 0; i < r.Diagnostics.size(); ++i)
+  {
+    const auto& d = r.Diagnostics[i];
+    const bool names = std::count(d.Sheets.begin(), d.Sheets.end(), 4) > 0;
+    EXPECT_EQ(i < naming, names) << "the violations naming the cause come first: " << d.Message;
+    EXPECT_EQ(d.Cause, names ? 4 : -1);
+    if (i > 0 && names)
+      EXPECT_NE(d.Message.find("; with the probable cause, sheet 4"), std::string::npos) << d.Message;
+  }
+  const auto c3 = std::find_if(r.Diagnostics.begin(), r.Diagnostics.end(),
+    [](const dsm::Diagnostic& d) { return d.Type == DiagnosticType::C3; });
+  ASSERT_NE(c3, r.Diagnostics.end());
+  EXPECT_NE(c3->Message.find(" = front of "), std::string::npos) << c3->Message;
+  // One violation (C1 of two planes) has no probable cause.
+  const double a = 10 * M_PI / 180;
+  const ChainRun one = RunConfiguration(Configuration("cube.off",
+    Plane(0, 0, 0, 1, 0, 0) + "," + Plane(0, 0, 0, std::cos(a), std::sin(a), 0) + "," + Plane(0, 0, 0, 0, 0, 1)));
+  for (const auto& d : one.Diagnostics)
+    EXPECT_EQ(d.Cause, -1) << d.Message;
+}
+
 TEST(Diagnostics, C1AcuteAngle)
 {
   const double a = 10 * M_PI / 180;

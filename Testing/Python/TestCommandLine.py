@@ -102,6 +102,31 @@ d2 = [line for line in out.splitlines() if line.startswith("D2: ")]
 check(code == 2 and len(d2) == 1 and "is crossed 2 times by feature arc 11; sheet 6 'fan sector theta=122'; feature arc 11; at (" in d2[0],
       "dsm-layout: an arc crossing one boundary dual edge twice is a D2 violation naming the arc and the sheet (%s)" % d2)
 
+# Diagnostics in the user's terms: a cylinder too large for the cube (it cuts off only the corners) is the probable
+# cause of most violations, named first with its name, the others marked; --json says which
+# violations name it. The warnings before the long run come with the violations ("And N warnings").
+big = {"format": "dual-sheets", "version": 1, "surface": data("cube.off"), "sheets": [
+    {"type": "plane", "name": "x=0", "origin": [0, 0, 0], "normal": [1, 0, 0]},
+    {"type": "plane", "name": "y=0", "origin": [0, 0, 0], "normal": [0, 1, 0]},
+    {"type": "plane", "name": "low", "origin": [0, 0, -0.2], "normal": [0, 0, 1]},
+    {"type": "plane", "name": "high", "origin": [0, 0, 0.2], "normal": [0, 0, 1]},
+    {"type": "cylinder", "name": "big", "center": [0, 0, 0], "axis": [0, 0, 1], "radius": 0.7}]}
+with open(temp("big-cylinder.json"), "w") as f:
+    json.dump(big, f)
+result = subprocess.run([tool, temp("big-cylinder.json"), "-o", temp("big.vtu"), "--json"], capture_output=True, text=True)
+report = json.loads(result.stdout)
+violations = [d for d in report["diagnostics"] if not d["warning"]]
+marked = [d for d in violations if d.get("probable_cause_sheet") == 4]
+check(result.returncode == 2 and "; probable cause: sheet 4 'big', in %d of %d violations" % (len(marked), len(violations))
+      in violations[0]["message"] and violations[0]["message"].startswith(violations[0]["type"] + ": ")
+      and all(d["message"].endswith("; with the probable cause, sheet 4 'big'") for d in marked[1:]) and violations[:len(marked)] == marked
+      and "And 9 warning(s)" in result.stderr and "code +++++ = front of 0 'x=0', 1 'y=0', 2 'low', 3 'high', 4 'big'" in result.stderr,
+      "dsm-layout: the probable cause first, by name, its %d violations marked, codes spelled out" % len(marked))
+thin = [d for d in report["diagnostics"] if d["type"] == "ThinRegion"]
+check(len(thin) == 1 and thin[0]["warning"] and thin[0]["sheets"] == [4]
+      and "the layer between sheet 4 'big' and the boundary is 0.0" in thin[0]["message"] and "move the sheet at least" in thin[0]["message"],
+      "dsm-layout --json: the thin layer between the cylinder and the cube's faces, a warning with its remedy")
+
 with open(temp("bad.json"), "w") as f:
     f.write('{"format": "dual-sheets", "version": 1, "surface": "nowhere.off", "sheets": []}')
 code, out = run(temp("bad.json"), "-o", temp("bad.vtu"))

@@ -12,14 +12,21 @@ config = DualSheetConfigurationReader(FileName=data("fandisk.json"))
 intersect = DualSheetIntersect(Input=OutputPort(config, 0), FeatureGraph=OutputPort(config, 1))
 layout = HexLayoutExtract(Input=OutputPort(intersect, 0))
 # No violation; two D5 warnings, where its worst hexes are: arcs 11 and 28 run along two sides of
-# a boundary layout quad whose corner is 176-178 degrees.
+# a boundary layout quad whose corner is 176-178 degrees; and the warnings before the long run:
+# the layers thinner than two tets (sheet 8, 1.3 cm under the top face, among them) and the nodes
+# nearer a sheet than a tet edge.
 diagnostics = fetch(intersect, 1)
-warned = sorted(diagnostics.GetPointData().GetAbstractArray("ArcIds").GetValue(i)
-                for i in range(diagnostics.GetNumberOfPoints())
-                if diagnostics.GetPointData().GetArray("Warning").GetValue(i) == 1)
-check(diagnostics.GetNumberOfPoints() == 2 and warned == ["11", "28"],
-      "the design passes C1-C4 and D1-D5, with D5 warnings on arcs 11 and 28 (got %s of %d)"
-      % (warned, diagnostics.GetNumberOfPoints()))
+data = diagnostics.GetPointData()
+kinds = [data.GetAbstractArray("Type").GetValue(i) for i in range(diagnostics.GetNumberOfPoints())]
+warned = sorted(data.GetAbstractArray("ArcIds").GetValue(i) for i in range(diagnostics.GetNumberOfPoints())
+                if kinds[i] == "D5" and data.GetArray("Warning").GetValue(i) == 1)
+thin_top = [data.GetAbstractArray("Message").GetValue(i) for i in range(diagnostics.GetNumberOfPoints())
+            if kinds[i] == "ThinRegion" and data.GetAbstractArray("SheetIds").GetValue(i) == "8"]
+check(all(data.GetArray("Warning").GetValue(i) == 1 for i in range(diagnostics.GetNumberOfPoints()))
+      and warned == ["11", "28"] and set(kinds) == {"D5", "ThinRegion", "NodeNearSheet"} and len(thin_top) == 1
+      and "the layer between sheet 8 'under the top face y=0.243' and the boundary is 0.01" in thin_top[0],
+      "the design passes C1-C4 and D1-D5, with D5 warnings on arcs 11 and 28 and the thin layer under the top face "
+      "among the warnings before the long run (got %s, %s)" % (warned, sorted(set(kinds))))
 check(fetch(layout).GetNumberOfCells() == 39, "39 layout hexes (got %d)" % fetch(layout).GetNumberOfCells())
 
 mesh = HarmonicPrimalize(Input=OutputPort(config, 0), FeatureGraph=OutputPort(config, 1), SubdivisionOverride=2)

@@ -4,6 +4,7 @@
 #include "dsm/HexLayout.h"
 #include "dsm/HexMeshValidator.h"
 #include "dsm/HexMeshTopology.h"
+#include "dsm/RegionWidth.h"
 
 #include "dsm/Tetrahedralize.h"
 
@@ -36,6 +37,8 @@ const char* ToString(DiagnosticType type)
     case DiagnosticType::D6: return "D6";
     case DiagnosticType::SheetOutsideVolume: return "SheetOutsideVolume";
     case DiagnosticType::SheetOnBoundary: return "SheetOnBoundary";
+    case DiagnosticType::ThinRegion: return "ThinRegion";
+    case DiagnosticType::NodeNearSheet: return "NodeNearSheet";
   }
   return "?";
 }
@@ -69,11 +72,17 @@ public:
     CheckRegionsHaveVertices();
     CheckRepeatedTriplets();
     CheckRepeatedBoundaryPairs();
+    CheckRegionWidths();
     if (!Thresholds.FeaturesKnown)
+    {
+      MarkProbableCause();
       return std::move(Result);
+    }
     if (!Features.Nodes.empty() || !Features.Arcs.empty())
       CheckFeatures();
     CheckCornersOnSmoothBoundary();
+    CheckNodesNearSheets();
+    MarkProbableCause();
     return std::move(Result);
   }
 
@@ -169,6 +178,140 @@ private:
               "remove it if that face needs no layer of its own";
       Add(DiagnosticType::SheetOnBoundary, area > 0 ? Vec3(weighted / area) : Mesh.Points[size_t(Mesh.BoundaryTriangles[0][0])],
         { int(s) }, {}, {}, what.str(), true);
+    }
+  }
+
+  // One sheet in most violations (at least 3, half of them, more than any other sheet) is their
+  // probable cause (a cylinder too large cuts everything): its violations come first, the first
+  // saying so at its end and the others marked as going with it (the type stays first).
+  void MarkProbableCause()
+  {
+    std::map<int, int> count;
+    int violations = 0;
+    for (const Diagnostic& d : Result)
+      if (!d.Warning)
+      {
+        ++violations;
+        for (int id : d.Sheets)
+          ++count[id];
+      }
+    int cause = -1, most = 0, second = 0;
+    for (const auto& [id, n] : count)
+      if (n > most)
+      {
+        second = most;
+        most = n;
+        cause = id;
+      }
+      else
+        second = std::max(second, n);
+    if (most < 3 || 2 * most < violations || most == second)
+      return;
+    const auto index = size_t(std::find(Ids.begin(), Ids.end(), cause) - Ids.begin());
+    const std::string name = SheetList({ int(index) });
+    std::stable_partition(Result.begin(), Result.end(), [&](const Diagnostic& d) {
+      return !d.Warning && std::count(d.Sheets.begin(), d.Sheets.end(), cause);
+    });
+    for (int i = 0; i < most; ++i)
+    {
+      Diagnostic& d = Result[size_t(i)];
+      d.Cause = cause;
+      d.Message += i == 0 ? "; probable cause: " + name + ", in " + std::to_string(most) + " of " +
+          std::to_string(violations) + " violations (fix it first; those marked as with it may follow from it)"
+                          : "; with the probable cause, " + name;
+    }
+  }
+
+  // A code in the user's terms: "+-0 = front of 0 'a' / back of 1 / on 2 'c'" (sheet IDs and names).
+  std::string Spelled(const ElementCode& code) const
+  {
+    std::string text = code + " =";
+    const char* sides[3] = { "front of", "back of", "on" };
+    const char marks[3] = { '+', '-', '0' };
+    bool first = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      std::string list;
+      for (size_t i = 0; i < code.size() && i < Ids.size(); ++i)
+        if (code[i] == marks[k])
+        {
+          list += (list.empty() ? "" : ", ") + std::to_string(Ids[i]);
+          if (i < Thresholds.SheetNames.size() && !Thresholds.SheetNames[i].empty())
+            list += " '" + Thresholds.SheetNames[i] + "'";
+        }
+      if (list.empty())
+        continue;
+      text += std::string(first ? " " : " / ") + sides[k] + " " + list;
+      first = false;
+    }
+    return text;
+  }
+
+  // "sheets 0 'top' and 3", "sheet 0 'top' and the boundary" (sheet indices, -1 the boundary).
+  std::string WallList(const std::vector<int>& walls) const
+  {
+    std::vector<int> sheets;
+    std::copy_if(walls.begin(), walls.end(), std::back_inserter(sheets), [](int w) { return w >= 0; });
+    if (sheets.empty())
+      return "the boundary";
+    std::string list = SheetList(Sorted(sheets));
+    if (const size_t comma = list.rfind(", "); sheets.size() == 2 && comma != std::string::npos)
+      list.replace(comma, 2, " and ");
+    return list + (sheets.size() < walls.size() ? " and the boundary" : "");
+  }
+
+  // ThinRegion: the maps of a region fewer than two tets wide fold and its hexes come out flat.
+  // One warning per pair of walls (a layer the other sheets cut into many regions is one cause),
+  // at its thinnest region.
+  void CheckRegionWidths()
+  {
+    if (!(Thresholds.ThinRegionTets > 0))
+      return;
+    const double tet = MeanEdgeLength(Mesh), limit = Thresholds.ThinRegionTets * tet;
+    std::map<std::vector<int>, std::vector<RegionWidth>> byWalls;
+    for (RegionWidth& r : MeasureRegionWidths(Mesh, Values))
+      if (r.Width < limit)
+        byWalls[r.Walls].push_back(std::move(r));
+    for (const auto& [walls, regions] : byWalls)
+    {
+      const RegionWidth& thinnest = *std::min_element(
+        regions.begin(), regions.end(), [](const RegionWidth& a, const RegionWidth& b) { return a.Width < b.Width; });
+      std::vector<int> sheets;
+      std::copy_if(walls.begin(), walls.end(), std::back_inserter(sheets), [](int w) { return w >= 0; });
+      std::ostringstream what;
+      what.precision(3);
+      what << "the layer between " << WallList(walls) << " is " << thinnest.Width << " wide ("
+           << regions.size() << (regions.size() == 1 ? " region" : " regions") << " between the sheets, the thinnest with code "
+           << Spelled(thinnest.Code) << "), less than " << Thresholds.ThinRegionTets << " tet edges (" << limit << "): move "
+           << (sheets.size() == 2 ? "one of the sheets" : "the sheet") << " at least " << limit - thinnest.Width
+           << " farther, or use a tet edge of " << thinnest.Width / Thresholds.ThinRegionTets
+           << " or less (target_edge_length, --tet-edge-length)";
+      Add(DiagnosticType::ThinRegion, thinnest.Center, sheets, {}, {}, what.str(), true);
+    }
+  }
+
+  // NodeNearSheet: a node a sheet passes within a tet edge of leaves its dual face no tets
+  // between the node and the sheet.
+  void CheckNodesNearSheets()
+  {
+    if (!(Thresholds.NodeNearSheetTets > 0))
+      return;
+    const double tet = MeanEdgeLength(Mesh), limit = Thresholds.NodeNearSheetTets * tet;
+    for (size_t n = 0; n < Features.Nodes.size(); ++n)
+    {
+      const std::vector<double> near = DistancesToSheets(Mesh, Values, Features.Nodes[n]);
+      for (size_t s = 0; s < near.size(); ++s)
+      {
+        if (!(near[s] < limit))
+          continue;
+        std::ostringstream what;
+        what.precision(3);
+        what << "feature node " << n << " is " << near[s] << " from " << SheetList({ int(s) })
+             << ", less than " << Thresholds.NodeNearSheetTets << " tet edge (" << limit << "): move the sheet at least "
+             << limit - near[s] << " away from the node, or use a tet edge of " << near[s] / Thresholds.NodeNearSheetTets
+             << " or less there";
+        Add(DiagnosticType::NodeNearSheet, Mesh.Points[size_t(Features.Nodes[n])], { int(s) }, {}, { int(n) }, what.str(), true);
+      }
     }
   }
 
@@ -276,10 +419,10 @@ private:
         const CodeRegion& region = Dual.Regions[r];
         if (!corners.count(code))
           Add(DiagnosticType::C3, region.Centroid, region.BoundingSheets, {}, {},
-            "a region bounded by sheets (code " + code + ") is the corner of no layout hex");
+            "a region bounded by sheets (code " + Spelled(code) + ") is the corner of no layout hex");
         else if (r != largest)
           Add(DiagnosticType::C3, region.Centroid, region.BoundingSheets, {}, {},
-            "a region bounded by sheets (code " + code + ") shares its layout vertex with " +
+            "a region bounded by sheets (code " + Spelled(code) + ") shares its layout vertex with " +
               std::to_string(regions.size() - 1) + " other region(s)");
         if (region.BoundaryPieces.size() > 1)
         {
@@ -287,7 +430,7 @@ private:
           for (const Vec3& p : region.BoundaryPieces)
             where += (where.empty() ? "" : ", ") + FormatPoint(p);
           Add(DiagnosticType::C3, region.BoundaryPieces.front(), region.BoundingSheets, {}, {},
-            "a region bounded by sheets (code " + code + ") meets the boundary in " +
+            "a region bounded by sheets (code " + Spelled(code) + ") meets the boundary in " +
               std::to_string(region.BoundaryPieces.size()) + " separate pieces (" + where +
               "), which its one layout vertex cannot join; add a sheet that separates them");
         }
@@ -356,7 +499,7 @@ private:
           sheets.push_back(int(k));
       Add(DiagnosticType::C4, points[0], sheets, {}, {},
         "the same two sheets meet the boundary at " + std::to_string(points.size()) +
-          " locations with no other sheet between them (code " + code + ": " + where +
+          " locations with no other sheet between them (code " + Spelled(code) + "; at " + where +
           "), so one boundary layout quad would stand for both");
     }
   }
@@ -477,7 +620,7 @@ private:
     for (const auto& [code, nodes] : nodesOfFace)
       if (nodes.size() > 1)
         Add(DiagnosticType::D1, Mesh.Points[Features.Nodes[nodes[0]]], {}, {}, nodes,
-          "a boundary dual face (code " + code + ") encloses " + std::to_string(nodes.size()) + " feature nodes");
+          "a boundary dual face (code " + Spelled(code) + ") encloses " + std::to_string(nodes.size()) + " feature nodes");
 
     std::vector<std::vector<ArcPiece>> pieces(arcs.size());
     std::vector<std::vector<Crossing>> crossingsOf(arcs.size());
@@ -516,7 +659,7 @@ private:
         ? "is crossed " + std::to_string(crossing.size()) + " times by feature arc " + std::to_string(*arcIds.begin())
         : "is crossed by " + std::to_string(arcIds.size()) + " feature arcs";
       Add(DiagnosticType::D2, crossing.front().second, { sheet }, { arcIds.begin(), arcIds.end() }, {},
-        "a boundary dual edge (code " + code + ") " + what);
+        "a boundary dual edge (code " + Spelled(code) + ") " + what);
     }
     // D3
     std::map<ElementCode, std::set<int>> arcsOfFace;
@@ -537,7 +680,7 @@ private:
           continue;
         others.insert(others.begin(), int(a));
         Add(DiagnosticType::D3, p.Location, {}, others, nodes,
-          "feature arc " + std::to_string(a) + " runs through a boundary dual face (code " + p.Code +
+          "feature arc " + std::to_string(a) + " runs through a boundary dual face (code " + Spelled(p.Code) +
             ") that also holds other feature arcs or nodes");
       }
     CheckArcsAlongQuadCorners(crossingsOf);
@@ -577,7 +720,7 @@ private:
           if (layout.CellCodes[h][s] == '0')
             sheets.push_back(int(s));
         Add(DiagnosticType::D6, layout.Points[hex[corner]], sheets, {}, {},
-          "the layout vertex of boundary dual cell " + code + " is a corner of one hex (code " + layout.CellCodes[h] +
+          "the layout vertex of boundary dual cell " + Spelled(code) + " is a corner of one hex (code " + Spelled(layout.CellCodes[h]) +
             ") with three faces on a smooth part of the boundary, so its subdivisions there flatten (a scaled "
             "Jacobian that tends to 0 as they get finer); "
             "add a sheet that cuts this corner off (the vertex then has more hexes), or move these three so that "
@@ -644,7 +787,7 @@ private:
         std::ostringstream what;
         what << std::fixed << std::setprecision(1) << "feature arc " << a
              << " crosses two sheets next to where they meet the boundary, so it runs along two consecutive sides "
-             << "of one boundary layout quad (code " << corner << "), whose corner on the arc is " << 180 - turn
+             << "of one boundary layout quad (code " << Spelled(corner) << "), whose corner on the arc is " << 180 - turn
              << " degrees (the arc turns " << turn << ", below the " << Thresholds.MinimumAngleDegrees
              << "-degree minimum): " << std::setprecision(3)
              << (warning ? "hexes there have a scaled Jacobian of about " : "no hex there reaches the scaled Jacobian floor ")

@@ -27,7 +27,12 @@ enum class DiagnosticType
   // Ours: a hex's corner with three faces on a smooth part of the boundary (flat when subdivided).
   D6,
   SheetOutsideVolume, // a sheet that does not cut the volume: no dual face at all
-  SheetOnBoundary     // a warning: a sheet lies on part of the boundary, where it cuts nothing
+  SheetOnBoundary,    // a warning: a sheet lies on part of the boundary, where it cuts nothing
+  // Warnings before the long run (ours): a region between sheets narrower than ThinRegionTets
+  // tet edges (its maps and hexes are resolved by too few tets); a feature node nearer a sheet
+  // than NodeNearSheetTets tet edges (its boundary dual face is squeezed against the sheet).
+  ThinRegion,
+  NodeNearSheet
 };
 const char* ToString(DiagnosticType type);
 
@@ -41,6 +46,9 @@ struct Diagnostic
   std::string Message;     // one line, with the type, the IDs and the location
   // A limit on the mesh's quality, not a violation: the configuration stays valid.
   bool Warning = false;
+  // The sheet ID of the probable cause when this violation names it (one sheet in most of them),
+  // else -1; such violations come first.
+  int Cause = -1;
 };
 
 struct ConfigurationThresholds
@@ -52,6 +60,9 @@ struct ConfigurationThresholds
   // SheetOnBoundary: a boundary triangle whose three corners have a sheet value within this
   // fraction of the sheet's largest |value| in the domain lies on the sheet.
   double OnBoundaryTolerance = 1e-6;
+  // ThinRegion and NodeNearSheet, in mean tet edges of the domain; 0 turns each off.
+  double ThinRegionTets = 2;
+  double NodeNearSheetTets = 1;
   // False where no feature graph is given (a filter's optional input left empty): D1-D6 need
   // one, since without it a cube's corners would look like D6's smooth ones.
   bool FeaturesKnown = true;

@@ -343,9 +343,14 @@ SheetConfiguration ParseSheetConfiguration(const std::string& text, const std::s
   if (r.Has("thresholds"))
   {
     const Reader t(json.at("thresholds"), name + ", thresholds");
-    t.OnlyKeys({ "min_angle", "c2_distance" });
+    t.OnlyKeys({ "min_angle", "c2_distance", "thin_region_tets", "node_near_sheet_tets" });
     c.Thresholds.MinimumAngleDegrees = t.Number("min_angle", c.Thresholds.MinimumAngleDegrees);
     c.Thresholds.C2Distance = t.Number("c2_distance", c.Thresholds.C2Distance);
+    c.Thresholds.ThinRegionTets = t.Number("thin_region_tets", c.Thresholds.ThinRegionTets);
+    c.Thresholds.NodeNearSheetTets = t.Number("node_near_sheet_tets", c.Thresholds.NodeNearSheetTets);
+    for (const char* key : { "thin_region_tets", "node_near_sheet_tets" })
+      if (const double v = t.Number(key, 0); !(v >= 0 && v <= 100))
+        t.Fail(std::string("key '") + key + "' must be in [0, 100] tet edges, not " + json.at("thresholds").at(key).dump());
     if (!(c.Thresholds.MinimumAngleDegrees >= 0 && c.Thresholds.MinimumAngleDegrees <= 90))
       t.Fail("key 'min_angle' must be in [0, 90] degrees, not " + json.at("thresholds").at("min_angle").dump());
     if (!(c.Thresholds.C2Distance >= 0))
@@ -435,7 +440,8 @@ std::string WriteSheetConfiguration(const SheetConfiguration& c, const std::stri
       edits["removed_arcs"] = e.RemovedArcs;
     json["feature_edits"] = edits;
   }
-  json["thresholds"] = { { "min_angle", c.Thresholds.MinimumAngleDegrees }, { "c2_distance", c.Thresholds.C2Distance } };
+  json["thresholds"] = { { "min_angle", c.Thresholds.MinimumAngleDegrees }, { "c2_distance", c.Thresholds.C2Distance },
+    { "thin_region_tets", c.Thresholds.ThinRegionTets }, { "node_near_sheet_tets", c.Thresholds.NodeNearSheetTets } };
   if (!c.BoundaryGroups.empty())
     json["boundary_groups"] = c.BoundaryGroups;
   json["sheets"] = Json::array();
