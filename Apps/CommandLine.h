@@ -297,6 +297,8 @@ inline void ReportDiagnostics(vtkPolyData* diagnostics)
       { "nodes", ids("NodeIds", i) }, { "location", { p[0], p[1], p[2] } } };
     if (cause && cause->GetValue(i) >= 0)
       item["probable_cause_sheet"] = cause->GetValue(i); // this violation names the sheet in most of them
+    if (const std::string sheet = text("SuggestedSheet", i); !sheet.empty())
+      item["suggested_sheet"] = nlohmann::json::parse(sheet); // ready to add to "sheets"
     list.push_back(std::move(item));
   }
 }

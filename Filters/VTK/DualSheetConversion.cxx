@@ -732,9 +732,11 @@ vtkSmartPointer<vtkPolyData> FromDiagnostics(const std::vector<Diagnostic>& diag
   auto typeId = NamedArray<vtkIntArray>("TypeId");
   auto warning = NamedArray<vtkIntArray>("Warning"); // 1: a limit on quality, not a violation
   auto cause = NamedArray<vtkIntArray>("CauseSheetId"); // Diagnostic::Cause
+  auto suggestion = NamedArray<vtkStringArray>("SuggestedSheet"); // configuration JSON, or empty
   for (const Diagnostic& d : diagnostics)
   {
     cause->InsertNextValue(d.Cause);
+    suggestion->InsertNextValue(d.SuggestedSheet);
     positions.push_back(d.Location);
     type->InsertNextValue(ToString(d.Type));
     typeId->InsertNextValue(int(d.Type));
@@ -745,7 +747,7 @@ vtkSmartPointer<vtkPolyData> FromDiagnostics(const std::vector<Diagnostic>& diag
     nodes->InsertNextValue(JoinIds(d.Nodes));
   }
   auto pd = PointCloud(positions);
-  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ type, typeId, warning, cause, message, sheets, arcs, nodes })
+  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ type, typeId, warning, cause, suggestion, message, sheets, arcs, nodes })
     pd->GetPointData()->AddArray(a);
   return pd;
 }

@@ -3,6 +3,8 @@
 // the right IDs, a location within one tet size of the truth.
 #include "TestSupport.h"
 
+#include "dsm/SheetConfiguration.h"
+
 #include <cmath>
 #include <set>
 
@@ -314,6 +316,45 @@ TEST(Diagnostics, D4ArcCrossedByNoSheet)
   EXPECT_LT(std::abs(d.Location[2] - 0.5), 1e-9);
   EXPECT_LT((d.Location - Vec3(0.25, 0.25, 0.5)).lpNorm<Eigen::Infinity>(), 0.125 + 1e-9);
   EXPECT_EQ(r.Diagnostics.size(), 1u) << dsm::Describe(r.Diagnostics);
+}
+
+// Suggested sheets: with the planes x = 0 and y = 0 only, the cube's four vertical edges are
+// crossed by no sheet (D4; and so C3, D1, D2 too); the plane each D4 suggests (across its arc's
+// middle, along the arc) is z = 0, and added, the configuration passes. A D1's plane separates
+// its two nodes.
+TEST(Diagnostics, SuggestedSheetsRemoveTheirViolations)
+{
+  const std::string two = Plane(0, 0, 0, 1, 0, 0) + "," + Plane(0, 0, 0, 0, 1, 0);
+  const ChainRun r = RunConfiguration(Configuration("cube.off", two));
+  std::vector<const dsm::Diagnostic*> d4;
+  for (const auto& d : r.Diagnostics)
+    if (d.Type == DiagnosticType::D4)
+      d4.push_back(&d);
+  ASSERT_EQ(d4.size(), 4u) << dsm::Describe(r.Diagnostics);
+  for (const dsm::Diagnostic* p : d4)
+  {
+    const dsm::Diagnostic& d = *p;
+    const dsm::SheetSpec plane = dsm::ParseSheetSpec(d.SuggestedSheet, 2);
+    EXPECT_EQ(plane.Type, "plane");
+    EXPECT_EQ(plane.Id, 2);
+    EXPECT_NEAR(std::abs(plane.Normal.z()), 1, 1e-9) << d.SuggestedSheet;
+    EXPECT_NEAR(plane.Origin.z(), 0, 1e-9) << d.SuggestedSheet;
+    EXPECT_NE(d.Message.find("; suggested sheet: {"), std::string::npos) << d.Message;
+  }
+  const ChainRun fixed = RunConfiguration(Configuration("cube.off", two + "," + d4[0]->SuggestedSheet));
+  EXPECT_TRUE(fixed.Diagnostics.empty()) << dsm::Describe(fixed.Diagnostics);
+  EXPECT_FALSE(fixed.Layout.Hexes.empty());
+
+  const int extra = VertexAt("cube.off", Vec3(0.5, 0.25, 0.25));
+  const ChainRun d1 = RunConfiguration(Configuration("cube.off", CenterPlanes(),
+    R"("feature_edits": {"isolated_nodes": [)" + std::to_string(extra) + "]},"));
+  const auto& d = Expect(d1, DiagnosticType::D1);
+  const dsm::SheetSpec plane = dsm::ParseSheetSpec(d.SuggestedSheet, 3);
+  const auto side = [&](int node) {
+    return plane.Normal.dot(d1.Domain.Surface.Points[size_t(d1.Domain.Features.Nodes[size_t(node)])] - plane.Origin);
+  };
+  ASSERT_EQ(d.Nodes.size(), 2u);
+  EXPECT_LT(side(d.Nodes[0]) * side(d.Nodes[1]), 0) << d.SuggestedSheet;
 }
 
 // A fourth plane crosses the cube edge (y, z) = (0.5, 0.5) at x = 0.125, at 30 degrees to it, and

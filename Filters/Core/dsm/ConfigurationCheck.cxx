@@ -5,6 +5,7 @@
 #include "dsm/HexMeshValidator.h"
 #include "dsm/HexMeshTopology.h"
 #include "dsm/RegionWidth.h"
+#include "dsm/SheetConfiguration.h"
 
 #include "dsm/Tetrahedralize.h"
 
@@ -179,6 +180,42 @@ private:
       Add(DiagnosticType::SheetOnBoundary, area > 0 ? Vec3(weighted / area) : Mesh.Points[size_t(Mesh.BoundaryTriangles[0][0])],
         { int(s) }, {}, {}, what.str(), true);
     }
+  }
+
+  // The suggested sheet of the last diagnostic added: a plane through `origin` with this normal
+  // (one that separates two points: through their middle, along their difference).
+  void SuggestPlane(const Vec3& origin, const Vec3& normal)
+  {
+    if (!(normal.norm() > 0) || Result.empty())
+      return;
+    SheetSpec plane;
+    plane.Type = "plane";
+    plane.Id = Ids.empty() ? 0 : *std::max_element(Ids.begin(), Ids.end()) + 1;
+    plane.Name = std::string("suggested for ") + ToString(Result.back().Type);
+    plane.Origin = origin;
+    plane.Normal = normal.normalized();
+    Diagnostic& d = Result.back();
+    d.SuggestedSheet = WriteSheetSpec(plane);
+    d.Message += "; suggested sheet: " + d.SuggestedSheet;
+  }
+  void SuggestBetween(const Vec3& a, const Vec3& b) { SuggestPlane(0.5 * (a + b), b - a); }
+
+  // The arc's middle by length and its direction there.
+  std::pair<Vec3, Vec3> MiddleOfArc(const std::vector<int>& arc) const
+  {
+    double length = 0;
+    for (size_t i = 0; i + 1 < arc.size(); ++i)
+      length += (Mesh.Points[size_t(arc[i + 1])] - Mesh.Points[size_t(arc[i])]).norm();
+    double walked = 0;
+    for (size_t i = 0; i + 1 < arc.size(); ++i)
+    {
+      const Vec3 a = Mesh.Points[size_t(arc[i])], b = Mesh.Points[size_t(arc[i + 1])];
+      const double step = (b - a).norm();
+      if (walked + step >= 0.5 * length && step > 0)
+        return { a + (0.5 * length - walked) / step * (b - a), b - a };
+      walked += step;
+    }
+    return { Mesh.Points[size_t(arc.front())], Vec3::Zero() };
   }
 
   // One sheet in most violations (at least 3, half of them, more than any other sheet) is their
@@ -433,6 +470,7 @@ private:
             "a region bounded by sheets (code " + Spelled(code) + ") meets the boundary in " +
               std::to_string(region.BoundaryPieces.size()) + " separate pieces (" + where +
               "), which its one layout vertex cannot join; add a sheet that separates them");
+          SuggestBetween(region.BoundaryPieces[0], region.BoundaryPieces[1]);
         }
       }
     }
@@ -454,6 +492,7 @@ private:
       Add(DiagnosticType::C4, points[0]->Position, { points[0]->Sheets.begin(), points[0]->Sheets.end() }, {}, {},
         "the same three sheets intersect at " + std::to_string(points.size()) +
           " locations with no other sheet between them (" + where + ")");
+      SuggestBetween(points[0]->Position, points[1]->Position);
     }
   }
 
@@ -619,8 +658,11 @@ private:
     // D1
     for (const auto& [code, nodes] : nodesOfFace)
       if (nodes.size() > 1)
+      {
         Add(DiagnosticType::D1, Mesh.Points[Features.Nodes[nodes[0]]], {}, {}, nodes,
           "a boundary dual face (code " + Spelled(code) + ") encloses " + std::to_string(nodes.size()) + " feature nodes");
+        SuggestBetween(Mesh.Points[size_t(Features.Nodes[size_t(nodes[0])])], Mesh.Points[size_t(Features.Nodes[size_t(nodes[1])])]);
+      }
 
     std::vector<std::vector<ArcPiece>> pieces(arcs.size());
     std::vector<std::vector<Crossing>> crossingsOf(arcs.size());
@@ -637,8 +679,12 @@ private:
       pieces[a] = Pieces(arcs[a], crossings, Features.IsClosedLoop(a));
       // D4
       if (crossings.empty())
+      {
         Add(DiagnosticType::D4, pieces[a][0].Location, {}, { int(a) }, {},
           "a feature arc is crossed by no sheet, so no layout edge can follow it");
+        const auto [middle, along] = MiddleOfArc(arcs[a]);
+        SuggestPlane(middle, along);
+      }
     }
     // D2: every crossing of a boundary dual edge maps to its middle (section 6.4), so two
     // crossings, of two arcs or of one arc that leaves and comes back, would share it. Where C2-C4
@@ -660,6 +706,7 @@ private:
         : "is crossed by " + std::to_string(arcIds.size()) + " feature arcs";
       Add(DiagnosticType::D2, crossing.front().second, { sheet }, { arcIds.begin(), arcIds.end() }, {},
         "a boundary dual edge (code " + Spelled(code) + ") " + what);
+      SuggestBetween(crossing[0].second, crossing[1].second);
     }
     // D3
     std::map<ElementCode, std::set<int>> arcsOfFace;
@@ -682,6 +729,14 @@ private:
         Add(DiagnosticType::D3, p.Location, {}, others, nodes,
           "feature arc " + std::to_string(a) + " runs through a boundary dual face (code " + Spelled(p.Code) +
             ") that also holds other feature arcs or nodes");
+        Vec3 other = p.Location;
+        if (!nodes.empty())
+          other = Mesh.Points[size_t(Features.Nodes[size_t(nodes[0])])];
+        else
+          for (const ArcPiece& q : pieces[size_t(others[0])])
+            if (q.Code == p.Code)
+              other = q.Location;
+        SuggestBetween(p.Location, other);
       }
     CheckArcsAlongQuadCorners(crossingsOf);
   }

@@ -49,6 +49,11 @@ struct Diagnostic
   // The sheet ID of the probable cause when this violation names it (one sheet in most of them),
   // else -1; such violations come first.
   int Cause = -1;
+  // A sheet that would remove this violation, as a "sheets" entry of the configuration (JSON):
+  // a plane between the two things the violation says are together (two nodes, two crossings,
+  // two meetings of the same sheets, an arc and another feature) or across an arc no sheet
+  // crosses; empty where there is none (C1, C2, and the warnings).
+  std::string SuggestedSheet;
 };
 
 struct ConfigurationThresholds
