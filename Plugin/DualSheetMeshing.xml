@@ -693,7 +693,7 @@
         <WriterFactory extensions="json" file_description="Dual Sheet Configuration" />
       </Hints>
     </WriterProxy>
-    <WriterProxy name="HexMeshWriter" class="vtkHexMeshWriter" label="Dual Sheet Hex Mesh for Solvers">
+    <WriterProxy name="HexMeshWriter" class="vtkHexMeshWriter" label="Dual Sheet Hex Mesh for Solvers" supports_parallel="1">
       <Documentation short_help="Saves a hex mesh with its boundary patches and groups for a solver.">
         Writes the output of Harmonic Primalize (or of the Hex Mesh Validator after it) with its boundary: every
         surface patch (the input surface split by the feature arcs; IDs as the feature graph's Patches array and

@@ -74,7 +74,8 @@ set(python_tests
   StateAndTrace
   SaveConfiguration
   Fandisk
-  Abort)
+  Abort
+  Parallel)
 set(environment "DSM_PLUGIN=${DSM_PLUGIN};DSM_DATA=${DSM_DATA_DIR};DSM_BASELINES=${CMAKE_CURRENT_SOURCE_DIR}/Baselines;DSM_TEMP=${CMAKE_CURRENT_BINARY_DIR}/Temporary;DSM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 list(APPEND environment "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/Python")
 foreach (name IN LISTS python_tests)

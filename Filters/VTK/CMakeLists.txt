@@ -19,8 +19,8 @@ set(classes
 vtk_module_add_module(DualSheet::Filters
   FORCE_STATIC
   CLASSES ${classes}
-  SOURCES DualSheetConversion.cxx HexMeshFormats.cxx
-  PRIVATE_HEADERS DualSheetConversion.h HexMeshFormats.h LazySheet.h)
+  SOURCES DualSheetConversion.cxx HexMeshFormats.cxx ParallelRuns.cxx
+  PRIVATE_HEADERS DualSheetConversion.h HexMeshFormats.h LazySheet.h ParallelRuns.h)
 vtk_module_link(DualSheet::Filters PRIVATE DualSheet::Core)
 
 # VTK's surface readers in a program of their own (dsm/Isolated.h): ReadSurfaceFile starts it.

@@ -2,6 +2,7 @@
 #include "vtkDualSheet.h"
 
 #include "DualSheetConversion.h"
+#include "ParallelRuns.h"
 #include "dsm/SheetConfiguration.h"
 #include "vtkHermiteRBFFunction.h"
 #include "vtkSketchRBFFunction.h"
@@ -144,9 +145,12 @@ bool vtkDualSheet::DescribeSheet(dsm::SheetSpec& spec)
 
 int vtkDualSheet::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkSmartPointer<vtkDataObject> whole;
+  vtkUnstructuredGrid* input = dsm::vtk::WholeOnFirstRank(vtkUnstructuredGrid::GetData(inputVector[0]), whole);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkPolyData* isosurface = vtkPolyData::GetData(outputVector, 1);
+  if (!dsm::vtk::WorksOnThisRank(this))
+    return 1;
   try
   {
     if (!input || input->GetNumberOfPoints() == 0 || !input->GetFieldData()->GetArray("SurfacePointCount"))

@@ -2,6 +2,7 @@
 #include "vtkDualSheetConfigurationReader.h"
 
 #include "DualSheetConversion.h"
+#include "ParallelRuns.h"
 #include "dsm/FeatureGraph.h"
 #include "dsm/SheetConfiguration.h"
 
@@ -41,6 +42,8 @@ int vtkDualSheetConfigurationReader::RequestData(vtkInformation*, vtkInformation
     vtkErrorMacro("No FileName given.");
     return 0;
   }
+  if (!dsm::vtk::IsFirstRank()) // a parallel run: the domain is made on the first rank
+    return 1;
   try
   {
     const dsm::SheetConfiguration config = dsm::ReadSheetConfiguration(this->FileName);

@@ -2,6 +2,7 @@
 #include "vtkDualSheetDomain.h"
 
 #include "DualSheetConversion.h"
+#include "ParallelRuns.h"
 
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -85,9 +86,13 @@ int vtkDualSheetDomain::FillOutputPortInformation(int port, vtkInformation* info
 
 int vtkDualSheetDomain::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  vtkSmartPointer<vtkDataObject> whole; // a surface split over ranks, whole again
+  vtkPolyData* input = dsm::vtk::WholeOnFirstRank(vtkPolyData::GetData(inputVector[0]), whole);
+  if (!dsm::vtk::WorksOnThisRank(this))
+    return 1;
   try
   {
-    dsm::SurfaceMesh surface = dsm::vtk::ToSurface(vtkPolyData::GetData(inputVector[0]), "input surface");
+    dsm::SurfaceMesh surface = dsm::vtk::ToSurface(input, "input surface");
     const dsm::DomainOptions options{ this->FeatureAngle, this->TargetEdgeLength, *this->FeatureEdits, this->MaximumTets,
       this->TetGenTimeLimit };
     const dsm::Domain domain = dsm::PrepareDomain(std::move(surface), "input surface", options,

@@ -2,6 +2,7 @@
 #include "vtkDualSheetIntersect.h"
 
 #include "DualSheetConversion.h"
+#include "ParallelRuns.h"
 
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -42,15 +43,18 @@ int vtkDualSheetIntersect::RequestData(vtkInformation*, vtkInformationVector** i
   vtkPolyData* diagnosticsOutput = vtkPolyData::GetData(outputVector, 1);
   this->NumberOfDiagnostics = 0;
   this->NumberOfWarnings = 0;
+  vtkSmartPointer<vtkDataObject> wholeDomain, wholeFeatures;
+  vtkUnstructuredGrid* domain = dsm::vtk::WholeOnFirstRank(vtkUnstructuredGrid::GetData(inputVector[0]), wholeDomain);
+  vtkPolyData* featureInput = dsm::vtk::WholeOnFirstRank(vtkPolyData::GetData(inputVector[1]), wholeFeatures);
+  if (!dsm::vtk::WorksOnThisRank(this))
+    return 1;
   try
   {
-    vtkUnstructuredGrid* domain = vtkUnstructuredGrid::GetData(inputVector[0]);
     const dsm::TetMesh mesh = dsm::vtk::ToTetMesh(domain);
     const dsm::vtk::SheetArrays sheets = dsm::vtk::ReadSheets(domain);
     if (sheets.Ids.size() < 3)
       throw dsm::InputError("a hex layout needs at least three dual sheets; the input has " +
         std::to_string(sheets.Ids.size()));
-    vtkPolyData* featureInput = vtkPolyData::GetData(inputVector[1]);
     const dsm::FeatureGraph features = dsm::vtk::ToFeatureGraph(featureInput);
 
     dsm::ConfigurationThresholds thresholds = dsm::vtk::ReadThresholds(domain);

@@ -2,6 +2,7 @@
 #include "vtkDualSheetRefine.h"
 
 #include "DualSheetConversion.h"
+#include "ParallelRuns.h"
 #include "dsm/ConformingRefinement.h"
 
 #include <vtkCellArray.h>
@@ -31,9 +32,12 @@ int vtkDualSheetRefine::FillOutputPortInformation(int port, vtkInformation* info
 
 int vtkDualSheetRefine::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* domain = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkSmartPointer<vtkDataObject> whole;
+  vtkUnstructuredGrid* domain = dsm::vtk::WholeOnFirstRank(vtkUnstructuredGrid::GetData(inputVector[0]), whole);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkPolyData* facets = vtkPolyData::GetData(outputVector, 1);
+  if (!dsm::vtk::WorksOnThisRank(this))
+    return 1;
   try
   {
     const dsm::TetMesh mesh = dsm::vtk::ToTetMesh(domain);

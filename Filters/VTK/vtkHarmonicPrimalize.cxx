@@ -2,6 +2,7 @@
 #include "vtkHarmonicPrimalize.h"
 
 #include "DualSheetConversion.h"
+#include "ParallelRuns.h"
 #include "dsm/Primalization.h"
 
 #include <vtkCellArray.h>
@@ -109,10 +110,14 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   this->RefusedMesh = nullptr;
   this->Report.clear();
+  vtkSmartPointer<vtkDataObject> wholeDomain, wholeFeatures;
+  vtkUnstructuredGrid* domain = dsm::vtk::WholeOnFirstRank(vtkUnstructuredGrid::GetData(inputVector[0]), wholeDomain);
+  vtkPolyData* featureInput = dsm::vtk::WholeOnFirstRank(vtkPolyData::GetData(inputVector[1]), wholeFeatures);
+  if (!dsm::vtk::WorksOnThisRank(this))
+    return 1;
   try
   {
     dsm::vtk::ProgressOf(this)(0); // an abort set before the run starts
-    vtkUnstructuredGrid* domain = vtkUnstructuredGrid::GetData(inputVector[0]);
     if (!domain || domain->GetNumberOfPoints() == 0)
       throw dsm::InputError("the domain is empty (connect a domain with sheets)");
     // The maps depend on the input's points, cells and sheet values: compare those raw arrays,
@@ -126,7 +131,6 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     for (vtkIdType i = 0; i < connectivity->GetNumberOfValues(); ++i)
       rawCells[i] = static_cast<long long>(connectivity->GetComponent(i, 0));
     const dsm::vtk::SheetArrays sheets = dsm::vtk::ReadSheets(domain);
-    vtkPolyData* featureInput = vtkPolyData::GetData(inputVector[1]);
     const dsm::FeatureGraph features = dsm::vtk::ToFeatureGraph(featureInput);
     Cache& cache = *this->Maps;
     this->ReusedMaps = cache.Valid && cache.RawPoints == rawPoints && cache.RawCells == rawCells &&

@@ -2,6 +2,7 @@
 #include "vtkHexLayoutExtract.h"
 
 #include "DualSheetConversion.h"
+#include "ParallelRuns.h"
 
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
@@ -36,6 +37,8 @@ int vtkHexLayoutExtract::RequestData(vtkInformation*, vtkInformationVector** inp
   vtkMultiBlockDataSet* input = vtkMultiBlockDataSet::GetData(inputVector[0]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkPolyData* edges = vtkPolyData::GetData(outputVector, 1);
+  if (!dsm::vtk::WorksOnThisRank(this))
+    return 1;
   try
   {
     auto messages = input ? vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("DiagnosticMessages")) : nullptr;

@@ -2,6 +2,7 @@
 #include "vtkHexLayoutPreview.h"
 
 #include "DualSheetConversion.h"
+#include "ParallelRuns.h"
 #include "dsm/LayoutPreview.h"
 #include "dsm/Tetrahedralize.h"
 
@@ -31,9 +32,12 @@ int vtkHexLayoutPreview::FillInputPortInformation(int, vtkInformation* info)
 
 int vtkHexLayoutPreview::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkSmartPointer<vtkDataObject> whole;
+  vtkUnstructuredGrid* input = dsm::vtk::WholeOnFirstRank(vtkUnstructuredGrid::GetData(inputVector[0]), whole);
   vtkPolyData* quads = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* loops = vtkPolyData::GetData(outputVector, 1);
+  if (!dsm::vtk::WorksOnThisRank(this))
+    return 1;
   try
   {
     int others = 0;

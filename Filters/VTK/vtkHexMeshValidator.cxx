@@ -2,6 +2,7 @@
 #include "vtkHexMeshValidator.h"
 
 #include "DualSheetConversion.h"
+#include "ParallelRuns.h"
 
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -79,8 +80,18 @@ vtkSmartPointer<vtkTable> HistogramTable(const dsm::HexMeshReport& report)
 
 int vtkHexMeshValidator::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkSmartPointer<vtkDataObject> whole;
+  vtkUnstructuredGrid* input = dsm::vtk::WholeOnFirstRank(vtkUnstructuredGrid::GetData(inputVector[0]), whole);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  // A parallel run: the verdict on the whole mesh, made on the first rank, is every rank's.
+  if (!dsm::vtk::IsFirstRank())
+  {
+    dsm::vtk::ClearOutputs(this);
+    const std::string verdict = dsm::vtk::BroadcastFromFirstRank("");
+    this->Valid = verdict.rfind("VALID", 0) == 0;
+    this->Report = verdict;
+    return 1;
+  }
   output->ShallowCopy(input);
   dsm::HexMeshReport report;
   try
@@ -89,13 +100,14 @@ int vtkHexMeshValidator::RequestData(vtkInformation*, vtkInformationVector** inp
   }
   catch (const std::exception& e)
   {
+    dsm::vtk::BroadcastFromFirstRank(dsm::vtk::ErrorMessage(e));
     vtkErrorMacro(<< dsm::vtk::ErrorMessage(e));
     dsm::vtk::ClearOutputs(this);
     return 0;
   }
   this->Valid = report.Valid();
   this->MinScaledJacobian = report.MinScaledJacobian;
-  this->Report = report.Describe();
+  this->Report = dsm::vtk::BroadcastFromFirstRank(report.Describe());
 
   output->GetCellData()->AddArray(dsm::vtk::ScaledJacobianArray(input));
 

@@ -3,6 +3,7 @@
 
 #include "DualSheetConversion.h"
 #include "HexMeshFormats.h"
+#include "ParallelRuns.h"
 
 #include <vtkErrorCode.h>
 #include <vtkInformation.h>
@@ -47,13 +48,17 @@ void vtkHexMeshWriter::WriteData()
 {
   this->BoundaryFaces = 0;
   this->Patches = this->Groups = 0;
+  // A parallel run (ParaView runs a writer on every rank): one file, of the whole mesh, by the first.
+  vtkSmartPointer<vtkDataObject> whole;
+  auto* mesh = dsm::vtk::WholeOnFirstRank(vtkUnstructuredGrid::SafeDownCast(this->GetInput()), whole);
+  if (!dsm::vtk::IsFirstRank())
+    return;
   try
   {
     if (!this->FileName || !*this->FileName)
       throw dsm::InputError("no file name given");
     if (!CanWrite(this->FileName))
       throw dsm::InputError(std::string(this->FileName) + ": not a solver format this writer knows (.exo, .e, .msh, .inp, .cgns)");
-    auto* mesh = vtkUnstructuredGrid::SafeDownCast(this->GetInput());
     int otherCells = 0;
     const std::vector<std::array<int, 8>> hexes = mesh ? dsm::vtk::HexCells(mesh, &otherCells) : std::vector<std::array<int, 8>>();
     if (hexes.empty() || otherCells > 0)

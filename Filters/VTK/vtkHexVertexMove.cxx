@@ -2,6 +2,7 @@
 #include "vtkHexVertexMove.h"
 
 #include "DualSheetConversion.h"
+#include "ParallelRuns.h"
 #include "dsm/HexMeshTopology.h"
 #include "dsm/HexSmoothing.h"
 
@@ -32,9 +33,12 @@ int vtkHexVertexMove::FillInputPortInformation(int port, vtkInformation* info)
 
 int vtkHexVertexMove::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkSmartPointer<vtkDataObject> whole;
+  vtkUnstructuredGrid* input = dsm::vtk::WholeOnFirstRank(vtkUnstructuredGrid::GetData(inputVector[0]), whole);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   this->MovedFraction = 0;
+  if (!dsm::vtk::WorksOnThisRank(this))
+    return 1;
   try
   {
     int others = 0;

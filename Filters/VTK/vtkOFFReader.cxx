@@ -2,6 +2,7 @@
 #include "vtkOFFReader.h"
 
 #include "DualSheetConversion.h"
+#include "ParallelRuns.h"
 #include "dsm/SurfaceIO.h"
 
 #include <vtkObjectFactory.h>
@@ -26,6 +27,8 @@ int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
     vtkErrorMacro("No FileName given.");
     return 0;
   }
+  if (!dsm::vtk::IsFirstRank()) // a parallel run: the surface is read on the first rank
+    return 1;
   try
   {
     vtkPolyData::GetData(outputVector)->ShallowCopy(dsm::vtk::FromSurface(dsm::ReadOFF(this->FileName)));

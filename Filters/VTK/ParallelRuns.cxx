@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "ParallelRuns.h"
+
+#include "DualSheetConversion.h"
+
+#include <vtkAppendFilter.h>
+#include <vtkAppendPolyData.h>
+#include <vtkBoundingBox.h>
+#include <vtkCleanPolyData.h>
+#include <vtkCompositeDataSet.h>
+#include <vtkDataSet.h>
+#include <vtkFieldData.h>
+#include <vtkMultiProcessController.h>
+#include <vtkPolyData.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <vector>
+
+namespace dsm
+{
+namespace vtk
+{
+namespace
+{
+vtkMultiProcessController* Parallel()
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return controller && controller->GetNumberOfProcesses() > 1 ? controller : nullptr;
+}
+
+bool IsEmpty(vtkDataObject* data)
+{
+  auto* set = vtkDataSet::SafeDownCast(data);
+  return !set || set->GetNumberOfPoints() == 0;
+}
+
+// Points of two pieces closer than this fraction of the whole's diagonal are one (a seam computed
+// on both sides differs in the last bits: a sphere source's pieces by 1e-17).
+constexpr double SeamTolerance = 1e-10;
+
+vtkSmartPointer<vtkDataObject> Merge(const std::vector<vtkDataObject*>& pieces)
+{
+  vtkBoundingBox box;
+  for (vtkDataObject* p : pieces)
+  {
+    double bounds[6];
+    vtkDataSet::SafeDownCast(p)->GetBounds(bounds);
+    box.AddBounds(bounds);
+  }
+  const double tolerance = SeamTolerance * box.GetDiagonalLength();
+  vtkSmartPointer<vtkDataObject> merged;
+  if (vtkPolyData::SafeDownCast(pieces[0]))
+  {
+    vtkNew<vtkAppendPolyData> append;
+    for (vtkDataObject* p : pieces)
+      append->AddInputData(vtkPolyData::SafeDownCast(p));
+    vtkNew<vtkCleanPolyData> clean; // the pieces' shared points, once
+    clean->SetInputConnection(append->GetOutputPort());
+    clean->ToleranceIsAbsoluteOn();
+    clean->SetAbsoluteTolerance(tolerance);
+    clean->ConvertLinesToPointsOff();
+    clean->ConvertPolysToLinesOff();
+    clean->ConvertStripsToPolysOff();
+    clean->Update();
+    merged = clean->GetOutputDataObject(0);
+  }
+  else
+  {
+    vtkNew<vtkAppendFilter> append;
+    append->MergePointsOn();
+    append->SetTolerance(tolerance);
+    for (vtkDataObject* p : pieces)
+      append->AddInputData(p);
+    append->Update();
+    merged = append->GetOutputDataObject(0);
+  }
+  merged->GetFieldData()->ShallowCopy(pieces[0]->GetFieldData());
+  return merged;
+}
+}
+
+bool IsFirstRank()
+{
+  vtkMultiProcessController* controller = Parallel();
+  return !controller || controller->GetLocalProcessId() == 0;
+}
+
+vtkSmartPointer<vtkDataObject> GatherOnFirstRank(vtkDataObject* input)
+{
+  vtkMultiProcessController* controller = Parallel();
+  if (!input || !controller)
+    return input;
+  if (vtkCompositeDataSet::SafeDownCast(input))
+    return IsFirstRank() ? input : nullptr;
+  std::vector<vtkSmartPointer<vtkDataObject>> pieces;
+  controller->Gather(input, pieces, 0);
+  if (!IsFirstRank())
+    return nullptr;
+  std::vector<vtkDataObject*> full;
+  if (!IsEmpty(input))
+    full.push_back(input);
+  for (size_t rank = 1; rank < pieces.size(); ++rank)
+    if (!IsEmpty(pieces[rank]))
+      full.push_back(pieces[rank]);
+  if (full.size() <= 1)
+    return full.empty() ? input : full[0];
+  return Merge(full);
+}
+
+bool WorksOnThisRank(vtkAlgorithm* algorithm)
+{
+  if (IsFirstRank())
+    return true;
+  ClearOutputs(algorithm);
+  return false;
+}
+
+std::string BroadcastFromFirstRank(const std::string& text)
+{
+  vtkMultiProcessController* controller = Parallel();
+  if (!controller)
+    return text;
+  vtkIdType length = static_cast<vtkIdType>(text.size());
+  controller->Broadcast(&length, 1, 0);
+  std::string received = IsFirstRank() ? text : std::string(size_t(length), '\0');
+  if (length > 0)
+    controller->Broadcast(received.data(), length, 0);
+  return received;
+}
+}
+}

@@ -1,0 +1,29 @@
+# SPDX-License-Identifier: AGPL-3.0-or-later
+"""Run by TestParallel.py under mpiexec -n 2 pvbatch: the chain on the shipped designs, written
+with Save Data from every rank (the writer supports parallel runs), and a surface whose pieces are
+spread over the ranks (a sphere source's), which Dual Sheet Domain gathers whole."""
+import sys
+
+from paraview.simple import *
+
+plugin, data, temp = sys.argv[1:4]
+LoadPlugin(plugin, remote=False, ns=globals())
+for name, subdivisions in (("cylinder-ogrid", 2), ("fandisk", 2)):
+    reader = DualSheetConfigurationReader(FileName="%s/%s.json" % (data, name))
+    # Fetch before any update used to hang (rank 0 gathering, rank 1 idle).
+    domain = servermanager.Fetch(reader)
+    print("%s: fetched domain of %d tets" % (name, domain.GetNumberOfCells()))
+    mesh = HarmonicPrimalize(Input=OutputPort(reader, 0), FeatureGraph=OutputPort(reader, 1),
+                             SubdivisionOverride=subdivisions)
+    validator = HexMeshValidator(Input=mesh)
+    validator.UpdatePipeline()
+    validator.UpdatePropertyInformation()
+    print("%s: %d hexes; report: %s" % (name, validator.GetDataInformation().GetNumberOfCells(),
+                                        validator.GetProperty("Report").GetElement(0).splitlines()[0]))
+    SaveData("%s/%s-mpi.msh" % (temp, name), proxy=validator)
+sphere = Sphere(ThetaResolution=24, PhiResolution=24)
+domain = DualSheetDomain(Input=sphere)
+domain.UpdatePipeline()
+whole = servermanager.Fetch(domain)
+print("split sphere: domain of %d tets on %d surface points" % (
+    whole.GetNumberOfCells(), whole.GetFieldData().GetArray("SurfacePointCount").GetValue(0)))

@@ -1,0 +1,72 @@
+# SPDX-License-Identifier: AGPL-3.0-or-later
+"""Parallel runs: mpiexec -n 2 pvbatch (and a 2-rank pvserver) on the O-grid and fandisk write the meshes a serial run
+writes (byte for byte), with no error line on any rank; Fetch works before any update; a surface
+spread over the ranks is gathered whole by Dual Sheet Domain; the validator's verdict is that of
+the whole mesh."""
+import filecmp
+import os
+import re
+import subprocess
+
+import dsmtest
+from dsmtest import ARGS, check, data, temp
+
+mesher = os.path.join(ARGS.bin, "dsm-mesh")
+for name in ("cylinder-ogrid", "fandisk"):
+    result = subprocess.run([mesher, data(name + ".json"), "--subdivisions", "2", "-o", temp(name + "-serial.msh"), "--quiet"],
+                            capture_output=True, text=True)
+    check(result.returncode == 0, "serial %s mesh written (%s)" % (name, result.stderr[-300:]))
+    if os.path.exists(temp(name + "-mpi.msh")):
+        os.remove(temp(name + "-mpi.msh"))
+
+script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "ParallelChain.py")
+command = ["mpiexec", "--allow-run-as-root", "--oversubscribe", "-n", "2", "pvbatch", script, ARGS.plugin, ARGS.data, ARGS.temp]
+# pvpython is an MPI process of its own: its Open MPI variables would make mpiexec a part of it.
+environment = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_"))}
+result = subprocess.run(command, capture_output=True, text=True, timeout=500, env=environment)
+out = result.stdout + result.stderr
+print(out[-4000:])
+errors = [line for line in out.splitlines() if "ERR|" in line or "Traceback" in line or "WARN|" in line]
+check(result.returncode == 0 and not errors, "mpiexec -n 2 pvbatch: exit 0 and no error or warning line on any rank (%s)" % errors[:3])
+check("cylinder-ogrid: fetched domain of" in out and "fandisk: fetched domain of" in out,
+      "Fetch of a domain before any update returns it")
+for name, hexes in (("cylinder-ogrid", 640), ("fandisk", 2496)):
+    check("%s: %d hexes; report: VALID hex mesh: %d hexes" % (name, hexes, hexes) in out,
+          "%s: the validator's verdict is the whole mesh's (%d hexes, valid)" % (name, hexes))
+    written = temp(name + "-mpi.msh")
+    check(os.path.exists(written) and filecmp.cmp(written, temp(name + "-serial.msh"), shallow=False),
+          "%s: Save Data in the parallel run writes the serial run's .msh, byte for byte" % name)
+match = re.search(r"split sphere: domain of (\d+) tets on (\d+) surface points", out)
+check(match is not None and int(match.group(1)) > 0 and int(match.group(2)) == 530,
+      "a sphere source's pieces on two ranks make one closed surface: its 530 points, a domain of tets (%s)"
+      % (match.group(0) if match else None))
+# A pvserver of two ranks, pvpython its client: the same chain, the same file.
+import socket
+import time
+with socket.socket() as probe:
+    probe.bind(("localhost", 0))
+    port = probe.getsockname()[1]
+server = subprocess.Popen(["mpiexec", "--allow-run-as-root", "--oversubscribe", "-n", "2", "pvserver", "--server-port=%d" % port],
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=environment)
+try:
+    time.sleep(5)  # until it listens
+    if os.path.exists(temp("cylinder-ogrid-pvserver.msh")):
+        os.remove(temp("cylinder-ogrid-pvserver.msh"))
+    client = subprocess.run(["pvpython", os.path.join(os.path.dirname(script), "ParallelClient.py"), str(port), ARGS.plugin,
+                             ARGS.data, temp("cylinder-ogrid-pvserver.msh")], capture_output=True, text=True, timeout=300,
+                            env=environment)
+    print(client.stdout[-2000:], client.stderr[-2000:])
+finally:
+    server.terminate()
+    try:
+        server_out = server.communicate(timeout=30)[0]
+    except subprocess.TimeoutExpired:
+        server.kill()
+        server_out = server.communicate()[0]
+server_errors = [line for line in server_out.splitlines() if "ERR|" in line or "WARN|" in line]
+check(client.returncode == 0 and "pvserver: 640 hexes; report: VALID hex mesh: 640 hexes" in client.stdout
+      and filecmp.cmp(temp("cylinder-ogrid-pvserver.msh"), temp("cylinder-ogrid-serial.msh"), shallow=False)
+      and not server_errors,
+      "a 2-rank pvserver and its pvpython client: the O-grid valid, saved byte for byte as serial, no error on the server (%s)"
+      % (server_errors[:2] or client.stderr[-300:]))
+dsmtest.finish()
