@@ -428,9 +428,14 @@ TEST(HexSmoothing, UntanglesFoldedHexesAndSaysWhereTheyWere)
       x += dsm::Vec3(1.3 * edge, -0.6 * edge, 0.4 * edge);
   const dsm::HexMeshReport tangled = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
   ASSERT_GT(tangled.InvertedCells, 0);
-  const std::string where = dsm::DescribeInvertedHexes(p.Mesh, p.Cells, 2);
+  const std::string where = dsm::DescribeInvertedHexes(p.Mesh, p.Cells, [](const dsm::ElementCode& code) {
+    return dsm::SpellCode(code, { 0, 1, 2, 3, 4, 5 }, { "x-", "x+" });
+  }, 2);
   std::cout << tangled.InvertedCells << " inverted hexes:\n" << where;
   EXPECT_NE(where.find(") in layout cell "), std::string::npos);
+  // The codes in the user's terms: the sheets' IDs and names the hex lies in front of and behind.
+  EXPECT_NE(where.find(" = front of "), std::string::npos) << where;
+  EXPECT_NE(where.find("'x-'"), std::string::npos) << where;
   EXPECT_NE(where.find(" at ("), std::string::npos);
   EXPECT_NE(where.find("and " + std::to_string(tangled.InvertedCells - 2) + " more"), std::string::npos);
 

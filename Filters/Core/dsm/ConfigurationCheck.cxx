@@ -259,30 +259,7 @@ private:
     }
   }
 
-  // A code in the user's terms: "+-0 = front of 0 'a' / back of 1 / on 2 'c'" (sheet IDs and names).
-  std::string Spelled(const ElementCode& code) const
-  {
-    std::string text = code + " =";
-    const char* sides[3] = { "front of", "back of", "on" };
-    const char marks[3] = { '+', '-', '0' };
-    bool first = true;
-    for (int k = 0; k < 3; ++k)
-    {
-      std::string list;
-      for (size_t i = 0; i < code.size() && i < Ids.size(); ++i)
-        if (code[i] == marks[k])
-        {
-          list += (list.empty() ? "" : ", ") + std::to_string(Ids[i]);
-          if (i < Thresholds.SheetNames.size() && !Thresholds.SheetNames[i].empty())
-            list += " '" + Thresholds.SheetNames[i] + "'";
-        }
-      if (list.empty())
-        continue;
-      text += std::string(first ? " " : " / ") + sides[k] + " " + list;
-      first = false;
-    }
-    return text;
-  }
+  std::string Spelled(const ElementCode& code) const { return SpellCode(code, Ids, Thresholds.SheetNames); }
 
   // "sheets 0 'top' and 3", "sheet 0 'top' and the boundary" (sheet indices, -1 the boundary).
   std::string WallList(const std::vector<int>& walls) const
@@ -870,6 +847,30 @@ std::vector<Diagnostic> CheckConfiguration(const TetMesh& mesh, const SheetValue
   if (sheetIds.size() != values.size())
     throw InputError("CheckConfiguration: one sheet ID per sheet is needed");
   return Checker(mesh, values, sheetIds, dual, features, thresholds).Run();
+}
+
+std::string SpellCode(const ElementCode& code, const std::vector<int>& sheetIds, const std::vector<std::string>& names)
+{
+  std::string text = code + " =";
+  const char* sides[3] = { "front of", "back of", "on" };
+  const char marks[3] = { '+', '-', '0' };
+  bool first = true;
+  for (int k = 0; k < 3; ++k)
+  {
+    std::string list;
+    for (size_t i = 0; i < code.size() && i < sheetIds.size(); ++i)
+      if (code[i] == marks[k])
+      {
+        list += (list.empty() ? "" : ", ") + std::to_string(sheetIds[i]);
+        if (i < names.size() && !names[i].empty())
+          list += " '" + names[i] + "'";
+      }
+    if (list.empty())
+      continue;
+    text += std::string(first ? " " : " / ") + sides[k] + " " + list;
+    first = false;
+  }
+  return text;
 }
 
 std::string Describe(const std::vector<Diagnostic>& diagnostics)

@@ -88,6 +88,10 @@ std::vector<Diagnostic> CheckConfiguration(const TetMesh& mesh, const SheetValue
 
 std::string Describe(const std::vector<Diagnostic>& diagnostics);
 
+// A code in the user's terms: "+-0 = front of 0 'a' / back of 1 / on 2 'c'" (per code position,
+// the sheet's ID and, where given, its name).
+std::string SpellCode(const ElementCode& code, const std::vector<int>& sheetIds, const std::vector<std::string>& names);
+
 // The violations (the configuration is invalid if there is one) and the warnings.
 std::vector<Diagnostic> Violations(const std::vector<Diagnostic>& diagnostics);
 std::vector<Diagnostic> Warnings(const std::vector<Diagnostic>& diagnostics);

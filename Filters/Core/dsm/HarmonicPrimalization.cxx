@@ -623,8 +623,10 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
   return mesh;
 }
 
-std::string DescribeInvertedHexes(const HexMesh& mesh, const std::vector<DualCellMap>& cells, int count)
+std::string DescribeInvertedHexes(const HexMesh& mesh, const std::vector<DualCellMap>& cells,
+  const std::function<std::string(const ElementCode&)>& spell, int count)
 {
+  const auto named = [&spell](const ElementCode& code) { return spell ? spell(code) : code; };
   std::vector<std::pair<double, int>> inverted;
   for (size_t h = 0; h < mesh.Hexes.size(); ++h)
   {
@@ -644,7 +646,7 @@ std::string DescribeInvertedHexes(const HexMesh& mesh, const std::vector<DualCel
     for (int v : mesh.Hexes[h])
       center += mesh.Points[v] / 8;
     text << "  hex " << h << " (scaled Jacobian " << inverted[i].first << ") at (" << center.x() << ", " << center.y()
-         << ", " << center.z() << ") in layout cell " << mesh.HexLayoutCell[h] << ", dual cell " << mesh.HexDualCell[h]
+         << ", " << center.z() << ") in layout cell " << named(mesh.HexLayoutCell[h]) << ", dual cell " << named(mesh.HexDualCell[h])
          << " (its map has " << invertedTets[mesh.HexDualCell[h]] << " inverted tets)\n";
   }
   if (int(inverted.size()) > count)

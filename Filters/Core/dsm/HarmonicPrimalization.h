@@ -6,6 +6,8 @@
 // weights. The two steps are separate so that new subdivisions reuse the maps (section 4.3).
 #pragma once
 
+#include <functional>
+
 #include "dsm/DualFaceParameterization.h"
 #include "dsm/MapUntangling.h"
 #include "dsm/ParameterLocator.h"
@@ -63,5 +65,7 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
 
 // Where a mesh is not valid: the worst `count` hexes with a scaled Jacobian <= 0, each with its
 // layout cell, dual cell, center and that dual cell's inverted map tets (empty when none).
-std::string DescribeInvertedHexes(const HexMesh& mesh, const std::vector<DualCellMap>& cells, int count = 5);
+// `spell` writes a code in the user's terms (SpellCode); the code as it is without one.
+std::string DescribeInvertedHexes(const HexMesh& mesh, const std::vector<DualCellMap>& cells,
+  const std::function<std::string(const ElementCode&)>& spell = {}, int count = 5);
 }

@@ -152,6 +152,8 @@ PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValue
     std::to_string(before) + " -> " + std::to_string(after) + "\n";
   maps.Boundary = { domain->Points, domain->BoundaryTriangles };
   maps.Features = features;
+  maps.SheetIds = sheetIds;
+  maps.SheetNames = thresholds.SheetNames;
   return maps;
 }
 
@@ -208,7 +210,9 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
   if (!result.Report.Valid())
   {
     result.Refusal = "the hex mesh is not valid, so it is not output:\n" + result.Report.Describe() + "\n" +
-      DescribeInvertedHexes(result.Mesh, maps.Cells) + "final adjustment: " + line.str();
+      DescribeInvertedHexes(result.Mesh, maps.Cells, [&maps](const ElementCode& code) {
+        return SpellCode(code, maps.SheetIds, maps.SheetNames);
+      }) + "final adjustment: " + line.str();
     return result;
   }
   CheckAgainstSurface(result.Report, result.Mesh.Points, result.Mesh.Hexes, maps.Boundary, maps.Features);

@@ -53,6 +53,8 @@ struct PrimalizationMaps
   std::vector<DualCellMap> Cells;
   SurfaceMesh Boundary; // the domain's boundary: the input surface
   FeatureGraph Features;
+  std::vector<int> SheetIds;          // per code position, for messages (SpellCode)
+  std::vector<std::string> SheetNames;
   std::string Timings;  // one line per stage
   int DomainPointsAdded = 0; // by local refinement
 };
