@@ -369,6 +369,35 @@
       </Hints>
     </SourceProxy>
 
+    <SourceProxy name="AddSuggestedSheet" class="vtkAddSuggestedSheet" label="Add Suggested Sheet">
+      <Documentation short_help="Adds the sheet a diagnostic suggests.">
+        The design's next step from its diagnostics: adds, as Dual Sheet would, the sheet a diagnostic of Dual Sheet
+        Intersect suggests (its SuggestedSheet: for D4 a plane across the arc, for D1-D3, C4 and a region meeting the
+        boundary twice a plane between the two things that must be apart). Apply it to the last sheet, with the
+        Intersect's diagnostics as the second input; picking a diagnostic marker prints its index.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid" /></DataTypeDomain>
+        <Documentation>The domain with the sheets so far (the last Dual Sheet's output).</Documentation>
+      </InputProperty>
+      <InputProperty name="Diagnostics" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
+        <Documentation>Dual Sheet Intersect's diagnostics (its output 1).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="DiagnosticIndex" command="SetDiagnosticIndex" number_of_elements="1" default_values="-1">
+        <IntRangeDomain name="range" min="-1" />
+        <Documentation>The diagnostic whose sheet is added (its point ID in the diagnostics output); -1: the first that suggests one.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="AddedSheet" command="GetAddedSheet" number_of_elements="1" information_only="1">
+        <Documentation>The sheet added, as a configuration "sheets" entry.</Documentation>
+      </StringVectorProperty>
+      <OutputPort name="Domain" index="0" />
+      <OutputPort name="Sheet Surface" index="1" />
+      <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
+    </SourceProxy>
+
     <SourceProxy name="DualSheet" class="vtkDualSheet" label="Dual Sheet">
       <Documentation short_help="Adds an implicit-function dual sheet to a domain.">
         A dual sheet (paper section 3) as the zero set of an implicit function, discretized over the domain's tets

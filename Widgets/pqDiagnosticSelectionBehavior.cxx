@@ -63,6 +63,8 @@ void pqDiagnosticSelectionBehavior::selectSheets(pqOutputPort* port)
   auto* picked = vtkDataSet::SafeDownCast(extract->GetOutputDataObject(0));
   vtkAbstractArray* sheetIds = picked ? picked->GetPointData()->GetAbstractArray("SheetIds") : nullptr;
   vtkAbstractArray* messages = picked ? picked->GetPointData()->GetAbstractArray("Message") : nullptr;
+  vtkAbstractArray* suggestions = picked ? picked->GetPointData()->GetAbstractArray("SuggestedSheet") : nullptr;
+  vtkAbstractArray* original = picked ? picked->GetPointData()->GetAbstractArray("vtkOriginalPointIds") : nullptr;
   if (!sheetIds)
     return;
   std::set<int> wanted;
@@ -71,8 +73,12 @@ void pqDiagnosticSelectionBehavior::selectSheets(pqOutputPort* port)
     std::istringstream ids(sheetIds->GetVariantValue(i).ToString());
     for (int id; ids >> id;)
       wanted.insert(id);
+    const QString index = original ? QString::number(original->GetVariantValue(i).ToLongLong()) : QString("?");
     if (messages)
-      qInfo().noquote() << "Diagnostic:" << messages->GetVariantValue(i).ToString().c_str();
+      qInfo().noquote() << "Diagnostic" << index << ":" << messages->GetVariantValue(i).ToString().c_str();
+    if (suggestions && !suggestions->GetVariantValue(i).ToString().empty())
+      qInfo().noquote() << "  Filters > Dual Sheet Meshing > Add Suggested Sheet, Diagnostic Index" << index
+                        << ", adds the sheet it suggests";
   }
 
   // The sheet sources upstream whose sheet (second output's SheetId) is named.

@@ -1,4 +1,5 @@
 set(classes
+  vtkAddSuggestedSheet
   vtkBoundaryOffsetSheet
   vtkDualSheet
   vtkDualSheetConfigurationReader

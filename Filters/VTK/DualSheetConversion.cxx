@@ -10,6 +10,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCharArray.h>
+#include <vtkContourFilter.h>
 #include <vtkDataSetSurfaceFilter.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -401,6 +402,22 @@ SheetArrays ReadSheets(vtkUnstructuredGrid* domain)
     sheets.Specs.push_back(specs && i < specs->GetNumberOfValues() ? specs->GetValue(i) : std::string());
   }
   return sheets;
+}
+
+vtkSmartPointer<vtkPolyData> SheetSurface(vtkUnstructuredGrid* domain, int id)
+{
+  const std::string arrayName = "DualSheet " + std::to_string(id);
+  vtkNew<vtkContourFilter> contour;
+  contour->SetInputData(domain);
+  contour->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName.c_str());
+  contour->SetValue(0, 0.0);
+  contour->ComputeScalarsOff();
+  contour->Update();
+  vtkSmartPointer<vtkPolyData> surface = contour->GetOutput();
+  auto sheetId = NamedArray<vtkIntArray>("SheetId");
+  sheetId->InsertNextValue(id);
+  surface->GetFieldData()->AddArray(sheetId);
+  return surface;
 }
 
 SheetEvaluator SheetEvaluatorOf(const SheetArrays& sheets, const TetMesh& domain)

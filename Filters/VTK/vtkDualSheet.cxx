@@ -7,7 +7,6 @@
 #include "vtkHermiteRBFFunction.h"
 #include "vtkSketchRBFFunction.h"
 
-#include <vtkContourFilter.h>
 #include <vtkCylinder.h>
 #include <vtkPlane.h>
 #include <vtkSphere.h>
@@ -177,18 +176,7 @@ int vtkDualSheet::RequestData(vtkInformation*, vtkInformationVector** inputVecto
       std::vector<double>(values->GetPointer(0), values->GetPointer(0) + values->GetNumberOfValues()),
       this->DescribeSheet(spec) ? dsm::WriteSheetSpec(spec) : std::string());
 
-    const std::string arrayName = "DualSheet " + std::to_string(sheet.Id);
-    vtkNew<vtkContourFilter> contour;
-    contour->SetInputData(output);
-    contour->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, arrayName.c_str());
-    contour->SetValue(0, 0.0);
-    contour->ComputeScalarsOff();
-    contour->Update();
-    isosurface->ShallowCopy(contour->GetOutput());
-    vtkNew<vtkIntArray> id;
-    id->SetName("SheetId");
-    id->InsertNextValue(sheet.Id);
-    isosurface->GetFieldData()->AddArray(id);
+    isosurface->ShallowCopy(dsm::vtk::SheetSurface(output, sheet.Id));
   }
   catch (const std::exception& e)
   {

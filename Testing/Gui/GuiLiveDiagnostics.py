@@ -81,5 +81,33 @@ def main():
     layout.UpdatePipeline()
     check(layout.GetDataInformation().GetNumberOfCells() > 0, "the layout comes back once the sheet is back")
 
+    # Add Suggested Sheet: on the cube with a cylinder around z and the planes x = 0 and y = 0, the
+    # vertical edges are crossed by no sheet (D4); picking a D4 marker names it, and the filter adds
+    # the plane it suggests (z = 0, across the edge's middle): the configuration passes.
+    cube = DualSheetDomain(Input=OFFSurfaceReader(FileName=data("cube.off")))
+    ring = DualSheet(Input=OutputPort(cube, 0), SheetFunction="Cylinder")
+    ring.SheetFunction.Radius = 0.3
+    px = DualSheet(Input=OutputPort(ring, 0), SheetFunction="Plane")
+    py = DualSheet(Input=OutputPort(px, 0), SheetFunction="Plane")
+    py.SheetFunction.Normal = [0, 1, 0]
+    before = DualSheetIntersect(Input=OutputPort(py, 0), FeatureGraph=OutputPort(cube, 1))
+    found = markers(before)
+    d4 = [i for i, (t, _) in enumerate(found) if t == "D4"]
+    check(len(d4) == 4, "the cube's 4 vertical edges uncrossed: 4 D4 markers (got %s)" % found)
+    SelectIDs(IDs=[0, d4[0]], FieldType="POINT", Source=OutputPort(before, 1))
+    added = AddSuggestedSheet(Input=OutputPort(py, 0), Diagnostics=OutputPort(before, 1), DiagnosticIndex=d4[0])
+    after = DualSheetIntersect(Input=OutputPort(added, 0), FeatureGraph=OutputPort(cube, 1))
+    Show(OutputPort(added, 1), view)
+    Render(view)
+    added.UpdatePropertyInformation()
+    sheet = added.GetProperty("AddedSheet").GetElement(0)
+    check(markers(after) == [] and '"normal":[0.0,0.0,' in sheet and '"type":"plane"' in sheet,
+          "Add Suggested Sheet on the picked D4 adds the plane z = 0 (%s) and the configuration passes (got %s)"
+          % (sheet, markers(after)))
+    cube_layout = HexLayoutExtract(Input=OutputPort(after, 0))
+    cube_layout.UpdatePipeline()
+    check(cube_layout.GetDataInformation().GetNumberOfCells() > 0, "and has a hex layout (%d hexes)"
+          % cube_layout.GetDataInformation().GetNumberOfCells())
+
 
 dsmtest.gui_main(main)

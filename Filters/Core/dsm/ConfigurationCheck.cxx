@@ -218,31 +218,39 @@ private:
     return { Mesh.Points[size_t(arc.front())], Vec3::Zero() };
   }
 
-  // One sheet in most violations (at least 3, half of them, more than any other sheet) is their
+  // One sheet in most violations (at least 3, half of them, weighing more than any other sheet) is their
   // probable cause (a cylinder too large cuts everything): its violations come first, the first
   // saying so at its end and the others marked as going with it (the type stays first).
   void MarkProbableCause()
   {
+    // A violation counts for each sheet it names, by 1 / the sheets it names: the one sheet a
+    // region's bounding sheets all share is not the cause because it bounds everything.
     std::map<int, int> count;
+    std::map<int, double> score;
     int violations = 0;
     for (const Diagnostic& d : Result)
       if (!d.Warning)
       {
         ++violations;
         for (int id : d.Sheets)
+        {
           ++count[id];
+          score[id] += 1.0 / double(d.Sheets.size());
+        }
       }
-    int cause = -1, most = 0, second = 0;
-    for (const auto& [id, n] : count)
-      if (n > most)
+    int cause = -1;
+    double best = 0, second = 0;
+    for (const auto& [id, s] : score)
+      if (s > best)
       {
-        second = most;
-        most = n;
+        second = best;
+        best = s;
         cause = id;
       }
       else
-        second = std::max(second, n);
-    if (most < 3 || 2 * most < violations || most == second)
+        second = std::max(second, s);
+    const int most = cause >= 0 ? count[cause] : 0;
+    if (most < 3 || 2 * most < violations || !(best > second + 1e-9))
       return;
     const auto index = size_t(std::find(Ids.begin(), Ids.end(), cause) - Ids.begin());
     const std::string name = SheetList({ int(index) });

@@ -51,7 +51,9 @@ std::array<double, 2> CheckRefineAndMapFaces(const TetMesh& mesh, const SheetVal
   const auto checkStart = std::chrono::steady_clock::now();
   if (progress)
     progress(0);
-  const auto violations = Violations(CheckConfiguration(mesh, values, sheetIds, features, thresholds));
+  ConfigurationThresholds violationsOnly = thresholds; // the design-help warnings were shown by the checks
+  violationsOnly.ThinRegionTets = violationsOnly.NodeNearSheetTets = 0;
+  const auto violations = Violations(CheckConfiguration(mesh, values, sheetIds, features, violationsOnly));
   if (progress)
     progress(0.02);
   if (!violations.empty())
