@@ -41,7 +41,7 @@ TEST(RandomConfigurationChecks, ARegionMeetingTheBoundaryInTwoPiecesIsC3)
     dsm::SheetIds(sheets), domain.Features, c.Configuration.Thresholds);
   const dsm::Diagnostic* found = nullptr;
   for (const auto& d : diagnostics)
-    if (d.Type == dsm::DiagnosticType::C3 && d.Message.find("(code ++--) meets the boundary in 2 separate pieces") != std::string::npos)
+    if (d.Type == dsm::DiagnosticType::C3 && d.Message.find("(code ++-- = front of 0, 1 / back of 2, 3) meets the boundary in 2 separate pieces") != std::string::npos)
       found = &d;
   ASSERT_NE(found, nullptr) << dsm::Describe(diagnostics);
   // On the side wall (radius 0.5) and on the bottom face (z = -0.5).
