@@ -13,6 +13,7 @@
 #include <vtk_exodusII.h>
 #include VTK_CGNS(cgnslib.h)
 
+#include <cstdio>
 #include <set>
 
 namespace dsm

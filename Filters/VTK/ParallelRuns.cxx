@@ -11,6 +11,7 @@
 #include <vtkDataSet.h>
 #include <vtkFieldData.h>
 #include <vtkMultiProcessController.h>
+#include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
 

@@ -10,6 +10,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <cctype>
 #include <string>
 
 vtkStandardNewMacro(vtkHexMeshWriter);
