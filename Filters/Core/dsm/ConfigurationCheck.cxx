@@ -319,9 +319,10 @@ private:
     if (!(Thresholds.NodeNearSheetTets > 0))
       return;
     const double tet = MeanEdgeLength(Mesh), limit = Thresholds.NodeNearSheetTets * tet;
+    const auto distances = DistancesToSheets(Mesh, Values, Features.Nodes);
     for (size_t n = 0; n < Features.Nodes.size(); ++n)
     {
-      const std::vector<double> near = DistancesToSheets(Mesh, Values, Features.Nodes[n]);
+      const std::vector<double>& near = distances[n];
       for (size_t s = 0; s < near.size(); ++s)
       {
         if (!(near[s] < limit))

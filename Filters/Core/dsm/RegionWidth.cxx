@@ -106,21 +106,27 @@ std::vector<RegionWidth> MeasureRegionWidths(const TetMesh& mesh, const SheetVal
   return widths;
 }
 
-std::vector<double> DistancesToSheets(const TetMesh& mesh, const SheetValues& values, int point)
+std::vector<std::vector<double>> DistancesToSheets(const TetMesh& mesh, const SheetValues& values, const std::vector<int>& points)
 {
-  std::vector<double> nearest(values.size(), std::numeric_limits<double>::infinity());
-  std::set<int> neighbors;
-  for (const auto& t : mesh.Tets)
-    if (std::find(t.begin(), t.end(), point) != t.end())
-      neighbors.insert(t.begin(), t.end());
-  neighbors.erase(point);
-  for (int q : neighbors)
-  {
-    const double length = (mesh.Points[size_t(point)] - mesh.Points[size_t(q)]).norm();
-    for (size_t s = 0; s < values.size(); ++s)
-      if (const double t = Crossing(values[s][size_t(point)], values[s][size_t(q)]); t >= 0)
-        nearest[s] = std::min(nearest[s], t * length);
-  }
+  std::map<int, size_t> index; // point -> its row
+  for (size_t i = 0; i < points.size(); ++i)
+    index.emplace(points[i], i);
+  std::vector<std::set<int>> neighbors(points.size());
+  for (const auto& t : mesh.Tets) // one pass for all the points
+    for (int v : t)
+      if (const auto it = index.find(v); it != index.end())
+        neighbors[it->second].insert(t.begin(), t.end());
+  std::vector<std::vector<double>> nearest(points.size(), std::vector<double>(values.size(), std::numeric_limits<double>::infinity()));
+  for (size_t i = 0; i < points.size(); ++i)
+    for (int q : neighbors[i])
+    {
+      if (q == points[i])
+        continue;
+      const double length = (mesh.Points[size_t(points[i])] - mesh.Points[size_t(q)]).norm();
+      for (size_t s = 0; s < values.size(); ++s)
+        if (const double t = Crossing(values[s][size_t(points[i])], values[s][size_t(q)]); t >= 0)
+          nearest[i][s] = std::min(nearest[i][s], t * length);
+    }
   return nearest;
 }
 }

@@ -25,7 +25,8 @@ struct RegionWidth
 // Per vertex code of the domain's points, in code order.
 std::vector<RegionWidth> MeasureRegionWidths(const TetMesh& mesh, const SheetValues& values);
 
-// The distance from a point of the mesh to where each sheet's sign changes on its tet edges (the
-// sheet's crossing nearest to it), infinity for a sheet no edge at the point crosses.
-std::vector<double> DistancesToSheets(const TetMesh& mesh, const SheetValues& values, int point);
+// Per point of the mesh given, the distance to where each sheet's sign changes on its tet edges
+// (the sheet's crossing nearest to it), infinity for a sheet no edge at the point crosses.
+std::vector<std::vector<double>> DistancesToSheets(const TetMesh& mesh, const SheetValues& values,
+  const std::vector<int>& points);
 }
