@@ -226,10 +226,9 @@ void WriteCgnsFile(const std::string& name, const std::vector<Vec3>& points, con
 }
 }
 
-void WriteExodus(const std::string& path, vtkUnstructuredGrid* hexMesh, const BoundaryGroups& boundary)
+void WriteExodus(const std::string& path, vtkUnstructuredGrid* hexMesh, const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 8>>& hexes, const BoundaryGroups& boundary)
 {
-  const std::vector<Vec3> points = FromPoints(hexMesh->GetPoints());
-  const std::vector<std::array<int, 8>> hexes = HexCells(hexMesh);
   WriteAtomically(path, [&](const std::string& name) {
     WriteExodusFile(name, hexMesh, points, hexes, boundary);
     return true;

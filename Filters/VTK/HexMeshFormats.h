@@ -15,7 +15,9 @@ namespace vtk
 // its name ("patch_<ID>", the group's), set IDs 1, 2, ... in NamedSets order; the grid's numeric
 // point and cell arrays as nodal and element variables at one time step (0). Atomic; throws
 // InputError naming the exodusII call that failed.
-void WriteExodus(const std::string& path, vtkUnstructuredGrid* hexMesh, const BoundaryGroups& boundary);
+// `points` and `hexes` are the grid's (dsm::vtk::FromPoints, HexCells).
+void WriteExodus(const std::string& path, vtkUnstructuredGrid* hexMesh, const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 8>>& hexes, const BoundaryGroups& boundary);
 
 // CGNS (unstructured zone): HEXA_8 elements, then per patch a QUAD_4 section of its boundary faces;
 // per patch and group a boundary condition (BCTypeUserDefined, FaceCenter) by its name listing

@@ -75,7 +75,7 @@ void vtkHexMeshWriter::WriteData()
     else if (extension == ".cgns")
       dsm::vtk::WriteCgns(this->FileName, points, hexes, boundary);
     else
-      dsm::vtk::WriteExodus(this->FileName, mesh, boundary);
+      dsm::vtk::WriteExodus(this->FileName, mesh, points, hexes, boundary);
     this->BoundaryFaces = vtkIdType(boundary.Faces.size());
     this->Patches = boundary.Patches;
     this->Groups = int(boundary.Groups.size());

@@ -136,13 +136,8 @@ BoundaryGroups FindBoundaryFaces(const std::vector<Vec3>& points, const std::vec
 BoundaryGroups FindBoundaryGroups(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const SurfaceMesh& surface, const std::vector<int>& trianglePatch, const std::map<std::string, std::vector<int>>& groups)
 {
-  if (trianglePatch.size() != surface.Triangles.size())
-    throw InputError("boundary groups: one patch per surface triangle is needed");
-  int patches = 0;
-  for (int p : trianglePatch)
-    patches = std::max(patches, p + 1);
-  CheckBoundaryGroups(groups, patches);
   BoundaryGroups boundary = FindBoundaryFaces(points, hexes, surface, trianglePatch);
+  CheckBoundaryGroups(groups, boundary.Patches);
   boundary.Groups = groups;
   return boundary;
 }

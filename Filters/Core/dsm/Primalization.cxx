@@ -154,6 +154,7 @@ PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValue
     std::to_string(before) + " -> " + std::to_string(after) + "\n";
   maps.Boundary = { domain->Points, domain->BoundaryTriangles };
   maps.Features = features;
+  maps.BoundaryPatches = SurfacePatches(maps.Boundary, maps.Features);
   maps.SheetIds = sheetIds;
   maps.SheetNames = thresholds.SheetNames;
   return maps;
@@ -230,8 +231,7 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
     result.Report.FeaturesRequired = false;
     result.Warning = "the mesh misses features of the input (let through):\n" + result.Report.Describe();
   }
-  result.Boundary = FindBoundaryFaces(
-    result.Mesh.Points, result.Mesh.Hexes, maps.Boundary, SurfacePatches(maps.Boundary, maps.Features));
+  result.Boundary = FindBoundaryFaces(result.Mesh.Points, result.Mesh.Hexes, maps.Boundary, maps.BoundaryPatches);
   clock.Lap("boundary patches");
   if (progress)
     progress(1);

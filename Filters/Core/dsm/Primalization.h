@@ -52,6 +52,7 @@ struct PrimalizationMaps
   std::vector<DualFaceMap> Faces;
   std::vector<DualCellMap> Cells;
   SurfaceMesh Boundary; // the domain's boundary: the input surface
+  std::vector<int> BoundaryPatches; // per boundary triangle, SurfacePatches (for the solver formats)
   FeatureGraph Features;
   std::vector<int> SheetIds;          // per code position, for messages (SpellCode)
   std::vector<std::string> SheetNames;
