@@ -16,6 +16,7 @@ add_executable(dsm-core-tests
   Core/TestReferencePolyhedra.cxx
   Core/TestSheetEditingTools.cxx
   Core/TestSheets.cxx
+  Core/TestSheetSuggestion.cxx
   Core/TestValidator.cxx)
 add_executable(dsm-isolated-test-child Core/IsolatedTestChild.cxx)
 target_link_libraries(dsm-isolated-test-child PRIVATE DualSheet::Core)

@@ -31,6 +31,7 @@ add_library(DualSheetCore STATIC
   dsm/ReferencePolyhedron.cxx
   dsm/SheetEditingTools.cxx
   dsm/SheetConfiguration.cxx
+  dsm/SheetSuggestion.cxx
   dsm/TetGen.cxx
   dsm/SheetFunctions.cxx
   dsm/SurfaceCheck.cxx

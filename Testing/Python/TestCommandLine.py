@@ -461,6 +461,35 @@ check(spawned and not left, "dsm-tetgen ends with its parent killed by SIGKILL (
 for pid in left:
     os.kill(pid, signal.SIGKILL)
 
+# dsm-suggest: a starting design with no user input. CGAL's pipe: three planes and a cylinder
+# between the rims of each end; the file it writes meshes valid with every arc. CGAL's part.off:
+# no design that passes is found, so it exits 2, writes nothing and names what is left.
+suggester = os.path.join(ARGS.bin, "dsm-suggest")
+result = subprocess.run([suggester, data("external/pipe.off"), "-o", temp("pipe-suggested.json"), "--json"],
+                        capture_output=True, text=True)
+print(result.stdout[-3000:], result.stderr[-3000:])
+report = json.loads(result.stdout)
+with open(temp("pipe-suggested.json")) as f:
+    suggested = json.load(f)
+check(result.returncode == 0 and report["violations"] == 0 and report["written"] == [temp("pipe-suggested.json")]
+      and any(s["type"] == "cylinder" for s in suggested["sheets"]) and "VALID sheet configuration" in result.stderr,
+      "dsm-suggest pipe.off: a configuration with a cylinder between the rims that passes the checks (%s)"
+      % [s["type"] for s in suggested["sheets"]])
+code, out = run_mesher(temp("pipe-suggested.json"), "-o", temp("pipe-suggested.vtu"), "--subdivisions", "1")
+check(code == 0 and "VALID hex mesh" in out and "feature arcs missing 0 of 4" in out,
+      "dsm-mesh meshes the suggested pipe design valid with its 4 arcs")
+if os.path.exists(temp("part-suggested.json")):
+    os.remove(temp("part-suggested.json"))
+result = subprocess.run([suggester, data("external/part.off"), "-o", temp("part-suggested.json")],
+                        capture_output=True, text=True)
+print(result.stdout[-2000:], result.stderr[-2000:])
+check(result.returncode == 2 and not os.path.exists(temp("part-suggested.json"))
+      and "INVALID sheet configuration" in result.stdout and "no further suggestion helps" in result.stdout
+      and "left: " in result.stderr,
+      "dsm-suggest part.off: no design found, exit 2, nothing written, the violations left are named")
+code = subprocess.run([suggester, data("external/pipe.off"), "-o", temp("x.vtu")], capture_output=True).returncode
+check(code == 1, "dsm-suggest writes .json only (exit %d)" % code)
+
 # pvbatch loads the plugin and runs the chain too.
 script = temp("batch.py")
 with open(script, "w") as f:

@@ -1,0 +1,443 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "dsm/SheetSuggestion.h"
+
+#include "dsm/Tetrahedralize.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <sstream>
+
+namespace dsm
+{
+namespace
+{
+// The unit direction within `degrees` of which the most of `lengths` runs (the sign does not
+// matter): the candidates are the directions themselves.
+Vec3 DominantDirection(const std::vector<Vec3>& directions, const std::vector<double>& lengths, double degrees)
+{
+  const double within = std::cos(degrees * M_PI / 180);
+  Vec3 best = Vec3::Zero();
+  double bestScore = -1;
+  // A sample of the candidates keeps this quadratic loop short on dense surfaces.
+  const size_t stride = std::max<size_t>(1, directions.size() / 400);
+  for (size_t c = 0; c < directions.size(); c += stride)
+  {
+    double score = 0;
+    Vec3 sum = Vec3::Zero();
+    for (size_t i = 0; i < directions.size(); ++i)
+    {
+      const double cosine = directions[c].dot(directions[i]);
+      if (std::abs(cosine) >= within)
+      {
+        score += lengths[i];
+        sum += (cosine < 0 ? -1.0 : 1.0) * lengths[i] * directions[i];
+      }
+    }
+    if (score > bestScore)
+    {
+      bestScore = score;
+      best = sum.normalized();
+    }
+  }
+  return best;
+}
+
+std::array<Vec3, 3> PrincipalAxes(const std::vector<Vec3>& points)
+{
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& p : points)
+    mean += p;
+  mean /= double(std::max<size_t>(1, points.size()));
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const Vec3& p : points)
+    covariance += (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  const Vec3 a = solver.eigenvectors().col(2), b = solver.eigenvectors().col(1);
+  return { a, b, a.cross(b) };
+}
+
+// A closed feature arc as a circle: center, unit normal, radius, and how far its points are from
+// that circle at most (relative to the radius).
+struct Circle
+{
+  Vec3 Center = Vec3::Zero(), Normal = Vec3::UnitZ();
+  double Radius = 0, Deviation = 1;
+};
+
+Circle FitCircle(const SurfaceMesh& surface, const std::vector<int>& arc)
+{
+  Circle c;
+  std::vector<Vec3> points;
+  for (int v : arc)
+    points.push_back(surface.Points[size_t(v)]);
+  if (points.size() < 4)
+    return c;
+  for (const Vec3& p : points)
+    c.Center += p;
+  c.Center /= double(points.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const Vec3& p : points)
+    covariance += (p - c.Center) * (p - c.Center).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  c.Normal = solver.eigenvectors().col(0);
+  for (const Vec3& p : points)
+    c.Radius += (p - c.Center).norm() / double(points.size());
+  double worst = 0;
+  for (const Vec3& p : points)
+  {
+    const Vec3 d = p - c.Center;
+    const Vec3 inPlane = d - c.Normal * c.Normal.dot(d);
+    worst = std::max({ worst, std::abs(inPlane.norm() - c.Radius), std::abs(c.Normal.dot(d)) });
+  }
+  c.Deviation = c.Radius > 0 ? worst / c.Radius : 1;
+  return c;
+}
+
+// Where the sheets are checked: the domain's tets, the values of the sheets on them.
+struct Checker
+{
+  const Domain& D;
+  const ConfigurationThresholds& Thresholds;
+
+  std::vector<Diagnostic> operator()(const std::vector<SheetSpec>& specs) const
+  {
+    std::vector<DualSheet> sheets;
+    ConfigurationThresholds thresholds = Thresholds;
+    thresholds.SheetNames.clear();
+    for (const SheetSpec& spec : specs)
+    {
+      sheets.push_back(MakeDualSheet(spec, D.Surface));
+      thresholds.SheetNames.push_back(spec.Name);
+    }
+    const SheetValues values = EvaluateSheets(sheets, D.Tets.Points);
+    return CheckConfiguration(D.Tets, values, SheetIds(sheets), D.Features, thresholds);
+  }
+};
+
+class Designer
+{
+public:
+  Designer(const Domain& domain, const SuggestionOptions& options)
+    : D(domain)
+    , Options(options)
+    , Edge(MeanEdgeLength(domain.Tets))
+  {
+  }
+
+  // `everyGap`: the first planes lie between every two feature-node levels along each axis, not
+  // only in the middle one.
+  SuggestionResult Run(const ProgressCallback& progress, bool everyGap)
+  {
+    Result.Frame = FeatureFrame(D.Surface, D.Features);
+    for (int axis = 0; axis < 3; ++axis)
+      for (double level : Levels(Result.Frame[axis], everyGap))
+      {
+        std::ostringstream why;
+        why.precision(4);
+        why << "across axis " << axis << " at " << level << ", between feature levels";
+        AddPlane(Result.Frame[axis], Result.Frame[axis] * level, why.str());
+      }
+    Before = std::numeric_limits<size_t>::max();
+    Added = false;
+    const Checker check{ D, Options.Thresholds };
+    std::vector<SheetSpec> best;
+    std::vector<Diagnostic> bestDiagnostics;
+    for (int round = 0; round < Options.MaximumRounds; ++round)
+    {
+      if (progress)
+        progress(double(round) / Options.MaximumRounds);
+      ++Result.Rounds;
+      std::vector<Diagnostic> diagnostics;
+      try
+      {
+        diagnostics = check(Result.Sheets);
+      }
+      catch (const InputError& e)
+      {
+        Result.Steps.push_back(std::string("the sheets cannot be checked: ") + e.what());
+        if (!TakeBackLast("it made the sheets impossible to check"))
+          break;
+        continue;
+      }
+      const std::vector<Diagnostic> violations = Violations(diagnostics);
+      // Greedy: a sheet that leaves as many violations as there were goes back, and its plane
+      // is not suggested again (an acute angle, four sheets in one place, a region without a
+      // layout vertex: what no further sheet would fix more cheaply than not adding it).
+      if (Added && violations.size() >= Before)
+      {
+        TakeBackLast(std::to_string(violations.size()) + " violation(s) with it, " + std::to_string(Before) + " without");
+        continue;
+      }
+      best = Result.Sheets;
+      bestDiagnostics = diagnostics;
+      Before = violations.size();
+      if (violations.empty())
+        break;
+      if (!AddSuggestion(violations) || int(Result.Sheets.size()) > Options.MaximumSheets)
+      {
+        Result.Steps.push_back("no further suggestion helps: " + std::to_string(violations.size()) + " violation(s) left");
+        break;
+      }
+    }
+    Result.Sheets = best;
+    Result.Diagnostics = bestDiagnostics;
+    for (size_t i = 0; i < Result.Sheets.size(); ++i)
+      Result.Sheets[i].Id = int(i);
+    if (progress)
+      progress(1);
+    return std::move(Result);
+  }
+
+private:
+  // The plane across `axis` nearest the middle of the surface's extent that lies halfway between
+  // two feature-node levels at least two tet edges apart (the middle without such a gap).
+  std::vector<double> Levels(const Vec3& axis, bool everyGap) const
+  {
+    double low = std::numeric_limits<double>::infinity(), high = -low;
+    for (const Vec3& p : D.Surface.Points)
+    {
+      low = std::min(low, axis.dot(p));
+      high = std::max(high, axis.dot(p));
+    }
+    std::vector<double> levels{ low, high };
+    for (int v : D.Features.Nodes)
+      levels.push_back(axis.dot(D.Surface.Points[size_t(v)]));
+    std::sort(levels.begin(), levels.end());
+    const double middle = 0.5 * (low + high);
+    double chosen = middle, distance = std::numeric_limits<double>::infinity();
+    std::vector<double> all;
+    for (size_t i = 1; i < levels.size(); ++i)
+      if (levels[i] - levels[i - 1] >= 2 * Edge)
+      {
+        all.push_back(0.5 * (levels[i] + levels[i - 1]));
+        if (std::abs(all.back() - middle) < distance)
+        {
+          chosen = all.back();
+          distance = std::abs(chosen - middle);
+        }
+      }
+    if (everyGap && !all.empty())
+      return all;
+    return { chosen };
+  }
+
+  // The normal turned onto the nearest frame axis where it is within SnapDegrees of it.
+  Vec3 Snapped(const Vec3& normal, int& axisOut) const
+  {
+    axisOut = -1;
+    double bestCosine = std::cos(Options.SnapDegrees * M_PI / 180);
+    Vec3 result = normal.normalized();
+    for (int a = 0; a < 3; ++a)
+    {
+      const double c = normal.normalized().dot(Result.Frame[a]);
+      if (std::abs(c) >= bestCosine)
+      {
+        bestCosine = std::abs(c);
+        result = c < 0 ? Vec3(-Result.Frame[a]) : Result.Frame[a];
+        axisOut = a;
+      }
+    }
+    return result;
+  }
+
+  // A plane already there or tried before: the same normal (within a degree) and offset (within
+  // half a tet edge).
+  bool Known(const Vec3& normal, const Vec3& origin) const
+  {
+    const auto same = [&](const SheetSpec& s) {
+      return s.Type == "plane" && std::abs(s.Normal.normalized().dot(normal)) > std::cos(M_PI / 180) &&
+        std::abs(s.Normal.normalized().dot(origin - s.Origin)) < 0.5 * Edge;
+    };
+    return std::any_of(Result.Sheets.begin(), Result.Sheets.end(), same) ||
+      std::any_of(TakenBack.begin(), TakenBack.end(), same);
+  }
+
+  void AddPlane(const Vec3& normal, const Vec3& origin, const std::string& why)
+  {
+    SheetSpec plane;
+    plane.Type = "plane";
+    plane.Id = int(Result.Sheets.size());
+    plane.Normal = normal.normalized();
+    plane.Origin = origin;
+    std::ostringstream name;
+    name.precision(4);
+    name << "sheet " << plane.Id << " (" << why << ")";
+    plane.Name = name.str();
+    Result.Sheets.push_back(plane);
+    Result.Steps.push_back("added " + plane.Name);
+    Added = true;
+  }
+
+  // Closed arcs that are circles cannot be told from their surroundings by planes: two concentric
+  // ones in a plane (a tube's end) get a cylinder between them, on their axis; a single one (a
+  // hole's rim, a boss) a coaxial cylinder half a radius outside it, else inside it (the one that
+  // does not cut the volume, or makes a region without layout vertex, is taken back).
+  bool AddCylinder(const Diagnostic& d)
+  {
+    std::vector<Circle> circles;
+    for (int a : d.Arcs)
+      if (D.Features.IsClosedLoop(size_t(a)))
+        if (const Circle c = FitCircle(D.Surface, D.Features.Arcs[size_t(a)]); c.Deviation < 0.05)
+          circles.push_back(c);
+    std::vector<std::pair<Circle, double>> candidates; // circle, radius
+    for (size_t i = 0; i < circles.size(); ++i)
+      for (size_t j = i + 1; j < circles.size(); ++j)
+      {
+        const Circle &a = circles[i], &b = circles[j];
+        const double gap = std::abs(a.Radius - b.Radius);
+        if (std::abs(a.Normal.dot(b.Normal)) > std::cos(5 * M_PI / 180) && (a.Center - b.Center).norm() < 0.5 * gap &&
+          gap >= 2 * Edge)
+          candidates.emplace_back(a, 0.5 * (a.Radius + b.Radius));
+      }
+    for (const Circle& c : circles)
+      for (double factor : { 1.5, 0.5 })
+        if (std::abs(factor - 1) * c.Radius >= 2 * Edge)
+          candidates.emplace_back(c, factor * c.Radius);
+    for (const auto& [circle, radius] : candidates)
+    {
+      const auto same = [&, &circle = circle, radius = radius](const SheetSpec& s) {
+        return s.Type == "cylinder" && std::abs(s.Radius - radius) < 0.5 * Edge &&
+          std::abs(s.Axis.normalized().dot(circle.Normal)) > std::cos(5 * M_PI / 180) &&
+          (s.Origin - circle.Center - circle.Normal * circle.Normal.dot(s.Origin - circle.Center)).norm() < Edge;
+      };
+      if (std::any_of(Result.Sheets.begin(), Result.Sheets.end(), same) ||
+        std::any_of(TakenBack.begin(), TakenBack.end(), same))
+        continue;
+      SheetSpec cylinder;
+      cylinder.Type = "cylinder";
+      cylinder.Id = int(Result.Sheets.size());
+      cylinder.Origin = circle.Center;
+      cylinder.Axis = circle.Normal;
+      cylinder.Radius = radius;
+      std::ostringstream name;
+      name.precision(4);
+      name << "sheet " << cylinder.Id << " (cylinder r=" << radius << " around arcs";
+      for (int arc : d.Arcs)
+        name << " " << arc;
+      name << ", for " << ToString(d.Type) << ")";
+      cylinder.Name = name.str();
+      Result.Sheets.push_back(cylinder);
+      Result.Steps.push_back("added " + cylinder.Name);
+      Added = true;
+      return true;
+    }
+    return false;
+  }
+
+  // Adds the first violation's suggestion that is neither there nor tried; false if none is.
+  bool AddSuggestion(const std::vector<Diagnostic>& violations)
+  {
+    for (const Diagnostic& d : violations)
+      if (d.Type != DiagnosticType::D4 && AddCylinder(d))
+        return true;
+    for (const Diagnostic& d : violations)
+    {
+      if (d.SuggestedSheet.empty())
+        continue;
+      const SheetSpec suggested = ParseSheetSpec(d.SuggestedSheet, 0);
+      int axis = -1;
+      const Vec3 normal = Snapped(suggested.Normal, axis);
+      if (Known(normal, suggested.Origin))
+        continue;
+      std::ostringstream why;
+      why.precision(4);
+      if (axis >= 0)
+        why << "across axis " << axis << " at " << normal.dot(suggested.Origin) * (normal.dot(Result.Frame[axis]) < 0 ? -1 : 1) << ", ";
+      why << "for " << ToString(d.Type);
+      for (int a : d.Arcs)
+        why << " arc " << a;
+      for (int n : d.Nodes)
+        why << " node " << n;
+      AddPlane(normal, suggested.Origin, why.str());
+      return true;
+    }
+    return false;
+  }
+
+  bool TakeBackLast(const std::string& why)
+  {
+    if (!Added || Result.Sheets.size() <= 3)
+      return false;
+    TakenBack.push_back(Result.Sheets.back());
+    Result.Steps.push_back("took back " + Result.Sheets.back().Name + ": " + why);
+    Result.Sheets.pop_back();
+    Added = false;
+    return true;
+  }
+
+  const Domain& D;
+  const SuggestionOptions& Options;
+  const double Edge;
+  SuggestionResult Result;
+  std::vector<SheetSpec> TakenBack;
+  bool Added = false; // the last change added a sheet (so it can be taken back)
+  size_t Before = std::numeric_limits<size_t>::max(); // violations before the last sheet was added
+};
+}
+
+std::array<Vec3, 3> FeatureFrame(const SurfaceMesh& surface, const FeatureGraph& features)
+{
+  std::vector<Vec3> directions;
+  std::vector<double> lengths;
+  for (const auto& arc : features.Arcs)
+    for (size_t i = 1; i < arc.size(); ++i)
+    {
+      const Vec3 e = surface.Points[size_t(arc[i])] - surface.Points[size_t(arc[i - 1])];
+      if (e.norm() > 0)
+      {
+        directions.push_back(e.normalized());
+        lengths.push_back(e.norm());
+      }
+    }
+  if (directions.empty())
+    return PrincipalAxes(surface.Points);
+  const Vec3 first = DominantDirection(directions, lengths, 5);
+  // The rest, square to the first within 10 degrees, projected onto the plane square to it.
+  std::vector<Vec3> square;
+  std::vector<double> squareLengths;
+  for (size_t i = 0; i < directions.size(); ++i)
+  {
+    const Vec3 p = directions[i] - first * first.dot(directions[i]);
+    if (std::abs(first.dot(directions[i])) < std::sin(10 * M_PI / 180) && p.norm() > 0)
+    {
+      square.push_back(p.normalized());
+      squareLengths.push_back(lengths[i]);
+    }
+  }
+  Vec3 second = square.empty() ? Vec3::Zero() : DominantDirection(square, squareLengths, 5);
+  second = second - first * first.dot(second);
+  if (!(second.norm() > 1e-6))
+  {
+    // No edge square to the first: the principal axes of the points, square to it.
+    const auto axes = PrincipalAxes(surface.Points);
+    second = axes[0] - first * first.dot(axes[0]);
+    if (!(second.norm() > 1e-6))
+      second = axes[1] - first * first.dot(axes[1]);
+  }
+  second.normalize();
+  return { first, second, first.cross(second) };
+}
+
+SuggestionResult SuggestSheets(const Domain& domain, const SuggestionOptions& options, const ProgressCallback& progress)
+{
+  // The middle planes first (fewer hexes); where they lead to no valid design, every gap.
+  SuggestionResult middle = Designer(domain, options).Run(ProgressPart(progress, 0, 0.5), false);
+  if (middle.Valid())
+    return middle;
+  SuggestionResult every = Designer(domain, options).Run(ProgressPart(progress, 0.5, 1), true);
+  const auto count = [](const SuggestionResult& r) { return Violations(r.Diagnostics).size(); };
+  if (every.Valid() || count(every) < count(middle))
+  {
+    every.Steps.insert(every.Steps.begin(), "with a plane in the middle gap of each axis: " + std::to_string(count(middle)) +
+        " violation(s) left; so a plane in every gap:");
+    every.Rounds += middle.Rounds;
+    return every;
+  }
+  middle.Rounds += every.Rounds;
+  return middle;
+}
+}

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// A starting design from the surface alone (dsm::SuggestSheets, dsm-suggest).
+#include "TestSupport.h"
+
+#include "dsm/HarmonicPrimalization.h"
+#include "dsm/Primalization.h"
+#include "dsm/SheetSuggestion.h"
+#include "dsm/SurfaceIO.h"
+
+#include <Eigen/Geometry>
+
+using namespace dsmtest;
+
+namespace
+{
+dsm::Domain DomainOf(const std::string& surface, dsm::SurfaceMesh mesh = {})
+{
+  if (mesh.Points.empty())
+    mesh = dsm::ReadOFF(DataPath(surface));
+  return dsm::PrepareDomain(mesh, surface, dsm::DomainOptions{});
+}
+
+// The same frame up to the order and the signs of its axes.
+void ExpectSameAxes(const std::array<dsm::Vec3, 3>& frame, const Eigen::Matrix3d& axes)
+{
+  for (const dsm::Vec3& a : frame)
+  {
+    double best = 0;
+    for (int k = 0; k < 3; ++k)
+      best = std::max(best, std::abs(a.dot(axes.col(k))));
+    EXPECT_NEAR(best, 1, 1e-6) << a.transpose();
+  }
+}
+}
+
+TEST(SheetSuggestion, TheFrameFollowsTheSharpEdgesOfATurnedCube)
+{
+  dsm::SurfaceMesh cube = dsm::ReadOFF(DataPath("cube.off"));
+  const Eigen::Matrix3d turn = (Eigen::AngleAxisd(0.3, dsm::Vec3(0, 0, 1)) * Eigen::AngleAxisd(0.5, dsm::Vec3(1, 1, 0).normalized())).toRotationMatrix();
+  for (dsm::Vec3& p : cube.Points)
+    p = turn * p;
+  const dsm::FeatureGraph features = dsm::ExtractFeatureGraph(cube, 30);
+  ExpectSameAxes(dsm::FeatureFrame(cube, features), turn);
+  // Without features: the principal axes of the points (a box of three different sides).
+  dsm::SurfaceMesh box = cube;
+  for (dsm::Vec3& p : box.Points)
+    p = turn * dsm::Vec3(1, 2, 3).cwiseProduct(turn.transpose() * p);
+  ExpectSameAxes(dsm::FeatureFrame(box, {}), turn);
+}
+
+TEST(SheetSuggestion, ACubeGetsThreeSquarePlanesThatPass)
+{
+  const dsm::SuggestionResult r = dsm::SuggestSheets(DomainOf("cube.off"));
+  ASSERT_TRUE(r.Valid()) << dsm::Describe(r.Diagnostics);
+  ASSERT_EQ(r.Sheets.size(), 3u);
+  for (size_t i = 0; i < 3; ++i)
+  {
+    EXPECT_EQ(r.Sheets[i].Type, "plane");
+    EXPECT_EQ(r.Sheets[i].Id, int(i));
+    EXPECT_NEAR(r.Sheets[i].Normal.dot(r.Sheets[(i + 1) % 3].Normal), 0, 1e-9);
+  }
+}
+
+// A tube's two rims on each end face lie in one boundary dual face unless a sheet runs between
+// them, and no plane can: the suggestion is a cylinder on their axis, and the design meshes.
+TEST(SheetSuggestion, ATubeGetsACylinderBetweenItsRimsAndMeshesValid)
+{
+  const dsm::Domain domain = DomainOf("external/pipe.off");
+  const dsm::SuggestionResult r = dsm::SuggestSheets(domain);
+  ASSERT_TRUE(r.Valid()) << dsm::Describe(r.Diagnostics);
+  ASSERT_TRUE(std::any_of(r.Sheets.begin(), r.Sheets.end(), [](const dsm::SheetSpec& s) { return s.Type == "cylinder"; }));
+  std::vector<dsm::DualSheet> sheets;
+  for (const auto& spec : r.Sheets)
+    sheets.push_back(dsm::MakeDualSheet(spec, domain.Surface));
+  const dsm::PrimalizationResult p = dsm::Primalize(domain.Tets, dsm::EvaluateSheets(sheets, domain.Tets.Points),
+    dsm::SheetIds(sheets), std::vector<std::array<int, 2>>(sheets.size(), { 1, 1 }), domain.Features);
+  ASSERT_TRUE(p.Accepted()) << p.Refusal;
+  dsm::HexMeshReport check = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
+  dsm::CheckAgainstSurface(check, p.Mesh.Points, p.Mesh.Hexes, domain.Surface, domain.Features);
+  EXPECT_TRUE(check.Valid()) << check.Describe();
+  EXPECT_EQ(check.FeatureArcs, 4);
+  EXPECT_EQ(check.FeatureNodesMissing + check.FeatureArcsMissing, 0) << check.Describe();
+}
+
+// Where the suggestions lead to no valid design, the result says so: its violations are left,
+// and the last step says that no suggestion helps further (CGAL's part.off: a plate turned 15
+// degrees with a shallow pocket).
+TEST(SheetSuggestion, WhereNoDesignIsFoundTheViolationsAreLeftAndSaid)
+{
+  const dsm::SuggestionResult r = dsm::SuggestSheets(DomainOf("external/part.off"));
+  EXPECT_FALSE(r.Valid());
+  EXPECT_FALSE(dsm::Violations(r.Diagnostics).empty());
+  ASSERT_FALSE(r.Steps.empty());
+  EXPECT_NE(r.Steps.back().find("no further suggestion helps"), std::string::npos) << r.Steps.back();
+}
