@@ -288,6 +288,7 @@ inline void ReportDiagnostics(vtkPolyData* diagnostics)
   };
   auto* warning = vtkIntArray::SafeDownCast(data->GetArray("Warning"));
   auto* cause = vtkIntArray::SafeDownCast(data->GetArray("CauseSheetId"));
+  auto* replaces = vtkIntArray::SafeDownCast(data->GetArray("ReplacesSheet"));
   for (vtkIdType i = 0; i < diagnostics->GetNumberOfPoints(); ++i)
   {
     double p[3];
@@ -298,7 +299,11 @@ inline void ReportDiagnostics(vtkPolyData* diagnostics)
     if (cause && cause->GetValue(i) >= 0)
       item["probable_cause_sheet"] = cause->GetValue(i); // this violation names the sheet in most of them
     if (const std::string sheet = text("SuggestedSheet", i); !sheet.empty())
+    {
       item["suggested_sheet"] = nlohmann::json::parse(sheet); // ready to add to "sheets"
+      if (replaces && replaces->GetValue(i) >= 0)
+        item["replaces_sheet"] = replaces->GetValue(i); // ... in place of that sheet
+    }
     list.push_back(std::move(item));
   }
 }

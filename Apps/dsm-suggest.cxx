@@ -22,6 +22,7 @@ void Usage()
                "  --feature-angle A    dihedral angle (degrees) that makes an edge sharp (default 30)\n"
                "  --max-rounds N       checks to run, one sheet added or taken back each (default 60)\n"
                "  --max-sheets N       sheets at most (default 40)\n"
+               "  --smallest-gap G     feature levels G mean tet edges apart or more get a sheet between them (default 2)\n"
                "  --keep-invalid       write the best configuration found even if it fails the checks\n"
             << dsmcli::DomainLimitUsage
             << "  --quiet              errors and warnings only\n"
@@ -30,13 +31,14 @@ void Usage()
 
 int Run(int argc, char* argv[])
 {
-  std::string surfacePath, output, angleText, roundsText, sheetsText;
+  std::string surfacePath, output, angleText, roundsText, sheetsText, gapText;
   bool keepInvalid = false;
   dsmcli::DomainLimitTexts limitTexts;
   auto options = limitTexts.Options();
   options["--feature-angle"] = &angleText;
   options["--max-rounds"] = &roundsText;
   options["--max-sheets"] = &sheetsText;
+  options["--smallest-gap"] = &gapText;
   if (const int code =
         dsmcli::ParseArguments(argc, argv, surfacePath, output, options, Usage, { { "--keep-invalid", &keepInvalid } });
       code >= 0)
@@ -47,7 +49,8 @@ int Run(int argc, char* argv[])
   if (!dsmcli::ParseDomainLimits(limitTexts, limits) || !dsmcli::HasExtension(output, { ".json" }) ||
     (!angleText.empty() && !dsmcli::ParseNumber(angleText, "--feature-angle", angle)) ||
     !dsmcli::ParseInteger(roundsText, "--max-rounds", suggestion.MaximumRounds, 1, 10000) ||
-    !dsmcli::ParseInteger(sheetsText, "--max-sheets", suggestion.MaximumSheets, 3, 1000))
+    !dsmcli::ParseInteger(sheetsText, "--max-sheets", suggestion.MaximumSheets, 3, 1000) ||
+    !dsmcli::ParseLength(gapText, "--smallest-gap", suggestion.SmallestGapTets))
     return 1;
   if (!(angle > 0 && angle < 180))
   {

@@ -78,7 +78,7 @@ void pqDiagnosticSelectionBehavior::selectSheets(pqOutputPort* port)
       qInfo().noquote() << "Diagnostic" << index << ":" << messages->GetVariantValue(i).ToString().c_str();
     if (suggestions && !suggestions->GetVariantValue(i).ToString().empty())
       qInfo().noquote() << "  Filters > Dual Sheet Meshing > Add Suggested Sheet, Diagnostic Index" << index
-                        << ", adds the sheet it suggests";
+                        << ", adds the sheet it suggests (for C1: turns the later sheet in its place)";
   }
 
   // The sheet sources upstream whose sheet (second output's SheetId) is named.

@@ -358,6 +358,30 @@ void AppendSheet(vtkUnstructuredGrid* domain, const DualSheet& sheet, const std:
   domain->GetPointData()->AddArray(array);
 }
 
+void RemoveSheet(vtkUnstructuredGrid* domain, int id)
+{
+  vtkFieldData* fd = domain->GetFieldData();
+  auto* ids = vtkIntArray::SafeDownCast(fd->GetArray("DualSheetIds"));
+  vtkIdType at = -1;
+  for (vtkIdType i = 0; ids && i < ids->GetNumberOfValues(); ++i)
+    if (ids->GetValue(i) == id)
+      at = i;
+  if (at < 0)
+    throw InputError("the domain has no sheet " + std::to_string(id) + " to replace");
+  for (const char* name : { "DualSheetIds", "DualSheetNames", "DualSheetSubdivisions", "DualSheetSpecs" })
+  {
+    vtkAbstractArray* a = fd->GetAbstractArray(name);
+    vtkSmartPointer<vtkAbstractArray> copy = vtkSmartPointer<vtkAbstractArray>::Take(a->NewInstance());
+    copy->SetName(name);
+    copy->SetNumberOfComponents(a->GetNumberOfComponents());
+    for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
+      if (t != at)
+        copy->InsertNextTuple(t, a);
+    fd->AddArray(copy);
+  }
+  domain->GetPointData()->RemoveArray((SheetArrayPrefix + std::to_string(id)).c_str());
+}
+
 ConfigurationThresholds ReadThresholds(vtkUnstructuredGrid* domain)
 {
   ConfigurationThresholds thresholds;
@@ -750,8 +774,10 @@ vtkSmartPointer<vtkPolyData> FromDiagnostics(const std::vector<Diagnostic>& diag
   auto warning = NamedArray<vtkIntArray>("Warning"); // 1: a limit on quality, not a violation
   auto cause = NamedArray<vtkIntArray>("CauseSheetId"); // Diagnostic::Cause
   auto suggestion = NamedArray<vtkStringArray>("SuggestedSheet"); // configuration JSON, or empty
+  auto replaces = NamedArray<vtkIntArray>("ReplacesSheet"); // the sheet ID it takes the place of, or -1
   for (const Diagnostic& d : diagnostics)
   {
+    replaces->InsertNextValue(d.ReplacesSheet);
     cause->InsertNextValue(d.Cause);
     suggestion->InsertNextValue(d.SuggestedSheet);
     positions.push_back(d.Location);
@@ -764,7 +790,7 @@ vtkSmartPointer<vtkPolyData> FromDiagnostics(const std::vector<Diagnostic>& diag
     nodes->InsertNextValue(JoinIds(d.Nodes));
   }
   auto pd = PointCloud(positions);
-  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ type, typeId, warning, cause, suggestion, message, sheets, arcs, nodes })
+  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ type, typeId, warning, cause, suggestion, replaces, message, sheets, arcs, nodes })
     pd->GetPointData()->AddArray(a);
   return pd;
 }

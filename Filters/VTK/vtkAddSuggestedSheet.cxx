@@ -7,6 +7,8 @@
 
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
@@ -15,6 +17,7 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
+#include <tuple>
 
 vtkStandardNewMacro(vtkAddSuggestedSheet);
 
@@ -40,8 +43,10 @@ int vtkAddSuggestedSheet::FillOutputPortInformation(int port, vtkInformation* in
 namespace
 {
 // The suggested sheet of diagnostic `index` (-1: the first that has one), with what it is.
-std::pair<std::string, std::string> Suggestion(vtkPolyData* diagnostics, int index)
+// The suggested sheet's JSON, the diagnostic's message, and the sheet ID it replaces (-1: none).
+std::tuple<std::string, std::string, int> Suggestion(vtkPolyData* diagnostics, int index)
 {
+  auto* replaces = diagnostics ? vtkIntArray::SafeDownCast(diagnostics->GetPointData()->GetArray("ReplacesSheet")) : nullptr;
   auto* suggestions =
     diagnostics ? vtkStringArray::SafeDownCast(diagnostics->GetPointData()->GetAbstractArray("SuggestedSheet")) : nullptr;
   auto* messages = diagnostics ? vtkStringArray::SafeDownCast(diagnostics->GetPointData()->GetAbstractArray("Message")) : nullptr;
@@ -52,7 +57,7 @@ std::pair<std::string, std::string> Suggestion(vtkPolyData* diagnostics, int ind
     throw dsm::InputError("diagnostic " + std::to_string(index) + " does not exist (there are " + std::to_string(n) + ")");
   for (vtkIdType i = index < 0 ? 0 : index; i < (index < 0 ? n : index + 1); ++i)
     if (!suggestions->GetValue(i).empty())
-      return { suggestions->GetValue(i), messages->GetValue(i) };
+      return { suggestions->GetValue(i), messages->GetValue(i), replaces ? replaces->GetValue(i) : -1 };
   throw dsm::InputError(index < 0 ? "none of the " + std::to_string(n) + " diagnostics suggests a sheet"
                                   : "diagnostic " + std::to_string(index) + " suggests no sheet: " + messages->GetValue(index));
 }
@@ -71,12 +76,23 @@ int vtkAddSuggestedSheet::RequestData(vtkInformation*, vtkInformationVector** in
   {
     const dsm::TetMesh tets = dsm::vtk::ToTetMesh(input);
     const dsm::vtk::SheetArrays sheets = dsm::vtk::ReadSheets(input);
-    const auto [json, what] = Suggestion(diagnostics, this->DiagnosticIndex);
+    const auto [json, what, replaces] = Suggestion(diagnostics, this->DiagnosticIndex);
     dsm::SheetSpec spec = dsm::ParseSheetSpec(json, sheets.Ids.size());
-    if (std::count(sheets.Ids.begin(), sheets.Ids.end(), spec.Id)) // the design changed since
+    const bool replacing = replaces >= 0 && std::count(sheets.Ids.begin(), sheets.Ids.end(), replaces);
+    if (replacing) // C1: the sheet turned, in place of the one it was
+      spec.Id = replaces;
+    else if (std::count(sheets.Ids.begin(), sheets.Ids.end(), spec.Id)) // the design changed since
       spec.Id = *std::max_element(sheets.Ids.begin(), sheets.Ids.end()) + 1;
     const dsm::DualSheet sheet = dsm::MakeDualSheet(spec, dsm::vtk::BoundaryOf(tets));
     output->ShallowCopy(input);
+    if (replacing)
+    {
+      // Field data of its own: the input's may be shared with upstream.
+      vtkNew<vtkFieldData> fields;
+      fields->DeepCopy(input->GetFieldData());
+      output->SetFieldData(fields);
+      dsm::vtk::RemoveSheet(output, replaces);
+    }
     this->AddedSheet = dsm::WriteSheetSpec(spec);
     dsm::vtk::AppendSheet(output, sheet, dsm::EvaluateSheet(*sheet.Function, tets.Points), this->AddedSheet);
     vtkPolyData::GetData(outputVector, 1)->ShallowCopy(dsm::vtk::SheetSurface(output, spec.Id));

@@ -187,6 +187,18 @@ TEST(Diagnostics, C1AcuteAngle)
   EXPECT_EQ(d.Sheets, (std::vector<int>{ 0, 1 }));
   // The two planes meet on the z axis.
   EXPECT_LT(std::hypot(d.Location[0], d.Location[1]), TetSize(r));
+  // The suggestion turns the later plane about that axis to meet the first at 90 degrees, in its
+  // place; so replaced, the design passes.
+  ASSERT_EQ(d.ReplacesSheet, 1) << d.Message;
+  const dsm::SheetSpec turned = dsm::ParseSheetSpec(d.SuggestedSheet, 1);
+  EXPECT_EQ(turned.Type, "plane");
+  EXPECT_EQ(turned.Id, 1);
+  EXPECT_NEAR(turned.Normal.dot(Vec3(1, 0, 0)), 0, 0.02) << d.SuggestedSheet;
+  EXPECT_NEAR(turned.Normal.z(), 0, 0.02) << d.SuggestedSheet;
+  EXPECT_NE(d.Message.find("; suggested sheet, in place of sheet 1: {"), std::string::npos) << d.Message;
+  const ChainRun fixed = RunConfiguration(Configuration("cube.off",
+    Plane(0, 0, 0, 1, 0, 0) + "," + d.SuggestedSheet + "," + Plane(0, 0, 0, 0, 0, 1)));
+  EXPECT_TRUE(fixed.Diagnostics.empty()) << dsm::Describe(fixed.Diagnostics);
 }
 
 TEST(Diagnostics, C1ThresholdIsAProperty)

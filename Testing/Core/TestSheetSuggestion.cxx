@@ -61,26 +61,49 @@ TEST(SheetSuggestion, ACubeGetsThreeSquarePlanesThatPass)
   }
 }
 
+// The models whose suggestion passes (scripts/suggest-table, the README's table): meshed at 2 per
+// side, as the table does, valid with every feature and above the table's figures less a margin.
 // A tube's two rims on each end face lie in one boundary dual face unless a sheet runs between
-// them, and no plane can: the suggestion is a cylinder on their axis, and the design meshes.
-TEST(SheetSuggestion, ATubeGetsACylinderBetweenItsRimsAndMeshesValid)
+// them, and no plane can: its suggestion has a cylinder on their axis.
+struct SuggestedCase
 {
-  const dsm::Domain domain = DomainOf("external/pipe.off");
+  const char* Surface;
+  size_t Hexes;
+  double MinScaledJacobian, MeanScaledJacobian;
+  bool Cylinder;
+};
+
+class SuggestedDesigns : public ::testing::TestWithParam<SuggestedCase>
+{
+};
+
+TEST_P(SuggestedDesigns, PassTheChecksAndMeshValidWithEveryFeature)
+{
+  const SuggestedCase c = GetParam();
+  const dsm::Domain domain = DomainOf(c.Surface);
   const dsm::SuggestionResult r = dsm::SuggestSheets(domain);
   ASSERT_TRUE(r.Valid()) << dsm::Describe(r.Diagnostics);
-  ASSERT_TRUE(std::any_of(r.Sheets.begin(), r.Sheets.end(), [](const dsm::SheetSpec& s) { return s.Type == "cylinder"; }));
+  EXPECT_EQ(std::any_of(r.Sheets.begin(), r.Sheets.end(), [](const dsm::SheetSpec& s) { return s.Type == "cylinder"; }),
+    c.Cylinder);
   std::vector<dsm::DualSheet> sheets;
   for (const auto& spec : r.Sheets)
     sheets.push_back(dsm::MakeDualSheet(spec, domain.Surface));
   const dsm::PrimalizationResult p = dsm::Primalize(domain.Tets, dsm::EvaluateSheets(sheets, domain.Tets.Points),
-    dsm::SheetIds(sheets), std::vector<std::array<int, 2>>(sheets.size(), { 1, 1 }), domain.Features);
+    dsm::SheetIds(sheets), std::vector<std::array<int, 2>>(sheets.size(), { 2, 2 }), domain.Features);
   ASSERT_TRUE(p.Accepted()) << p.Refusal;
   dsm::HexMeshReport check = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
   dsm::CheckAgainstSurface(check, p.Mesh.Points, p.Mesh.Hexes, domain.Surface, domain.Features);
   EXPECT_TRUE(check.Valid()) << check.Describe();
-  EXPECT_EQ(check.FeatureArcs, 4);
+  EXPECT_EQ(p.Mesh.Hexes.size(), c.Hexes);
   EXPECT_EQ(check.FeatureNodesMissing + check.FeatureArcsMissing, 0) << check.Describe();
+  EXPECT_GT(check.MinScaledJacobian, c.MinScaledJacobian);
+  EXPECT_GT(check.MeanScaledJacobian, c.MeanScaledJacobian);
 }
+
+INSTANTIATE_TEST_SUITE_P(CGAL, SuggestedDesigns,
+  ::testing::Values(SuggestedCase{ "external/pipe.off", 256, 0.97, 0.97, true },
+    SuggestedCase{ "external/cross.off", 320, 0.98, 0.99, false }),
+  [](const ::testing::TestParamInfo<SuggestedCase>& info) { return TestNameOf(info.param.Surface + 9); });
 
 // Where the suggestions lead to no valid design, the result says so: its violations are left,
 // and the last step says that no suggestion helps further (CGAL's part.off: a plate turned 15

@@ -120,4 +120,26 @@ layout5_messages = dsmtest.watch(layout5)
 check(fetch(layout5).GetNumberOfCells() == 0, "no layout for an invalid configuration")
 check("no hex layout: the sheet configuration is invalid" in " ".join(layout5_messages), "the layout filter says why")
 
+# C1's suggestion is the later plane turned to meet the other at 90 degrees, in its place: Add
+# Suggested Sheet replaces that sheet (same ID, three sheets still) and the design passes.
+cube = DualSheetDomain(Input=OFFSurfaceReader(FileName=data("cube.off")))
+first = DualSheet(Input=OutputPort(cube, 0), SheetFunction="Plane")
+acute = DualSheet(Input=OutputPort(first, 0), SheetFunction="Plane")
+acute.SheetFunction.Normal = [0.9848, 0.1736, 0]
+flat = DualSheet(Input=OutputPort(acute, 0), SheetFunction="Plane")
+flat.SheetFunction.Normal = [0, 0, 1]
+acute_check = DualSheetIntersect(Input=OutputPort(flat, 0), FeatureGraph=OutputPort(cube, 1))
+diagnostics = fetch(acute_check, 1)
+found = [(diagnostics.GetPointData().GetAbstractArray("Type").GetValue(i),
+          diagnostics.GetPointData().GetArray("ReplacesSheet").GetValue(i)) for i in range(diagnostics.GetNumberOfPoints())]
+check([f for f in found if f[0] == "C1"] == [("C1", 1)] and all(r == -1 for t, r in found if t != "C1"),
+      "two planes at 10 degrees: one C1, whose suggestion replaces sheet 1, the others' none (got %s)" % found)
+c1 = [i for i, (t, _) in enumerate(found) if t == "C1"]
+turned = AddSuggestedSheet(Input=OutputPort(flat, 0), Diagnostics=OutputPort(acute_check, 1), DiagnosticIndex=c1[0])
+turned_check = DualSheetIntersect(Input=OutputPort(turned, 0), FeatureGraph=OutputPort(cube, 1))
+ids_array = fetch(turned, 0).GetFieldData().GetArray("DualSheetIds")
+ids = [int(ids_array.GetValue(i)) for i in range(ids_array.GetNumberOfValues())]
+check(fetch(turned_check, 1).GetNumberOfPoints() == 0 and sorted(ids) == [0, 1, 2],
+      "Add Suggested Sheet turns sheet 1 in its place (sheets %s) and the configuration passes" % ids)
+
 dsmtest.finish()

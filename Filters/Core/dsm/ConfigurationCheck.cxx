@@ -200,6 +200,44 @@ private:
   }
   void SuggestBetween(const Vec3& a, const Vec3& b) { SuggestPlane(0.5 * (a + b), b - a); }
 
+  // The gradient of sheet `s`'s values, linear on tet `t`.
+  Vec3 GradientIn(int s, int t) const
+  {
+    const auto& tet = Mesh.Tets[size_t(t)];
+    Eigen::Matrix3d edges;
+    Eigen::Vector3d rise;
+    for (int k = 1; k < 4; ++k)
+    {
+      edges.row(k - 1) = (Mesh.Points[size_t(tet[k])] - Mesh.Points[size_t(tet[0])]).transpose();
+      rise[k - 1] = Values[size_t(s)][size_t(tet[k])] - Values[size_t(s)][size_t(tet[0])];
+    }
+    return edges.fullPivLu().solve(rise);
+  }
+
+  // C1 (the last diagnostic added): sheet `turned` as a plane through `where`, turned about its
+  // intersection line with sheet `kept` (their tangent planes in tet `t`) until the two meet at
+  // 90 degrees, in place of it (the later sheet, by index, is the one turned).
+  void SuggestTurn(int kept, int turned, int t, const Vec3& where)
+  {
+    const Vec3 a = GradientIn(kept, t), b = GradientIn(turned, t);
+    if (!(a.norm() > 0) || !(b.norm() > 0))
+      return;
+    const Vec3 n = b.normalized() - a.normalized() * a.normalized().dot(b.normalized());
+    if (!(n.norm() > 1e-9))
+      return;
+    SheetSpec plane;
+    plane.Type = "plane";
+    plane.Id = Ids[size_t(turned)];
+    plane.Name = "sheet " + std::to_string(plane.Id) + " turned to meet sheet " + std::to_string(Ids[size_t(kept)]) +
+      " at 90 degrees";
+    plane.Origin = where;
+    plane.Normal = n.normalized();
+    Diagnostic& d = Result.back();
+    d.SuggestedSheet = WriteSheetSpec(plane);
+    d.ReplacesSheet = plane.Id;
+    d.Message += "; suggested sheet, in place of " + SheetList({ turned }) + ": " + d.SuggestedSheet;
+  }
+
   // The arc's middle by length and its direction there.
   std::pair<Vec3, Vec3> MiddleOfArc(const std::vector<int>& arc) const
   {
@@ -373,7 +411,9 @@ private:
         what.precision(3);
         what << "two sheets intersect at " << segment->AngleDegrees << " degrees, below the "
              << Thresholds.MinimumAngleDegrees << "-degree minimum";
-        Add(DiagnosticType::C1, 0.5 * (segment->Ends[0] + segment->Ends[1]), { pair[0], pair[1] }, {}, {}, what.str());
+        const Vec3 where = 0.5 * (segment->Ends[0] + segment->Ends[1]);
+        Add(DiagnosticType::C1, where, { pair[0], pair[1] }, {}, {}, what.str());
+        SuggestTurn(pair[0], pair[1], segment->Tet, where);
       }
     }
   }

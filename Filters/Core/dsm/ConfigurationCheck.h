@@ -52,8 +52,11 @@ struct Diagnostic
   // A sheet that would remove this violation, as a "sheets" entry of the configuration (JSON):
   // a plane between the two things the violation says are together (two nodes, two crossings,
   // two meetings of the same sheets, an arc and another feature) or across an arc no sheet
-  // crosses; empty where there is none (C1, C2, and the warnings).
+  // crosses; for C1 the later of the two sheets as a plane turned about their intersection line
+  // to meet the other at 90 degrees, in place of that sheet (ReplacesSheet); empty where there is
+  // none (C2, and the warnings).
   std::string SuggestedSheet;
+  int ReplacesSheet = -1; // the sheet ID SuggestedSheet takes the place of; -1: it is added
 };
 
 struct ConfigurationThresholds

@@ -133,9 +133,12 @@ public:
   SuggestionResult Run(const ProgressCallback& progress, bool everyGap)
   {
     Result.Frame = FeatureFrame(D.Surface, D.Features);
+    AddRevolutionSheets();
     for (int axis = 0; axis < 3; ++axis)
       for (double level : Levels(Result.Frame[axis], everyGap))
       {
+        if (!everyGap && HasPlaneAlong(Result.Frame[axis]))
+          continue;
         std::ostringstream why;
         why.precision(4);
         why << "across axis " << axis << " at " << level << ", between feature levels";
@@ -167,7 +170,7 @@ public:
       // Greedy: a sheet that leaves as many violations as there were goes back, and its plane
       // is not suggested again (an acute angle, four sheets in one place, a region without a
       // layout vertex: what no further sheet would fix more cheaply than not adding it).
-      if (Added && violations.size() >= Before)
+      if (Added && violations.size() > Before)
       {
         TakeBackLast(std::to_string(violations.size()) + " violation(s) with it, " + std::to_string(Before) + " without");
         continue;
@@ -211,7 +214,7 @@ private:
     double chosen = middle, distance = std::numeric_limits<double>::infinity();
     std::vector<double> all;
     for (size_t i = 1; i < levels.size(); ++i)
-      if (levels[i] - levels[i - 1] >= 2 * Edge)
+      if (levels[i] - levels[i - 1] >= Options.SmallestGapTets * Edge)
       {
         all.push_back(0.5 * (levels[i] + levels[i - 1]));
         if (std::abs(all.back() - middle) < distance)
@@ -223,6 +226,71 @@ private:
     if (everyGap && !all.empty())
       return all;
     return { chosen };
+  }
+
+  bool HasPlaneAlong(const Vec3& normal) const
+  {
+    return std::any_of(Result.Sheets.begin(), Result.Sheets.end(), [&](const SheetSpec& s) {
+      return s.Type == "plane" && std::abs(s.Normal.normalized().dot(normal)) > std::cos(M_PI / 180);
+    });
+  }
+
+  // The circular rims (closed arcs within 5% of a circle) grouped by their axis (a body of
+  // revolution, a hole's two ends): per group, planes square to the axis between the rims'
+  // levels, cylinders between their radii, and two planes through the axis, square to each
+  // other, that cross every rim (D4). What a designer does for a part turned on a lathe.
+  void AddRevolutionSheets()
+  {
+    std::vector<Circle> circles;
+    for (size_t a = 0; a < D.Features.Arcs.size(); ++a)
+      if (D.Features.IsClosedLoop(a))
+        if (const Circle c = FitCircle(D.Surface, D.Features.Arcs[a]); c.Deviation < 0.05 && c.Radius > 2 * Edge)
+          circles.push_back(c);
+    std::vector<char> grouped(circles.size(), 0);
+    for (size_t i = 0; i < circles.size(); ++i)
+    {
+      if (grouped[i])
+        continue;
+      const Vec3 axis = circles[i].Normal, base = circles[i].Center;
+      std::vector<double> levels, radii;
+      for (size_t j = i; j < circles.size(); ++j)
+      {
+        const Vec3 offset = circles[j].Center - base;
+        if (grouped[j] || std::abs(circles[j].Normal.dot(axis)) < std::cos(5 * M_PI / 180) ||
+          (offset - axis * axis.dot(offset)).norm() > 2 * Edge)
+          continue;
+        grouped[j] = 1;
+        levels.push_back(axis.dot(offset));
+        radii.push_back(circles[j].Radius);
+      }
+      std::ostringstream what;
+      what.precision(4);
+      what << "the rims around (" << base.x() << ", " << base.y() << ", " << base.z() << ")";
+      for (double level : Gaps(levels))
+        if (!Known(axis, base + axis * level))
+          AddPlane(axis, base + axis * level, "square to " + what.str() + ", between their levels");
+      for (double radius : Gaps(radii))
+        AddCylinderSheet(base, axis, radius, "between the radii of " + what.str());
+      int across = 0;
+      for (int a = 1; a < 3; ++a)
+        if (std::abs(Result.Frame[a].dot(axis)) < std::abs(Result.Frame[across].dot(axis)))
+          across = a;
+      const Vec3 u = (Result.Frame[across] - axis * axis.dot(Result.Frame[across])).normalized(), v = axis.cross(u);
+      for (const Vec3& n : { u, v })
+        if (!Known(n, base))
+          AddPlane(n, base, "through the axis of " + what.str());
+    }
+  }
+
+  // The middles of the gaps of at least two tet edges between sorted values.
+  std::vector<double> Gaps(std::vector<double> values) const
+  {
+    std::sort(values.begin(), values.end());
+    std::vector<double> middles;
+    for (size_t k = 1; k < values.size(); ++k)
+      if (values[k] - values[k - 1] >= Options.SmallestGapTets * Edge)
+        middles.push_back(0.5 * (values[k] + values[k - 1]));
+    return middles;
   }
 
   // The normal turned onto the nearest frame axis where it is within SnapDegrees of it.
@@ -256,6 +324,21 @@ private:
       std::any_of(TakenBack.begin(), TakenBack.end(), same);
   }
 
+  void AddCylinderSheet(const Vec3& center, const Vec3& axis, double radius, const std::string& why)
+  {
+    SheetSpec cylinder;
+    cylinder.Type = "cylinder";
+    cylinder.Id = int(Result.Sheets.size());
+    cylinder.Origin = center;
+    cylinder.Axis = axis;
+    cylinder.Radius = radius;
+    std::ostringstream name;
+    name.precision(4);
+    name << "sheet " << cylinder.Id << " (cylinder r=" << radius << " " << why << ")";
+    cylinder.Name = name.str();
+    Push(cylinder);
+  }
+
   void AddPlane(const Vec3& normal, const Vec3& origin, const std::string& why)
   {
     SheetSpec plane;
@@ -267,8 +350,26 @@ private:
     name.precision(4);
     name << "sheet " << plane.Id << " (" << why << ")";
     plane.Name = name.str();
-    Result.Sheets.push_back(plane);
-    Result.Steps.push_back("added " + plane.Name);
+    Push(plane);
+  }
+
+  // The last change (a sheet added or replaced) as it can be taken back.
+  void Push(const SheetSpec& sheet)
+  {
+    Previous = Result.Sheets;
+    Changed = sheet;
+    Result.Sheets.push_back(sheet);
+    Result.Steps.push_back("added " + sheet.Name);
+    Added = true;
+  }
+
+  // C1's suggestion: the sheet turned, in its place.
+  void Replace(const SheetSpec& sheet)
+  {
+    Previous = Result.Sheets;
+    Changed = sheet;
+    Result.Steps.push_back("turned " + Result.Sheets[size_t(sheet.Id)].Name + " into " + sheet.Name);
+    Result.Sheets[size_t(sheet.Id)] = sheet;
     Added = true;
   }
 
@@ -290,12 +391,12 @@ private:
         const Circle &a = circles[i], &b = circles[j];
         const double gap = std::abs(a.Radius - b.Radius);
         if (std::abs(a.Normal.dot(b.Normal)) > std::cos(5 * M_PI / 180) && (a.Center - b.Center).norm() < 0.5 * gap &&
-          gap >= 2 * Edge)
+          gap >= Options.SmallestGapTets * Edge)
           candidates.emplace_back(a, 0.5 * (a.Radius + b.Radius));
       }
     for (const Circle& c : circles)
       for (double factor : { 1.5, 0.5 })
-        if (std::abs(factor - 1) * c.Radius >= 2 * Edge)
+        if (std::abs(factor - 1) * c.Radius >= Options.SmallestGapTets * Edge)
           candidates.emplace_back(c, factor * c.Radius);
     for (const auto& [circle, radius] : candidates)
     {
@@ -307,22 +408,12 @@ private:
       if (std::any_of(Result.Sheets.begin(), Result.Sheets.end(), same) ||
         std::any_of(TakenBack.begin(), TakenBack.end(), same))
         continue;
-      SheetSpec cylinder;
-      cylinder.Type = "cylinder";
-      cylinder.Id = int(Result.Sheets.size());
-      cylinder.Origin = circle.Center;
-      cylinder.Axis = circle.Normal;
-      cylinder.Radius = radius;
-      std::ostringstream name;
-      name.precision(4);
-      name << "sheet " << cylinder.Id << " (cylinder r=" << radius << " around arcs";
+      std::ostringstream why;
+      why << "around arcs";
       for (int arc : d.Arcs)
-        name << " " << arc;
-      name << ", for " << ToString(d.Type) << ")";
-      cylinder.Name = name.str();
-      Result.Sheets.push_back(cylinder);
-      Result.Steps.push_back("added " + cylinder.Name);
-      Added = true;
+        why << " " << arc;
+      why << ", for " << ToString(d.Type);
+      AddCylinderSheet(circle.Center, circle.Normal, radius, why.str());
       return true;
     }
     return false;
@@ -338,7 +429,15 @@ private:
     {
       if (d.SuggestedSheet.empty())
         continue;
-      const SheetSpec suggested = ParseSheetSpec(d.SuggestedSheet, 0);
+      SheetSpec suggested = ParseSheetSpec(d.SuggestedSheet, 0);
+      if (d.ReplacesSheet >= 0)
+      {
+        if (size_t(d.ReplacesSheet) >= Result.Sheets.size() || Known(suggested.Normal, suggested.Origin))
+          continue;
+        suggested.Name = Result.Sheets[size_t(d.ReplacesSheet)].Name + ", turned for C1";
+        Replace(suggested);
+        return true;
+      }
       int axis = -1;
       const Vec3 normal = Snapped(suggested.Normal, axis);
       if (Known(normal, suggested.Origin))
@@ -360,11 +459,11 @@ private:
 
   bool TakeBackLast(const std::string& why)
   {
-    if (!Added || Result.Sheets.size() <= 3)
+    if (!Added)
       return false;
-    TakenBack.push_back(Result.Sheets.back());
-    Result.Steps.push_back("took back " + Result.Sheets.back().Name + ": " + why);
-    Result.Sheets.pop_back();
+    TakenBack.push_back(Changed);
+    Result.Steps.push_back("took back " + Changed.Name + ": " + why);
+    Result.Sheets = Previous;
     Added = false;
     return true;
   }
@@ -374,7 +473,9 @@ private:
   const double Edge;
   SuggestionResult Result;
   std::vector<SheetSpec> TakenBack;
-  bool Added = false; // the last change added a sheet (so it can be taken back)
+  bool Added = false; // the last change added or replaced a sheet (so it can be taken back)
+  std::vector<SheetSpec> Previous; // the sheets before it
+  SheetSpec Changed;               // the sheet it added, or the one it put in place of another
   size_t Before = std::numeric_limits<size_t>::max(); // violations before the last sheet was added
 };
 }

@@ -21,6 +21,10 @@ struct SuggestionOptions
   // (through the same point): sheets along the part's own directions meet at right angles (C1)
   // and cross its straight edges squarely.
   double SnapDegrees = 30;
+  // Two feature levels (or rim radii) at least this many mean tet edges apart get a sheet
+  // between them; closer ones are left to the checks' suggestions (a layer thinner than about
+  // two tets is a ThinRegion warning, and its maps have few tets to fold in).
+  double SmallestGapTets = 2;
   ConfigurationThresholds Thresholds;
 };
 
