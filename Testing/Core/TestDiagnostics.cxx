@@ -121,6 +121,19 @@ TEST(Diagnostics, AThinLayerAndANodeNearASheetAreWarningsWithRemedies)
   EXPECT_NE(m.find("(4 regions between the sheets"), std::string::npos) << m;
   EXPECT_NE(m.find("move the sheet at least"), std::string::npos) << m;
   EXPECT_NE(m.find("or use a tet edge of"), std::string::npos) << m;
+  // The features in the layer: the four top corners, the top face's four edges and the vertical
+  // edges' top ends; no arc of the bottom face.
+  const auto z = [&](int vertex) { return r.Domain.Surface.Points[size_t(vertex)].z(); };
+  ASSERT_EQ(thin[0]->Nodes.size(), 4u) << m;
+  for (int n : thin[0]->Nodes)
+    EXPECT_NEAR(z(r.Domain.Features.Nodes[size_t(n)]), 0.5, 1e-9);
+  EXPECT_EQ(thin[0]->Arcs.size(), 8u) << m;
+  for (int a : thin[0]->Arcs)
+  {
+    const auto& arc = r.Domain.Features.Arcs[size_t(a)];
+    EXPECT_GT(std::max(z(arc.front()), z(arc.back())), 0.47) << "arc " << a;
+  }
+  EXPECT_NE(m.find("the feature arcs and nodes named lie in the layer"), std::string::npos) << m;
   // The four top corners, each 0.03 from the plane.
   std::set<Vec3, bool (*)(const Vec3&, const Vec3&)> corners(
     [](const Vec3& a, const Vec3& b) { return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3); });

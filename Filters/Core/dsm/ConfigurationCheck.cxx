@@ -346,9 +346,39 @@ private:
            << (sheets.size() == 2 ? "one of the sheets" : "the sheet") << " at least " << limit - thinnest.Width
            << " farther, or use a tet edge of " << thinnest.Width / Thresholds.ThinRegionTets
            << " or less (target_edge_length, --tet-edge-length)";
-      Add(DiagnosticType::ThinRegion, thinnest.Center, sheets, {}, {}, what.str(), true);
+      const auto [arcs, nodes] = FeaturesIn(regions);
+      if (!arcs.empty() || !nodes.empty())
+        what << "; the feature arcs and nodes named lie in the layer (their boundary dual faces are as thin)";
+      Add(DiagnosticType::ThinRegion, thinnest.Center, sheets, arcs, nodes, what.str(), true);
     }
   }
+
+  // The vertex code of a point (its side of every sheet).
+  ElementCode CodeAt(int point) const
+  {
+    ElementCode code(Values.size(), '+');
+    for (size_t s = 0; s < Values.size(); ++s)
+      code[s] = SignOf(Values[s][size_t(point)]);
+    return code;
+  }
+
+  // The feature arcs with a vertex, and the nodes, inside the regions given: what a thin layer
+  // squeezes (the boundary dual faces there are as thin as the layer).
+  std::pair<std::vector<int>, std::vector<int>> FeaturesIn(const std::vector<RegionWidth>& regions) const
+  {
+    std::set<ElementCode> codes;
+    for (const RegionWidth& r : regions)
+      codes.insert(r.Code);
+    std::vector<int> arcs, nodes;
+    for (size_t n = 0; n < Features.Nodes.size(); ++n)
+      if (codes.count(CodeAt(Features.Nodes[n])))
+        nodes.push_back(int(n));
+    for (size_t a = 0; a < Features.Arcs.size(); ++a)
+      if (std::any_of(Features.Arcs[a].begin(), Features.Arcs[a].end(), [&](int v) { return codes.count(CodeAt(v)) > 0; }))
+        arcs.push_back(int(a));
+    return { arcs, nodes };
+  }
+
 
   // NodeNearSheet: a node a sheet passes within a tet edge of leaves its dual face no tets
   // between the node and the sheet.
