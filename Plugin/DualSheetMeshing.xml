@@ -353,11 +353,16 @@
                          number_of_elements_per_command="1" number_of_elements="0" panel_visibility="advanced">
         <Documentation>Vertices made into feature nodes on no arc.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RemovedArcEdges" command="AddRemovedArcEdge" clean_command="RemoveAllRemovedArcEdges" repeat_command="1"
+                         number_of_elements_per_command="2" number_of_elements="0" panel_visibility="advanced">
+        <Documentation>Surface edges (vertex ID pairs) of feature arcs to drop: each drops its whole arc (the nodes it leaves with two arcs or none go too).</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Feature Graph Tool" panel_widget="dsm_feature_graph_tool">
         <Property name="AddedArcEdges" function="AddedArcEdges" />
         <Property name="AddedNodes" function="AddedNodes" />
         <Property name="RemovedNodes" function="RemovedNodes" />
         <Property name="IsolatedNodes" function="IsolatedNodes" />
+        <Property name="RemovedArcEdges" function="RemovedArcEdges" />
       </PropertyGroup>
       <OutputPort name="Tets" index="0" />
       <OutputPort name="Feature Graph" index="1" />

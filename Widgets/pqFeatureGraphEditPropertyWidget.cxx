@@ -16,7 +16,10 @@
 namespace
 {
 // The domain's edit properties, in vtkFeatureGraphEditRepresentation::EditType order.
-const char* const EditProperties[] = { "AddedArcEdges", "AddedNodes", "RemovedNodes", "IsolatedNodes" };
+const char* const EditProperties[] = { "AddedArcEdges", "AddedNodes", "RemovedNodes", "IsolatedNodes",
+  "RemovedArcEdges" };
+constexpr int EditTypes = vtkFeatureGraphEditRepresentation::NumberOfEditTypes;
+static_assert(sizeof(EditProperties) / sizeof(EditProperties[0]) == EditTypes, "one property per edit type");
 }
 
 pqFeatureGraphEditPropertyWidget::pqFeatureGraphEditPropertyWidget(
@@ -29,10 +32,10 @@ pqFeatureGraphEditPropertyWidget::pqFeatureGraphEditPropertyWidget(
   auto* mode = new QComboBox(this);
   mode->setObjectName("EditMode");
   mode->addItems({ tr("Edge becomes arc"), tr("Vertex becomes node (splits its arc)"),
-    tr("Remove node of two arcs"), tr("Isolated node") });
+    tr("Remove node of two arcs"), tr("Isolated node"), tr("Remove the arc through the edge") });
   layout->addWidget(mode);
 
-  for (int k = 0; k < 4; ++k)
+  for (int k = 0; k < EditTypes; ++k)
     if (vtkSMProperty* property = group->GetProperty(EditProperties[k]))
     {
       this->Edits[k] = new dsm::gui::LinkedValue(this);
@@ -66,7 +69,7 @@ void pqFeatureGraphEditPropertyWidget::editsFromProperties()
   auto* representation = dsm::gui::WidgetRepresentation<vtkFeatureGraphEditRepresentation>(this->widgetProxy());
   if (!representation)
     return;
-  for (int k = 0; k < 4; ++k)
+  for (int k = 0; k < EditTypes; ++k)
   {
     std::vector<int> ids;
     if (this->Edits[k])
@@ -86,7 +89,7 @@ void pqFeatureGraphEditPropertyWidget::editsToProperties()
   auto* representation = dsm::gui::WidgetRepresentation<vtkFeatureGraphEditRepresentation>(this->widgetProxy());
   if (!representation)
     return;
-  for (int k = 0; k < 4; ++k)
+  for (int k = 0; k < EditTypes; ++k)
   {
     if (!this->Edits[k])
       continue;

@@ -34,7 +34,7 @@ private Q_SLOTS:
   void editsToProperties();
 
 private:
-  std::array<dsm::gui::LinkedValue*, 4> Edits{};
+  std::array<dsm::gui::LinkedValue*, 5> Edits{}; // per vtkFeatureGraphEditRepresentation::EditType
 };
 
 #endif

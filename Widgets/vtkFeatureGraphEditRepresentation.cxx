@@ -22,9 +22,15 @@ vtkStandardNewMacro(vtkFeatureGraphEditRepresentation);
 
 namespace
 {
-// Colors of the edit types: arcs and nodes added green, removed nodes red, isolated nodes blue.
+// Colors of the edit types: arcs and nodes added green, removed nodes and arcs red, isolated
+// nodes blue.
 double Colors[vtkFeatureGraphEditRepresentation::NumberOfEditTypes][3] = { { 0.1, 0.85, 0.2 },
-  { 0.1, 0.85, 0.2 }, { 0.95, 0.15, 0.1 }, { 0.1, 0.85, 1.0 } };
+  { 0.1, 0.85, 0.2 }, { 0.95, 0.15, 0.1 }, { 0.1, 0.85, 1.0 }, { 0.95, 0.15, 0.1 } };
+
+bool IsEdgeEdit(int type)
+{
+  return type == vtkFeatureGraphEditRepresentation::ArcEdge || type == vtkFeatureGraphEditRepresentation::RemovedArcEdge;
+}
 }
 
 struct vtkFeatureGraphEditRepresentation::Internals
@@ -33,9 +39,10 @@ struct vtkFeatureGraphEditRepresentation::Internals
   std::array<std::vector<int>, NumberOfEditTypes> Edits;
   double Bounds[6] = { -1, 1, -1, 1, -1, 1 };
 
-  vtkNew<vtkPolyData> Arcs;
-  vtkNew<vtkPolyDataMapper> ArcMapper;
-  vtkNew<vtkActor> ArcActor;
+  // The edge edits' lines: arc edges added, arc edges removed.
+  std::array<vtkNew<vtkPolyData>, 2> Arcs;
+  std::array<vtkNew<vtkPolyDataMapper>, 2> ArcMappers;
+  std::array<vtkNew<vtkActor>, 2> ArcActors;
   vtkNew<vtkSphereSource> Ball;
   std::array<vtkNew<vtkPolyData>, 3> NodePoints;
   std::array<vtkNew<vtkGlyph3D>, 3> NodeGlyphs;
@@ -45,11 +52,14 @@ struct vtkFeatureGraphEditRepresentation::Internals
 
   Internals()
   {
-    this->ArcMapper->SetInputData(this->Arcs);
-    this->ArcActor->SetMapper(this->ArcMapper);
-    this->ArcActor->GetProperty()->SetColor(Colors[ArcEdge]);
-    this->ArcActor->GetProperty()->SetLineWidth(5);
-    this->ArcActor->GetProperty()->LightingOff();
+    for (int k = 0; k < 2; ++k)
+    {
+      this->ArcMappers[k]->SetInputData(this->Arcs[k]);
+      this->ArcActors[k]->SetMapper(this->ArcMappers[k]);
+      this->ArcActors[k]->GetProperty()->SetColor(Colors[k == 0 ? ArcEdge : RemovedArcEdge]);
+      this->ArcActors[k]->GetProperty()->SetLineWidth(5);
+      this->ArcActors[k]->GetProperty()->LightingOff();
+    }
     for (int k = 0; k < 3; ++k)
     {
       this->NodeGlyphs[k]->SetInputData(this->NodePoints[k]);
@@ -64,7 +74,7 @@ struct vtkFeatureGraphEditRepresentation::Internals
 
   std::vector<vtkActor*> Actors()
   {
-    return { this->ArcActor, this->NodeActors[0], this->NodeActors[1], this->NodeActors[2] };
+    return { this->ArcActors[0], this->ArcActors[1], this->NodeActors[0], this->NodeActors[1], this->NodeActors[2] };
   }
 };
 
@@ -108,7 +118,7 @@ bool vtkFeatureGraphEditRepresentation::ToggleEdit(const double display[2])
   const auto ids = in.Surface.CornerIds(hit->Cell);
   const auto corners = in.Surface.Corners(hit->Cell);
   std::vector<int>& edits = in.Edits[this->EditMode];
-  if (this->EditMode == ArcEdge)
+  if (IsEdgeEdit(this->EditMode))
   {
     const int k = dsm::NearestEdge(corners, hit->Position);
     const int a = static_cast<int>(ids[k]);
@@ -144,19 +154,22 @@ void vtkFeatureGraphEditRepresentation::BuildRepresentation()
   vtkPolyData* surface = in.Surface.Surface();
   const vtkIdType n = surface->GetNumberOfPoints();
   const auto valid = [n](int v) { return v >= 0 && v < n; };
-  vtkNew<vtkPoints> arcPoints;
-  vtkNew<vtkCellArray> lines;
-  const auto& arcs = in.Edits[ArcEdge];
-  for (size_t i = 0; i + 1 < arcs.size(); i += 2)
-    if (valid(arcs[i]) && valid(arcs[i + 1]))
-    {
-      const vtkIdType line[2] = { arcPoints->InsertNextPoint(surface->GetPoint(arcs[i])),
-        arcPoints->InsertNextPoint(surface->GetPoint(arcs[i + 1])) };
-      lines->InsertNextCell(2, line);
-    }
-  in.Arcs->Initialize();
-  in.Arcs->SetPoints(arcPoints);
-  in.Arcs->SetLines(lines);
+  for (int k = 0; k < 2; ++k)
+  {
+    vtkNew<vtkPoints> arcPoints;
+    vtkNew<vtkCellArray> lines;
+    const auto& arcs = in.Edits[k == 0 ? ArcEdge : RemovedArcEdge];
+    for (size_t i = 0; i + 1 < arcs.size(); i += 2)
+      if (valid(arcs[i]) && valid(arcs[i + 1]))
+      {
+        const vtkIdType line[2] = { arcPoints->InsertNextPoint(surface->GetPoint(arcs[i])),
+          arcPoints->InsertNextPoint(surface->GetPoint(arcs[i + 1])) };
+        lines->InsertNextCell(2, line);
+      }
+    in.Arcs[k]->Initialize();
+    in.Arcs[k]->SetPoints(arcPoints);
+    in.Arcs[k]->SetLines(lines);
+  }
   const double size = 0.035 * vtkBoundingBox(surface->GetBounds()).GetDiagonalLength();
   for (int k = 0; k < 3; ++k)
   {

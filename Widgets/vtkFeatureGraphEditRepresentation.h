@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Feature graph editing in the view (paper section 4.1.2): a click on the boundary picks the
 // surface edge or vertex nearest to it and, by the edit mode, makes the edge part of an arc, the
-// vertex a node that splits its arc, a degree-2 node removed, or an isolated node. Clicking an edit
-// again takes it back. The edits are drawn over the model; the domain applies and checks them.
+// vertex a node that splits its arc, a degree-2 node removed, an isolated node, or the arc through
+// the edge removed. Clicking an edit again takes it back. The edits are drawn over the model; the domain applies and checks them.
 #ifndef vtkFeatureGraphEditRepresentation_h
 #define vtkFeatureGraphEditRepresentation_h
 
@@ -28,6 +28,7 @@ public:
     Node,
     RemovedNode,
     IsolatedNode,
+    RemovedArcEdge, // pairs: an edge of the arc to drop
     NumberOfEditTypes
   };
   vtkSetClampMacro(EditMode, int, 0, NumberOfEditTypes - 1);

@@ -72,6 +72,18 @@ void vtkDualSheetDomain::RemoveAllIsolatedNodes()
   this->Modified();
 }
 
+void vtkDualSheetDomain::AddRemovedArcEdge(int u, int v)
+{
+  this->FeatureEdits->RemovedArcEdges.push_back({ u, v });
+  this->Modified();
+}
+
+void vtkDualSheetDomain::RemoveAllRemovedArcEdges()
+{
+  this->FeatureEdits->RemovedArcEdges.clear();
+  this->Modified();
+}
+
 int vtkDualSheetDomain::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");

@@ -39,6 +39,9 @@ public:
   void RemoveAllRemovedNodes();
   void AddIsolatedNode(int vertex);
   void RemoveAllIsolatedNodes();
+  // An arc dropped by one of its surface edges.
+  void AddRemovedArcEdge(int u, int v);
+  void RemoveAllRemovedArcEdges();
 
 protected:
   vtkDualSheetDomain();

@@ -455,6 +455,33 @@ TEST(FeatureGraph, RemovedArcsGoWithTheNodesTheyLeaveBehind)
   {
     EXPECT_NE(std::string(e.what()).find("removed arc 34 is not an arc (0..33"), std::string::npos) << e.what();
   }
+  // By one of its surface edges (the feature-graph tool's edit): the same graph; through the
+  // configuration too; an edge on no arc is an error naming it.
+  dsm::FeatureGraphEdits byEdge;
+  byEdge.RemovedArcEdges = { { before.Arcs[11][3], before.Arcs[11][4] } };
+  const auto same = dsm::ExtractFeatureGraph(fandisk, 30, byEdge);
+  EXPECT_EQ(same.Nodes, after.Nodes);
+  EXPECT_EQ(same.Arcs, after.Arcs);
+  const dsm::SheetConfiguration e = dsm::ParseSheetConfiguration(
+    R"({"format": "dual-sheets", "version": 1, "surface": "x.off", "feature_edits": {"removed_arc_edges": [[)" +
+      std::to_string(before.Arcs[11][3]) + ", " + std::to_string(before.Arcs[11][4]) +
+      R"(]]}, "sheets": [{"type": "plane", "origin": [0, 0, 0], "normal": [1, 0, 0]}]})",
+    DataPath(""), "test");
+  EXPECT_EQ(e.FeatureEdits.RemovedArcEdges, byEdge.RemovedArcEdges);
+  const dsm::SheetConfiguration again =
+    dsm::ParseSheetConfiguration(dsm::WriteSheetConfiguration(e, ""), DataPath(""), "written");
+  EXPECT_EQ(again.FeatureEdits.RemovedArcEdges, byEdge.RemovedArcEdges);
+  byEdge.RemovedArcEdges = { { before.Arcs[11][3], before.Arcs[11][5] } };
+  try
+  {
+    dsm::ExtractFeatureGraph(fandisk, 30, byEdge);
+    ADD_FAILURE() << "no error";
+  }
+  catch (const dsm::InputError& error)
+  {
+    EXPECT_NE(std::string(error.what()).find("removed arc edge (" + std::to_string(before.Arcs[11][3])), std::string::npos)
+      << error.what();
+  }
 }
 
 TEST(FeatureGraph, Fandisk)

@@ -76,3 +76,29 @@ TEST(FeatureGraphTool, ClickMakesASurfaceEdgeAnArc)
   ASSERT_TRUE(scene.tool->ToggleEdit(Center));
   EXPECT_TRUE(scene.tool->GetEdits(vtkFeatureGraphEditRepresentation::ArcEdge).empty());
 }
+
+// A click next to one of the cube's edges, in the mode that removes arcs, picks a surface edge of
+// that arc; the domain drops the arc, and its two corners, left with two arcs each, stop being nodes.
+TEST(FeatureGraphTool, ClickNextToAnArcRemovesIt)
+{
+  FeatureScene scene;
+  EXPECT_EQ(scene.FeatureNodes(), 8);
+  scene.Renderer->SetWorldPoint(0.495, 0.05, 0.5, 1);
+  scene.Renderer->WorldToDisplay();
+  const double* p = scene.Renderer->GetDisplayPoint();
+  const double nearEdge[2] = { p[0], p[1] };
+  scene.tool->SetEditMode(vtkFeatureGraphEditRepresentation::RemovedArcEdge);
+  ASSERT_TRUE(scene.tool->ToggleEdit(nearEdge));
+  const auto edges = scene.tool->GetEdits(vtkFeatureGraphEditRepresentation::RemovedArcEdge);
+  ASSERT_EQ(edges.size(), 2u);
+  for (int v : edges)
+  {
+    EXPECT_NEAR(scene.Boundary()->GetPoint(v)[0], 0.5, 1e-12);
+    EXPECT_NEAR(scene.Z(v), 0.5, 1e-12);
+  }
+  scene.tool->BuildRepresentation(); // drawn in red beside the added arcs' green
+  scene.Domain->AddRemovedArcEdge(edges[0], edges[1]);
+  EXPECT_EQ(scene.FeatureNodes(), 6);
+  ASSERT_TRUE(scene.tool->ToggleEdit(nearEdge));
+  EXPECT_TRUE(scene.tool->GetEdits(vtkFeatureGraphEditRepresentation::RemovedArcEdge).empty());
+}

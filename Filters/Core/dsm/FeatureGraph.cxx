@@ -170,13 +170,27 @@ FeatureGraph Extract(const SurfaceMesh& surface, double featureAngleDegrees, con
 FeatureGraph ExtractFeatureGraph(const SurfaceMesh& surface, double featureAngleDegrees,
   const FeatureGraphEdits& edits)
 {
-  if (edits.RemovedArcs.empty())
+  if (edits.RemovedArcs.empty() && edits.RemovedArcEdges.empty())
     return Extract(surface, featureAngleDegrees, edits, {});
   FeatureGraphEdits others = edits;
   others.RemovedArcs.clear();
+  others.RemovedArcEdges.clear();
   const FeatureGraph before = Extract(surface, featureAngleDegrees, others, {});
   std::set<Edge> removed;
-  for (int a : edits.RemovedArcs)
+  std::map<Edge, int> arcOfEdge;
+  for (size_t a = 0; a < before.Arcs.size(); ++a)
+    for (size_t i = 0; i + 1 < before.Arcs[a].size(); ++i)
+      arcOfEdge[KeyOf(before.Arcs[a][i], before.Arcs[a][i + 1])] = int(a);
+  std::vector<int> arcs = edits.RemovedArcs;
+  for (const auto& [u, v] : edits.RemovedArcEdges)
+  {
+    const auto found = arcOfEdge.find(KeyOf(u, v));
+    if (found == arcOfEdge.end())
+      throw InputError("feature graph edit: removed arc edge (" + std::to_string(u) + ", " + std::to_string(v) +
+        ") is not an edge of a feature arc");
+    arcs.push_back(found->second);
+  }
+  for (int a : arcs)
   {
     if (a < 0 || size_t(a) >= before.Arcs.size())
       throw InputError("feature graph edit: removed arc " + std::to_string(a) + " is not an arc (0.." +

@@ -17,6 +17,9 @@ struct FeatureGraphEdits
   // Arcs dropped, by their IDs in the graph the other edits give (as dsm-layout --features lists
   // it); the nodes they leave with two arcs or none go too.
   std::vector<int> RemovedArcs;
+  // Arcs dropped by one of their surface edges (what the feature-graph tool picks; unlike an
+  // arc ID it stays right when other edits renumber the arcs).
+  std::vector<std::array<int, 2>> RemovedArcEdges;
 };
 
 struct FeatureGraph

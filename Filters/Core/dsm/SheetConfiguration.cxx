@@ -312,18 +312,21 @@ SheetConfiguration ParseSheetConfiguration(const std::string& text, const std::s
   if (r.Has("feature_edits"))
   {
     const Reader e(json.at("feature_edits"), name + ", feature_edits");
-    e.OnlyKeys({ "arc_edges", "nodes", "removed_nodes", "isolated_nodes", "removed_arcs" });
-    if (e.Has("arc_edges"))
+    e.OnlyKeys({ "arc_edges", "nodes", "removed_nodes", "isolated_nodes", "removed_arcs", "removed_arc_edges" });
+    for (const char* key : { "arc_edges", "removed_arc_edges" })
     {
-      const Json& edges = json.at("feature_edits").at("arc_edges");
+      if (!e.Has(key))
+        continue;
+      const Json& edges = json.at("feature_edits").at(key);
       if (!edges.is_array())
-        e.Fail("key 'arc_edges' must be an array of [u, v] pairs");
+        e.Fail(std::string("key '") + key + "' must be an array of [u, v] pairs");
       for (const Json& pair : edges)
       {
-        const auto v = e.Integers(pair, "arc_edges");
+        const auto v = e.Integers(pair, key);
         if (v.size() != 2)
-          e.Fail("key 'arc_edges' must be an array of [u, v] pairs");
-        c.FeatureEdits.AddedArcEdges.push_back({ v[0], v[1] });
+          e.Fail(std::string("key '") + key + "' must be an array of [u, v] pairs");
+        (std::string(key) == "arc_edges" ? c.FeatureEdits.AddedArcEdges : c.FeatureEdits.RemovedArcEdges)
+          .push_back({ v[0], v[1] });
       }
     }
     if (e.Has("nodes")) c.FeatureEdits.AddedNodes = e.Integers(e.Required("nodes"), "nodes");
@@ -427,7 +430,7 @@ std::string WriteSheetConfiguration(const SheetConfiguration& c, const std::stri
     json["target_edge_length"] = c.TargetEdgeLength;
   const auto& e = c.FeatureEdits;
   if (!e.AddedArcEdges.empty() || !e.AddedNodes.empty() || !e.RemovedNodes.empty() || !e.IsolatedNodes.empty() ||
-    !e.RemovedArcs.empty())
+    !e.RemovedArcs.empty() || !e.RemovedArcEdges.empty())
   {
     Json edits;
     edits["arc_edges"] = Json::array();
@@ -438,6 +441,12 @@ std::string WriteSheetConfiguration(const SheetConfiguration& c, const std::stri
     edits["isolated_nodes"] = e.IsolatedNodes;
     if (!e.RemovedArcs.empty())
       edits["removed_arcs"] = e.RemovedArcs;
+    if (!e.RemovedArcEdges.empty())
+    {
+      edits["removed_arc_edges"] = Json::array();
+      for (const auto& edge : e.RemovedArcEdges)
+        edits["removed_arc_edges"].push_back({ edge[0], edge[1] });
+    }
     json["feature_edits"] = edits;
   }
   json["thresholds"] = { { "min_angle", c.Thresholds.MinimumAngleDegrees }, { "c2_distance", c.Thresholds.C2Distance },
