@@ -374,6 +374,49 @@
       </Hints>
     </SourceProxy>
 
+    <SourceProxy name="SuggestSheets" class="vtkSuggestSheets" label="Suggest Sheets">
+      <Documentation short_help="Proposes a starting design for a Dual Sheet Domain.">
+        A starting design from the surface and its feature graph alone (dsm-suggest does the same): a frame from the
+        sharp edges, planes and cylinders around circular rims, a plane across each axis, then the checks' suggested
+        sheets one by one, each kept only where it leaves fewer violations. The output is the domain with those sheets,
+        as Dual Sheet Intersect takes it; a design that does not pass is still output, with a warning naming what is left.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid" /></DataTypeDomain>
+        <Documentation>Dual Sheet Domain's tets (its output 0); sheets already on it are not kept.</Documentation>
+      </InputProperty>
+      <InputProperty name="FeatureGraph" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
+        <Documentation>Dual Sheet Domain's feature graph (its output 1).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="MaximumRounds" command="SetMaximumRounds" number_of_elements="1" default_values="60">
+        <IntRangeDomain name="range" min="1" max="10000" />
+        <Documentation>Checks to run, each after one sheet is added or taken back.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumSheets" command="SetMaximumSheets" number_of_elements="1" default_values="40">
+        <IntRangeDomain name="range" min="3" max="1000" />
+        <Documentation>Sheets at most.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SmallestGapTets" command="SetSmallestGapTets" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1000" />
+        <Documentation>Feature levels (or rim radii) this many mean tet edges apart or more get a sheet between them; closer ones are left to the checks' suggestions.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Valid" command="GetValid" number_of_elements="1" default_values="0" information_only="1">
+        <Documentation>1 when the design passes C1-C4 and D1-D6.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="SuggestedSheets" command="GetSuggestedSheets" number_of_elements="1" information_only="1">
+        <Documentation>The design's sheets, as a configuration's "sheets" array.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="Steps" command="GetSteps" number_of_elements="1" information_only="1">
+        <Documentation>What was added or taken back, and why, a line each.</Documentation>
+      </StringVectorProperty>
+      <OutputPort name="Domain" index="0" />
+      <OutputPort name="Sheet Surfaces" index="1" />
+      <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
+    </SourceProxy>
+
     <SourceProxy name="AddSuggestedSheet" class="vtkAddSuggestedSheet" label="Add Suggested Sheet">
       <Documentation short_help="Adds the sheet a diagnostic suggests.">
         The design's next step from its diagnostics: adds, as Dual Sheet would, the sheet a diagnostic of Dual Sheet

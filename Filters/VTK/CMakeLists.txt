@@ -10,6 +10,7 @@ set(classes
   vtkHarmonicPrimalize
   vtkHermiteRBFFunction
   vtkHexLayoutExtract
+  vtkSuggestSheets
   vtkHexLayoutPreview
   vtkHexMeshValidator
   vtkHexMeshWriter

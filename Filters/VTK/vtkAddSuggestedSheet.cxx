@@ -42,8 +42,8 @@ int vtkAddSuggestedSheet::FillOutputPortInformation(int port, vtkInformation* in
 
 namespace
 {
-// The suggested sheet of diagnostic `index` (-1: the first that has one), with what it is.
-// The suggested sheet's JSON, the diagnostic's message, and the sheet ID it replaces (-1: none).
+// The suggested sheet of diagnostic `index` (-1: the first that has one): its JSON, the
+// diagnostic's message, and the sheet ID it replaces (-1: none, it is added).
 std::tuple<std::string, std::string, int> Suggestion(vtkPolyData* diagnostics, int index)
 {
   auto* replaces = diagnostics ? vtkIntArray::SafeDownCast(diagnostics->GetPointData()->GetArray("ReplacesSheet")) : nullptr;

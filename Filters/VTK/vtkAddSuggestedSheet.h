@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Adds the sheet a diagnostic suggests (Diagnostic::SuggestedSheet: for D4 a plane across the
 // arc, for D1-D3, C4 and a region meeting the boundary twice a plane between the two things that
-// must be apart) to a domain with sheets, as Dual Sheet would: the design's next step from its
-// diagnostics. Input 0: the domain with sheets (the last Dual Sheet's output); input 1: Dual
+// must be apart; for C1 the later sheet turned, which takes that sheet's place) to a domain with
+// sheets, as Dual Sheet would: the design's next step from its diagnostics. Input 0: the domain with sheets (the last Dual Sheet's output); input 1: Dual
 // Sheet Intersect's diagnostics (output 1). Output 0: the domain with the sheet added; 1: its surface.
 #ifndef vtkAddSuggestedSheet_h
 #define vtkAddSuggestedSheet_h

@@ -1,5 +1,7 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 """The filter chain in pvpython: from a JSON configuration, and built proxy by proxy."""
+import json
+
 from paraview.simple import *
 import dsmtest
 from dsmtest import check, data, fetch, field, validate
@@ -141,5 +143,32 @@ ids_array = fetch(turned, 0).GetFieldData().GetArray("DualSheetIds")
 ids = [int(ids_array.GetValue(i)) for i in range(ids_array.GetNumberOfValues())]
 check(fetch(turned_check, 1).GetNumberOfPoints() == 0 and sorted(ids) == [0, 1, 2],
       "Add Suggested Sheet turns sheet 1 in its place (sheets %s) and the configuration passes" % ids)
+
+# Suggest Sheets on a Dual Sheet Domain: CGAL's pipe gets three planes and a cylinder between its
+# rims; the design passes the checks and primalizes into a valid mesh with every arc.
+pipe = DualSheetDomain(Input=OFFSurfaceReader(FileName=data("external/pipe.off")))
+suggested = SuggestSheets(Input=OutputPort(pipe, 0), FeatureGraph=OutputPort(pipe, 1))
+suggested.UpdatePipeline()
+suggested.UpdatePropertyInformation()
+sheets = json.loads(suggested.GetProperty("SuggestedSheets").GetElement(0))
+steps = suggested.GetProperty("Steps").GetElement(0)
+check(suggested.GetProperty("Valid").GetElement(0) == 1 and [s["type"] for s in sheets].count("cylinder") == 1
+      and len(sheets) == 4 and "(cylinder r=" in steps and "between the radii of the rims" in steps,
+      "Suggest Sheets on the pipe: 4 sheets, one a cylinder, that pass (%s)" % steps.replace("\n", "; "))
+suggested_check = DualSheetIntersect(Input=OutputPort(suggested, 0), FeatureGraph=OutputPort(pipe, 1))
+check(fetch(suggested_check, 1).GetNumberOfPoints() == 0 and fetch(suggested, 1).GetNumberOfCells() > 0,
+      "Dual Sheet Intersect finds nothing to report; the sheets' surfaces are the second output")
+# Saved as a configuration file (Save Data), the design reads back with the same sheets.
+saved_path = dsmtest.temp("pipe-suggested-in-paraview.json")
+SaveData(saved_path, proxy=OutputPort(suggested, 0))
+with open(saved_path) as f:
+    saved = json.load(f)
+check([s["type"] for s in saved["sheets"]] == [s["type"] for s in sheets],
+      "Save Data writes the suggested design as a configuration (%s)" % [s["type"] for s in saved["sheets"]])
+pipe_mesh = HarmonicPrimalize(Input=OutputPort(suggested, 0), FeatureGraph=OutputPort(pipe, 1))
+valid, _, _ = validate(pipe_mesh)
+report = dsmtest.report_of(pipe_mesh)
+check(valid and fetch(pipe_mesh).GetNumberOfCells() == 32 and "feature arcs missing 0 of 4" in report,
+      "and Harmonic Primalize makes it a valid mesh of 32 hexes with every arc (%s)" % report[:300])
 
 dsmtest.finish()
