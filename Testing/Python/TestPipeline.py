@@ -153,7 +153,7 @@ suggested.UpdatePropertyInformation()
 sheets = json.loads(suggested.GetProperty("SuggestedSheets").GetElement(0))
 steps = suggested.GetProperty("Steps").GetElement(0)
 check(suggested.GetProperty("Valid").GetElement(0) == 1 and [s["type"] for s in sheets].count("cylinder") == 1
-      and len(sheets) == 4 and "(cylinder r=" in steps and "between the radii of the rims" in steps,
+      and len(sheets) == 4 and "cylinder r=" in steps and "between the radii of the rims" in steps,
       "Suggest Sheets on the pipe: 4 sheets, one a cylinder, that pass (%s)" % steps.replace("\n", "; "))
 suggested_check = DualSheetIntersect(Input=OutputPort(suggested, 0), FeatureGraph=OutputPort(pipe, 1))
 check(fetch(suggested_check, 1).GetNumberOfPoints() == 0 and fetch(suggested, 1).GetNumberOfCells() > 0,

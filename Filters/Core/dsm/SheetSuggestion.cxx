@@ -132,6 +132,17 @@ public:
   // only in the middle one.
   SuggestionResult Run(const ProgressCallback& progress, bool everyGap)
   {
+    AddFirstSheets(everyGap);
+    Improve(progress);
+    if (progress)
+      progress(1);
+    return std::move(Result);
+  }
+
+private:
+  // The frame, the sheets around circular rims, and planes across the axes not yet cut.
+  void AddFirstSheets(bool everyGap)
+  {
     Result.Frame = FeatureFrame(D.Surface, D.Features);
     AddRevolutionSheets();
     for (int axis = 0; axis < 3; ++axis)
@@ -144,6 +155,12 @@ public:
         why << "across axis " << axis << " at " << level << ", between feature levels";
         AddPlane(Result.Frame[axis], Result.Frame[axis] * level, why.str());
       }
+  }
+
+  // Check after check, one suggested sheet more (or turned); the design with the fewest
+  // violations so far is the result.
+  void Improve(const ProgressCallback& progress)
+  {
     Before = std::numeric_limits<size_t>::max();
     Added = false;
     const Checker check{ D, Options.Thresholds };
@@ -167,9 +184,10 @@ public:
         continue;
       }
       const std::vector<Diagnostic> violations = Violations(diagnostics);
-      // Greedy: a sheet that leaves as many violations as there were goes back, and its plane
-      // is not suggested again (an acute angle, four sheets in one place, a region without a
-      // layout vertex: what no further sheet would fix more cheaply than not adding it).
+      // Greedy: a sheet that leaves more violations than there were goes back, and is not
+      // suggested again (an acute angle, four sheets in one place, a region without a layout
+      // vertex: what it opens costs more than what it closes). One that leaves as many stays: it
+      // splits the boundary so that the next suggestions can do more.
       if (Added && violations.size() > Before)
       {
         TakeBackLast(std::to_string(violations.size()) + " violation(s) with it, " + std::to_string(Before) + " without");
@@ -188,16 +206,11 @@ public:
     }
     Result.Sheets = best;
     Result.Diagnostics = bestDiagnostics;
-    for (size_t i = 0; i < Result.Sheets.size(); ++i)
-      Result.Sheets[i].Id = int(i);
-    if (progress)
-      progress(1);
-    return std::move(Result);
   }
 
-private:
-  // The plane across `axis` nearest the middle of the surface's extent that lies halfway between
-  // two feature-node levels at least two tet edges apart (the middle without such a gap).
+  // Where planes across `axis` go: halfway between two feature-node levels (and the surface's
+  // extremes) SmallestGapTets tet edges apart or more; every such gap, or only the one nearest
+  // the middle of the extent (the middle itself without one).
   std::vector<double> Levels(const Vec3& axis, bool everyGap) const
   {
     double low = std::numeric_limits<double>::infinity(), high = -low;
@@ -334,7 +347,7 @@ private:
     cylinder.Radius = radius;
     std::ostringstream name;
     name.precision(4);
-    name << "sheet " << cylinder.Id << " (cylinder r=" << radius << " " << why << ")";
+    name << "cylinder r=" << radius << " " << why;
     cylinder.Name = name.str();
     Push(cylinder);
   }
@@ -348,7 +361,7 @@ private:
     plane.Origin = origin;
     std::ostringstream name;
     name.precision(4);
-    name << "sheet " << plane.Id << " (" << why << ")";
+    name << "plane " << why;
     plane.Name = name.str();
     Push(plane);
   }
@@ -359,7 +372,7 @@ private:
     Previous = Result.Sheets;
     Changed = sheet;
     Result.Sheets.push_back(sheet);
-    Result.Steps.push_back("added " + sheet.Name);
+    Result.Steps.push_back("added sheet " + std::to_string(sheet.Id) + ": " + sheet.Name);
     Added = true;
   }
 
@@ -368,7 +381,8 @@ private:
   {
     Previous = Result.Sheets;
     Changed = sheet;
-    Result.Steps.push_back("turned " + Result.Sheets[size_t(sheet.Id)].Name + " into " + sheet.Name);
+    Result.Steps.push_back("turned sheet " + std::to_string(sheet.Id) + " '" + Result.Sheets[size_t(sheet.Id)].Name +
+      "' about its line with the other sheet of a C1");
     Result.Sheets[size_t(sheet.Id)] = sheet;
     Added = true;
   }
@@ -462,7 +476,7 @@ private:
     if (!Added)
       return false;
     TakenBack.push_back(Changed);
-    Result.Steps.push_back("took back " + Changed.Name + ": " + why);
+    Result.Steps.push_back("took back sheet " + std::to_string(Changed.Id) + " '" + Changed.Name + "': " + why);
     Result.Sheets = Previous;
     Added = false;
     return true;
