@@ -46,16 +46,23 @@ Vec3 DominantDirection(const std::vector<Vec3>& directions, const std::vector<do
   return best;
 }
 
-std::array<Vec3, 3> PrincipalAxes(const std::vector<Vec3>& points)
+// The points' eigen-decomposed covariance (eigenvalues ascending) and their mean.
+Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> Spread(const std::vector<Vec3>& points, Vec3& mean)
 {
-  Vec3 mean = Vec3::Zero();
+  mean = Vec3::Zero();
   for (const Vec3& p : points)
     mean += p;
   mean /= double(std::max<size_t>(1, points.size()));
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   for (const Vec3& p : points)
     covariance += (p - mean) * (p - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance);
+}
+
+std::array<Vec3, 3> PrincipalAxes(const std::vector<Vec3>& points)
+{
+  Vec3 mean;
+  const auto solver = Spread(points, mean);
   const Vec3 a = solver.eigenvectors().col(2), b = solver.eigenvectors().col(1);
   return { a, b, a.cross(b) };
 }
@@ -72,18 +79,11 @@ Circle FitCircle(const SurfaceMesh& surface, const std::vector<int>& arc)
 {
   Circle c;
   std::vector<Vec3> points;
-  for (int v : arc)
-    points.push_back(surface.Points[size_t(v)]);
+  for (size_t i = 0; i + 1 < arc.size(); ++i) // a closed loop repeats its first vertex last
+    points.push_back(surface.Points[size_t(arc[i])]);
   if (points.size() < 4)
     return c;
-  for (const Vec3& p : points)
-    c.Center += p;
-  c.Center /= double(points.size());
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const Vec3& p : points)
-    covariance += (p - c.Center) * (p - c.Center).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
-  c.Normal = solver.eigenvectors().col(0);
+  c.Normal = Spread(points, c.Center).eigenvectors().col(0);
   for (const Vec3& p : points)
     c.Radius += (p - c.Center).norm() / double(points.size());
   double worst = 0;
