@@ -421,8 +421,8 @@
       <Documentation short_help="Adds the sheet a diagnostic suggests.">
         The design's next step from its diagnostics: adds, as Dual Sheet would, the sheet a diagnostic of Dual Sheet
         Intersect suggests (its SuggestedSheet: for D4 a plane across the arc, for D1-D3, C4 and a region meeting the
-        boundary twice a plane between the two things that must be apart; for C1 the later of the two sheets as a plane
-        turned to meet the other at 90 degrees, which takes that sheet's place, ID and all). Apply it to the last sheet, with the
+        boundary twice a plane between the two things that must be apart; for C1 one of the two sheets that is a plane
+        (the later if both are), turned to meet the other at 90 degrees, which takes that sheet's place, ID and all). Apply it to the last sheet, with the
         Intersect's diagnostics as the second input; picking a diagnostic marker prints its index.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">

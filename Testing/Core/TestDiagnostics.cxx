@@ -212,6 +212,15 @@ TEST(Diagnostics, C1AcuteAngle)
   const ChainRun fixed = RunConfiguration(Configuration("cube.off",
     Plane(0, 0, 0, 1, 0, 0) + "," + d.SuggestedSheet + "," + Plane(0, 0, 0, 0, 0, 1)));
   EXPECT_TRUE(fixed.Diagnostics.empty()) << dsm::Describe(fixed.Diagnostics);
+
+  // A plane nearly tangent to a cylinder (x = 0.29 on r = 0.3: 15 degrees): the plane is the one
+  // turned, though it comes first; a curved sheet is not replaced by a plane.
+  const std::string cylinder = R"({"type": "cylinder", "center": [0, 0, 0], "axis": [0, 0, 1], "radius": 0.3})";
+  const ChainRun curved = RunConfiguration(Configuration("cube.off", Plane(0.29, 0, 0, 1, 0, 0) + "," + cylinder + "," +
+    Plane(0, 0, 0, 0, 0, 1)));
+  const auto& c1 = Expect(curved, DiagnosticType::C1);
+  EXPECT_EQ(c1.ReplacesSheet, 0) << c1.Message;
+  EXPECT_NE(c1.Message.find("in place of sheet 0: {"), std::string::npos) << c1.Message;
 }
 
 TEST(Diagnostics, C1ThresholdIsAProperty)

@@ -214,11 +214,33 @@ private:
     return edges.fullPivLu().solve(rise);
   }
 
-  // C1 (the last diagnostic added): sheet `turned` as a plane through `where`, turned about its
-  // intersection line with sheet `kept` (their tangent planes in tet `t`) until the two meet at
-  // 90 degrees, in place of it (the later sheet, by index, is the one turned).
-  void SuggestTurn(int kept, int turned, int t, const Vec3& where)
+  // Whether sheet `s`'s values are affine over the domain (a plane's: its gradient in tet `t`
+  // predicts them at every point), so that a plane can take its place.
+  bool IsPlanar(int s, int t) const
   {
+    const Vec3 g = GradientIn(s, t);
+    const auto& values = Values[size_t(s)];
+    const size_t p0 = size_t(Mesh.Tets[size_t(t)][0]);
+    double scale = 0;
+    for (double v : values)
+      scale = std::max(scale, std::abs(v));
+    const size_t stride = std::max<size_t>(1, values.size() / 64);
+    for (size_t p = 0; p < values.size(); p += stride)
+      if (std::abs(values[p0] + g.dot(Mesh.Points[p] - Mesh.Points[p0]) - values[p]) > 1e-6 * scale)
+        return false;
+    return true;
+  }
+
+  // C1 (the last diagnostic added): one of the two sheets as a plane through `where`, turned about
+  // their intersection line (their tangent planes in tet `t`) until the two meet at 90 degrees, in
+  // place of it. The one turned is a plane itself, the later one if both are; none where neither
+  // is (a plane in place of a curved sheet would be another design).
+  void SuggestTurn(int first, int second, int t, const Vec3& where)
+  {
+    const int turned = IsPlanar(second, t) ? second : IsPlanar(first, t) ? first : -1;
+    if (turned < 0)
+      return;
+    const int kept = turned == second ? first : second;
     const Vec3 a = GradientIn(kept, t), b = GradientIn(turned, t);
     if (!(a.norm() > 0) || !(b.norm() > 0))
       return;

@@ -52,9 +52,9 @@ struct Diagnostic
   // A sheet that would remove this violation, as a "sheets" entry of the configuration (JSON):
   // a plane between the two things the violation says are together (two nodes, two crossings,
   // two meetings of the same sheets, an arc and another feature) or across an arc no sheet
-  // crosses; for C1 the later of the two sheets as a plane turned about their intersection line
-  // to meet the other at 90 degrees, in place of that sheet (ReplacesSheet); empty where there is
-  // none (C2, and the warnings).
+  // crosses; for C1 one of the two sheets that is a plane (the later if both are), turned about
+  // their intersection line to meet the other at 90 degrees, in its place (ReplacesSheet); empty
+  // where there is none (C2, C1 of two curved sheets, and the warnings).
   std::string SuggestedSheet;
   int ReplacesSheet = -1; // the sheet ID SuggestedSheet takes the place of; -1: it is added
 };
