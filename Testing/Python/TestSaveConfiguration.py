@@ -87,4 +87,23 @@ leftovers = [n for n in os.listdir(os.path.dirname(path)) if n.startswith(".desi
 check(any("cannot write" in m and "designed.off" in m for m in messages) and after == before and not leftovers,
       "a save that cannot write the .off is an error naming it, and the earlier .json stays (%s)" % messages)
 shutil.rmtree(temp("designed.off"))
+# The feature-graph tool's edits are saved with the design: an arc removed by one of its edges
+# (two consecutive vertices on the cube's edge x = y = 0.5) is in the file, and the domain
+# without that arc has 6 feature nodes, not 8.
+with open(data("cube.off")) as f:
+    words = f.read().split()
+count = int(words[1])
+vertices = [tuple(float(w) for w in words[4 + 3 * i:7 + 3 * i]) for i in range(count)]
+on_edge = sorted((p[2], i) for i, p in enumerate(vertices) if abs(p[0] - 0.5) < 1e-9 and abs(p[1] - 0.5) < 1e-9)
+edge = [on_edge[0][1], on_edge[1][1]]
+trimmed = DualSheetDomain(Input=OFFSurfaceReader(FileName=data("cube.off")), RemovedArcEdges=edge)
+trimmed_sheet = DualSheet(Input=OutputPort(trimmed, 0), SheetFunction="Plane")
+trimmed_sheet.UpdatePipeline()
+nodes = fetch(trimmed, 1).GetNumberOfVerts()
+SaveData(temp("trimmed.json"), proxy=OutputPort(trimmed_sheet, 0))
+with open(temp("trimmed.json")) as f:
+    saved_edits = json.load(f).get("feature_edits", {})
+check(nodes == 6 and saved_edits.get("removed_arc_edges") == [edge],
+      "an arc removed by its edge %s leaves 6 nodes (got %d) and is saved (%s)" % (edge, nodes, saved_edits))
+
 dsmtest.finish()
