@@ -35,6 +35,7 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -48,6 +49,9 @@ namespace vtk
 namespace
 {
 constexpr const char* SheetArrayPrefix = "DualSheet ";
+// The field arrays with an entry per sheet, in the sheets' order.
+constexpr std::array<const char*, 4> SheetFieldArrays{ "DualSheetIds", "DualSheetNames", "DualSheetSubdivisions",
+  "DualSheetSpecs" };
 
 template <class ArrayT>
 vtkSmartPointer<ArrayT> NamedArray(const char* name, int components = 1)
@@ -334,7 +338,7 @@ void AppendSheet(vtkUnstructuredGrid* domain, const DualSheet& sheet, const std:
   else
   {
     // Copy-on-write: the input's field arrays are shared with upstream.
-    for (const char* name : { "DualSheetIds", "DualSheetNames", "DualSheetSubdivisions", "DualSheetSpecs" })
+    for (const char* name : SheetFieldArrays)
     {
       vtkAbstractArray* a = fd->GetAbstractArray(name);
       vtkSmartPointer<vtkAbstractArray> copy = vtkSmartPointer<vtkAbstractArray>::Take(a->NewInstance());
@@ -360,24 +364,28 @@ void AppendSheet(vtkUnstructuredGrid* domain, const DualSheet& sheet, const std:
 
 void RemoveSheet(vtkUnstructuredGrid* domain, int id)
 {
-  vtkFieldData* fd = domain->GetFieldData();
-  auto* ids = vtkIntArray::SafeDownCast(fd->GetArray("DualSheetIds"));
+  // Field data of its own (arrays still shared), in which the sheet arrays are replaced by new
+  // ones: upstream's stay as they are.
+  vtkNew<vtkFieldData> own;
+  own->ShallowCopy(domain->GetFieldData());
+  auto* ids = vtkIntArray::SafeDownCast(own->GetArray("DualSheetIds"));
   vtkIdType at = -1;
   for (vtkIdType i = 0; ids && i < ids->GetNumberOfValues(); ++i)
     if (ids->GetValue(i) == id)
       at = i;
   if (at < 0)
     throw InputError("the domain has no sheet " + std::to_string(id) + " to replace");
-  for (const char* name : { "DualSheetIds", "DualSheetNames", "DualSheetSubdivisions", "DualSheetSpecs" })
+  domain->SetFieldData(own);
+  for (const char* name : SheetFieldArrays)
   {
-    vtkAbstractArray* a = fd->GetAbstractArray(name);
+    vtkAbstractArray* a = own->GetAbstractArray(name);
     vtkSmartPointer<vtkAbstractArray> copy = vtkSmartPointer<vtkAbstractArray>::Take(a->NewInstance());
     copy->SetName(name);
     copy->SetNumberOfComponents(a->GetNumberOfComponents());
     for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
       if (t != at)
         copy->InsertNextTuple(t, a);
-    fd->AddArray(copy);
+    own->AddArray(copy);
   }
   domain->GetPointData()->RemoveArray((SheetArrayPrefix + std::to_string(id)).c_str());
 }

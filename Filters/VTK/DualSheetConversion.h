@@ -69,8 +69,8 @@ SheetEvaluator SheetEvaluatorOf(const SheetArrays& sheets, const TetMesh& domain
 void AppendSheet(vtkUnstructuredGrid* domain, const DualSheet& sheet, const std::vector<double>& values,
   const std::string& spec);
 SheetArrays ReadSheets(vtkUnstructuredGrid* domain);
-// Takes sheet `id` out of a domain (its values and its entries in the field arrays, copied so
-// that upstream's stay); throws InputError if there is no such sheet.
+// Takes sheet `id` out of a domain (its values and its entries in the field arrays; the domain
+// gets field data of its own, so that upstream's stay); throws InputError if there is no such sheet.
 void RemoveSheet(vtkUnstructuredGrid* domain, int id);
 // The zero set of sheet `id` in the domain (a contour of its point array), with field array SheetId.
 vtkSmartPointer<vtkPolyData> SheetSurface(vtkUnstructuredGrid* domain, int id);

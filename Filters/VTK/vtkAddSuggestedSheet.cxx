@@ -8,7 +8,6 @@
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkIntArray.h>
-#include <vtkNew.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
@@ -86,13 +85,7 @@ int vtkAddSuggestedSheet::RequestData(vtkInformation*, vtkInformationVector** in
     const dsm::DualSheet sheet = dsm::MakeDualSheet(spec, dsm::vtk::BoundaryOf(tets));
     output->ShallowCopy(input);
     if (replacing)
-    {
-      // Field data of its own: the input's may be shared with upstream.
-      vtkNew<vtkFieldData> fields;
-      fields->DeepCopy(input->GetFieldData());
-      output->SetFieldData(fields);
       dsm::vtk::RemoveSheet(output, replaces);
-    }
     this->AddedSheet = dsm::WriteSheetSpec(spec);
     dsm::vtk::AppendSheet(output, sheet, dsm::EvaluateSheet(*sheet.Function, tets.Points), this->AddedSheet);
     vtkPolyData::GetData(outputVector, 1)->ShallowCopy(dsm::vtk::SheetSurface(output, spec.Id));

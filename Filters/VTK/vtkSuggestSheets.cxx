@@ -7,7 +7,6 @@
 #include "dsm/SheetSuggestion.h"
 
 #include <vtkAppendPolyData.h>
-#include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkNew.h>
@@ -63,9 +62,6 @@ int vtkSuggestSheets::RequestData(vtkInformation*, vtkInformationVector** inputV
     const dsm::SuggestionResult result = dsm::SuggestSheets(domain, options, dsm::vtk::ProgressOf(this, 0, 0.95));
 
     output->ShallowCopy(input);
-    vtkNew<vtkFieldData> fields; // of its own: the input's are upstream's
-    fields->DeepCopy(input->GetFieldData());
-    output->SetFieldData(fields);
     for (int id : dsm::vtk::ReadSheets(input).Ids)
       dsm::vtk::RemoveSheet(output, id);
     vtkNew<vtkAppendPolyData> surfaces;

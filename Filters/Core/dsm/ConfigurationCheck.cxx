@@ -351,7 +351,7 @@ private:
       return;
     const double tet = MeanEdgeLength(Mesh), limit = Thresholds.ThinRegionTets * tet;
     std::map<std::vector<int>, std::vector<RegionWidth>> byWalls;
-    for (RegionWidth& r : MeasureRegionWidths(Mesh, Values))
+    for (RegionWidth& r : MeasureRegionWidths(Mesh, Values, Dual.PointCodes))
       if (r.Width < limit)
         byWalls[r.Walls].push_back(std::move(r));
     for (const auto& [walls, regions] : byWalls)
@@ -375,15 +375,6 @@ private:
     }
   }
 
-  // The vertex code of a point (its side of every sheet).
-  ElementCode CodeAt(int point) const
-  {
-    ElementCode code(Values.size(), '+');
-    for (size_t s = 0; s < Values.size(); ++s)
-      code[s] = SignOf(Values[s][size_t(point)]);
-    return code;
-  }
-
   // The feature arcs with a vertex, and the nodes, inside the regions given: what a thin layer
   // squeezes (the boundary dual faces there are as thin as the layer).
   std::pair<std::vector<int>, std::vector<int>> FeaturesIn(const std::vector<RegionWidth>& regions) const
@@ -393,10 +384,10 @@ private:
       codes.insert(r.Code);
     std::vector<int> arcs, nodes;
     for (size_t n = 0; n < Features.Nodes.size(); ++n)
-      if (codes.count(CodeAt(Features.Nodes[n])))
+      if (codes.count(Dual.PointCodes[size_t(Features.Nodes[n])]))
         nodes.push_back(int(n));
     for (size_t a = 0; a < Features.Arcs.size(); ++a)
-      if (std::any_of(Features.Arcs[a].begin(), Features.Arcs[a].end(), [&](int v) { return codes.count(CodeAt(v)) > 0; }))
+      if (std::any_of(Features.Arcs[a].begin(), Features.Arcs[a].end(), [&](int v) { return codes.count(Dual.PointCodes[size_t(v)]) > 0; }))
         arcs.push_back(int(a));
     return { arcs, nodes };
   }

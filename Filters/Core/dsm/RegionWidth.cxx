@@ -32,13 +32,10 @@ double Crossing(double a, double b)
 }
 }
 
-std::vector<RegionWidth> MeasureRegionWidths(const TetMesh& mesh, const SheetValues& values)
+std::vector<RegionWidth> MeasureRegionWidths(const TetMesh& mesh, const SheetValues& values,
+  const std::vector<ElementCode>& code)
 {
   const size_t n = mesh.Points.size();
-  std::vector<ElementCode> code(n, ElementCode(values.size(), '+'));
-  for (size_t s = 0; s < values.size(); ++s)
-    for (size_t p = 0; p < n; ++p)
-      code[p][s] = SignOf(values[s][p]);
   // Each point's distance to its nearest wall and to the nearest other wall, along the edges
   // inside its region: Dijkstra from every wall at once, each point settled for two walls.
   struct Item

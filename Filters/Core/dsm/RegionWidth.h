@@ -22,8 +22,10 @@ struct RegionWidth
   std::vector<int> Walls;
 };
 
-// Per vertex code of the domain's points, in code order.
-std::vector<RegionWidth> MeasureRegionWidths(const TetMesh& mesh, const SheetValues& values);
+// Per vertex code of the domain's points, in code order; `pointCodes`: the dual structure's
+// (DualStructure::PointCodes), each point's side of every sheet.
+std::vector<RegionWidth> MeasureRegionWidths(const TetMesh& mesh, const SheetValues& values,
+  const std::vector<ElementCode>& pointCodes);
 
 // Per point of the mesh given, the distance to where each sheet's sign changes on its tet edges
 // (the sheet's crossing nearest to it), infinity for a sheet no edge at the point crosses.

@@ -222,23 +222,14 @@ private:
     std::vector<double> levels{ low, high };
     for (int v : D.Features.Nodes)
       levels.push_back(axis.dot(D.Surface.Points[size_t(v)]));
-    std::sort(levels.begin(), levels.end());
+    const std::vector<double> all = Gaps(levels);
     const double middle = 0.5 * (low + high);
-    double chosen = middle, distance = std::numeric_limits<double>::infinity();
-    std::vector<double> all;
-    for (size_t i = 1; i < levels.size(); ++i)
-      if (levels[i] - levels[i - 1] >= Options.SmallestGapTets * Edge)
-      {
-        all.push_back(0.5 * (levels[i] + levels[i - 1]));
-        if (std::abs(all.back() - middle) < distance)
-        {
-          chosen = all.back();
-          distance = std::abs(chosen - middle);
-        }
-      }
-    if (everyGap && !all.empty())
+    if (all.empty())
+      return { middle };
+    if (everyGap)
       return all;
-    return { chosen };
+    return { *std::min_element(all.begin(), all.end(),
+      [middle](double a, double b) { return std::abs(a - middle) < std::abs(b - middle); }) };
   }
 
   bool HasPlaneAlong(const Vec3& normal) const
@@ -329,10 +320,26 @@ private:
   // half a tet edge).
   bool Known(const Vec3& normal, const Vec3& origin) const
   {
-    const auto same = [&](const SheetSpec& s) {
+    return KnownAs([&](const SheetSpec& s) {
       return s.Type == "plane" && std::abs(s.Normal.normalized().dot(normal)) > std::cos(M_PI / 180) &&
         std::abs(s.Normal.normalized().dot(origin - s.Origin)) < 0.5 * Edge;
-    };
+    });
+  }
+
+  // The same for a cylinder: radius within half a tet edge, axis within 5 degrees and a tet edge.
+  bool KnownCylinder(const Vec3& center, const Vec3& axis, double radius) const
+  {
+    return KnownAs([&](const SheetSpec& s) {
+      const Vec3 offset = s.Origin - center;
+      return s.Type == "cylinder" && std::abs(s.Radius - radius) < 0.5 * Edge &&
+        std::abs(s.Axis.normalized().dot(axis)) > std::cos(5 * M_PI / 180) &&
+        (offset - axis * axis.dot(offset)).norm() < Edge;
+    });
+  }
+
+  template <class Same>
+  bool KnownAs(const Same& same) const
+  {
     return std::any_of(Result.Sheets.begin(), Result.Sheets.end(), same) ||
       std::any_of(TakenBack.begin(), TakenBack.end(), same);
   }
@@ -414,13 +421,7 @@ private:
           candidates.emplace_back(c, factor * c.Radius);
     for (const auto& [circle, radius] : candidates)
     {
-      const auto same = [&, &circle = circle, radius = radius](const SheetSpec& s) {
-        return s.Type == "cylinder" && std::abs(s.Radius - radius) < 0.5 * Edge &&
-          std::abs(s.Axis.normalized().dot(circle.Normal)) > std::cos(5 * M_PI / 180) &&
-          (s.Origin - circle.Center - circle.Normal * circle.Normal.dot(s.Origin - circle.Center)).norm() < Edge;
-      };
-      if (std::any_of(Result.Sheets.begin(), Result.Sheets.end(), same) ||
-        std::any_of(TakenBack.begin(), TakenBack.end(), same))
+      if (KnownCylinder(circle.Center, circle.Normal, radius))
         continue;
       std::ostringstream why;
       why << "around arcs";
