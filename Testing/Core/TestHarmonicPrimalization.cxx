@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <map>
+#include <random>
 
 using namespace dsmtest;
 
@@ -255,13 +256,53 @@ TEST(HarmonicPrimalization, FandiskKeepsEveryFeatureAfterTheFinalAdjustment)
   const dsm::HexMeshReport& after = p.Report;
   EXPECT_TRUE(after.Valid()) << after.Describe();
   EXPECT_EQ(after.BelowFloorCells, 0);
-  EXPECT_GT(after.MinScaledJacobian, 0.03); // the README's 0.036
-  EXPECT_GT(after.MeanScaledJacobian, 0.945); // the README's 0.953
+  EXPECT_GT(after.MinScaledJacobian, 0.03); // the README's 0.035
+  EXPECT_GT(after.MeanScaledJacobian, 0.955); // the README's 0.964
+  EXPECT_GT(after.Percentile1ScaledJacobian, 0.55); // the README's 0.61
+  EXPECT_GT(after.Percentile5ScaledJacobian, 0.78); // the README's 0.82
   EXPECT_EQ(after.FeatureNodes, 24);
   EXPECT_EQ(after.FeatureArcs, 34);
   EXPECT_EQ(after.FeatureNodesMissing + after.FeatureArcsMissing, 0) << after.Describe();
   EXPECT_LT(after.BoundaryDistance, 0.005);
   EXPECT_LT(after.SurfaceCoverage, 0.03); // chords of the curved faces
+}
+
+// The final adjustment does not follow the last digits of its input: fandisk's lattice, moved by
+// 1e-12 of a hex edge (what another summation order would change), ends with nearly the same
+// mean and 1st percentile (before each round of the shape optimization converged and step 5b
+// gave the neighbours of the worst hexes back their quality, the mean went from 0.937 to 0.959),
+// and no seed loses the minimum to its neighbours' gains (dsm-benchmark-adjustment prints more).
+TEST(HarmonicPrimalization, FandiskFinalAdjustmentDoesNotFollowTheLastDigits)
+{
+  const ChainRun r = RunDataConfiguration("fandisk.json");
+  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  const dsm::PrimalizationMaps maps =
+    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  const dsm::HexMesh lattice =
+    dsm::GenerateHexLattice(maps.Refined, maps.Cells, std::vector<std::array<int, 2>>(r.Sheets.size(), { 2, 2 }));
+  double meanLow = 1, meanHigh = 0, firstLow = 1, firstHigh = 0;
+  for (unsigned seed = 0; seed < 3; ++seed)
+  {
+    dsm::HexMesh mesh = lattice;
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> jitter(-1e-12 * 0.05, 1e-12 * 0.05);
+    if (seed > 0)
+      for (auto& p : mesh.Points)
+        p += dsm::Vec3(jitter(random), jitter(random), jitter(random));
+    dsm::SmoothHexMesh(mesh.Points, mesh.Hexes, maps.Boundary, maps.Features, dsm::FinalAdjustmentOptions{});
+    const dsm::HexMeshReport report = dsm::ValidateHexMesh(mesh.Points, mesh.Hexes);
+    ASSERT_TRUE(report.Valid()) << "seed " << seed << ": " << report.Describe();
+    EXPECT_GT(report.MinScaledJacobian, 0.02) << "seed " << seed;
+    meanLow = std::min(meanLow, report.MeanScaledJacobian);
+    meanHigh = std::max(meanHigh, report.MeanScaledJacobian);
+    firstLow = std::min(firstLow, report.Percentile1ScaledJacobian);
+    firstHigh = std::max(firstHigh, report.Percentile1ScaledJacobian);
+  }
+  std::cout << "mean " << meanLow << "-" << meanHigh << ", 1st percentile " << firstLow << "-" << firstHigh << std::endl;
+  EXPECT_GT(meanLow, 0.955);
+  EXPECT_LT(meanHigh - meanLow, 0.005);
+  EXPECT_GT(firstLow, 0.55);
+  EXPECT_LT(firstHigh - firstLow, 0.06);
 }
 
 // What D5 reports is real: let through (minimum angle 0), the cube whose top edge runs straight

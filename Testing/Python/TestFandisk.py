@@ -61,9 +61,9 @@ hexes = [table.GetColumnByName("Hexes").GetValue(i) for i in range(table.GetNumb
 print("fandisk histogram (<=0, 0-0.1, ..., 0.9-1):", hexes)
 fifth = field(fetch(quality), "Percentile5ScaledJacobian")
 first = field(fetch(quality), "Percentile1ScaledJacobian")
-check(first > 0.36, "fandisk: 1st percentile of the scaled Jacobian > 0.36 (README 0.38; got %.3f)" % first)
-check(len(hexes) == 11 and sum(hexes) == 2496 and hexes[0] == 0 and sum(hexes[:4]) <= 12 and hexes[10] >= 2200
-      and fifth > 0.68, "fandisk: no hex <= 0, at most 12 below 0.3 (README 9), at least 2200 above 0.9 (2245), 5th percentile > 0.68 (0.71)"
+check(first > 0.55, "fandisk: 1st percentile of the scaled Jacobian > 0.55 (README 0.61; got %.3f)" % first)
+check(len(hexes) == 11 and sum(hexes) == 2496 and hexes[0] == 0 and sum(hexes[:4]) <= 13 and hexes[10] >= 2250
+      and fifth > 0.78, "fandisk: no hex <= 0, at most 13 below 0.3 (README 10), at least 2250 above 0.9 (2273), 5th percentile > 0.78 (0.82)"
       " (got %s, %.3f)" % (hexes, fifth))
 chart = CreateView("XYBarChartView")
 chart.ViewSize = [600, 450]

@@ -220,14 +220,51 @@ void CornerTets(const std::vector<Vec3>& points, const std::vector<std::array<in
   }
 }
 
-// Untangling and worst-element improvement after the Laplacian sweeps, which cannot repair a
-// folded map (harmonic maps in 3D need not be injective, paper section 8): each vertex of a hex
-// below `target` moves by a compass search to raise the worst scaled Jacobian around it, staying
-// on its place. A move is taken only if that worst value rises and no hex around the vertex that
-// was valid becomes invalid.
+// Moves vertex v by a compass search, on its place, to raise the worst scaled Jacobian of the
+// hexes around it plus `meanWeight` times their mean, never lowering that worst value and never
+// making a valid hex invalid. Returns whether it moved.
+bool ImproveAroundVertex(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
+  const VertexPlaces& places, const SurfaceDistance& distance, int v, double meanWeight)
+{
+  const auto& around = places.HexesOf[v];
+  std::vector<double> before(around.size());
+  double worstBefore = 1;
+  for (size_t i = 0; i < around.size(); ++i)
+    worstBefore = std::min(worstBefore, before[i] = MoveQuality(points, hexes[around[i]]));
+  auto score = [&](const Vec3& x) {
+    const Vec3 old = points[v];
+    points[v] = x;
+    double worst = 1, sum = 0;
+    bool invalidated = false;
+    for (size_t i = 0; i < around.size(); ++i)
+    {
+      const double q = MoveQuality(points, hexes[around[i]]);
+      invalidated |= before[i] > 0 && q <= 0;
+      worst = std::min(worst, q);
+      sum += q;
+    }
+    points[v] = old;
+    if (invalidated || worst < worstBefore)
+      return -std::numeric_limits<double>::infinity();
+    return worst + meanWeight * sum / double(around.size());
+  };
+  double step = 0;
+  for (int w : places.Neighbors[v])
+    step += (points[w] - points[v]).norm() / double(places.Neighbors[v].size());
+  Vec3 x = points[v];
+  if (!CompassSearch(x, 0.5 * step, score, [&](const Vec3& y) { return places.Constrain(v, y, distance); }, 1e-4))
+    return false;
+  points[v] = x;
+  return true;
+}
+
+// Step 5 (see the header), untangling and worst-element improvement after the Laplacian sweeps,
+// which cannot repair a folded map (harmonic maps in 3D need not be injective, paper section 8):
+// each vertex of a hex below `target` moves to raise the worst scaled Jacobian around it plus
+// `meanWeight` times the mean of the hexes around it, never lowering that worst value.
 void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const VertexPlaces& places, const SurfaceDistance& distance, const std::vector<char>& movable, double target,
-  SmoothingResult& result)
+  double meanWeight, SmoothingResult& result)
 {
   // Later passes revisit only vertices with a hex around them that changed in the pass before
   // (for the others the search would find what it found).
@@ -251,40 +288,12 @@ void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<
     std::fill(changed.begin(), changed.end(), 0);
     int moved = 0;
     for (int v : candidates)
-    {
-      const auto& around = places.HexesOf[v];
-      std::vector<double> before(around.size());
-      for (size_t i = 0; i < around.size(); ++i)
-        before[i] = MoveQuality(points, hexes[around[i]]);
-      // Worst value first, the mean breaks ties on flat (zero-Jacobian) plateaus; a position that
-      // makes a valid hex invalid scores nothing.
-      auto score = [&](const Vec3& x) {
-        const Vec3 old = points[v];
-        points[v] = x;
-        double worst = 1, sum = 0;
-        for (size_t i = 0; i < around.size(); ++i)
-        {
-          const double q = MoveQuality(points, hexes[around[i]]);
-          if (before[i] > 0 && q <= 0)
-            worst = -std::numeric_limits<double>::infinity();
-          worst = std::min(worst, q);
-          sum += q;
-        }
-        points[v] = old;
-        return worst + 1e-3 * sum / double(around.size());
-      };
-      double step = 0;
-      for (int w : places.Neighbors[v])
-        step += (points[w] - points[v]).norm() / double(places.Neighbors[v].size());
-      Vec3 x = points[v];
-      if (CompassSearch(x, 0.5 * step, score, [&](const Vec3& y) { return places.Constrain(v, y, distance); }, 1e-4))
+      if (ImproveAroundVertex(points, hexes, places, distance, v, meanWeight))
       {
-        points[v] = x;
         changed[v] = 1;
         ++moved;
         ++result.AcceptedMoves;
       }
-    }
     if (moved == 0)
       break;
   }
@@ -674,7 +683,7 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
 // (mean 0.90 instead of 0.92).
 SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const VertexPlaces& places, const SurfaceDistance& distance, int iterations, const std::vector<int>& only,
-  double worstHexTarget, SmoothingResult& result, const FinalAdjustmentOptions* shapes = nullptr,
+  const FinalAdjustmentOptions& options, SmoothingResult& result, bool shapes = false,
   const ProgressCallback& progress = {})
 {
   const size_t n = points.size();
@@ -684,7 +693,7 @@ SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<i
   auto worst = [&](int v) { return places.Worst(v, points, hexes); };
   auto start = std::chrono::steady_clock::now();
   if (shapes)
-    OptimizeShapes(points, hexes, places, distance, *shapes, result, ProgressPart(progress, 0, 0.9));
+    OptimizeShapes(points, hexes, places, distance, options, result, ProgressPart(progress, 0, 0.9));
   result.ShapeSeconds += SecondsSince(start);
   start = std::chrono::steady_clock::now();
   const int sweeps = result.ShapeRoundsKept > 0 ? 0 : iterations;
@@ -718,7 +727,9 @@ SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<i
       else
         ++result.AcceptedMoves;
     }
-  OptimizeWorstHexes(points, hexes, places, distance, movable, worstHexTarget, result);
+  OptimizeWorstHexes(points, hexes, places, distance, movable, options.WorstHexTarget, 1e-3, result);
+  OptimizeWorstHexes(
+    points, hexes, places, distance, movable, options.NeighbourRecoveryTarget, options.NeighbourRecoveryMeanWeight, result);
   result.MinScaledJacobianAfter = MinScaledJacobian(points, hexes);
   result.SmoothingSeconds += SecondsSince(start);
   return result;
@@ -757,7 +768,7 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
   result.UntanglingSeconds = SecondsSince(start);
   if (progress)
     progress(0.15);
-  Smooth(points, hexes, places, distance, options.SmoothingIterations, {}, options.WorstHexTarget, result, &options,
+  Smooth(points, hexes, places, distance, options.SmoothingIterations, {}, options, result, true,
     ProgressPart(progress, 0.15, 0.9));
   const MeshQuality untangled = QualityOf(points, hexes, options.ScaledJacobianFloor);
   if (untangled.Below == 0 || result.UntanglingRounds == 0)
@@ -768,7 +779,7 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
   // which the untangling's tangent planes cannot (a corner lying flat on one face).
   std::vector<Vec3> alone = recovered;
   SmoothingResult other = result;
-  Smooth(alone, hexes, places, distance, options.SmoothingIterations, {}, options.WorstHexTarget, other, &options,
+  Smooth(alone, hexes, places, distance, options.SmoothingIterations, {}, options, other, true,
     ProgressPart(progress, 0.9, 1));
   result.ShapeSeconds = other.ShapeSeconds; // both tries, whichever is kept
   result.SmoothingSeconds = other.SmoothingSeconds;
@@ -792,7 +803,7 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
   const VertexPlaces places(points, hexes, surface, features);
   SmoothingResult result;
   result.MinScaledJacobianBefore = MinScaledJacobian(points, hexes);
-  return Smooth(points, hexes, places, distance, iterations, only, options.WorstHexTarget, result);
+  return Smooth(points, hexes, places, distance, iterations, only, options, result);
 }
 VertexMove MoveHexVertex(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, int vertex,
   const Vec3& target, const SurfaceMesh& surface, const FeatureGraph& features, double minimumScaledJacobian,
@@ -830,7 +841,7 @@ VertexMove MoveHexVertex(std::vector<Vec3>& points, const std::vector<std::array
   {
     std::vector<int> ring(places.Neighbors[vertex].begin(), places.Neighbors[vertex].end());
     SmoothingResult ignored;
-    Smooth(points, hexes, places, distance, localSmoothing, ring, FinalAdjustmentOptions().WorstHexTarget, ignored);
+    Smooth(points, hexes, places, distance, localSmoothing, ring, FinalAdjustmentOptions(), ignored);
   }
   move.Reached = points[vertex];
   return move;

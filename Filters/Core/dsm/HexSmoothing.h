@@ -14,7 +14,9 @@
 //    that keeps the same places and takes a move only if the worst scaled Jacobian around the
 //    vertex does not drop, so a valid element never becomes invalid;
 // 5. the vertices of hexes that stay poor are optimized one by one for the worst scaled
-//    Jacobian around them.
+//    Jacobian around them (5a), then those of the hexes around them for that worst value and
+//    their mean together, never lowering it (5b): the minimum that 5a reaches stays, and what
+//    5a took from the neighbours comes back.
 // Steps 1, 2, 3 and 5 run whatever the smoothing iterations (0 turns off step 4 only). Where step 2
 // leaves hexes below the floor, steps 3 to 5 alone are also tried and the better mesh kept.
 #pragma once
@@ -45,9 +47,12 @@ struct FinalAdjustmentOptions
   // iterations; it stops at the first round that does not raise the mean; 0 rounds turn it off.
   // Fandisk at 2 per side, mean / 1st percentile / final adjustment: 3 rounds 0.92 / 0.33 / 1.4 s,
   // 8 rounds 0.956 / 0.36 / 2.7 s (the same at 12: it has stopped); 100 iterations a round 0.89
-  // (measured with the energy summed in one block, on one core).
+  // (measured with the energy summed in one block, on one core). The iterations let each round
+  // converge (L-BFGS stops at a relative change of 1e-9): over 6 seeds of 1e-12 jitter of the
+  // lattice (dsm-benchmark-adjustment --iterations), mean 0.9596-0.9638 with 200, where rounds
+  // stopped midway; 0.9622-0.9636 with 400, the same as with 1000, in 0.3 s more than 200.
   int ShapeOptimizationRounds = 8;
-  int ShapeOptimizationIterations = 200;
+  int ShapeOptimizationIterations = 400;
   // Each round moves the vertices of the hexes below this scaled Jacobian and of those within
   // this many rings of hexes around them, so that its cost follows the hexes that are not yet
   // near-perfect, not the mesh. The O-grid at 8 per side, 41k hexes: 24 s of final adjustment
@@ -55,8 +60,16 @@ struct FinalAdjustmentOptions
   // took 2.8 s but left the cross plate at 0.95 / 0.996 instead of 0.99998 / 0.999997.
   double ShapeOptimizationTarget = 0.99;
   int ShapeOptimizationRings = 2;
-  // Step 5 optimizes the vertices of hexes below this scaled Jacobian.
+  // Step 5a moves the vertices of hexes below this scaled Jacobian for the worst hex around each
+  // (the mean of those hexes, weighted 0.001, breaks ties).
   double WorstHexTarget = 0.3;
+  // Step 5b moves the vertices of hexes below this target for the worst hex around each plus this
+  // weight times their mean, never lowering the worst: the neighbours get back what step 5a took
+  // from them, and the minimum stays. Fandisk at 2 per side, over 4 seeds of 1e-12 jitter of the
+  // lattice (dsm-benchmark-adjustment), 1st percentile / mean: 0.36-0.42 / 0.954-0.957 without
+  // step 5b, 0.59-0.62 / 0.962-0.964 with it (a target of 0.8: the same, 50% slower).
+  double NeighbourRecoveryTarget = 0.6;
+  double NeighbourRecoveryMeanWeight = 0.3;
   UntanglingOptions Untangling = HexUntangling(); // step 2's energy and stopping rules
 };
 
