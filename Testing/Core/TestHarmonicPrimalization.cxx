@@ -431,6 +431,24 @@ TEST(HexSmoothing, ImprovesTheOGridAndKeepsItValidAndOnItsFeatures)
   EXPECT_LT(after.SurfaceCoverage, 0.05); // chords of the cylinder's rims
 }
 
+// The shipped O-grid (Data/cylinder-ogrid.json) at 8 per side, 41k hexes, as the README's quality
+// table prints it: the minimum does not drop as the mesh gets finer, and the mean rises.
+TEST(HarmonicPrimalization, CylinderOGridAtEightPerSideKeepsItsQuality)
+{
+  const ChainRun r = RunDataConfiguration("cylinder-ogrid.json");
+  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  const dsm::PrimalizationResult p = dsm::Primalize(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets),
+    std::vector<std::array<int, 2>>(r.Sheets.size(), { 8, 8 }), r.Domain.Features);
+  ASSERT_TRUE(p.Accepted()) << p.Refusal;
+  std::cout << p.Report.Describe() << std::endl;
+  EXPECT_EQ(p.Mesh.Hexes.size(), 10u * 16 * 16 * 16);
+  EXPECT_GT(p.Report.MinScaledJacobian, 0.85);           // the README's 0.860
+  EXPECT_GT(p.Report.Percentile1ScaledJacobian, 0.97);   // 0.975
+  EXPECT_GT(p.Report.Percentile5ScaledJacobian, 0.99);   // 0.993
+  EXPECT_GT(p.Report.MeanScaledJacobian, 0.995);         // 0.996
+  EXPECT_EQ(p.Report.FeatureNodesMissing + p.Report.FeatureArcsMissing, 0) << p.Report.Describe();
+}
+
 // Step 3 of the final adjustment (the untangler's energy continued as a smoother): on the
 // O-grid it raises the mean, never lowers the worst hex, keeps the rims; without it the mesh is
 // worse on both counts.
