@@ -155,6 +155,9 @@ int Run(int argc, char* argv[])
     return 1;
   }
   dsmcli::Say("%s", primalize->GetTimings());
+  if (auto* mesh = vtkUnstructuredGrid::SafeDownCast(primalize->GetOutputDataObject(0)))
+    if (vtkDataArray* inverted = mesh->GetFieldData()->GetArray("InvertedMapTets"))
+      dsmcli::Output().Report["maps"]["inverted_map_tets"] = static_cast<long long>(inverted->GetTuple1(0));
   if (!dsmcli::Stage("validation", validator))
     return 1;
   // The primalization's report adds the checks against the input surface and its features.

@@ -185,6 +185,10 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     reused->SetName("ReusedMaps");
     reused->InsertNextValue(this->ReusedMaps ? 1 : 0);
     output->GetFieldData()->AddArray(reused);
+    vtkNew<vtkIntArray> inverted; // the lattice, not the mesh: the final adjustment untangled it
+    inverted->SetName("InvertedMapTets");
+    inverted->InsertNextValue(dsm::InvertedMapTets(cache.Maps));
+    output->GetFieldData()->AddArray(inverted);
   }
   catch (const dsm::Aborted&)
   {

@@ -181,6 +181,10 @@ check(result.returncode == 0 and report["mesh"]["valid"] and report["mesh"]["hex
       and report["mesh"]["min_scaled_jacobian"] > 0.5 and report["mesh"]["inverted"] == 0
       and report["layout"]["hexes"] == 10 and report["written"] == [temp("ogrid-json.vtu")] and "primalization" in report["timings"],
       "dsm-mesh --json: the mesh's figures, the layout, the timings and the file written")
+inverted = re.search(r"inverted map tets \d+ -> (\d+)", result.stderr)
+check(inverted and report["maps"]["inverted_map_tets"] == int(inverted.group(1)),
+      "dsm-mesh --json: the 3D maps' tets still inverted, as its timing lines say (%s, %s)"
+      % (report.get("maps"), inverted.group(0) if inverted else "no line"))
 code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("ogrid-mesh.exo"), "--subdivisions", "1")
 exodus = ExodusIIReader(FileName=[temp("ogrid-mesh.exo")])
 exodus.UpdatePipeline()

@@ -65,9 +65,10 @@ struct FinalAdjustmentOptions
   double WorstHexTarget = 0.3;
   // Step 5b moves the vertices of hexes below this target for the worst hex around each plus this
   // weight times their mean, never lowering the worst: the neighbours get back what step 5a took
-  // from them, and the minimum stays. Fandisk at 2 per side, over 4 seeds of 1e-12 jitter of the
-  // lattice (dsm-benchmark-adjustment), 1st percentile / mean: 0.36-0.42 / 0.954-0.957 without
-  // step 5b, 0.59-0.62 / 0.962-0.964 with it (a target of 0.8: the same, 50% slower).
+  // from them, and the minimum stays. Fandisk at 2 per side, seeds of 1e-12 jitter of the lattice
+  // (dsm-benchmark-adjustment), 1st percentile / mean: 0.35-0.39 / 0.954-0.957 without step 5b
+  // (6 seeds), 0.59-0.64 / 0.962-0.964 with it (8 seeds); a target of 0.8: the same, 50% slower;
+  // a weight of 0.05 without the rule that the worst may not drop: the minimum fell to 0.008.
   double NeighbourRecoveryTarget = 0.6;
   double NeighbourRecoveryMeanWeight = 0.3;
   UntanglingOptions Untangling = HexUntangling(); // step 2's energy and stopping rules

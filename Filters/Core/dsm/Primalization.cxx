@@ -86,6 +86,14 @@ int RefineLocally(TetMesh& mesh, SheetValues& values, const ResolutionError& e, 
 }
 }
 
+int InvertedMapTets(const PrimalizationMaps& maps)
+{
+  int inverted = 0;
+  for (const DualCellMap& cell : maps.Cells)
+    inverted += cell.InvertedTets;
+  return inverted;
+}
+
 PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValues& values,
   const std::vector<int>& sheetIds, const FeatureGraph& features, const ConfigurationThresholds& thresholds,
   const ProgressCallback& progress, const LocalRefinementOptions& local)
@@ -141,14 +149,14 @@ PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValue
   clock.Add("2D parameterization (6.1)", seconds[1]);
   maps.Cells = ParameterizeDualCells(maps.Refined, maps.Faces, ProgressPart(progress, 0.72, 1));
   clock.Lap("3D parameterization (6.2, 6.3)");
-  int refinedCells = 0, added = 0, before = 0, after = 0;
+  int refinedCells = 0, added = 0, before = 0;
   for (const DualCellMap& cell : maps.Cells)
   {
     refinedCells += cell.AddedPoints > 0;
     added += cell.AddedPoints;
     before += cell.AddedPoints > 0 ? cell.InvertedBeforeRefinement : cell.InvertedTets;
-    after += cell.InvertedTets;
   }
+  const int after = InvertedMapTets(maps);
   maps.Timings += "3D maps refined where they fold: " + std::to_string(refinedCells) + " of " +
     std::to_string(maps.Cells.size()) + " dual cells, " + std::to_string(added) + " points added; inverted map tets " +
     std::to_string(before) + " -> " + std::to_string(after) + "\n";

@@ -60,6 +60,10 @@ struct PrimalizationMaps
   int DomainPointsAdded = 0; // by local refinement
 };
 
+// The 3D maps' tets still inverted after their untangling, over every dual cell (the hex stage
+// untangles the lattice; issue: robust primalization reports this per run).
+int InvertedMapTets(const PrimalizationMaps& maps);
+
 struct PrimalizationResult
 {
   HexMesh Mesh;
