@@ -620,7 +620,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="ShapeOptimizationRounds" command="SetShapeOptimizationRounds" number_of_elements="1" default_values="8">
         <IntRangeDomain name="range" min="0" max="100" />
-        <Documentation>Final adjustment: rounds of shape optimization of the valid mesh (the untangling's energy continued as a smoother, all vertices at once, each on its surface or arc), each of at most 200 L-BFGS iterations; it stops at the first round that does not raise the mean scaled Jacobian and never lowers the worst. 0 turns it off (then the smoothing sweeps run).</Documentation>
+        <Documentation>Final adjustment: rounds of shape optimization of the valid mesh (the untangling's energy continued as a smoother, all vertices at once, each on its surface or arc), each of at most 400 L-BFGS iterations (enough to converge); it stops at the first round that does not raise the mean scaled Jacobian and never lowers the worst. 0 turns it off (then the smoothing sweeps run).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MinimumScaledJacobian" command="SetMinimumScaledJacobian" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.999" />
