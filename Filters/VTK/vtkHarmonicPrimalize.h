@@ -5,7 +5,7 @@
 // Input 0: a domain with sheets; input 1 (optional): its feature graph, then preserved (6.4):
 // every feature node a hex vertex, every feature arc a run of hex edges. Output: VTK_HEXAHEDRON cells with LayoutCell and DualCell
 // (element codes, one component per sheet: +1, -1, 0), LayoutCellId and ScaledJacobian, points with
-// LayoutElement; ReusedMaps as field data; only numeric arrays. The validation report is GetReport(). Changing only
+// LayoutElement; ReusedMaps and InvertedMapTets (the 3D maps' tets still inverted) as field data; only numeric arrays. The validation report is GetReport(). Changing only
 // subdivisions reuses the maps (section 4.3). An invalid configuration or mesh is an error.
 #ifndef vtkHarmonicPrimalize_h
 #define vtkHarmonicPrimalize_h
