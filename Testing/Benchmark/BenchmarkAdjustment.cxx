@@ -15,8 +15,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <iterator>
 #include <random>
 #include <sstream>
 #include <string>
@@ -35,12 +33,7 @@ struct Range
 
 dsm::PrimalizationMaps MapsOf(const std::string& path)
 {
-  std::ifstream file(path);
-  if (!file)
-    throw std::runtime_error("cannot open " + path);
-  const std::string json(std::istreambuf_iterator<char>(file), {});
-  const std::string folder = path.substr(0, path.find_last_of('/') + 1);
-  const dsm::SheetConfiguration configuration = dsm::ParseSheetConfiguration(json, folder.empty() ? "." : folder, path);
+  const dsm::SheetConfiguration configuration = dsm::ReadSheetConfiguration(path);
   const dsm::DomainOptions domainOptions{ configuration.FeatureAngle, configuration.TargetEdgeLength, configuration.FeatureEdits };
   const dsm::Domain domain =
     dsm::PrepareDomain(dsm::ReadOFF(configuration.SurfacePath), configuration.SurfacePath, domainOptions);
