@@ -27,15 +27,23 @@ paraview_plugin_add_auto_start(
   INTERFACES selection_interfaces
   SOURCES selection_sources)
 
+paraview_plugin_add_toolbar(
+  CLASS_NAME pqDualSheetToolBar
+  INTERFACES toolbar_interfaces
+  SOURCES toolbar_sources)
+
 paraview_add_plugin(DualSheetMeshing
   REQUIRED_ON_SERVER
   REQUIRED_ON_CLIENT
   VERSION "${PROJECT_VERSION}"
   MODULES DualSheet::Filters DualSheet::Widgets
   MODULE_FILES "${PROJECT_SOURCE_DIR}/Filters/VTK/vtk.module" "${widgets}/vtk.module"
-  UI_INTERFACES ${freeform_interfaces} ${stroke_interfaces} ${feature_interfaces} ${selection_interfaces}
-  SOURCES ${freeform_sources} ${stroke_sources} ${feature_sources} ${selection_sources}
+  UI_INTERFACES ${freeform_interfaces} ${stroke_interfaces} ${feature_interfaces} ${selection_interfaces} ${toolbar_interfaces}
+  SOURCES ${freeform_sources} ${stroke_sources} ${feature_sources} ${selection_sources} ${toolbar_sources}
+    "${widgets}/DiagnosticPicks.cxx" "${widgets}/DiagnosticPicks.h"
+    "${widgets}/pqAddSuggestedSheetReaction.cxx" "${widgets}/pqAddSuggestedSheetReaction.h"
     "${widgets}/pqDiagnosticSelectionBehavior.cxx" "${widgets}/pqDiagnosticSelectionBehavior.h"
+    "${widgets}/pqDualSheetToolBar.cxx" "${widgets}/pqDualSheetToolBar.h"
     "${widgets}/pqFeatureGraphEditPropertyWidget.cxx" "${widgets}/pqFeatureGraphEditPropertyWidget.h"
     "${widgets}/pqFreeformSheetPropertyWidget.cxx" "${widgets}/pqFreeformSheetPropertyWidget.h"
     "${widgets}/pqSheetStrokePropertyWidget.cxx" "${widgets}/pqSheetStrokePropertyWidget.h"

@@ -423,7 +423,8 @@
         Intersect suggests (its SuggestedSheet: for D4 a plane across the arc, for D1-D3, C4 and a region meeting the
         boundary twice a plane between the two things that must be apart; for C1 one of the two sheets that is a plane
         (the later if both are), turned to meet the other at 90 degrees, which takes that sheet's place, ID and all). Apply it to the last sheet, with the
-        Intersect's diagnostics as the second input; picking a diagnostic marker prints its index.
+        Intersect's diagnostics as the second input; picking a diagnostic marker prints its index. The toolbar's
+        Add Suggested Sheet button does this for the picked marker, as an editable Dual Sheet where it can.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups"><Group name="sources" /><Group name="filters" /></ProxyGroupDomain>

@@ -108,6 +108,24 @@ foreach (name IN ITEMS PreviewSubdivisions Smoothing InvalidConfigurationDoesNot
     ENVIRONMENT "${environment};PV_PLUGIN_PATH=${plugin_dir}")
 endforeach ()
 
+# Add Suggested Sheet from the plugin's toolbar: a Python set-up picks a diagnostic, the event script presses
+# the button; each run passes on its image and on the line the action prints (every violation gone).
+foreach (case IN ITEMS D4 C1)
+  if (case STREQUAL "D4")
+    set(name AddSuggestedSheet)
+    set(expect "diagnostic 8 \\( D4 \\): inserted [^\n]*normal \\(0, 0, 1\\)[^\n]*violations 13 -> 0")
+  else ()
+    set(name AddSuggestedSheetTurn)
+    set(expect "diagnostic 0 \\( C1 \\): turned sheet 2 to [^\n]*normal \\([-0-9.e]+, 1, [-0-9.e]+\\)[^\n]*violations 15 -> 0")
+  endif ()
+  add_test(NAME gui.${name}
+    COMMAND "${CMAKE_COMMAND}" "-DEXPECT=Add Suggested Sheet: ${expect}"
+      "-DCOMMAND=${PARAVIEW_GUI};--dr;--data-directory=${DSM_DATA_DIR};--test-directory=${CMAKE_CURRENT_BINARY_DIR}/Temporary;--script=${CMAKE_CURRENT_SOURCE_DIR}/Gui/GuiAddSuggestedSheet.py;--test-script=${CMAKE_CURRENT_SOURCE_DIR}/Gui/GuiAddSuggestedSheet.xml;--test-baseline=${CMAKE_CURRENT_SOURCE_DIR}/Baselines/Gui${name}.png;--exit"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/Gui/RunExpecting.cmake")
+  set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 300
+    ENVIRONMENT "${environment};PV_PLUGIN_PATH=${plugin_dir};DSM_GUI_CASE=${case}")
+endforeach ()
+
 # Benchmarks print tables (scripts/benchmark); they are not tests.
 add_executable(dsm-benchmark-topology Benchmark/BenchmarkTopology.cxx)
 target_link_libraries(dsm-benchmark-topology PRIVATE DualSheet::Filters DualSheet::Core VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)

@@ -33,16 +33,7 @@ def main():
     for sheet in (core, x, y, mid):
         Show(OutputPort(sheet, 1), view).Opacity = 0.4
     intersect = DualSheetIntersect(Input=OutputPort(mid, 0), FeatureGraph=OutputPort(domain, 1))
-    marker = Show(OutputPort(intersect, 1), view)
-    marker.SetRepresentationType("Point Gaussian")
-    marker.GaussianRadius = 0.04
-    marker.ColorArrayName = ["POINTS", ""]
-    marker.AmbientColor = marker.DiffuseColor = [1, 0, 0]
-    view.CameraPosition = [1.4, -2.2, 1.6]
-    view.CameraFocalPoint = [0, 0, 0]
-    view.CameraViewUp = [0, 0, 1]
-    ResetCamera(view)
-    Render(view)
+    dsmtest.show_markers(intersect, view, 0.04, [1.4, -2.2, 1.6])
     found = markers(intersect)
     check(found and all(t == "C3" and "0" in s.split() for t, s in found),
           "C3 markers (regions without a layout vertex, or meeting the boundary in two pieces) naming the core while y is parallel to x (got %s)" % found[:3])

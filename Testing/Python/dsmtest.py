@@ -159,6 +159,22 @@ def compare_image(view, baseline_name, threshold=10):
           % (baseline_name, error, threshold, shot))
 
 
+def show_markers(intersect, view, radius, camera):
+    """Dual Sheet Intersect's diagnostics as red spheres in `view`, seen from `camera` (a position
+    looking at the origin, z up), rendered."""
+    from paraview.simple import OutputPort, ResetCamera, Render, Show
+    marker = Show(OutputPort(intersect, 1), view)
+    marker.SetRepresentationType("Point Gaussian")
+    marker.GaussianRadius = radius
+    marker.ColorArrayName = ["POINTS", ""]
+    marker.AmbientColor = marker.DiffuseColor = [1, 0, 0]
+    view.CameraPosition = camera
+    view.CameraFocalPoint = [0, 0, 0]
+    view.CameraViewUp = [0, 0, 1]
+    ResetCamera(view)
+    Render(view)
+
+
 def gui_main(body):
     """For the scripts the ParaView GUI runs (paraview --script=...): the GUI sends print() to its
     output window and has no exit-after-script option, so this points the output at the terminal,
