@@ -97,15 +97,23 @@ add_test(NAME gui.LiveDiagnostics
 set_tests_properties(gui.LiveDiagnostics PROPERTIES LABELS gui TIMEOUT 300 ENVIRONMENT "${environment}")
 
 # GUI tests played back by ParaView's test utility (XML event scripts: menus, panel fields, Apply), each ending
-# in the view compared with Testing/Baselines/<name>.png. The plugin is auto-loaded.
+# in the view compared with Testing/Baselines/<name>.png. The plugin is auto-loaded. The tools that pick on the
+# boundary or on the diagnostics run a second time as gui.ClientServer.<name>: the GUI connected to a pvserver
+# of 2 MPI ranks (Gui/WithServer.py), against the same baseline.
 get_filename_component(plugin_dir "${DSM_PLUGIN}" DIRECTORY)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(with_server "${Python3_EXECUTABLE};${CMAKE_CURRENT_SOURCE_DIR}/Gui/WithServer.py;2")
+set(playback "--dr;--data-directory=${DSM_DATA_DIR};--test-directory=${CMAKE_CURRENT_BINARY_DIR}/Temporary")
 foreach (name IN ITEMS PreviewSubdivisions Smoothing InvalidConfigurationDoesNotCrash FreeformTool CylinderStroke SketchStroke FeatureGraphEdit)
-  add_test(NAME gui.${name}
-    COMMAND "${PARAVIEW_GUI}" --dr "--data-directory=${DSM_DATA_DIR}" "--test-directory=${CMAKE_CURRENT_BINARY_DIR}/Temporary"
-      "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/Gui/Gui${name}.xml"
-      "--test-baseline=${CMAKE_CURRENT_SOURCE_DIR}/Baselines/Gui${name}.png" --exit)
-  set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 300
-    ENVIRONMENT "${environment};PV_PLUGIN_PATH=${plugin_dir}")
+  set(arguments ${playback} "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/Gui/Gui${name}.xml"
+    "--test-baseline=${CMAKE_CURRENT_SOURCE_DIR}/Baselines/Gui${name}.png" --exit)
+  add_test(NAME gui.${name} COMMAND "${PARAVIEW_GUI}" ${arguments})
+  set(tests gui.${name})
+  if (name MATCHES "^(FreeformTool|FeatureGraphEdit)$")
+    add_test(NAME gui.ClientServer.${name} COMMAND ${with_server} "${PARAVIEW_GUI}" ${arguments})
+    list(APPEND tests gui.ClientServer.${name})
+  endif ()
+  set_tests_properties(${tests} PROPERTIES LABELS gui TIMEOUT 300 ENVIRONMENT "${environment};PV_PLUGIN_PATH=${plugin_dir}")
 endforeach ()
 
 # Add Suggested Sheet from the plugin's toolbar: a Python set-up picks a diagnostic, the event script presses
@@ -118,11 +126,15 @@ foreach (case IN ITEMS D4 C1)
     set(name AddSuggestedSheetTurn)
     set(expect "diagnostic 0 \\( C1 \\): turned sheet 2 to [^\n]*normal \\([-0-9.e]+, 1, [-0-9.e]+\\)[^\n]*violations 15 -> 0")
   endif ()
-  add_test(NAME gui.${name}
-    COMMAND "${CMAKE_COMMAND}" "-DEXPECT=Add Suggested Sheet: ${expect}"
-      "-DCOMMAND=${PARAVIEW_GUI};--dr;--data-directory=${DSM_DATA_DIR};--test-directory=${CMAKE_CURRENT_BINARY_DIR}/Temporary;--script=${CMAKE_CURRENT_SOURCE_DIR}/Gui/GuiAddSuggestedSheet.py;--test-script=${CMAKE_CURRENT_SOURCE_DIR}/Gui/GuiAddSuggestedSheet.xml;--test-baseline=${CMAKE_CURRENT_SOURCE_DIR}/Baselines/Gui${name}.png;--exit"
-      -P "${CMAKE_CURRENT_SOURCE_DIR}/Gui/RunExpecting.cmake")
-  set_tests_properties(gui.${name} PROPERTIES LABELS gui TIMEOUT 300
+  set(arguments ${playback} "--script=${CMAKE_CURRENT_SOURCE_DIR}/Gui/GuiAddSuggestedSheet.py"
+    "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/Gui/GuiAddSuggestedSheet.xml"
+    "--test-baseline=${CMAKE_CURRENT_SOURCE_DIR}/Baselines/Gui${name}.png" --exit)
+  # One quoted argument: RunExpecting.cmake gets the command as a list.
+  add_test(NAME gui.${name} COMMAND "${CMAKE_COMMAND}" "-DEXPECT=Add Suggested Sheet: ${expect}"
+    "-DCOMMAND=${PARAVIEW_GUI};${arguments}" -P "${CMAKE_CURRENT_SOURCE_DIR}/Gui/RunExpecting.cmake")
+  add_test(NAME gui.ClientServer.${name} COMMAND "${CMAKE_COMMAND}" "-DEXPECT=Add Suggested Sheet: ${expect}"
+    "-DCOMMAND=${with_server};${PARAVIEW_GUI};${arguments}" -P "${CMAKE_CURRENT_SOURCE_DIR}/Gui/RunExpecting.cmake")
+  set_tests_properties(gui.${name} gui.ClientServer.${name} PROPERTIES LABELS gui TIMEOUT 300
     ENVIRONMENT "${environment};PV_PLUGIN_PATH=${plugin_dir};DSM_GUI_CASE=${case}")
 endforeach ()
 

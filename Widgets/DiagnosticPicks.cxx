@@ -2,18 +2,18 @@
 #include "DiagnosticPicks.h"
 
 #include "SheetToolSupport.h"
-#include "vtkDualSheet.h"
 
 #include <pqOutputPort.h>
 #include <pqPipelineSource.h>
 #include <vtkAbstractArray.h>
-#include <vtkAlgorithm.h>
 #include <vtkDataSet.h>
-#include <vtkExtractSelection.h>
-#include <vtkFieldData.h>
 #include <vtkIntArray.h>
-#include <vtkNew.h>
+#include <vtkPVArrayInformation.h>
+#include <vtkPVDataInformation.h>
+#include <vtkPVDataSetAttributesInformation.h>
 #include <vtkPointData.h>
+#include <vtkSMPropertyHelper.h>
+#include <vtkSMSessionProxyManager.h>
 #include <vtkSMSourceProxy.h>
 
 #include <algorithm>
@@ -58,10 +58,9 @@ std::vector<PickedDiagnostic> Rows(vtkDataSet* diagnostics)
   return rows;
 }
 
-vtkDataSet* DiagnosticsOutput(pqPipelineSource* intersect)
+vtkSmartPointer<vtkDataSet> DiagnosticsOutput(pqPipelineSource* intersect)
 {
-  auto* algorithm = intersect ? vtkAlgorithm::SafeDownCast(intersect->getProxy()->GetClientSideObject()) : nullptr;
-  return algorithm ? vtkDataSet::SafeDownCast(algorithm->GetOutputDataObject(1)) : nullptr;
+  return vtkDataSet::SafeDownCast(OutputData(intersect->getProxy(), 1));
 }
 }
 
@@ -75,16 +74,17 @@ std::vector<PickedDiagnostic> SelectedDiagnostics(pqOutputPort* port)
   pqPipelineSource* intersect = port ? port->getSource() : nullptr;
   if (!IsIntersect(intersect) || port->getPortNumber() != 1 || !port->getSelectionInput())
     return {};
-  auto* selector = vtkAlgorithm::SafeDownCast(port->getSelectionInput()->GetClientSideObject());
-  vtkDataSet* diagnostics = DiagnosticsOutput(intersect);
-  if (!selector || !diagnostics)
+  // Extracted where the data is (this process, or a separate pvserver), then brought here.
+  vtkSmartPointer<vtkSMSourceProxy> extract;
+  extract.TakeReference(
+    vtkSMSourceProxy::SafeDownCast(intersect->getProxy()->GetSessionProxyManager()->NewProxy("filters", "ExtractSelection")));
+  if (!extract)
     return {};
-  selector->Update();
-  vtkNew<vtkExtractSelection> extract;
-  extract->SetInputData(0, diagnostics);
-  extract->SetInputData(1, selector->GetOutputDataObject(0));
-  extract->Update();
-  return Rows(vtkDataSet::SafeDownCast(extract->GetOutputDataObject(0)));
+  vtkSMPropertyHelper(extract, "Input").Set(intersect->getProxy(), 1);
+  vtkSMPropertyHelper(extract, "Selection").Set(port->getSelectionInput(), port->getSelectionInputPort());
+  extract->UpdateVTKObjects();
+  extract->UpdatePipeline();
+  return Rows(vtkDataSet::SafeDownCast(OutputData(extract, 0)));
 }
 
 std::vector<PickedDiagnostic> AllDiagnostics(pqPipelineSource* intersect)
@@ -97,10 +97,13 @@ std::vector<vtkSMProxy*> SheetSources(pqPipelineSource* intersect, const std::ve
   std::vector<vtkSMProxy*> sources;
   for (vtkSMProxy* p = intersect ? Upstream(intersect->getProxy()) : nullptr; p; p = Upstream(p))
   {
-    auto* sheet = vtkDualSheet::SafeDownCast(p->GetClientSideObject());
-    auto* surface = sheet ? sheet->GetOutputDataObject(1) : nullptr;
-    auto* id = surface ? vtkIntArray::SafeDownCast(surface->GetFieldData()->GetArray("SheetId")) : nullptr;
-    if (id && id->GetNumberOfValues() > 0 && std::count(ids.begin(), ids.end(), id->GetValue(0)))
+    // A Dual Sheet's surface carries its ID as field data; its data information says it here.
+    auto* sheet = vtkSMSourceProxy::SafeDownCast(p);
+    if (!sheet || QString(p->GetXMLName()) != "DualSheet" || sheet->GetNumberOfOutputPorts() < 2)
+      continue;
+    vtkPVDataInformation* info = sheet->GetDataInformation(1);
+    vtkPVArrayInformation* id = info ? info->GetFieldDataInformation()->GetArrayInformation("SheetId") : nullptr;
+    if (id && std::count(ids.begin(), ids.end(), int(id->GetComponentRange(0)[0])))
       sources.push_back(p);
   }
   return sources;

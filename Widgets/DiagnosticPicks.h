@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The diagnostics of a Dual Sheet Intersect (its output 1) as the GUI reads them: the ones picked
 // in a view or from Python (the port's selection), or all of them, and the sheet sources they
-// name. Read from the pipeline's objects in this process (the built-in session; Widgets/README.md).
+// name. The picked ones are extracted where the data is (the built-in session or a separate
+// pvserver) and brought here (SheetToolSupport.h: OutputData).
 #ifndef DiagnosticPicks_h
 #define DiagnosticPicks_h
 

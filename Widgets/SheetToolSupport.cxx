@@ -4,9 +4,15 @@
 #include <pqInteractivePropertyWidget.h>
 #include <pqView.h>
 #include <vtkAlgorithm.h>
+#include <vtkDataObject.h>
+#include <vtkPVDataInformation.h>
+#include <vtkPVDataSetAttributesInformation.h>
+#include <vtkPVSession.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkSMPropertyHelper.h>
+#include <vtkSMSession.h>
+#include <vtkSMSessionProxyManager.h>
 #include <vtkSMRepresentationProxy.h>
 #include <vtkSMSourceProxy.h>
 #include <vtkSMViewProxy.h>
@@ -40,14 +46,52 @@ vtkSMProxy* Upstream(vtkSMProxy* proxy)
   return proxy && proxy->GetProperty("Input") ? vtkSMPropertyHelper(proxy, "Input", true).GetAsProxy() : nullptr;
 }
 
-vtkPolyData* DomainBoundary(vtkSMProxy* source)
+vtkSmartPointer<vtkDataObject> OutputData(vtkSMProxy* proxy, int port)
+{
+  auto* source = vtkSMSourceProxy::SafeDownCast(proxy);
+  if (!source || port < 0 || port >= int(source->GetNumberOfOutputPorts()))
+    return nullptr;
+  auto* algorithm = vtkAlgorithm::SafeDownCast(source->GetClientSideObject());
+  if (algorithm && source->GetSession()->HasProcessRole(vtkPVSession::DATA_SERVER))
+    return algorithm->GetOutputDataObject(port);
+  vtkSMSessionProxyManager* proxies = source->GetSessionProxyManager();
+  vtkSmartPointer<vtkSMSourceProxy> reduce, move;
+  reduce.TakeReference(vtkSMSourceProxy::SafeDownCast(proxies->NewProxy("filters", "ReductionFilter")));
+  move.TakeReference(vtkSMSourceProxy::SafeDownCast(proxies->NewProxy("filters", "ClientServerMoveData")));
+  if (!reduce || !move)
+    return nullptr;
+  vtkSMPropertyHelper(reduce, "Input").Set(source, static_cast<unsigned int>(port));
+  vtkPVDataInformation* info = source->GetDataInformation(static_cast<unsigned int>(port));
+  const bool poly = info && info->GetDataSetType() == VTK_POLY_DATA;
+  vtkSMPropertyHelper(reduce, "PostGatherHelperName").Set(poly ? "vtkAppendPolyData" : "vtkAppendFilter");
+  reduce->UpdateVTKObjects();
+  reduce->UpdatePipeline();
+  vtkPVDataInformation* gathered = reduce->GetDataInformation(0);
+  vtkSMPropertyHelper(move, "Input").Set(reduce);
+  vtkSMPropertyHelper(move, "OutputDataType").Set(gathered->GetDataSetType());
+  vtkSMPropertyHelper(move, "WholeExtent").Set(gathered->GetExtent(), 6);
+  move->UpdateVTKObjects();
+  move->UpdatePipeline();
+  auto* mover = vtkAlgorithm::SafeDownCast(move->GetClientSideObject());
+  vtkDataObject* delivered = mover ? mover->GetOutputDataObject(0) : nullptr;
+  if (!delivered)
+    return nullptr;
+  auto copy = vtkSmartPointer<vtkDataObject>::Take(delivered->NewInstance());
+  copy->ShallowCopy(delivered);
+  return copy;
+}
+
+vtkSmartPointer<vtkPolyData> DomainBoundary(vtkSMProxy* source)
 {
   for (vtkSMProxy* p = source; p; p = Upstream(p))
   {
-    auto* algorithm = vtkAlgorithm::SafeDownCast(p->GetClientSideObject());
-    if (!algorithm || algorithm->GetNumberOfOutputPorts() < 3)
+    auto* sourceProxy = vtkSMSourceProxy::SafeDownCast(p);
+    if (!sourceProxy || sourceProxy->GetNumberOfOutputPorts() < 3)
       continue;
-    auto* boundary = vtkPolyData::SafeDownCast(algorithm->GetOutputDataObject(2));
+    vtkPVDataInformation* info = sourceProxy->GetDataInformation(2);
+    if (!info || info->GetDataSetType() != VTK_POLY_DATA || !info->GetPointDataInformation()->GetArrayInformation("Direction"))
+      continue;
+    vtkSmartPointer<vtkPolyData> boundary = vtkPolyData::SafeDownCast(OutputData(p, 2));
     if (boundary && boundary->GetPointData()->GetArray("Direction"))
       return boundary;
   }

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // What the sheet-tool panels and the diagnostic picking share: the pipeline upstream of a sheet,
 // the domain it is built on, and showing or hiding it.
-// The widgets read the boundary from the pipeline's objects in this process (the built-in
-// session, ParaView's default); see Widgets/README.md.
+// The widgets read the boundary from the pipeline's objects in this process, which a separate
+// pvserver delivers (OutputData); see Widgets/README.md.
 #ifndef SheetToolSupport_h
 #define SheetToolSupport_h
 
 #include <vtkSMNewWidgetRepresentationProxy.h>
+#include <vtkSmartPointer.h>
 
 #include <QObject>
 #include <QVariant>
@@ -15,6 +16,7 @@ class QString;
 class QVBoxLayout;
 class pqInteractivePropertyWidget;
 class pqView;
+class vtkDataObject;
 class vtkPolyData;
 class vtkSMProxy;
 
@@ -29,9 +31,15 @@ QVBoxLayout* ToolPanel(pqInteractivePropertyWidget* panel, const QString& show, 
 // The proxy connected to `proxy`'s Input, or null.
 vtkSMProxy* Upstream(vtkSMProxy* proxy);
 
+// Output `port` of `source` in this process. In the built-in session the pipeline's own object;
+// with a separate pvserver (all ranks) a copy delivered to the client as ParaView's Fetch does it:
+// a Reduction Filter gathers the pieces, a Client Server Move Data brings them here. Null for a
+// port that does not exist.
+vtkSmartPointer<vtkDataObject> OutputData(vtkSMProxy* source, int port);
+
 // The boundary with its 4-RoSy field (the third output of a Dual Sheet Domain or a configuration
 // reader) upstream of `source`, or null.
-vtkPolyData* DomainBoundary(vtkSMProxy* source);
+vtkSmartPointer<vtkPolyData> DomainBoundary(vtkSMProxy* source);
 
 // Shows or hides the domain in `view`: the first output of the sheets using `sheetFunction`,
 // `source` and everything upstream of it. Space in the Freeform tool.

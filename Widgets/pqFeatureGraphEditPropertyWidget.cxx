@@ -7,6 +7,7 @@
 #include <pqApplicationCore.h>
 #include <pqPipelineSource.h>
 #include <pqServerManagerModel.h>
+#include <vtkPolyData.h>
 #include <vtkSMProperty.h>
 #include <vtkSMPropertyGroup.h>
 

@@ -6,6 +6,7 @@
 #include "vtkFreeformSheetWidget.h"
 
 #include <pqCoreUtilities.h>
+#include <vtkPolyData.h>
 #include <vtkSMNewWidgetRepresentationProxy.h>
 #include <vtkSMProperty.h>
 #include <vtkSMPropertyGroup.h>
