@@ -5,40 +5,19 @@ event script, its baseline), and ends with the GUI's exit code, or 1 when the se
 error (ERR|: on the server, the filters' own messages go there; warnings are listed, and may be
 what a test expects)."""
 import os
-import socket
 import subprocess
 import sys
-import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+from pvserverrun import ENVIRONMENT, pvserver
 
 ranks, paraview, arguments = int(sys.argv[1]), sys.argv[2], sys.argv[3:]
-with socket.socket() as probe:
-    probe.bind(("localhost", 0))
-    port = probe.getsockname()[1]
-# A test runner's own Open MPI variables would make mpiexec a part of it.
-environment = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_"))}
-server = subprocess.Popen(["mpiexec", "--allow-run-as-root", "--oversubscribe", "-n", str(ranks), "pvserver",
-                           "--server-port=%d" % port], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          env=environment)
-lines = []
-for line in server.stdout:  # until it listens
-    lines.append(line)
-    if "Accepting connection" in line:
-        break
-try:
+with pvserver(ranks) as (port, lines):
     client = subprocess.run([paraview, "--server-url=cs://localhost:%d" % port] + arguments, capture_output=True,
-                            text=True, timeout=240, env=environment)
+                            text=True, timeout=240, env=ENVIRONMENT)
     print(client.stdout, client.stderr, flush=True)
-finally:
-    time.sleep(1)
-    server.terminate()
-    try:
-        rest = server.communicate(timeout=30)[0]
-    except subprocess.TimeoutExpired:
-        server.kill()
-        rest = server.communicate()[0]
-lines += rest.splitlines()
-errors = [line.rstrip() for line in lines if "ERR|" in line]
-warnings = [line.rstrip() for line in lines if "WARN|" in line]
+errors = [line for line in lines if "ERR|" in line]
+warnings = [line for line in lines if "WARN|" in line]
 print("pvserver (%d ranks): %d lines, %d errors, %d warnings" % (ranks, len(lines), len(errors), len(warnings)))
 for line in (errors + warnings)[:10]:
     print("  " + line)

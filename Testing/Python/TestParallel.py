@@ -10,6 +10,7 @@ import subprocess
 
 import dsmtest
 from dsmtest import ARGS, check, data, temp
+from pvserverrun import ENVIRONMENT as environment, pvserver
 
 mesher = os.path.join(ARGS.bin, "dsm-mesh")
 for name in ("cylinder-ogrid", "fandisk"):
@@ -21,8 +22,6 @@ for name in ("cylinder-ogrid", "fandisk"):
 
 script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "ParallelChain.py")
 command = ["mpiexec", "--allow-run-as-root", "--oversubscribe", "-n", "2", "pvbatch", script, ARGS.plugin, ARGS.data, ARGS.temp]
-# pvpython is an MPI process of its own: its Open MPI variables would make mpiexec a part of it.
-environment = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_"))}
 result = subprocess.run(command, capture_output=True, text=True, timeout=500, env=environment)
 out = result.stdout + result.stderr
 print(out[-4000:])
@@ -41,29 +40,14 @@ check(match is not None and int(match.group(1)) > 0 and int(match.group(2)) == 5
       "a sphere source's pieces on two ranks make one closed surface: its 530 points, a domain of tets (%s)"
       % (match.group(0) if match else None))
 # A pvserver of two ranks, pvpython its client: the same chain, the same file.
-import socket
-import time
-with socket.socket() as probe:
-    probe.bind(("localhost", 0))
-    port = probe.getsockname()[1]
-server = subprocess.Popen(["mpiexec", "--allow-run-as-root", "--oversubscribe", "-n", "2", "pvserver", "--server-port=%d" % port],
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=environment)
-try:
-    time.sleep(5)  # until it listens
+with pvserver(2) as (port, server_lines):
     if os.path.exists(temp("cylinder-ogrid-pvserver.msh")):
         os.remove(temp("cylinder-ogrid-pvserver.msh"))
     client = subprocess.run(["pvpython", os.path.join(os.path.dirname(script), "ParallelClient.py"), str(port), ARGS.plugin,
                              ARGS.data, temp("cylinder-ogrid-pvserver.msh")], capture_output=True, text=True, timeout=300,
                             env=environment)
     print(client.stdout[-2000:], client.stderr[-2000:])
-finally:
-    server.terminate()
-    try:
-        server_out = server.communicate(timeout=30)[0]
-    except subprocess.TimeoutExpired:
-        server.kill()
-        server_out = server.communicate()[0]
-server_errors = [line for line in server_out.splitlines() if "ERR|" in line or "WARN|" in line]
+server_errors = [line for line in server_lines if "ERR|" in line or "WARN|" in line]
 check(client.returncode == 0 and "pvserver: 640 hexes; report: VALID hex mesh: 640 hexes" in client.stdout
       and filecmp.cmp(temp("cylinder-ogrid-pvserver.msh"), temp("cylinder-ogrid-serial.msh"), shallow=False)
       and not server_errors,
