@@ -98,7 +98,7 @@ set_tests_properties(gui.LiveDiagnostics PROPERTIES LABELS gui TIMEOUT 300 ENVIR
 
 # GUI tests played back by ParaView's test utility (XML event scripts: menus, panel fields, Apply), each ending
 # in the view compared with Testing/Baselines/<name>.png. The plugin is auto-loaded. The tools that pick on the
-# boundary or on the diagnostics run a second time as gui.ClientServer.<name>: the GUI connected to a pvserver
+# boundary, a canvas or the diagnostics run a second time as gui.ClientServer.<name>: the GUI connected to a pvserver
 # of 2 MPI ranks (Gui/WithServer.py), against the same baseline.
 get_filename_component(plugin_dir "${DSM_PLUGIN}" DIRECTORY)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -109,7 +109,7 @@ foreach (name IN ITEMS PreviewSubdivisions Smoothing InvalidConfigurationDoesNot
     "--test-baseline=${CMAKE_CURRENT_SOURCE_DIR}/Baselines/Gui${name}.png" --exit)
   add_test(NAME gui.${name} COMMAND "${PARAVIEW_GUI}" ${arguments})
   set(tests gui.${name})
-  if (name MATCHES "^(FreeformTool|FeatureGraphEdit)$")
+  if (name MATCHES "^(FreeformTool|CylinderStroke|SketchStroke|FeatureGraphEdit)$")
     add_test(NAME gui.ClientServer.${name} COMMAND ${with_server} "${PARAVIEW_GUI}" ${arguments})
     list(APPEND tests gui.ClientServer.${name})
   endif ()
