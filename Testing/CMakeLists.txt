@@ -118,10 +118,13 @@ endforeach ()
 
 # Add Suggested Sheet from the plugin's toolbar: a Python set-up picks a diagnostic, the event script presses
 # the button; each run passes on its image and on the line the action prints (every violation gone).
-foreach (case IN ITEMS D4 C1)
+foreach (case IN ITEMS D4 C1 C1File)
   if (case STREQUAL "D4")
     set(name AddSuggestedSheet)
     set(expect "diagnostic 8 \\( D4 \\): inserted [^\n]*normal \\(0, 0, 1\\)[^\n]*violations 13 -> 0")
+  elseif (case STREQUAL "C1File")
+    set(name AddSuggestedSheetFromFile)
+    set(expect "diagnostic 0 \\( C1 \\) names a sheet with no Dual Sheet source to change; created AddSuggestedSheet1 with Diagnostic Index 0")
   else ()
     set(name AddSuggestedSheetTurn)
     set(expect "diagnostic 0 \\( C1 \\): turned sheet 2 to [^\n]*normal \\([-0-9.e]+, 1, [-0-9.e]+\\)[^\n]*violations 15 -> 0")
