@@ -383,6 +383,59 @@ TEST(Primalization, RefusesAMeshBelowTheFloorAndReusesItsMaps)
   EXPECT_THROW(dsm::ChooseSubdivisions(maps, subdivisions, one), dsm::InputError);
 }
 
+// The 3D maps shared by two processes (CellMapSharing, as the filter does over MPI ranks): the
+// second maps the odd dual cells and hands over its share; the first maps the even ones, reads the
+// share, and has the maps and the mesh a single process makes, number for number. A share cut
+// short, or solved on another refined mesh, is mapped again there.
+TEST(Primalization, SharedCellMapsAreTheMapsOfOneProcess)
+{
+  const ChainRun r = RunConfiguration(Configuration("cylinder.off", CylinderOGridSheets()));
+  const auto ids = dsm::SheetIds(r.Sheets);
+  const dsm::PrimalizationMaps alone = dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, ids, r.Domain.Features);
+  const auto everyOther = [](int rank) {
+    return [rank](size_t cells) {
+      std::vector<char> mine(cells, 0);
+      for (size_t c = size_t(rank); c < cells; c += 2)
+        mine[c] = 1;
+      return mine;
+    };
+  };
+  std::string share;
+  dsm::CellMapSharing second{ everyOther(1), [&share](const std::string& mine) {
+                               share = mine;
+                               return std::vector<std::string>{};
+                             } };
+  dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, ids, r.Domain.Features, {}, {}, {}, second);
+  ASSERT_FALSE(share.empty());
+  const std::vector<std::array<int, 2>> subdivisions(5, { 2, 2 });
+  const dsm::PrimalizationResult expected = dsm::PrimalizeWithMaps(alone, subdivisions, {});
+  ASSERT_TRUE(expected.Accepted()) << expected.Refusal;
+  for (const std::string& given : { share, share.substr(0, share.size() / 2), std::string("not a share") })
+  {
+    dsm::CellMapSharing first{ everyOther(0), [&given](const std::string&) { return std::vector<std::string>{ given }; } };
+    const dsm::PrimalizationMaps shared =
+      dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, ids, r.Domain.Features, {}, {}, {}, first);
+    const bool whole = given.size() == share.size();
+    const size_t odd = alone.Cells.size() / 2;
+    EXPECT_NE(shared.Timings.find("3D maps shared by 2 processes: " + std::to_string(alone.Cells.size() - odd) + " of " +
+                std::to_string(alone.Cells.size()) + " dual cells mapped here, " + std::to_string(whole ? 0 : odd) + " again"),
+      std::string::npos) << shared.Timings;
+    ASSERT_EQ(shared.Cells.size(), alone.Cells.size());
+    for (size_t c = 0; c < alone.Cells.size(); ++c)
+    {
+      EXPECT_EQ(shared.Cells[c].Points, alone.Cells[c].Points) << c;
+      EXPECT_EQ(shared.Cells[c].Tets, alone.Cells[c].Tets) << c;
+      EXPECT_EQ(shared.Cells[c].UVW, alone.Cells[c].UVW) << c;
+      EXPECT_EQ(shared.Cells[c].CornerPoints, alone.Cells[c].CornerPoints) << c;
+      EXPECT_EQ(shared.Cells[c].Polyhedron.Corners, alone.Cells[c].Polyhedron.Corners) << c;
+    }
+    const dsm::PrimalizationResult mesh = dsm::PrimalizeWithMaps(shared, subdivisions, {});
+    ASSERT_TRUE(mesh.Accepted()) << mesh.Refusal;
+    EXPECT_EQ(mesh.Mesh.Points, expected.Mesh.Points);
+    EXPECT_EQ(mesh.Mesh.Hexes, expected.Mesh.Hexes);
+  }
+}
+
 TEST(HarmonicPrimalization, SubdivisionsFromATargetEdgeLength)
 {
   // Planes through the center of the unit cube: each side spans 0.5, so h = 0.125 -> 4.

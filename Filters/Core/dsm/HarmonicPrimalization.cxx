@@ -9,6 +9,8 @@
 #include <Eigen/LU>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <map>
 #include <numeric>
 #include <set>
@@ -318,7 +320,7 @@ void RefineWhereFolded(DualCellMap& cell, const std::unordered_map<int, Vec3>& f
 }
 
 std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const std::vector<DualFaceMap>& faces,
-  const ProgressCallback& progress, const UntanglingOptions& untangling)
+  const ProgressCallback& progress, const UntanglingOptions& untangling, const std::vector<char>& mine)
 {
   const std::vector<CellFaces> cellFaces = FacesOfCells(refined, faces);
   std::vector<std::vector<int>> tetsOfCell(refined.DualCellCodes.size());
@@ -329,6 +331,8 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
   auto parameterize = [&](size_t c) {
     DualCellMap& cell = cells[c];
     cell.Code = refined.DualCellCodes[c];
+    if (!mine.empty() && !mine[c])
+      return;
     const PolyhedronFrame frame = BuildReferencePolyhedron(cell, cellFaces[c], faces, refined.Tets.Points);
     const std::unordered_map<int, Vec3> fixed = BoundaryValues(cell, frame, cellFaces[c], faces);
     CollectTets(cell, tetsOfCell[c], refined.Tets);
@@ -364,6 +368,137 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
     if (!e.empty())
       throw InputError(e);
   return cells;
+}
+
+namespace
+{
+// What a share of cell maps was solved on: the refined points and tets, hashed (FNV-1a).
+uint64_t Fingerprint(const RefinedMesh& refined)
+{
+  uint64_t hash = 1469598103934665603ull;
+  const auto add = [&hash](const void* data, size_t bytes) {
+    for (size_t i = 0; i < bytes; ++i)
+      hash = (hash ^ static_cast<const unsigned char*>(data)[i]) * 1099511628211ull;
+  };
+  add(refined.Tets.Points.data(), refined.Tets.Points.size() * sizeof(Vec3));
+  add(refined.Tets.Tets.data(), refined.Tets.Tets.size() * sizeof(std::array<int, 4>));
+  return hash;
+}
+
+struct ByteWriter
+{
+  std::string Bytes;
+  template <class T>
+  void Put(const T& value)
+  {
+    Bytes.append(reinterpret_cast<const char*>(&value), sizeof(T));
+  }
+  template <class T>
+  void PutVector(const std::vector<T>& values)
+  {
+    Put(uint64_t(values.size()));
+    Bytes.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+  }
+};
+
+struct ByteReader
+{
+  const std::string& Bytes;
+  size_t At = 0;
+  void Need(size_t n) const
+  {
+    if (At + n > Bytes.size())
+      throw InputError("a share of dual-cell maps is cut short");
+  }
+  template <class T>
+  T Get()
+  {
+    Need(sizeof(T));
+    T value;
+    std::memcpy(&value, Bytes.data() + At, sizeof(T));
+    At += sizeof(T);
+    return value;
+  }
+  template <class T>
+  std::vector<T> GetVector()
+  {
+    const uint64_t n = Get<uint64_t>();
+    Need(n * sizeof(T));
+    std::vector<T> values(n);
+    std::memcpy(values.data(), Bytes.data() + At, n * sizeof(T));
+    At += n * sizeof(T);
+    return values;
+  }
+};
+}
+
+std::string WriteCellMaps(const std::vector<DualCellMap>& cells, const std::vector<char>& which, const RefinedMesh& refined)
+{
+  ByteWriter out;
+  out.Put(Fingerprint(refined));
+  out.Put(uint64_t(cells.size()));
+  for (size_t c = 0; c < cells.size(); ++c)
+  {
+    if (c < which.size() && !which[c])
+      continue;
+    const DualCellMap& cell = cells[c];
+    out.Put(uint64_t(c));
+    out.Put(cell.InvertedTets);
+    out.Put(cell.AddedPoints);
+    out.Put(cell.InvertedBeforeRefinement);
+    out.PutVector(cell.Points);
+    out.PutVector(cell.XYZ);
+    out.PutVector(cell.UVW);
+    out.PutVector(cell.Tets);
+  }
+  return out.Bytes;
+}
+
+std::vector<int> ReadCellMaps(std::vector<DualCellMap>& cells, const std::string& bytes, const RefinedMesh& refined,
+  const std::vector<DualFaceMap>& faces)
+{
+  ByteReader in{ bytes };
+  if (in.Get<uint64_t>() != Fingerprint(refined))
+    throw InputError("a share of dual-cell maps was solved on another refined mesh");
+  if (in.Get<uint64_t>() != cells.size())
+    throw InputError("a share of dual-cell maps has another number of dual cells");
+  std::vector<DualCellMap> read;
+  std::vector<int> filled;
+  while (in.At < bytes.size())
+  {
+    const uint64_t c = in.Get<uint64_t>();
+    if (c >= cells.size())
+      throw InputError("a share of dual-cell maps names dual cell " + std::to_string(c) + " of " + std::to_string(cells.size()));
+    DualCellMap cell;
+    cell.Code = refined.DualCellCodes[c];
+    cell.InvertedTets = in.Get<int>();
+    cell.AddedPoints = in.Get<int>();
+    cell.InvertedBeforeRefinement = in.Get<int>();
+    cell.Points = in.GetVector<int>();
+    cell.XYZ = in.GetVector<Vec3>();
+    cell.UVW = in.GetVector<Vec3>();
+    cell.Tets = in.GetVector<std::array<int, 4>>();
+    for (const auto& tet : cell.Tets)
+      for (int k : tet)
+        if (k < 0 || size_t(k) >= cell.Points.size())
+          throw InputError("a share of dual-cell maps has a tet outside its cell's points");
+    if (cell.XYZ.size() != cell.Points.size() || cell.UVW.size() != cell.Points.size())
+      throw InputError("a share of dual-cell maps has points without their positions");
+    read.push_back(std::move(cell));
+    filled.push_back(int(c));
+  }
+  const std::vector<CellFaces> cellFaces = FacesOfCells(refined, faces);
+  for (size_t i = 0; i < read.size(); ++i)
+  {
+    DualCellMap& cell = read[i];
+    BuildReferencePolyhedron(cell, cellFaces[size_t(filled[i])], faces, refined.Tets.Points);
+    std::vector<int> local(cell.Points.size());
+    std::iota(local.begin(), local.end(), 0);
+    cell.Locator = std::make_shared<ParameterLocator>(cell.UVW, cell.Tets, local, "dual cell " + cell.Code);
+  }
+  for (size_t i = 0; i < read.size(); ++i)
+    cells[size_t(filled[i])] = std::move(read[i]);
+  return filled;
 }
 
 namespace

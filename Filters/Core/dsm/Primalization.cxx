@@ -6,7 +6,9 @@
 #include "dsm/ConformingRefinement.h"
 #include "dsm/Tetrahedralize.h"
 
+#include <algorithm>
 #include <chrono>
+#include <exception>
 #include <sstream>
 
 namespace dsm
@@ -84,6 +86,57 @@ int RefineLocally(TetMesh& mesh, SheetValues& values, const ResolutionError& e, 
   }
   return added;
 }
+
+// Section 6.2-6.3's maps of every dual cell, here or shared between processes (CellMapSharing).
+std::vector<DualCellMap> MapDualCells(const RefinedMesh& refined, const std::vector<DualFaceMap>& faces,
+  const CellMapSharing& sharing, const ProgressCallback& progress, std::string& timings)
+{
+  if (!sharing.Active())
+    return ParameterizeDualCells(refined, faces, progress);
+  const std::vector<char> mine = sharing.Mine(refined.DualCellCodes.size());
+  std::vector<DualCellMap> cells;
+  std::string share;
+  std::exception_ptr failure; // thrown after the exchange, which every process must reach
+  try
+  {
+    cells = ParameterizeDualCells(refined, faces, progress, CellMapUntangling(), mine);
+    share = WriteCellMaps(cells, mine, refined);
+  }
+  catch (...)
+  {
+    failure = std::current_exception();
+  }
+  const std::vector<std::string> others = sharing.Exchange(share);
+  if (failure)
+    std::rethrow_exception(failure);
+  if (others.empty())
+    return cells; // another process goes on
+  std::vector<char> missing(cells.size(), 1);
+  for (size_t c = 0; c < cells.size(); ++c)
+    missing[c] = c < mine.size() && mine[c] ? 0 : 1;
+  for (const std::string& bytes : others)
+    try
+    {
+      for (int c : ReadCellMaps(cells, bytes, refined, faces))
+        missing[size_t(c)] = 0;
+    }
+    catch (const InputError&)
+    {
+      // an empty or unfitting share: its cells are mapped here below
+    }
+  const long long again = std::count(missing.begin(), missing.end(), char(1));
+  if (again > 0)
+  {
+    std::vector<DualCellMap> rest = ParameterizeDualCells(refined, faces, {}, CellMapUntangling(), missing);
+    for (size_t c = 0; c < cells.size(); ++c)
+      if (missing[c])
+        cells[c] = std::move(rest[c]);
+  }
+  timings += "3D maps shared by " + std::to_string(others.size() + 1) + " processes: " +
+    std::to_string(std::count(mine.begin(), mine.end(), char(1))) + " of " + std::to_string(cells.size()) +
+    " dual cells mapped here, " + std::to_string(again) + " again for a missing share\n";
+  return cells;
+}
 }
 
 int InvertedMapTets(const PrimalizationMaps& maps)
@@ -96,7 +149,7 @@ int InvertedMapTets(const PrimalizationMaps& maps)
 
 PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValues& values,
   const std::vector<int>& sheetIds, const FeatureGraph& features, const ConfigurationThresholds& thresholds,
-  const ProgressCallback& progress, const LocalRefinementOptions& local)
+  const ProgressCallback& progress, const LocalRefinementOptions& local, const CellMapSharing& sharing)
 {
   PrimalizationMaps maps;
   StageClock clock(maps.Timings);
@@ -147,7 +200,7 @@ PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValue
   maps.Timings += "refined mesh " + std::to_string(maps.Refined.Tets.Points.size()) + " points, " +
     std::to_string(maps.Refined.Tets.Tets.size()) + " tets\n";
   clock.Add("2D parameterization (6.1)", seconds[1]);
-  maps.Cells = ParameterizeDualCells(maps.Refined, maps.Faces, ProgressPart(progress, 0.72, 1));
+  maps.Cells = MapDualCells(maps.Refined, maps.Faces, sharing, ProgressPart(progress, 0.72, 1), maps.Timings);
   clock.Lap("3D parameterization (6.2, 6.3)");
   int refinedCells = 0, added = 0, before = 0;
   for (const DualCellMap& cell : maps.Cells)

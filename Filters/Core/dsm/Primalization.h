@@ -45,6 +45,19 @@ struct LocalRefinementOptions
   double Reach = 1.5;      // around each place, in mean tet edges of the domain
 };
 
+// The 3D maps spread over processes (MPI ranks; the VTK filter implements this with
+// vtkMultiProcessController): each runs the same check, refinement and 2D maps, maps the dual
+// cells Mine marks, and Exchange sends its share (WriteCellMaps; empty where it failed). On the
+// process that goes on to the lattice Exchange returns the other processes' shares, elsewhere
+// nothing. There, the cells of a missing share or of one solved on another refined mesh are
+// mapped again, so the maps are always those one process would make.
+struct CellMapSharing
+{
+  std::function<std::vector<char>(size_t cells)> Mine;
+  std::function<std::vector<std::string>(const std::string& share)> Exchange;
+  bool Active() const { return Mine && Exchange; }
+};
+
 // What re-subdivision reuses. The maps depend on the tets, the sheets' values and the features.
 struct PrimalizationMaps
 {
@@ -83,10 +96,11 @@ struct PrimalizationResult
 
 // Checks the configuration first, with the configuration's thresholds (InputError listing the
 // violations: only a valid one is primalized), then refines and maps. `progress` goes from 0 to 1.
-// A ResolutionError is met by local refinement (`local`) if it can evaluate the sheets.
+// A ResolutionError is met by local refinement (`local`) if it can evaluate the sheets. With
+// `sharing`, the 3D maps are spread over processes.
 PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValues& values,
   const std::vector<int>& sheetIds, const FeatureGraph& features, const ConfigurationThresholds& thresholds = {},
-  const ProgressCallback& progress = {}, const LocalRefinementOptions& local = {});
+  const ProgressCallback& progress = {}, const LocalRefinementOptions& local = {}, const CellMapSharing& sharing = {});
 
 // The sheets' subdivisions as `options` decide them (override, target edge length or the
 // sheets' own); throws InputError for a count past MaximumSubdivisions.
