@@ -646,6 +646,10 @@
       <StringVectorProperty name="Report" command="GetReport" number_of_elements="1" information_only="1">
         <Documentation>The last mesh's validation against the input surface and its features (also of a refused mesh).</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="Timings" command="GetTimings" number_of_elements="1" information_only="1">
+        <Documentation>The last run's stages, one line each, with their seconds ("maps reused" where re-subdivision
+          reused them; in a parallel run, how the 3D maps were shared by the ranks).</Documentation>
+      </StringVectorProperty>
       <Hints><ShowInMenu category="Dual Sheet Meshing" /></Hints>
     </SourceProxy>
 

@@ -8,6 +8,7 @@
 #include <vtkBoundingBox.h>
 #include <vtkCleanPolyData.h>
 #include <vtkCompositeDataSet.h>
+#include <vtkDataObjectTypes.h>
 #include <vtkDataSet.h>
 #include <vtkFieldData.h>
 #include <vtkMultiProcessController.h>
@@ -127,6 +128,81 @@ std::string BroadcastFromFirstRank(const std::string& text)
   if (length > 0)
     controller->Broadcast(received.data(), length, 0);
   return received;
+}
+
+vtkSmartPointer<vtkDataObject> BroadcastFromFirstRank(vtkDataObject* input, int dataType)
+{
+  vtkMultiProcessController* controller = Parallel();
+  if (!controller)
+    return input;
+  int present = IsFirstRank() && input ? 1 : 0;
+  controller->Broadcast(&present, 1, 0);
+  if (!present)
+    return nullptr;
+  vtkSmartPointer<vtkDataObject> object = IsFirstRank() ? vtkSmartPointer<vtkDataObject>(input)
+                                                        : vtkSmartPointer<vtkDataObject>::Take(vtkDataObjectTypes::NewDataObject(dataType));
+  controller->Broadcast(object, 0);
+  return object;
+}
+
+CellMapsOverRanks::CellMapsOverRanks()
+{
+  if (vtkMultiProcessController* controller = Parallel())
+    this->Ranks = controller->GetNumberOfProcesses();
+}
+
+CellMapsOverRanks::~CellMapsOverRanks()
+{
+  if (this->Armed)
+    this->Exchange(std::string()); // failed before the maps: its cells are mapped on the first rank
+}
+
+bool CellMapsOverRanks::Agree(bool value) const
+{
+  int v = value ? 1 : 0;
+  if (vtkMultiProcessController* controller = Parallel())
+    controller->Broadcast(&v, 1, 0);
+  return v != 0;
+}
+
+dsm::CellMapSharing CellMapsOverRanks::Sharing()
+{
+  if (!this->Active())
+    return {};
+  vtkMultiProcessController* controller = Parallel();
+  const int rank = controller->GetLocalProcessId(), ranks = this->Ranks;
+  return { [rank, ranks](size_t cells) {
+            std::vector<char> mine(cells, 0);
+            for (size_t c = size_t(rank); c < cells; c += size_t(ranks))
+              mine[c] = 1;
+            return mine;
+          },
+    [this](const std::string& share) { return this->Exchange(share); } };
+}
+
+std::vector<std::string> CellMapsOverRanks::Exchange(const std::string& share)
+{
+  vtkMultiProcessController* controller = Parallel();
+  if (!this->Armed || !controller)
+    return {};
+  this->Armed = false;
+  vtkIdType length = static_cast<vtkIdType>(share.size());
+  std::vector<vtkIdType> lengths(size_t(this->Ranks), 0), offsets(size_t(this->Ranks), 0);
+  controller->Gather(&length, lengths.data(), 1, 0);
+  vtkIdType total = 0;
+  for (int r = 0; r < this->Ranks; ++r)
+  {
+    offsets[size_t(r)] = total;
+    total += lengths[size_t(r)];
+  }
+  std::string all(IsFirstRank() ? size_t(total) : 0, '\0');
+  controller->GatherV(share.data(), IsFirstRank() ? &all[0] : nullptr, length, lengths.data(), offsets.data(), 0);
+  if (!IsFirstRank())
+    return {};
+  std::vector<std::string> others;
+  for (int r = 1; r < this->Ranks; ++r)
+    others.push_back(all.substr(size_t(offsets[size_t(r)]), size_t(lengths[size_t(r)])));
+  return others;
 }
 }
 }

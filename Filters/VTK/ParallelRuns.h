@@ -3,13 +3,17 @@
 // on the whole surface, domain or mesh, on the first rank. Each gathers its input's pieces there
 // (the readers make all of it there; a surface the user redistributed comes back whole), and on
 // the other ranks leaves its outputs empty without an error. Serial runs pass through untouched.
+// Harmonic Primalize also spreads the 3D maps over the ranks (CellMapsOverRanks, below).
 #pragma once
 
 #include <vtkAlgorithm.h>
 #include <vtkDataObject.h>
 #include <vtkSmartPointer.h>
 
+#include "dsm/Primalization.h"
+
 #include <string>
+#include <vector>
 
 namespace dsm
 {
@@ -37,5 +41,41 @@ T* WholeOnFirstRank(T* input, vtkSmartPointer<vtkDataObject>& holder)
 
 // The first rank's text, on every rank (the validator's verdict). A collective.
 std::string BroadcastFromFirstRank(const std::string& text);
+
+// The first rank's `input` (its whole input, WholeOnFirstRank) on every rank, as T; nullptr on
+// every rank where the first has none. A collective. Serial: `input`.
+vtkSmartPointer<vtkDataObject> BroadcastFromFirstRank(vtkDataObject* input, int dataType);
+template <class T>
+T* WholeOnEveryRank(T* input, vtkSmartPointer<vtkDataObject>& holder)
+{
+  holder = BroadcastFromFirstRank(input, vtkSmartPointer<T>::New()->GetDataObjectType());
+  return T::SafeDownCast(holder);
+}
+
+// The dual cells' 3D maps spread over the ranks of a parallel run (dsm::CellMapSharing): cell c
+// on rank c mod ranks, every share sent to the first rank, which goes on to the lattice. Every
+// rank runs the same check, refinement and 2D maps on the same whole input. Inactive in a serial
+// run. Arm() before the maps are computed: then every rank takes part in the exchange once, a
+// rank that failed before it (at the latest when this object goes) with an empty share, whose
+// cells the first rank maps itself.
+class CellMapsOverRanks
+{
+public:
+  CellMapsOverRanks();
+  ~CellMapsOverRanks();
+  CellMapsOverRanks(const CellMapsOverRanks&) = delete;
+  CellMapsOverRanks& operator=(const CellMapsOverRanks&) = delete;
+  bool Active() const { return this->Ranks > 1; }
+  // The first rank's `value` on every rank (a decision all must share). A collective.
+  bool Agree(bool value) const;
+  void Arm() { this->Armed = this->Active(); }
+  // Empty where inactive.
+  dsm::CellMapSharing Sharing();
+
+private:
+  std::vector<std::string> Exchange(const std::string& share);
+  int Ranks = 1;
+  bool Armed = false;
+};
 }
 }

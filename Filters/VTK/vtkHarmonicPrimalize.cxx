@@ -113,8 +113,17 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
   vtkSmartPointer<vtkDataObject> wholeDomain, wholeFeatures;
   vtkUnstructuredGrid* domain = dsm::vtk::WholeOnFirstRank(vtkUnstructuredGrid::GetData(inputVector[0]), wholeDomain);
   vtkPolyData* featureInput = dsm::vtk::WholeOnFirstRank(vtkPolyData::GetData(inputVector[1]), wholeFeatures);
-  if (!dsm::vtk::WorksOnThisRank(this))
+  // In a parallel run every rank maps its share of the dual cells (ParallelRuns.h): each needs
+  // the whole input; the first rank makes the mesh and reports, the others' outputs stay empty.
+  dsm::vtk::CellMapsOverRanks ranks;
+  if (ranks.Active())
+  {
+    domain = dsm::vtk::WholeOnEveryRank(domain, wholeDomain);
+    featureInput = dsm::vtk::WholeOnEveryRank(featureInput, wholeFeatures);
+  }
+  else if (!dsm::vtk::WorksOnThisRank(this))
     return 1;
+  const bool first = dsm::vtk::IsFirstRank();
   try
   {
     dsm::vtk::ProgressOf(this)(0); // an abort set before the run starts
@@ -137,8 +146,10 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
       cache.Values == sheets.Values && cache.Maps.Features.Nodes == features.Nodes &&
       cache.Maps.Features.Arcs == features.Arcs && cache.FeaturesKnown == (featureInput != nullptr) &&
       (cache.Maps.DomainPointsAdded == 0 || cache.LocalRefinementRounds == this->LocalRefinementRounds);
+    this->ReusedMaps = ranks.Agree(this->ReusedMaps); // the first rank's cache decides
     if (!this->ReusedMaps)
     {
+      ranks.Arm();
       cache.Valid = false;
       dsm::ConfigurationThresholds thresholds = dsm::vtk::ReadThresholds(domain);
       thresholds.FeaturesKnown = featureInput != nullptr;
@@ -148,13 +159,18 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
       if (local.Rounds > 0)
         local.Evaluate = dsm::vtk::SheetEvaluatorOf(sheets, tets);
       cache.Maps = dsm::ComputePrimalizationMaps(tets, sheets.Values, sheets.Ids, features, thresholds,
-        dsm::vtk::ProgressOf(this, 0, dsm::MapsShareOfProgress), local);
+        dsm::vtk::ProgressOf(this, 0, dsm::MapsShareOfProgress), local, ranks.Sharing());
       cache.RawPoints = std::move(rawPoints);
       cache.RawCells = std::move(rawCells);
       cache.Values = sheets.Values;
       cache.FeaturesKnown = thresholds.FeaturesKnown;
       cache.LocalRefinementRounds = this->LocalRefinementRounds;
       cache.Valid = true;
+    }
+    if (!first)
+    {
+      dsm::vtk::ClearOutputs(this); // its share is with the first rank
+      return 1;
     }
     dsm::PrimalizationOptions options;
     options.TargetEdgeLength = this->TargetEdgeLength;
@@ -192,12 +208,14 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
   }
   catch (const dsm::Aborted&)
   {
-    return dsm::vtk::Stopped(this);
+    return first ? dsm::vtk::Stopped(this) : (dsm::vtk::ClearOutputs(this), 1);
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< dsm::vtk::ErrorMessage(e));
     dsm::vtk::ClearOutputs(this);
+    if (!first)
+      return 1; // the first rank reports what is wrong
+    vtkErrorMacro(<< dsm::vtk::ErrorMessage(e));
     return 0;
   }
   return 1;

@@ -20,6 +20,9 @@ for name, subdivisions in (("cylinder-ogrid", 2), ("fandisk", 2)):
     validator.UpdatePropertyInformation()
     print("%s: %d hexes; report: %s" % (name, validator.GetDataInformation().GetNumberOfCells(),
                                         validator.GetProperty("Report").GetElement(0).splitlines()[0]))
+    mesh.UpdatePropertyInformation()
+    shared = [line for line in mesh.GetProperty("Timings").GetElement(0).splitlines() if line.startswith("3D maps shared")]
+    print("%s: %s" % (name, shared[0] if shared else "3D maps not shared"))
     SaveData("%s/%s-mpi.msh" % (temp, name), proxy=validator)
 sphere = Sphere(ThetaResolution=24, PhiResolution=24)
 domain = DualSheetDomain(Input=sphere)
@@ -27,3 +30,10 @@ domain.UpdatePipeline()
 whole = servermanager.Fetch(domain)
 print("split sphere: domain of %d tets on %d surface points" % (
     whole.GetNumberOfCells(), whole.GetFieldData().GetArray("SurfacePointCount").GetValue(0)))
+# An invalid configuration (C4) on two ranks that both map: refused on the first rank, no rank
+# left waiting for the other.
+print("invalid configuration:", flush=True)
+bad = DualSheetConfigurationReader(FileName="%s/cylinder-c4.json" % data)
+refused = HarmonicPrimalize(Input=OutputPort(bad, 0), FeatureGraph=OutputPort(bad, 1))
+refused.UpdatePipeline()
+print("invalid configuration: %d hexes" % refused.GetDataInformation().GetNumberOfCells(), flush=True)

@@ -25,13 +25,20 @@ command = ["mpiexec", "--allow-run-as-root", "--oversubscribe", "-n", "2", "pvba
 result = subprocess.run(command, capture_output=True, text=True, timeout=500, env=environment)
 out = result.stdout + result.stderr
 print(out[-4000:])
-errors = [line for line in out.splitlines() if "ERR|" in line or "Traceback" in line or "WARN|" in line]
+valid_part, _, invalid_part = out.partition("invalid configuration:")
+errors = [line for line in valid_part.splitlines() if "ERR|" in line or "Traceback" in line or "WARN|" in line]
 check(result.returncode == 0 and not errors, "mpiexec -n 2 pvbatch: exit 0 and no error or warning line on any rank (%s)" % errors[:3])
+refusals = [line for line in invalid_part.splitlines() if "ERR| vtkHarmonicPrimalize" in line]
+check("invalid configuration: 0 hexes" in invalid_part and len(refusals) == 1 and "pvbatch.1" not in refusals[0],
+      "an invalid configuration on two ranks: refused once, by the first rank, and no rank waits (%s)" % refusals[:2])
 check("cylinder-ogrid: fetched domain of" in out and "fandisk: fetched domain of" in out,
       "Fetch of a domain before any update returns it")
 for name, hexes in (("cylinder-ogrid", 640), ("fandisk", 2496)):
     check("%s: %d hexes; report: VALID hex mesh: %d hexes" % (name, hexes, hexes) in out,
           "%s: the validator's verdict is the whole mesh's (%d hexes, valid)" % (name, hexes))
+    match = re.search(r"%s: 3D maps shared by 2 processes: (\d+) of (\d+) dual cells mapped here, 0 again" % name, out)
+    check(match is not None and 0 < int(match.group(1)) < int(match.group(2)),
+          "%s: the two ranks shared the 3D maps, none mapped again (%s)" % (name, match.group(0) if match else None))
     written = temp(name + "-mpi.msh")
     check(os.path.exists(written) and filecmp.cmp(written, temp(name + "-serial.msh"), shallow=False),
           "%s: Save Data in the parallel run writes the serial run's .msh, byte for byte" % name)

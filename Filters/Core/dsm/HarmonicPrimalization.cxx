@@ -385,20 +385,49 @@ uint64_t Fingerprint(const RefinedMesh& refined)
   return hash;
 }
 
+// Counting first (Counting: only Size grows), then writing into bytes reserved at that size: a
+// share is about 100 MB on fandisk, and growing it as it is written took a second.
 struct ByteWriter
 {
+  bool Counting = false;
+  size_t Size = 0;
   std::string Bytes;
+  void Append(const void* data, size_t bytes)
+  {
+    Size += bytes;
+    if (!Counting)
+      Bytes.append(static_cast<const char*>(data), bytes);
+  }
   template <class T>
   void Put(const T& value)
   {
-    Bytes.append(reinterpret_cast<const char*>(&value), sizeof(T));
+    Append(&value, sizeof(T));
   }
   template <class T>
   void PutVector(const std::vector<T>& values)
   {
     Put(uint64_t(values.size()));
-    Bytes.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+    Append(values.data(), values.size() * sizeof(T));
   }
+  void PutLists(const std::vector<std::vector<int>>& lists)
+  {
+    Put(uint64_t(lists.size()));
+    for (const auto& list : lists)
+      PutVector(list);
+  }
+  void PutText(const std::string& text) { PutVector(std::vector<char>(text.begin(), text.end())); }
+  template <class T>
+  void Field(const T& value)
+  {
+    Put(value);
+  }
+  template <class T>
+  void Field(const std::vector<T>& values)
+  {
+    PutVector(values);
+  }
+  void Field(const std::vector<std::vector<int>>& lists) { PutLists(lists); }
+  void Field(const std::string& text) { PutText(text); }
 };
 
 struct ByteReader
@@ -423,35 +452,103 @@ struct ByteReader
   std::vector<T> GetVector()
   {
     const uint64_t n = Get<uint64_t>();
+    Need(n); // before n * sizeof(T) could overflow
     Need(n * sizeof(T));
     std::vector<T> values(n);
     std::memcpy(values.data(), Bytes.data() + At, n * sizeof(T));
     At += n * sizeof(T);
     return values;
   }
+  std::vector<std::vector<int>> GetLists()
+  {
+    const uint64_t n = Get<uint64_t>();
+    Need(n); // each list takes at least a byte
+    std::vector<std::vector<int>> lists(n);
+    for (auto& list : lists)
+      list = GetVector<int>();
+    return lists;
+  }
+  std::string GetText()
+  {
+    const std::vector<char> chars = GetVector<char>();
+    return std::string(chars.begin(), chars.end());
+  }
+  template <class T>
+  void Field(T& value)
+  {
+    value = Get<T>();
+  }
+  template <class T>
+  void Field(std::vector<T>& values)
+  {
+    values = GetVector<T>();
+  }
+  void Field(std::vector<std::vector<int>>& lists) { lists = GetLists(); }
+  void Field(std::string& text) { text = GetText(); }
 };
+
+// One list of what a share holds per cell, for writing (ByteWriter, const) and reading
+// (ByteReader): the solved map and its built locator.
+template <class Archive, class Cell, class Parts>
+void ShareFields(Archive& a, Cell& cell, Parts& p)
+{
+  a.Field(cell.InvertedTets);
+  a.Field(cell.AddedPoints);
+  a.Field(cell.InvertedBeforeRefinement);
+  a.Field(cell.Points);
+  a.Field(cell.XYZ);
+  a.Field(cell.UVW);
+  a.Field(cell.Tets);
+  a.Field(p.Name);
+  a.Field(p.TetPoints);
+  a.Field(p.Inverse);
+  a.Field(p.Lo);
+  a.Field(p.Hi);
+  a.Field(p.Resolution);
+  a.Field(p.Buckets);
+  a.Field(p.SurfaceUVW);
+  a.Field(p.SurfacePoints);
+  a.Field(p.SurfaceBuckets);
+}
+
+// The locator's parts as read, checked to fit together.
+std::shared_ptr<const ParameterLocator> CheckedLocator(ParameterLocator::Parts p)
+{
+  const size_t buckets = size_t(p.Resolution) * size_t(p.Resolution) * size_t(p.Resolution);
+  if (p.Resolution < 1 || p.Buckets.size() != buckets || p.SurfaceBuckets.size() != buckets ||
+    p.Inverse.size() != p.TetPoints.size() || p.SurfaceUVW.size() != p.SurfacePoints.size())
+    throw InputError("a share of dual-cell maps has a locator that does not fit together");
+  for (const auto& lists : { &p.Buckets, &p.SurfaceBuckets })
+    for (const auto& list : *lists)
+      for (int i : list)
+        if (i < 0 || size_t(i) >= (lists == &p.Buckets ? p.TetPoints.size() : p.SurfaceUVW.size()))
+          throw InputError("a share of dual-cell maps has a locator bucket outside its tets");
+  return std::make_shared<const ParameterLocator>(std::move(p));
+}
 }
 
 std::string WriteCellMaps(const std::vector<DualCellMap>& cells, const std::vector<char>& which, const RefinedMesh& refined)
 {
+  const uint64_t fingerprint = Fingerprint(refined);
+  const auto write = [&](ByteWriter& out) {
+    out.Put(fingerprint);
+    out.Put(uint64_t(cells.size()));
+    for (size_t c = 0; c < cells.size(); ++c)
+    {
+      if (c < which.size() && !which[c])
+        continue;
+      const DualCellMap& cell = cells[c];
+      out.Put(uint64_t(c));
+      ShareFields(out, cell, cell.Locator->GetParts());
+    }
+  };
+  ByteWriter counter;
+  counter.Counting = true;
+  write(counter);
   ByteWriter out;
-  out.Put(Fingerprint(refined));
-  out.Put(uint64_t(cells.size()));
-  for (size_t c = 0; c < cells.size(); ++c)
-  {
-    if (c < which.size() && !which[c])
-      continue;
-    const DualCellMap& cell = cells[c];
-    out.Put(uint64_t(c));
-    out.Put(cell.InvertedTets);
-    out.Put(cell.AddedPoints);
-    out.Put(cell.InvertedBeforeRefinement);
-    out.PutVector(cell.Points);
-    out.PutVector(cell.XYZ);
-    out.PutVector(cell.UVW);
-    out.PutVector(cell.Tets);
-  }
-  return out.Bytes;
+  out.Bytes.reserve(counter.Size);
+  write(out);
+  return std::move(out.Bytes);
 }
 
 std::vector<int> ReadCellMaps(std::vector<DualCellMap>& cells, const std::string& bytes, const RefinedMesh& refined,
@@ -471,13 +568,9 @@ std::vector<int> ReadCellMaps(std::vector<DualCellMap>& cells, const std::string
       throw InputError("a share of dual-cell maps names dual cell " + std::to_string(c) + " of " + std::to_string(cells.size()));
     DualCellMap cell;
     cell.Code = refined.DualCellCodes[c];
-    cell.InvertedTets = in.Get<int>();
-    cell.AddedPoints = in.Get<int>();
-    cell.InvertedBeforeRefinement = in.Get<int>();
-    cell.Points = in.GetVector<int>();
-    cell.XYZ = in.GetVector<Vec3>();
-    cell.UVW = in.GetVector<Vec3>();
-    cell.Tets = in.GetVector<std::array<int, 4>>();
+    ParameterLocator::Parts parts;
+    ShareFields(in, cell, parts);
+    cell.Locator = CheckedLocator(std::move(parts));
     for (const auto& tet : cell.Tets)
       for (int k : tet)
         if (k < 0 || size_t(k) >= cell.Points.size())
@@ -492,9 +585,6 @@ std::vector<int> ReadCellMaps(std::vector<DualCellMap>& cells, const std::string
   {
     DualCellMap& cell = read[i];
     BuildReferencePolyhedron(cell, cellFaces[size_t(filled[i])], faces, refined.Tets.Points);
-    std::vector<int> local(cell.Points.size());
-    std::iota(local.begin(), local.end(), 0);
-    cell.Locator = std::make_shared<ParameterLocator>(cell.UVW, cell.Tets, local, "dual cell " + cell.Code);
   }
   for (size_t i = 0; i < read.size(); ++i)
     cells[size_t(filled[i])] = std::move(read[i]);

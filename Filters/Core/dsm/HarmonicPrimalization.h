@@ -43,12 +43,12 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
   const std::vector<char>& mine = {});
 
 // The dual cells' 3D maps shared between processes (MPI ranks, Primalization.h): the solved part
-// of the cells `which` marks (tets, points, UVW, counts) as bytes, with a fingerprint of the
-// refined mesh they were solved on.
+// of the cells `which` marks (tets, points, UVW, counts, the built locator) as bytes, with a
+// fingerprint of the refined mesh they were solved on.
 std::string WriteCellMaps(const std::vector<DualCellMap>& cells, const std::vector<char>& which, const RefinedMesh& refined);
 
 // Fills `cells` from bytes of WriteCellMaps, rebuilding what is cheap to make again (the reference
-// polyhedron and its corners, the locator); returns the cells filled. Throws InputError for bytes
+// polyhedron and its corners); returns the cells filled. Throws InputError for bytes
 // written on another refined mesh or cut short (nothing is filled then).
 std::vector<int> ReadCellMaps(std::vector<DualCellMap>& cells, const std::string& bytes, const RefinedMesh& refined,
   const std::vector<DualFaceMap>& faces);

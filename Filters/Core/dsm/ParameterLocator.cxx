@@ -71,32 +71,32 @@ Vec3 ClosestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& 
 
 ParameterLocator::ParameterLocator(const std::vector<Vec3>& uvw, const std::vector<std::array<int, 4>>& tets,
   const std::vector<int>& points, std::string name)
-  : Name(std::move(name))
 {
+  P.Name = std::move(name);
   if (uvw.empty() || tets.empty())
-    throw InputError(Name + ": no tets to locate points in");
-  Lo = Hi = uvw[0];
+    throw InputError(P.Name + ": no tets to locate points in");
+  P.Lo = P.Hi = uvw[0];
   for (const Vec3& p : uvw)
   {
-    Lo = Lo.cwiseMin(p);
-    Hi = Hi.cwiseMax(p);
+    P.Lo = P.Lo.cwiseMin(p);
+    P.Hi = P.Hi.cwiseMax(p);
   }
-  Resolution = std::max(1, int(std::cbrt(double(tets.size()))));
-  const Vec3 pad = 1e-9 * (Hi - Lo + Vec3::Ones());
-  Lo -= pad;
-  Hi += pad;
-  Buckets.resize(size_t(Resolution) * Resolution * Resolution);
-  Inverse.resize(tets.size());
-  TetPoints.resize(tets.size());
+  P.Resolution = std::max(1, int(std::cbrt(double(tets.size()))));
+  const Vec3 pad = 1e-9 * (P.Hi - P.Lo + Vec3::Ones());
+  P.Lo -= pad;
+  P.Hi += pad;
+  P.Buckets.resize(size_t(P.Resolution) * P.Resolution * P.Resolution);
+  P.Inverse.resize(tets.size());
+  P.TetPoints.resize(tets.size());
   for (size_t t = 0; t < tets.size(); ++t)
   {
     Eigen::Matrix4d m;
     for (int c = 0; c < 4; ++c)
     {
       m.col(c) << uvw[tets[t][c]], 1.0;
-      TetPoints[t][c] = points[tets[t][c]];
+      P.TetPoints[t][c] = points[tets[t][c]];
     }
-    Inverse[t] = m.fullPivLu().inverse();
+    P.Inverse[t] = m.fullPivLu().inverse();
     Vec3 lo = uvw[tets[t][0]], hi = lo;
     for (int v : tets[t])
     {
@@ -107,31 +107,42 @@ ParameterLocator::ParameterLocator(const std::vector<Vec3>& uvw, const std::vect
     for (int i = a[0]; i <= b[0]; ++i)
       for (int j = a[1]; j <= b[1]; ++j)
         for (int k = a[2]; k <= b[2]; ++k)
-          Buckets[(size_t(i) * Resolution + j) * Resolution + k].push_back(int(t));
+          P.Buckets[(size_t(i) * P.Resolution + j) * P.Resolution + k].push_back(int(t));
   }
-  // The image's boundary: faces of one tet.
-  std::map<std::array<int, 3>, std::array<int, 3>> once;
+  // The image's boundary: faces of one tet (sorted by their corners, as a map of them would be;
+  // a sort is several times faster than a map on a cell's thousands of tets).
+  std::vector<std::pair<std::array<int, 3>, std::array<int, 3>>> all;
+  all.reserve(4 * tets.size());
   for (const auto& t : tets)
     for (const auto& f : TetFaces)
     {
       std::array<int, 3> face{ t[f[0]], t[f[1]], t[f[2]] }, key = face;
       std::sort(key.begin(), key.end());
-      auto [it, inserted] = once.emplace(key, face);
-      if (!inserted)
-        once.erase(it);
+      all.emplace_back(key, face);
     }
-  SurfaceBuckets.resize(Buckets.size());
-  for (const auto& [key, face] : once)
+  std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::array<int, 3>> once; // an odd count is a boundary face (the last of them)
+  for (size_t i = 0; i < all.size();)
   {
-    SurfaceUVW.push_back({ uvw[face[0]], uvw[face[1]], uvw[face[2]] });
-    SurfacePoints.push_back({ points[face[0]], points[face[1]], points[face[2]] });
-    const Vec3 lo = SurfaceUVW.back()[0].cwiseMin(SurfaceUVW.back()[1]).cwiseMin(SurfaceUVW.back()[2]);
-    const Vec3 hi = SurfaceUVW.back()[0].cwiseMax(SurfaceUVW.back()[1]).cwiseMax(SurfaceUVW.back()[2]);
+    size_t j = i;
+    while (j < all.size() && all[j].first == all[i].first)
+      ++j;
+    if ((j - i) % 2 == 1)
+      once.push_back(all[j - 1].second);
+    i = j;
+  }
+  P.SurfaceBuckets.resize(P.Buckets.size());
+  for (const auto& face : once)
+  {
+    P.SurfaceUVW.push_back({ uvw[face[0]], uvw[face[1]], uvw[face[2]] });
+    P.SurfacePoints.push_back({ points[face[0]], points[face[1]], points[face[2]] });
+    const Vec3 lo = P.SurfaceUVW.back()[0].cwiseMin(P.SurfaceUVW.back()[1]).cwiseMin(P.SurfaceUVW.back()[2]);
+    const Vec3 hi = P.SurfaceUVW.back()[0].cwiseMax(P.SurfaceUVW.back()[1]).cwiseMax(P.SurfaceUVW.back()[2]);
     const auto a = Bucket(lo), b = Bucket(hi);
     for (int i = a[0]; i <= b[0]; ++i)
       for (int j = a[1]; j <= b[1]; ++j)
         for (int k = a[2]; k <= b[2]; ++k)
-          SurfaceBuckets[(size_t(i) * Resolution + j) * Resolution + k].push_back(int(SurfaceUVW.size() - 1));
+          P.SurfaceBuckets[(size_t(i) * P.Resolution + j) * P.Resolution + k].push_back(int(P.SurfaceUVW.size() - 1));
   }
 }
 
@@ -139,7 +150,7 @@ std::array<int, 3> ParameterLocator::Bucket(const Vec3& p) const
 {
   std::array<int, 3> b;
   for (int k = 0; k < 3; ++k)
-    b[k] = std::clamp(int((p[k] - Lo[k]) / (Hi[k] - Lo[k]) * Resolution), 0, Resolution - 1);
+    b[k] = std::clamp(int((p[k] - P.Lo[k]) / (P.Hi[k] - P.Lo[k]) * P.Resolution), 0, P.Resolution - 1);
   return b;
 }
 
@@ -150,12 +161,12 @@ Vec3 ParameterLocator::Locate(const Vec3& uvw, const std::vector<Vec3>& xyz) con
   Eigen::Vector4d bestLambda(0.25, 0.25, 0.25, 0.25);
   int bestTet = -1;
   // Rings of buckets around the point until a tet holds it (or two rings found a nearest one).
-  for (int radius = 0; radius <= Resolution && (bestTet < 0 || best < -1e-9); ++radius)
+  for (int radius = 0; radius <= P.Resolution && (bestTet < 0 || best < -1e-9); ++radius)
   {
-    ForBucketsInRing(b, radius, Resolution, [&](size_t bucket) {
-      for (int t : Buckets[bucket])
+    ForBucketsInRing(b, radius, P.Resolution, [&](size_t bucket) {
+      for (int t : P.Buckets[bucket])
       {
-        const Eigen::Vector4d lambda = Inverse[t] * Eigen::Vector4d(uvw[0], uvw[1], uvw[2], 1);
+        const Eigen::Vector4d lambda = P.Inverse[t] * Eigen::Vector4d(uvw[0], uvw[1], uvw[2], 1);
         if (lambda.allFinite() && lambda.minCoeff() > best)
         {
           best = lambda.minCoeff();
@@ -168,31 +179,31 @@ Vec3 ParameterLocator::Locate(const Vec3& uvw, const std::vector<Vec3>& xyz) con
       break;
   }
   if (bestTet < 0)
-    throw InputError(Name + ": a lattice point is outside the cell's parameterization");
+    throw InputError(P.Name + ": a lattice point is outside the cell's parameterization");
   Eigen::Vector4d lambda = bestLambda.cwiseMax(0.0);
   lambda /= lambda.sum();
   Vec3 p = Vec3::Zero();
   for (int c = 0; c < 4; ++c)
-    p += lambda[c] * xyz[TetPoints[bestTet][c]];
+    p += lambda[c] * xyz[P.TetPoints[bestTet][c]];
   return p;
 }
 
 Vec3 ParameterLocator::LocateOnSurface(const Vec3& uvw, const std::vector<Vec3>& xyz) const
 {
-  if (SurfaceUVW.empty())
+  if (P.SurfaceUVW.empty())
     return Locate(uvw, xyz);
   const auto b = Bucket(uvw);
-  const double bucketWidth = ((Hi - Lo) / Resolution).minCoeff();
+  const double bucketWidth = ((P.Hi - P.Lo) / P.Resolution).minCoeff();
   double best = std::numeric_limits<double>::infinity();
   Vec3 bestLambda = Vec3::Zero();
   int bestTriangle = -1;
   // Rings of buckets until the nearest triangle found is closer than any in the next ring: a
   // bucket `radius` rings out is at least radius - 1 bucket widths from the point.
-  for (int radius = 0; radius <= Resolution && !(bestTriangle >= 0 && best <= (radius - 1) * bucketWidth); ++radius)
-    ForBucketsInRing(b, radius, Resolution, [&](size_t bucket) {
-      for (int t : SurfaceBuckets[bucket])
+  for (int radius = 0; radius <= P.Resolution && !(bestTriangle >= 0 && best <= (radius - 1) * bucketWidth); ++radius)
+    ForBucketsInRing(b, radius, P.Resolution, [&](size_t bucket) {
+      for (int t : P.SurfaceBuckets[bucket])
       {
-        const auto& c = SurfaceUVW[t];
+        const auto& c = P.SurfaceUVW[t];
         const Vec3 lambda = ClosestOnTriangle(uvw, c[0], c[1], c[2]);
         const double d = (lambda[0] * c[0] + lambda[1] * c[1] + lambda[2] * c[2] - uvw).norm();
         if (d < best)
@@ -207,7 +218,7 @@ Vec3 ParameterLocator::LocateOnSurface(const Vec3& uvw, const std::vector<Vec3>&
     return Locate(uvw, xyz);
   Vec3 p = Vec3::Zero();
   for (int c = 0; c < 3; ++c)
-    p += bestLambda[c] * xyz[SurfacePoints[bestTriangle][c]];
+    p += bestLambda[c] * xyz[P.SurfacePoints[bestTriangle][c]];
   return p;
 }
 }

@@ -28,18 +28,27 @@ public:
   // arc, even where the 3D map folds next to them (an interior tet would hold it instead).
   Vec3 LocateOnSurface(const Vec3& uvw, const std::vector<Vec3>& xyz) const;
 
+  // What it is built of, so that a process can send a built locator instead of the receiver
+  // building it again (CellMapSharing: building is most of a 3D map's time on fandisk).
+  struct Parts
+  {
+    std::string Name;
+    std::vector<std::array<int, 4>> TetPoints; // refined-mesh point IDs
+    std::vector<Eigen::Matrix4d> Inverse;      // barycentric coordinates from (u, v, w, 1)
+    Vec3 Lo = Vec3::Zero(), Hi = Vec3::Zero();
+    int Resolution = 1;
+    std::vector<std::vector<int>> Buckets;
+    // Faces of one tet only, oriented as in it: UVW corners and refined-mesh point IDs.
+    std::vector<std::array<Vec3, 3>> SurfaceUVW;
+    std::vector<std::array<int, 3>> SurfacePoints;
+    std::vector<std::vector<int>> SurfaceBuckets;
+  };
+  explicit ParameterLocator(Parts parts) : P(std::move(parts)) {}
+  const Parts& GetParts() const { return this->P; }
+
 private:
   std::array<int, 3> Bucket(const Vec3& p) const;
 
-  std::string Name;
-  std::vector<std::array<int, 4>> TetPoints; // refined-mesh point IDs
-  std::vector<Eigen::Matrix4d> Inverse;      // barycentric coordinates from (u, v, w, 1)
-  Vec3 Lo, Hi;
-  int Resolution = 1;
-  std::vector<std::vector<int>> Buckets;
-  // Faces of one tet only, oriented as in it: UVW corners and refined-mesh point IDs.
-  std::vector<std::array<Vec3, 3>> SurfaceUVW;
-  std::vector<std::array<int, 3>> SurfacePoints;
-  std::vector<std::vector<int>> SurfaceBuckets;
+  Parts P;
 };
 }

@@ -97,16 +97,27 @@ std::vector<DualCellMap> MapDualCells(const RefinedMesh& refined, const std::vec
   std::vector<DualCellMap> cells;
   std::string share;
   std::exception_ptr failure; // thrown after the exchange, which every process must reach
+  const auto start = std::chrono::steady_clock::now();
+  const auto since = [](const std::chrono::steady_clock::time_point& t) {
+    return std::to_string(std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count()).substr(0, 5) + " s";
+  };
+  std::string mapped, written;
   try
   {
     cells = ParameterizeDualCells(refined, faces, progress, CellMapUntangling(), mine);
+    mapped = since(start);
+    const auto writeStart = std::chrono::steady_clock::now();
     share = WriteCellMaps(cells, mine, refined);
+    written = since(writeStart);
   }
   catch (...)
   {
     failure = std::current_exception();
   }
+  const auto exchangeStart = std::chrono::steady_clock::now();
   const std::vector<std::string> others = sharing.Exchange(share);
+  const std::string exchanged = since(exchangeStart);
+  const auto readStart = std::chrono::steady_clock::now();
   if (failure)
     std::rethrow_exception(failure);
   if (others.empty())
@@ -134,7 +145,8 @@ std::vector<DualCellMap> MapDualCells(const RefinedMesh& refined, const std::vec
   }
   timings += "3D maps shared by " + std::to_string(others.size() + 1) + " processes: " +
     std::to_string(std::count(mine.begin(), mine.end(), char(1))) + " of " + std::to_string(cells.size()) +
-    " dual cells mapped here, " + std::to_string(again) + " again for a missing share\n";
+    " dual cells mapped here, " + std::to_string(again) + " again for a missing share (" + mapped + " mapping, " +
+    written + " writing its share, " + exchanged + " waiting for the others, " + since(readStart) + " reading them)\n";
   return cells;
 }
 }
