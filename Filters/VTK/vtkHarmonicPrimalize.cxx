@@ -126,7 +126,6 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
   const bool first = dsm::vtk::IsFirstRank();
   try
   {
-    dsm::vtk::ProgressOf(this)(0); // an abort set before the run starts
     if (!domain || domain->GetNumberOfPoints() == 0)
       throw dsm::InputError("the domain is empty (connect a domain with sheets)");
     // The maps depend on the input's points, cells and sheet values: compare those raw arrays,
@@ -146,10 +145,14 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
       cache.Values == sheets.Values && cache.Maps.Features.Nodes == features.Nodes &&
       cache.Maps.Features.Arcs == features.Arcs && cache.FeaturesKnown == (featureInput != nullptr) &&
       (cache.Maps.DomainPointsAdded == 0 || cache.LocalRefinementRounds == this->LocalRefinementRounds);
-    this->ReusedMaps = ranks.Agree(this->ReusedMaps); // the first rank's cache decides
+    // The first rank's cache decides. Before it, only what fails alike on every rank (the same
+    // input); an abort may be seen by one rank only, so it is looked at after.
+    this->ReusedMaps = ranks.Agree(this->ReusedMaps);
+    if (!this->ReusedMaps)
+      ranks.Arm(); // from here every rank takes part in the exchange, even one that stops
+    dsm::vtk::ProgressOf(this)(0); // an abort set before the run starts
     if (!this->ReusedMaps)
     {
-      ranks.Arm();
       cache.Valid = false;
       dsm::ConfigurationThresholds thresholds = dsm::vtk::ReadThresholds(domain);
       thresholds.FeaturesKnown = featureInput != nullptr;
