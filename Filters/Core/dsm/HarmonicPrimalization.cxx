@@ -395,7 +395,7 @@ struct ByteWriter
   void Append(const void* data, size_t bytes)
   {
     Size += bytes;
-    if (!Counting)
+    if (!Counting && bytes > 0)
       Bytes.append(static_cast<const char*>(data), bytes);
   }
   template <class T>
@@ -455,7 +455,8 @@ struct ByteReader
     Need(n); // before n * sizeof(T) could overflow
     Need(n * sizeof(T));
     std::vector<T> values(n);
-    std::memcpy(values.data(), Bytes.data() + At, n * sizeof(T));
+    if (n > 0) // an empty vector's data() may be null
+      std::memcpy(values.data(), Bytes.data() + At, n * sizeof(T));
     At += n * sizeof(T);
     return values;
   }
