@@ -16,6 +16,8 @@
 #include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <algorithm>
+#include <numeric>
 #include <vector>
 
 namespace dsm
@@ -171,10 +173,20 @@ dsm::CellMapSharing CellMapsOverRanks::Sharing()
     return {};
   vtkMultiProcessController* controller = Parallel();
   const int rank = controller->GetLocalProcessId(), ranks = this->Ranks;
-  return { [rank, ranks](size_t cells) {
-            std::vector<char> mine(cells, 0);
-            for (size_t c = size_t(rank); c < cells; c += size_t(ranks))
-              mine[c] = 1;
+  return { [rank, ranks](const std::vector<size_t>& cellTets) {
+            // The largest cells first, each to the rank with the fewest tets so far (ties: the
+            // lower rank, the lower cell): the same split on every rank.
+            std::vector<size_t> order(cellTets.size());
+            std::iota(order.begin(), order.end(), size_t(0));
+            std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cellTets[a] > cellTets[b]; });
+            std::vector<size_t> load(size_t(ranks), 0);
+            std::vector<char> mine(cellTets.size(), 0);
+            for (size_t c : order)
+            {
+              const size_t least = size_t(std::min_element(load.begin(), load.end()) - load.begin());
+              load[least] += cellTets[c];
+              mine[c] = least == size_t(rank) ? 1 : 0;
+            }
             return mine;
           },
     [this](const std::string& share) { return this->Exchange(share); } };

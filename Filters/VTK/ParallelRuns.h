@@ -52,8 +52,9 @@ T* WholeOnEveryRank(T* input, vtkSmartPointer<vtkDataObject>& holder)
   return T::SafeDownCast(holder);
 }
 
-// The dual cells' 3D maps spread over the ranks of a parallel run (dsm::CellMapSharing): cell c
-// on rank c mod ranks, every share sent to the first rank, which goes on to the lattice. Every
+// The dual cells' 3D maps spread over the ranks of a parallel run (dsm::CellMapSharing): the
+// cells split by their tets (the largest first, each to the least loaded rank), every share sent
+// to the first rank, which goes on to the lattice. Every
 // rank runs the same check, refinement and 2D maps on the same whole input. Inactive in a serial
 // run. Arm() before the maps are computed: then every rank takes part in the exchange once, a
 // rank that failed before it (at the latest when this object goes) with an empty share, whose

@@ -393,9 +393,9 @@ TEST(Primalization, SharedCellMapsAreTheMapsOfOneProcess)
   const auto ids = dsm::SheetIds(r.Sheets);
   const dsm::PrimalizationMaps alone = dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, ids, r.Domain.Features);
   const auto everyOther = [](int rank) {
-    return [rank](size_t cells) {
-      std::vector<char> mine(cells, 0);
-      for (size_t c = size_t(rank); c < cells; c += 2)
+    return [rank](const std::vector<size_t>& cellTets) {
+      std::vector<char> mine(cellTets.size(), 0);
+      for (size_t c = size_t(rank); c < cellTets.size(); c += 2)
         mine[c] = 1;
       return mine;
     };

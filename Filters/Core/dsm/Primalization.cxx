@@ -93,7 +93,10 @@ std::vector<DualCellMap> MapDualCells(const RefinedMesh& refined, const std::vec
 {
   if (!sharing.Active())
     return ParameterizeDualCells(refined, faces, progress);
-  const std::vector<char> mine = sharing.Mine(refined.DualCellCodes.size());
+  std::vector<size_t> cellTets(refined.DualCellCodes.size(), 0);
+  for (int c : refined.TetDualCell)
+    ++cellTets[size_t(c)];
+  const std::vector<char> mine = sharing.Mine(cellTets);
   std::vector<DualCellMap> cells;
   std::string share;
   std::exception_ptr failure; // thrown after the exchange, which every process must reach

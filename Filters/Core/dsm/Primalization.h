@@ -53,7 +53,8 @@ struct LocalRefinementOptions
 // mapped again, so the maps are always those one process would make.
 struct CellMapSharing
 {
-  std::function<std::vector<char>(size_t cells)> Mine;
+  // Given each dual cell's tets (its map's cost), the cells mapped here.
+  std::function<std::vector<char>(const std::vector<size_t>& cellTets)> Mine;
   std::function<std::vector<std::string>(const std::string& share)> Exchange;
   bool Active() const { return Mine && Exchange; }
 };
