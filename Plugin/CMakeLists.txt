@@ -51,4 +51,4 @@ paraview_add_plugin(DualSheetMeshing
   SERVER_MANAGER_XML DualSheetMeshing.xml)
 target_include_directories(DualSheetMeshing PRIVATE "${widgets}")
 add_dependencies(DualSheetMeshing dsm-tetgen dsm-read-surface) # the programs it starts (dsm/Isolated.h)
-target_link_libraries(DualSheetMeshing PRIVATE ParaView::pqApplicationComponents ParaView::pqCore)
+target_link_libraries(DualSheetMeshing PRIVATE ParaView::pqApplicationComponents ParaView::pqCore DualSheet::Core)

@@ -2,6 +2,7 @@
 #include "pqAddSuggestedSheetReaction.h"
 
 #include "DiagnosticPicks.h"
+#include "dsm/SheetConfiguration.h"
 
 #include <pqActiveObjects.h>
 #include <pqApplicationCore.h>
@@ -20,9 +21,6 @@
 #include <vtkSMViewProxy.h>
 
 #include <QAction>
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <QtDebug>
 
 #include <algorithm>
@@ -31,59 +29,55 @@ namespace
 {
 using dsm::gui::PickedDiagnostic;
 
-struct SuggestedPlane
+// The plane of a diagnostic's SuggestedSheet (every suggestion is a plane, ConfigurationCheck.h),
+// read as the configuration reader reads a sheet.
+bool ParsePlane(const PickedDiagnostic& d, dsm::SheetSpec& plane)
 {
-  double Origin[3];
-  double Normal[3];
-  QString Name;
-  int Id = -1;
-};
-
-// The plane of a diagnostic's SuggestedSheet (every suggestion is a plane, ConfigurationCheck.h).
-bool ParsePlane(const PickedDiagnostic& d, SuggestedPlane& plane)
-{
-  const QJsonObject sheet = QJsonDocument::fromJson(QByteArray::fromStdString(d.SuggestedSheet)).object();
-  const QJsonArray origin = sheet["origin"].toArray(), normal = sheet["normal"].toArray();
-  if (sheet["type"].toString() != "plane" || origin.size() != 3 || normal.size() != 3)
-    return false;
-  for (int k = 0; k < 3; ++k)
+  try
   {
-    plane.Origin[k] = origin[k].toDouble();
-    plane.Normal[k] = normal[k].toDouble();
+    plane = dsm::ParseSheetSpec(d.SuggestedSheet, 0);
   }
-  plane.Name = sheet["name"].toString();
-  plane.Id = sheet["id"].toInt(-1);
-  return true;
+  catch (const std::exception&)
+  {
+    return false;
+  }
+  return plane.Type == "plane";
 }
 
-void SetPlane(vtkSMProxy* function, const SuggestedPlane& plane)
+void SetPlane(vtkSMProxy* function, const dsm::SheetSpec& plane)
 {
-  vtkSMPropertyHelper(function, "Origin").Set(plane.Origin, 3);
-  vtkSMPropertyHelper(function, "Normal").Set(plane.Normal, 3);
+  vtkSMPropertyHelper(function, "Origin").Set(plane.Origin.data(), 3);
+  vtkSMPropertyHelper(function, "Normal").Set(plane.Normal.data(), 3);
   function->UpdateVTKObjects();
 }
 
-QString Vector(const double v[3])
+QString Vector(const dsm::Vec3& v)
 {
   return QString("(%1, %2, %3)").arg(v[0], 0, 'g', 4).arg(v[1], 0, 'g', 4).arg(v[2], 0, 'g', 4);
 }
 
-// A new Dual Sheet with `plane` between `intersect` and its input; its surface shown in the
-// active view, as Apply would.
-pqPipelineSource* InsertPlane(pqPipelineSource* intersect, const SuggestedPlane& plane)
+// The source and port feeding `intersect` (the sheet before it, or a configuration reader).
+std::pair<pqPipelineSource*, int> InputOf(pqPipelineSource* intersect)
 {
   vtkSMPropertyHelper input(intersect->getProxy(), "Input");
-  auto* before = pqApplicationCore::instance()->getServerManagerModel()->findItem<pqPipelineSource*>(input.GetAsProxy());
+  auto* model = pqApplicationCore::instance()->getServerManagerModel();
+  return { model->findItem<pqPipelineSource*>(input.GetAsProxy()), int(input.GetOutputPort()) };
+}
+
+// A new Dual Sheet with `plane` between `intersect` and its input; its surface shown in the
+// active view, as Apply would.
+pqPipelineSource* InsertPlane(pqPipelineSource* intersect, const dsm::SheetSpec& plane)
+{
+  const auto [before, port] = InputOf(intersect);
   if (!before)
     return nullptr;
-  pqPipelineSource* sheet =
-    pqApplicationCore::instance()->getObjectBuilder()->createFilter("filters", "DualSheet", before, int(input.GetOutputPort()));
+  pqPipelineSource* sheet = pqApplicationCore::instance()->getObjectBuilder()->createFilter("filters", "DualSheet", before, port);
   vtkSMProxy* proxy = sheet ? sheet->getProxy() : nullptr;
   vtkSMProxy* function = proxy ? vtkSMPropertyHelper(proxy, "SheetFunction").GetAsProxy() : nullptr;
   if (!function || QString(function->GetXMLName()) != "Plane")
     return nullptr; // Plane is the Dual Sheet's default function (Plugin/DualSheetMeshing.xml)
   SetPlane(function, plane);
-  vtkSMPropertyHelper(proxy, "SheetName").Set(plane.Name.toStdString().c_str());
+  vtkSMPropertyHelper(proxy, "SheetName").Set(plane.Name.c_str());
   vtkSMPropertyHelper(proxy, "SheetId").Set(plane.Id);
   proxy->UpdateVTKObjects();
   sheet->setModifiedState(pqProxy::UNMODIFIED);
@@ -100,13 +94,11 @@ pqPipelineSource* InsertPlane(pqPipelineSource* intersect, const SuggestedPlane&
 // A sheet from a configuration file has no source to turn: the Add Suggested Sheet filter adds it.
 pqPipelineSource* AddSuggestedSheetFilter(pqPipelineSource* intersect, const PickedDiagnostic& d)
 {
-  vtkSMPropertyHelper input(intersect->getProxy(), "Input");
-  auto* model = pqApplicationCore::instance()->getServerManagerModel();
-  auto* before = model->findItem<pqPipelineSource*>(input.GetAsProxy());
+  const auto [before, port] = InputOf(intersect);
   if (!before)
     return nullptr;
   QMap<QString, QList<pqOutputPort*>> inputs;
-  inputs["Input"].push_back(before->getOutputPort(int(input.GetOutputPort())));
+  inputs["Input"].push_back(before->getOutputPort(port));
   inputs["Diagnostics"].push_back(intersect->getOutputPort(1));
   pqPipelineSource* filter = pqApplicationCore::instance()->getObjectBuilder()->createFilter("filters", "AddSuggestedSheet", inputs, intersect->getServer());
   if (filter)
@@ -165,7 +157,7 @@ void pqAddSuggestedSheetReaction::onTriggered()
     candidates = dsm::gui::AllDiagnostics(intersect);
   const auto chosen =
     std::find_if(candidates.begin(), candidates.end(), [](const PickedDiagnostic& d) { return !d.SuggestedSheet.empty(); });
-  SuggestedPlane plane;
+  dsm::SheetSpec plane;
   if (chosen == candidates.end() || !ParsePlane(*chosen, plane))
   {
     qWarning().noquote() << "Add Suggested Sheet:" << (picked ? "none of the picked diagnostics" : "no diagnostic of " + intersect->getSMName())
@@ -187,7 +179,7 @@ void pqAddSuggestedSheetReaction::onTriggered()
   }
   else if (pqPipelineSource* sheet = InsertPlane(intersect, plane))
     done = QString("inserted %1 (sheet %2 '%3', a plane through %4, normal %5) before %6")
-             .arg(sheet->getSMName()).arg(plane.Id).arg(plane.Name).arg(Vector(plane.Origin)).arg(Vector(plane.Normal))
+             .arg(sheet->getSMName()).arg(plane.Id).arg(plane.Name.c_str()).arg(Vector(plane.Origin)).arg(Vector(plane.Normal))
              .arg(intersect->getSMName());
   pqPipelineSource* filter = done.isEmpty() ? AddSuggestedSheetFilter(intersect, *chosen) : nullptr;
   END_UNDO_SET();

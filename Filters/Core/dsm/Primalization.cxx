@@ -101,8 +101,10 @@ std::vector<DualCellMap> MapDualCells(const RefinedMesh& refined, const std::vec
   std::string share;
   std::exception_ptr failure; // thrown after the exchange, which every process must reach
   const auto start = std::chrono::steady_clock::now();
-  const auto since = [](const std::chrono::steady_clock::time_point& t) {
-    return std::to_string(std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count()).substr(0, 5) + " s";
+  const auto since = [](const std::chrono::steady_clock::time_point& t) { // as StageClock writes seconds
+    std::ostringstream text;
+    text << std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count() << " s";
+    return text.str();
   };
   std::string mapped, written;
   try
