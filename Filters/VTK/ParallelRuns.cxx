@@ -147,19 +147,19 @@ vtkSmartPointer<vtkDataObject> BroadcastFromFirstRank(vtkDataObject* input, int 
   return object;
 }
 
-CellMapsOverRanks::CellMapsOverRanks()
+MapsOverRanks::MapsOverRanks()
 {
   if (vtkMultiProcessController* controller = Parallel())
     this->Ranks = controller->GetNumberOfProcesses();
 }
 
-CellMapsOverRanks::~CellMapsOverRanks()
+MapsOverRanks::~MapsOverRanks()
 {
   if (this->Armed)
-    this->Exchange(std::string()); // failed before the maps: its cells are mapped on the first rank
+    this->Exchange(Kind::Stopped, std::string()); // failed before the end of the maps
 }
 
-bool CellMapsOverRanks::Agree(bool value) const
+bool MapsOverRanks::Agree(bool value) const
 {
   int v = value ? 1 : 0;
   if (vtkMultiProcessController* controller = Parallel())
@@ -167,53 +167,74 @@ bool CellMapsOverRanks::Agree(bool value) const
   return v != 0;
 }
 
-dsm::CellMapSharing CellMapsOverRanks::Sharing()
+dsm::MapSharing MapsOverRanks::Sharing()
 {
   if (!this->Active())
     return {};
   vtkMultiProcessController* controller = Parallel();
   const int rank = controller->GetLocalProcessId(), ranks = this->Ranks;
-  return { [rank, ranks](const std::vector<size_t>& cellTets) {
-            // The largest cells first, each to the rank with the fewest tets so far (ties: the
-            // lower rank, the lower cell): the same split on every rank.
-            std::vector<size_t> order(cellTets.size());
-            std::iota(order.begin(), order.end(), size_t(0));
-            std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cellTets[a] > cellTets[b]; });
-            std::vector<size_t> load(size_t(ranks), 0);
-            std::vector<char> mine(cellTets.size(), 0);
-            for (size_t c : order)
-            {
-              const size_t least = size_t(std::min_element(load.begin(), load.end()) - load.begin());
-              load[least] += cellTets[c];
-              mine[c] = least == size_t(rank) ? 1 : 0;
-            }
-            return mine;
-          },
-    [this](const std::string& share) { return this->Exchange(share); } };
+  return { [this] { return this->Armed; },
+    [rank, ranks](const std::vector<size_t>& sizes) {
+      // The largest first, each to the rank with the least so far (ties: the lower rank, the
+      // lower index): the same split on every rank.
+      std::vector<size_t> order(sizes.size());
+      std::iota(order.begin(), order.end(), size_t(0));
+      std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return sizes[a] > sizes[b]; });
+      std::vector<size_t> load(size_t(ranks), 0);
+      std::vector<char> mine(sizes.size(), 0);
+      for (size_t i : order)
+      {
+        const size_t least = size_t(std::min_element(load.begin(), load.end()) - load.begin());
+        load[least] += sizes[i];
+        mine[i] = least == size_t(rank) ? 1 : 0;
+      }
+      return mine;
+    },
+    [this](const std::string& share) { return this->Exchange(Kind::Faces, share); },
+    [this](const std::string& share) { return this->Exchange(Kind::Cells, share); } };
 }
 
-std::vector<std::string> CellMapsOverRanks::Exchange(const std::string& share)
+std::vector<std::string> MapsOverRanks::Exchange(Kind kind, const std::string& share)
 {
   vtkMultiProcessController* controller = Parallel();
   if (!this->Armed || !controller)
     return {};
-  this->Armed = false;
-  vtkIdType length = static_cast<vtkIdType>(share.size());
-  std::vector<vtkIdType> lengths(size_t(this->Ranks), 0), offsets(size_t(this->Ranks), 0);
-  controller->Gather(&length, lengths.data(), 1, 0);
+  const size_t ranks = size_t(this->Ranks);
+  const vtkIdType header[2] = { static_cast<vtkIdType>(kind), static_cast<vtkIdType>(share.size()) };
+  std::vector<vtkIdType> headers(2 * ranks, 0);
+  controller->AllGather(header, headers.data(), 2);
+  std::vector<vtkIdType> lengths(ranks, 0), offsets(ranks, 0);
+  bool agreed = true;
   vtkIdType total = 0;
-  for (int r = 0; r < this->Ranks; ++r)
+  for (size_t r = 0; r < ranks; ++r)
   {
-    offsets[size_t(r)] = total;
-    total += lengths[size_t(r)];
+    agreed = agreed && headers[2 * r] == header[0];
+    lengths[r] = headers[2 * r + 1];
+    offsets[r] = total;
+    total += lengths[r];
   }
-  std::string all(IsFirstRank() ? size_t(total) : 0, '\0');
-  controller->GatherV(share.data(), IsFirstRank() ? &all[0] : nullptr, length, lengths.data(), offsets.data(), 0);
-  if (!IsFirstRank())
+  const int self = controller->GetLocalProcessId();
+  if (kind == Kind::Stopped || !agreed || kind == Kind::Cells)
+    this->Armed = false; // the last exchange
+  if (kind == Kind::Stopped)
     return {};
+  if (!agreed)
+  {
+    if (!IsFirstRank())
+      throw dsm::Aborted(); // the first rank goes on alone
+    return std::vector<std::string>(ranks - 1); // nothing received: it maps those itself
+  }
+  std::string all(kind == Kind::Faces || IsFirstRank() ? size_t(total) : 0, '\0');
+  if (kind == Kind::Faces)
+    controller->AllGatherV(share.data(), &all[0], header[1], lengths.data(), offsets.data());
+  else
+    controller->GatherV(share.data(), IsFirstRank() ? &all[0] : nullptr, header[1], lengths.data(), offsets.data(), 0);
+  if (kind == Kind::Cells && !IsFirstRank())
+    return {}; // the first rank goes on
   std::vector<std::string> others;
-  for (int r = 1; r < this->Ranks; ++r)
-    others.push_back(all.substr(size_t(offsets[size_t(r)]), size_t(lengths[size_t(r)])));
+  for (size_t r = 0; r < ranks; ++r)
+    if (int(r) != self)
+      others.push_back(all.substr(size_t(offsets[r]), size_t(lengths[r])));
   return others;
 }
 }

@@ -3,7 +3,7 @@
 // on the whole surface, domain or mesh, on the first rank. Each gathers its input's pieces there
 // (the readers make all of it there; a surface the user redistributed comes back whole), and on
 // the other ranks leaves its outputs empty without an error. Serial runs pass through untouched.
-// Harmonic Primalize also spreads the 3D maps over the ranks (CellMapsOverRanks, below).
+// Harmonic Primalize also spreads the 2D and 3D maps over the ranks (MapsOverRanks, below).
 #pragma once
 
 #include <vtkAlgorithm.h>
@@ -52,29 +52,38 @@ T* WholeOnEveryRank(T* input, vtkSmartPointer<vtkDataObject>& holder)
   return T::SafeDownCast(holder);
 }
 
-// The dual cells' 3D maps spread over the ranks of a parallel run (dsm::CellMapSharing): the
-// cells split by their tets (the largest first, each to the least loaded rank), every share sent
-// to the first rank, which goes on to the lattice. Every
-// rank runs the same check, refinement and 2D maps on the same whole input. Inactive in a serial
-// run. Arm() before the maps are computed: then every rank takes part in the exchange once, a
-// rank that failed before it (at the latest when this object goes) with an empty share, whose
-// cells the first rank maps itself.
-class CellMapsOverRanks
+// The dual faces' 2D maps and the dual cells' 3D maps spread over the ranks of a parallel run
+// (dsm::MapSharing): faces and cells split by their size (the largest first, each to the least
+// loaded rank); each attempt's face maps go to every rank, the cell maps to the first rank, which
+// goes on to the lattice. Every rank runs the same check and refinement on the same whole input.
+// Inactive in a serial run. Arm() before the maps are computed: from there every exchange starts
+// with every rank's header (what it sends, or that it has stopped), so the ranks agree on what
+// comes next. A rank that fails sends "stopped" (at the latest when this object goes); then the
+// sharing ends on every rank: the first maps what it has not received itself, the others stop
+// (dsm::Aborted, which their filter takes quietly). Ranks that ask for different exchanges (they
+// refined differently) end it the same way.
+class MapsOverRanks
 {
 public:
-  CellMapsOverRanks();
-  ~CellMapsOverRanks();
-  CellMapsOverRanks(const CellMapsOverRanks&) = delete;
-  CellMapsOverRanks& operator=(const CellMapsOverRanks&) = delete;
+  MapsOverRanks();
+  ~MapsOverRanks();
+  MapsOverRanks(const MapsOverRanks&) = delete;
+  MapsOverRanks& operator=(const MapsOverRanks&) = delete;
   bool Active() const { return this->Ranks > 1; }
   // The first rank's `value` on every rank (a decision all must share). A collective.
   bool Agree(bool value) const;
   void Arm() { this->Armed = this->Active(); }
   // Empty where inactive.
-  dsm::CellMapSharing Sharing();
+  dsm::MapSharing Sharing();
 
 private:
-  std::vector<std::string> Exchange(const std::string& share);
+  enum class Kind : int
+  {
+    Stopped = 0,
+    Faces = 1,
+    Cells = 2
+  };
+  std::vector<std::string> Exchange(Kind kind, const std::string& share);
   int Ranks = 1;
   bool Armed = false;
 };

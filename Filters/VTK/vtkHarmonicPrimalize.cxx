@@ -113,9 +113,9 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
   vtkSmartPointer<vtkDataObject> wholeDomain, wholeFeatures;
   vtkUnstructuredGrid* domain = dsm::vtk::WholeOnFirstRank(vtkUnstructuredGrid::GetData(inputVector[0]), wholeDomain);
   vtkPolyData* featureInput = dsm::vtk::WholeOnFirstRank(vtkPolyData::GetData(inputVector[1]), wholeFeatures);
-  // In a parallel run every rank maps its share of the dual cells (ParallelRuns.h): each needs
+  // In a parallel run every rank maps its share of the dual faces and cells (ParallelRuns.h): each needs
   // the whole input; the first rank makes the mesh and reports, the others' outputs stay empty.
-  dsm::vtk::CellMapsOverRanks ranks;
+  dsm::vtk::MapsOverRanks ranks;
   if (ranks.Active())
   {
     domain = dsm::vtk::WholeOnEveryRank(domain, wholeDomain);

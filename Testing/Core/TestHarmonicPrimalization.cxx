@@ -2,6 +2,7 @@
 // From a valid configuration to a validated all-hex mesh (paper sections 6 and 7).
 #include "TestSupport.h"
 
+#include "dsm/DualFaceParameterization.h"
 #include "dsm/HarmonicPrimalization.h"
 #include "dsm/HexMeshTopology.h"
 #include "dsm/HexSmoothing.h"
@@ -383,45 +384,69 @@ TEST(Primalization, RefusesAMeshBelowTheFloorAndReusesItsMaps)
   EXPECT_THROW(dsm::ChooseSubdivisions(maps, subdivisions, one), dsm::InputError);
 }
 
-// The 3D maps shared by two processes (CellMapSharing, as the filter does over MPI ranks): the
-// second maps the odd dual cells and hands over its share; the first maps the even ones, reads the
-// share, and has the maps and the mesh a single process makes, number for number. A share cut
-// short, or solved on another refined mesh, is mapped again there.
-TEST(Primalization, SharedCellMapsAreTheMapsOfOneProcess)
+// The 2D and 3D maps shared by two processes (MapSharing, as the filter does over MPI ranks),
+// run one after the other: each maps every other dual face and cell. The first, given no face
+// share, maps the rest of the faces itself; the second reads the first's faces, maps only its
+// own and hands over its shares; the first, run again with them, has the maps and the mesh a
+// single process makes, number for number. A cell share cut short, or that is no share, is
+// mapped again there.
+TEST(Primalization, SharedMapsAreTheMapsOfOneProcess)
 {
   const ChainRun r = RunConfiguration(Configuration("cylinder.off", CylinderOGridSheets()));
   const auto ids = dsm::SheetIds(r.Sheets);
   const dsm::PrimalizationMaps alone = dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, ids, r.Domain.Features);
   const auto everyOther = [](int rank) {
-    return [rank](const std::vector<size_t>& cellTets) {
-      std::vector<char> mine(cellTets.size(), 0);
-      for (size_t c = size_t(rank); c < cellTets.size(); c += 2)
-        mine[c] = 1;
+    return [rank](const std::vector<size_t>& sizes) {
+      std::vector<char> mine(sizes.size(), 0);
+      for (size_t i = size_t(rank); i < sizes.size(); i += 2)
+        mine[i] = 1;
       return mine;
     };
   };
-  std::string share;
-  dsm::CellMapSharing second{ everyOther(1), [&share](const std::string& mine) {
-                               share = mine;
-                               return std::vector<std::string>{};
-                             } };
-  dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, ids, r.Domain.Features, {}, {}, {}, second);
-  ASSERT_FALSE(share.empty());
+  const auto process = [&](int rank, const std::string& facesIn, const std::string& cellsIn, std::string* facesOut,
+                         std::string* cellsOut) {
+    const auto give = [](const std::string& in, std::string* out) {
+      return [in, out](const std::string& mine) {
+        if (out)
+          *out = mine;
+        return in.empty() ? std::vector<std::string>{} : std::vector<std::string>{ in };
+      };
+    };
+    const dsm::MapSharing sharing{ [] { return true; }, everyOther(rank), give(facesIn, facesOut), give(cellsIn, cellsOut) };
+    return dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, ids, r.Domain.Features, {}, {}, {}, sharing);
+  };
+  const size_t faces = alone.Faces.size(), cells = alone.Cells.size();
+  const auto line = [](const char* maps, size_t here, size_t all, const char* what, size_t again) {
+    return std::string(maps) + " maps shared by 2 processes: " + std::to_string(here) + " of " + std::to_string(all) +
+      " dual " + what + " mapped here, " + std::to_string(again) + " again";
+  };
+  std::string firstFaces, secondFaces, secondCells;
+  const dsm::PrimalizationMaps first = process(0, "not a share", "", &firstFaces, nullptr);
+  EXPECT_NE(first.Timings.find(line("2D", faces - faces / 2, faces, "faces", faces / 2)), std::string::npos) << first.Timings;
+  const dsm::PrimalizationMaps second = process(1, firstFaces, "", &secondFaces, &secondCells);
+  EXPECT_NE(second.Timings.find(line("2D", faces / 2, faces, "faces", 0)), std::string::npos) << second.Timings;
+  ASSERT_FALSE(secondCells.empty());
   const std::vector<std::array<int, 2>> subdivisions(5, { 2, 2 });
   const dsm::PrimalizationResult expected = dsm::PrimalizeWithMaps(alone, subdivisions, {});
   ASSERT_TRUE(expected.Accepted()) << expected.Refusal;
-  for (const std::string& given : { share, share.substr(0, share.size() / 2), std::string("not a share") })
+  for (const std::string& given : { secondCells, secondCells.substr(0, secondCells.size() / 2), std::string("not a share") })
   {
-    dsm::CellMapSharing first{ everyOther(0), [&given](const std::string&) { return std::vector<std::string>{ given }; } };
-    const dsm::PrimalizationMaps shared =
-      dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, ids, r.Domain.Features, {}, {}, {}, first);
-    const bool whole = given.size() == share.size();
-    const size_t odd = alone.Cells.size() / 2;
-    EXPECT_NE(shared.Timings.find("3D maps shared by 2 processes: " + std::to_string(alone.Cells.size() - odd) + " of " +
-                std::to_string(alone.Cells.size()) + " dual cells mapped here, " + std::to_string(whole ? 0 : odd) + " again"),
-      std::string::npos) << shared.Timings;
+    const dsm::PrimalizationMaps shared = process(0, secondFaces, given, nullptr, nullptr);
+    const bool whole = given.size() == secondCells.size();
+    EXPECT_NE(shared.Timings.find(line("2D", faces - faces / 2, faces, "faces", 0)), std::string::npos) << shared.Timings;
+    EXPECT_NE(shared.Timings.find(line("3D", cells - cells / 2, cells, "cells", whole ? 0 : cells / 2)), std::string::npos)
+      << shared.Timings;
+    ASSERT_EQ(shared.Faces.size(), alone.Faces.size());
+    for (size_t f = 0; f < faces; ++f)
+    {
+      EXPECT_EQ(shared.Faces[f].Points, alone.Faces[f].Points) << f;
+      EXPECT_EQ(shared.Faces[f].Triangles, alone.Faces[f].Triangles) << f;
+      EXPECT_EQ(shared.Faces[f].UV, alone.Faces[f].UV) << f;
+      EXPECT_EQ(shared.Faces[f].CornerPoints, alone.Faces[f].CornerPoints) << f;
+      EXPECT_EQ(shared.Faces[f].DualEdgeSheets, alone.Faces[f].DualEdgeSheets) << f;
+    }
     ASSERT_EQ(shared.Cells.size(), alone.Cells.size());
-    for (size_t c = 0; c < alone.Cells.size(); ++c)
+    for (size_t c = 0; c < cells; ++c)
     {
       EXPECT_EQ(shared.Cells[c].Points, alone.Cells[c].Points) << c;
       EXPECT_EQ(shared.Cells[c].Tets, alone.Cells[c].Tets) << c;
@@ -433,6 +458,45 @@ TEST(Primalization, SharedCellMapsAreTheMapsOfOneProcess)
     ASSERT_TRUE(mesh.Accepted()) << mesh.Refusal;
     EXPECT_EQ(mesh.Mesh.Points, expected.Mesh.Points);
     EXPECT_EQ(mesh.Mesh.Hexes, expected.Mesh.Hexes);
+  }
+}
+
+// A face's error goes with its share: the process that reads it has the verdict the one that met
+// it has (here a face that is not a disk, with its place, so a resolution error). A share cut
+// short or of another refined mesh fills nothing.
+TEST(DualFaceParameterization, ASharedFaceCarriesItsError)
+{
+  const ChainRun r = RunConfiguration(Configuration("cube.off", CenterPlanes()));
+  const dsm::RefinedMesh refined = dsm::RefineConforming(r.Domain.Tets, r.Values);
+  dsm::DualFaceAttempts met = dsm::GroupDualFaces(refined);
+  ASSERT_GT(met.Faces.size(), 2u);
+  met.Errors[1] = "dual face " + met.Faces[1].Code + " is not a disk";
+  met.Unresolved[1] = { dsm::Vec3(0.5, 0.5, 0.5) };
+  std::vector<char> which(met.Faces.size(), 0);
+  which[1] = 1;
+  const std::string share = dsm::WriteFaceMaps(met, which, refined);
+  dsm::DualFaceAttempts read = dsm::GroupDualFaces(refined);
+  for (const std::string& bad : { share.substr(0, share.size() - 1), std::string(share.size(), '\0') })
+  {
+    EXPECT_THROW(dsm::ReadFaceMaps(read, bad, refined), dsm::InputError);
+    EXPECT_TRUE(read.Errors[1].empty());
+  }
+  EXPECT_EQ(dsm::ReadFaceMaps(read, share, refined), std::vector<int>{ 1 });
+  dsm::MapEachDualFace(read, refined, r.Domain.Features, [&] {
+    std::vector<char> rest(which.size(), 1);
+    rest[1] = 0;
+    return rest;
+  }());
+  try
+  {
+    dsm::CombineDualFaces(std::move(read));
+    ADD_FAILURE() << "a face's error in a share was lost";
+  }
+  catch (const dsm::ResolutionError& e)
+  {
+    EXPECT_EQ(std::string(e.what()), met.Errors[1]);
+    ASSERT_EQ(e.Where.size(), 1u);
+    EXPECT_EQ(e.Where[0], dsm::Vec3(0.5, 0.5, 0.5));
   }
 }
 

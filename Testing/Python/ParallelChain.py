@@ -21,8 +21,10 @@ for name, subdivisions in (("cylinder-ogrid", 2), ("fandisk", 2)):
     print("%s: %d hexes; report: %s" % (name, validator.GetDataInformation().GetNumberOfCells(),
                                         validator.GetProperty("Report").GetElement(0).splitlines()[0]))
     mesh.UpdatePropertyInformation()
-    shared = [line for line in mesh.GetProperty("Timings").GetElement(0).splitlines() if line.startswith("3D maps shared")]
-    print("%s: %s" % (name, shared[0] if shared else "3D maps not shared"))
+    timings = mesh.GetProperty("Timings").GetElement(0).splitlines()
+    for maps in ("2D", "3D"):
+        shared = [line for line in timings if line.startswith(maps + " maps shared")]
+        print("%s: %s" % (name, shared[0] if shared else maps + " maps not shared"))
     SaveData("%s/%s-mpi.msh" % (temp, name), proxy=validator)
 sphere = Sphere(ThetaResolution=24, PhiResolution=24)
 domain = DualSheetDomain(Input=sphere)

@@ -36,9 +36,10 @@ check("cylinder-ogrid: fetched domain of" in out and "fandisk: fetched domain of
 for name, hexes in (("cylinder-ogrid", 640), ("fandisk", 2496)):
     check("%s: %d hexes; report: VALID hex mesh: %d hexes" % (name, hexes, hexes) in out,
           "%s: the validator's verdict is the whole mesh's (%d hexes, valid)" % (name, hexes))
-    match = re.search(r"%s: 3D maps shared by 2 processes: (\d+) of (\d+) dual cells mapped here, 0 again" % name, out)
-    check(match is not None and 0 < int(match.group(1)) < int(match.group(2)),
-          "%s: the two ranks shared the 3D maps, none mapped again (%s)" % (name, match.group(0) if match else None))
+    for maps, items in (("2D", "faces"), ("3D", "cells")):
+        match = re.search(r"%s: %s maps shared by 2 processes: (\d+) of (\d+) dual %s mapped here, 0 again" % (name, maps, items), out)
+        check(match is not None and 0 < int(match.group(1)) < int(match.group(2)),
+              "%s: the two ranks shared the %s maps, none mapped again (%s)" % (name, maps, match.group(0) if match else None))
     written = temp(name + "-mpi.msh")
     check(os.path.exists(written) and filecmp.cmp(written, temp(name + "-serial.msh"), shallow=False),
           "%s: Save Data in the parallel run writes the serial run's .msh, byte for byte" % name)

@@ -2,8 +2,10 @@
 #include "dsm/DualFaceParameterization.h"
 
 #include "dsm/DirichletSystem.h"
+#include "dsm/MapShares.h"
 #include "dsm/MapUntangling.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -574,8 +576,19 @@ bool ParameterizeDualFace(const FaceMesh& mesh, DualFaceMap& face, const Untangl
 }
 }
 
-std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const FeatureGraph& features,
-  const ProgressCallback& progress, const UntanglingOptions& untangling)
+DualFaceAttempts GroupDualFaces(const RefinedMesh& refined)
+{
+  DualFaceAttempts attempts;
+  attempts.Faces = GroupIntoDualFaces(refined);
+  const size_t n = attempts.Faces.size();
+  attempts.Kept.assign(n, 0);
+  attempts.Errors.assign(n, {});
+  attempts.Unresolved.assign(n, {});
+  return attempts;
+}
+
+void MapEachDualFace(DualFaceAttempts& attempts, const RefinedMesh& refined, const FeatureGraph& features,
+  const std::vector<char>& mine, const ProgressCallback& progress, const UntanglingOptions& untangling)
 {
   FaceMesh mesh{ refined, features, {}, RefinedFeatureArcs(refined, features), {} };
   for (size_t t = 0; t < refined.FacetTriangles.size(); ++t)
@@ -584,44 +597,145 @@ std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const
         int(t));
   for (const auto& arc : mesh.Arcs)
     mesh.OnFeature.insert(arc.begin(), arc.end());
-  std::vector<DualFaceMap> all = GroupIntoDualFaces(refined);
+  std::vector<size_t> todo;
+  for (size_t f = 0; f < attempts.Faces.size(); ++f)
+    if (mine.empty() || (f < mine.size() && mine[f]))
+      todo.push_back(f);
   // Dual faces are independent: both cores (vtkSMPTools through dsm::ParallelFor), with
   // progress as they are done.
-  std::vector<char> keep(all.size(), 0);
-  std::vector<std::string> errors(all.size());
-  std::vector<std::vector<Vec3>> unresolved(all.size()); // ResolutionError's places
-  ParallelForWithProgress(0, static_cast<long long>(all.size()), [&](long long begin, long long end) {
-    for (long long f = begin; f < end; ++f)
+  ParallelForWithProgress(0, static_cast<long long>(todo.size()), [&](long long begin, long long end) {
+    for (long long i = begin; i < end; ++i)
+    {
+      const size_t f = todo[size_t(i)];
       try
       {
-        keep[f] = ParameterizeDualFace(mesh, all[f], untangling);
+        attempts.Kept[f] = ParameterizeDualFace(mesh, attempts.Faces[f], untangling);
       }
       catch (const ResolutionError& e)
       {
-        errors[f] = e.what();
-        unresolved[f] = e.Where;
+        attempts.Errors[f] = e.what();
+        attempts.Unresolved[f] = e.Where;
       }
       catch (const InputError& e)
       {
-        errors[f] = e.what();
+        attempts.Errors[f] = e.what();
       }
+    }
   }, progress, 10);
+}
+
+std::vector<DualFaceMap> CombineDualFaces(DualFaceAttempts&& attempts)
+{
   // The first error; if it is a resolution error, with the places of every face's.
+  const auto& errors = attempts.Errors;
   const auto failed = std::find_if(errors.begin(), errors.end(), [](const std::string& e) { return !e.empty(); });
   if (failed != errors.end())
   {
     const size_t first = size_t(failed - errors.begin());
-    if (unresolved[first].empty())
+    if (attempts.Unresolved[first].empty())
       throw InputError(*failed);
     std::vector<Vec3> where;
-    for (const auto& places : unresolved)
+    for (const auto& places : attempts.Unresolved)
       where.insert(where.end(), places.begin(), places.end());
     throw ResolutionError(*failed, where);
   }
   std::vector<DualFaceMap> result;
-  for (size_t f = 0; f < all.size(); ++f)
-    if (keep[f])
-      result.push_back(std::move(all[f]));
+  for (size_t f = 0; f < attempts.Faces.size(); ++f)
+    if (attempts.Kept[f])
+      result.push_back(std::move(attempts.Faces[f]));
   return result;
+}
+
+std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const FeatureGraph& features,
+  const ProgressCallback& progress, const UntanglingOptions& untangling)
+{
+  DualFaceAttempts attempts = GroupDualFaces(refined);
+  MapEachDualFace(attempts, refined, features, {}, progress, untangling);
+  return CombineDualFaces(std::move(attempts));
+}
+
+namespace
+{
+// What a share holds per dual face (writing: ByteWriter, const; reading: ByteReader): the whole
+// map, or why there is none.
+template <class Archive, class Face, class Flag, class Text, class Places>
+void ShareFields(Archive& a, Face& face, Flag& kept, Text& error, Places& unresolved)
+{
+  a.Field(kept);
+  a.Field(error);
+  a.Field(unresolved);
+  a.Field(face.Sheet);
+  a.Field(face.Code);
+  a.Field(face.Triangles);
+  a.Field(face.Points);
+  a.Field(face.UV);
+  a.Field(face.Sides);
+  a.Field(face.TouchesBoundary);
+  a.Field(face.DualEdgeSheets);
+  a.Field(face.CornerPoints);
+  a.Field(face.FlippedTriangles);
+  a.Field(face.MeanValueWeights);
+}
+
+void CheckReadFace(const DualFaceMap& face, size_t points)
+{
+  const auto inside = [points](int p) { return p >= 0 && size_t(p) < points; };
+  bool fits = face.UV.size() == face.Points.size() && std::all_of(face.Points.begin(), face.Points.end(), inside);
+  for (const auto& t : face.Triangles)
+    fits = fits && std::all_of(t.begin(), t.end(), inside);
+  for (int p : face.CornerPoints)
+    fits = fits && (p == -1 || inside(p));
+  if (!fits)
+    throw InputError("a share of dual-face maps has a face with points outside the refined mesh");
+}
+}
+
+std::string WriteFaceMaps(const DualFaceAttempts& attempts, const std::vector<char>& which, const RefinedMesh& refined)
+{
+  const uint64_t fingerprint = share::Fingerprint(refined);
+  return share::WrittenBytes([&](share::ByteWriter& out) {
+    out.Put(fingerprint);
+    out.Put(uint64_t(attempts.Faces.size()));
+    for (size_t f = 0; f < attempts.Faces.size(); ++f)
+      if (f < which.size() && which[f])
+      {
+        out.Put(uint64_t(f));
+        ShareFields(out, attempts.Faces[f], attempts.Kept[f], attempts.Errors[f], attempts.Unresolved[f]);
+      }
+  });
+}
+
+std::vector<int> ReadFaceMaps(DualFaceAttempts& attempts, const std::string& bytes, const RefinedMesh& refined)
+{
+  share::ByteReader in{ bytes, "dual-face maps" };
+  if (in.Get<uint64_t>() != share::Fingerprint(refined))
+    throw InputError("a share of dual-face maps was solved on another refined mesh");
+  if (in.Get<uint64_t>() != attempts.Faces.size())
+    throw InputError("a share of dual-face maps has another number of dual faces");
+  DualFaceAttempts read; // all of it first: nothing is filled from a share that fails
+  std::vector<int> filled;
+  while (in.At < bytes.size())
+  {
+    const uint64_t f = in.Get<uint64_t>();
+    if (f >= attempts.Faces.size())
+      throw InputError("a share of dual-face maps names dual face " + std::to_string(f) + " of " +
+        std::to_string(attempts.Faces.size()));
+    read.Faces.emplace_back();
+    read.Kept.emplace_back();
+    read.Errors.emplace_back();
+    read.Unresolved.emplace_back();
+    ShareFields(in, read.Faces.back(), read.Kept.back(), read.Errors.back(), read.Unresolved.back());
+    CheckReadFace(read.Faces.back(), refined.Tets.Points.size());
+    filled.push_back(int(f));
+  }
+  for (size_t i = 0; i < filled.size(); ++i)
+  {
+    const size_t f = size_t(filled[i]);
+    attempts.Faces[f] = std::move(read.Faces[i]);
+    attempts.Kept[f] = read.Kept[i];
+    attempts.Errors[f] = std::move(read.Errors[i]);
+    attempts.Unresolved[f] = std::move(read.Unresolved[i]);
+  }
+  return filled;
 }
 }

@@ -40,6 +40,29 @@ struct DualFaceMap
 std::vector<DualFaceMap> ParameterizeDualFaces(const RefinedMesh& refined, const FeatureGraph& features = {},
   const ProgressCallback& progress = {}, const UntanglingOptions& untangling = FaceMapUntangling());
 
+// ParameterizeDualFaces in its steps, for processes that share the faces (Primalization.h,
+// MapSharing): group the refined facets into dual faces, map some of them, combine.
+struct DualFaceAttempts
+{
+  std::vector<DualFaceMap> Faces;            // every piece of every dual face, as grouped
+  std::vector<char> Kept;                    // per piece: mapped (false: nothing to map, or not yet)
+  std::vector<std::string> Errors;           // per piece: why it could not be mapped
+  std::vector<std::vector<Vec3>> Unresolved; // per piece: a ResolutionError's places
+};
+DualFaceAttempts GroupDualFaces(const RefinedMesh& refined);
+// Maps the pieces `mine` marks (empty: all).
+void MapEachDualFace(DualFaceAttempts& attempts, const RefinedMesh& refined, const FeatureGraph& features,
+  const std::vector<char>& mine = {}, const ProgressCallback& progress = {},
+  const UntanglingOptions& untangling = FaceMapUntangling());
+// The kept maps, or the first piece's error (a ResolutionError with every piece's places).
+std::vector<DualFaceMap> CombineDualFaces(DualFaceAttempts&& attempts);
+
+// The pieces `which` marks (their maps or errors) as bytes, with a fingerprint of the refined mesh.
+std::string WriteFaceMaps(const DualFaceAttempts& attempts, const std::vector<char>& which, const RefinedMesh& refined);
+// Fills `attempts` from bytes of WriteFaceMaps; returns the pieces filled. Throws InputError for
+// bytes written on another refined mesh or cut short (nothing is filled then).
+std::vector<int> ReadFaceMaps(DualFaceAttempts& attempts, const std::string& bytes, const RefinedMesh& refined);
+
 // Each feature arc as the refined mesh's points along it, in order.
 std::vector<std::vector<int>> RefinedFeatureArcs(const RefinedMesh& refined, const FeatureGraph& features);
 }

@@ -29,7 +29,7 @@ public:
   Vec3 LocateOnSurface(const Vec3& uvw, const std::vector<Vec3>& xyz) const;
 
   // What it is built of, so that a process can send a built locator instead of the receiver
-  // building it again (CellMapSharing: building is most of a 3D map's time on fandisk).
+  // building it again (MapSharing: building is most of a 3D map's time on fandisk).
   struct Parts
   {
     std::string Name;

@@ -42,13 +42,73 @@ private:
   std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
 };
 
+// "seconds s", as StageClock writes them.
+std::string SecondsSince(const std::chrono::steady_clock::time_point& start)
+{
+  std::ostringstream text;
+  text << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s";
+  return text.str();
+}
+
+// Per dual face or cell: 0 where `mine` or a share `read` filled it, 1 where it is still missing.
+template <class Read>
+std::vector<char> StillMissing(const std::vector<char>& mine, size_t count, const std::vector<std::string>& shares, const Read& read)
+{
+  std::vector<char> missing(count, 1);
+  for (size_t i = 0; i < count; ++i)
+    missing[i] = i < mine.size() && mine[i] ? 0 : 1;
+  for (const std::string& bytes : shares)
+    try
+    {
+      for (int i : read(bytes))
+        missing[size_t(i)] = 0;
+    }
+    catch (const InputError&)
+    {
+      // an empty or unfitting share: what it should have held is mapped here
+    }
+  return missing;
+}
+
+// Section 6.1's maps of every dual face, here or shared between processes (MapSharing): every
+// process ends with all of them, and so with the same verdict on the refinement. `shared` says how.
+std::vector<DualFaceMap> MapDualFaces(const RefinedMesh& refined, const FeatureGraph& features,
+  const MapSharing& sharing, const ProgressCallback& progress, std::string& shared)
+{
+  shared.clear();
+  if (!sharing.Active())
+    return ParameterizeDualFaces(refined, features, progress);
+  DualFaceAttempts attempts = GroupDualFaces(refined);
+  std::vector<size_t> sizes;
+  for (const DualFaceMap& face : attempts.Faces)
+    sizes.push_back(face.Triangles.size());
+  const std::vector<char> mine = sharing.Mine(sizes);
+  const auto start = std::chrono::steady_clock::now();
+  MapEachDualFace(attempts, refined, features, mine, progress);
+  const std::string mapped = SecondsSince(start);
+  const auto exchangeStart = std::chrono::steady_clock::now();
+  const std::vector<std::string> others = sharing.ShareFaces(WriteFaceMaps(attempts, mine, refined));
+  const std::string exchanged = SecondsSince(exchangeStart);
+  const std::vector<char> missing = StillMissing(mine, attempts.Faces.size(), others,
+    [&](const std::string& bytes) { return ReadFaceMaps(attempts, bytes, refined); });
+  const long long again = std::count(missing.begin(), missing.end(), char(1));
+  if (again > 0)
+    MapEachDualFace(attempts, refined, features, missing);
+  shared = "2D maps shared by " + std::to_string(others.size() + 1) + " processes: " +
+    std::to_string(std::count(mine.begin(), mine.end(), char(1))) + " of " + std::to_string(attempts.Faces.size()) +
+    " dual faces mapped here, " + std::to_string(again) + " again for a missing share (" + mapped + " mapping, " +
+    exchanged + " sharing)\n";
+  return CombineDualFaces(std::move(attempts));
+}
+
 // The check (section 4.1.1: only a valid configuration is primalized), then the conforming
 // refinement with the 2D maps as its acceptance: a refined mesh with a dual face that is not a
 // disk (or another defect the 2D maps find) is ours, not the design's, and the refinement's next
 // attempt is made (ConformingRefinement.h). Returns the check's and the 2D maps' seconds.
+// With `sharing`, the 2D maps are spread over processes; `faceSharing` says how.
 std::array<double, 2> CheckRefineAndMapFaces(const TetMesh& mesh, const SheetValues& values, const std::vector<int>& sheetIds,
   const FeatureGraph& features, const ConfigurationThresholds& thresholds, const ProgressCallback& progress,
-  PrimalizationMaps& maps)
+  const MapSharing& sharing, PrimalizationMaps& maps, std::string& faceSharing)
 {
   const auto checkStart = std::chrono::steady_clock::now();
   if (progress)
@@ -64,7 +124,7 @@ std::array<double, 2> CheckRefineAndMapFaces(const TetMesh& mesh, const SheetVal
   double faceSeconds = 0;
   maps.Refined = RefineConforming(mesh, values, {}, ProgressPart(progress, 0.02, 0.55), [&](const RefinedMesh& refined) {
     const auto start = std::chrono::steady_clock::now();
-    maps.Faces = ParameterizeDualFaces(refined, features, ProgressPart(progress, 0.55, 0.72));
+    maps.Faces = MapDualFaces(refined, features, sharing, ProgressPart(progress, 0.55, 0.72), faceSharing);
     faceSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   });
   return { checkSeconds, faceSeconds };
@@ -87,9 +147,9 @@ int RefineLocally(TetMesh& mesh, SheetValues& values, const ResolutionError& e, 
   return added;
 }
 
-// Section 6.2-6.3's maps of every dual cell, here or shared between processes (CellMapSharing).
+// Section 6.2-6.3's maps of every dual cell, here or shared between processes (MapSharing).
 std::vector<DualCellMap> MapDualCells(const RefinedMesh& refined, const std::vector<DualFaceMap>& faces,
-  const CellMapSharing& sharing, const ProgressCallback& progress, std::string& timings)
+  const MapSharing& sharing, const ProgressCallback& progress, std::string& timings)
 {
   if (!sharing.Active())
     return ParameterizeDualCells(refined, faces, progress);
@@ -101,45 +161,29 @@ std::vector<DualCellMap> MapDualCells(const RefinedMesh& refined, const std::vec
   std::string share;
   std::exception_ptr failure; // thrown after the exchange, which every process must reach
   const auto start = std::chrono::steady_clock::now();
-  const auto since = [](const std::chrono::steady_clock::time_point& t) { // as StageClock writes seconds
-    std::ostringstream text;
-    text << std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count() << " s";
-    return text.str();
-  };
   std::string mapped, written;
   try
   {
     cells = ParameterizeDualCells(refined, faces, progress, CellMapUntangling(), mine);
-    mapped = since(start);
+    mapped = SecondsSince(start);
     const auto writeStart = std::chrono::steady_clock::now();
     share = WriteCellMaps(cells, mine, refined);
-    written = since(writeStart);
+    written = SecondsSince(writeStart);
   }
   catch (...)
   {
     failure = std::current_exception();
   }
   const auto exchangeStart = std::chrono::steady_clock::now();
-  const std::vector<std::string> others = sharing.Exchange(share);
-  const std::string exchanged = since(exchangeStart);
+  const std::vector<std::string> others = sharing.ShareCells(share);
+  const std::string exchanged = SecondsSince(exchangeStart);
   const auto readStart = std::chrono::steady_clock::now();
   if (failure)
     std::rethrow_exception(failure);
   if (others.empty())
     return cells; // another process goes on
-  std::vector<char> missing(cells.size(), 1);
-  for (size_t c = 0; c < cells.size(); ++c)
-    missing[c] = c < mine.size() && mine[c] ? 0 : 1;
-  for (const std::string& bytes : others)
-    try
-    {
-      for (int c : ReadCellMaps(cells, bytes, refined, faces))
-        missing[size_t(c)] = 0;
-    }
-    catch (const InputError&)
-    {
-      // an empty or unfitting share: its cells are mapped here below
-    }
+  const std::vector<char> missing = StillMissing(mine, cells.size(), others,
+    [&](const std::string& bytes) { return ReadCellMaps(cells, bytes, refined, faces); });
   const long long again = std::count(missing.begin(), missing.end(), char(1));
   if (again > 0)
   {
@@ -151,7 +195,7 @@ std::vector<DualCellMap> MapDualCells(const RefinedMesh& refined, const std::vec
   timings += "3D maps shared by " + std::to_string(others.size() + 1) + " processes: " +
     std::to_string(std::count(mine.begin(), mine.end(), char(1))) + " of " + std::to_string(cells.size()) +
     " dual cells mapped here, " + std::to_string(again) + " again for a missing share (" + mapped + " mapping, " +
-    written + " writing its share, " + exchanged + " waiting for the others, " + since(readStart) + " reading them)\n";
+    written + " writing its share, " + exchanged + " waiting for the others, " + SecondsSince(readStart) + " reading them)\n";
   return cells;
 }
 }
@@ -166,7 +210,7 @@ int InvertedMapTets(const PrimalizationMaps& maps)
 
 PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValues& values,
   const std::vector<int>& sheetIds, const FeatureGraph& features, const ConfigurationThresholds& thresholds,
-  const ProgressCallback& progress, const LocalRefinementOptions& local, const CellMapSharing& sharing)
+  const ProgressCallback& progress, const LocalRefinementOptions& local, const MapSharing& sharing)
 {
   PrimalizationMaps maps;
   StageClock clock(maps.Timings);
@@ -176,10 +220,11 @@ PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValue
   const TetMesh* domain = &mesh;
   const SheetValues* domainValues = &values;
   std::array<double, 2> seconds{ 0, 0 }; // the last round's check and 2D maps
+  std::string faceSharing;               // and how its 2D maps were shared
   for (int round = 0;; ++round)
     try
     {
-      seconds = CheckRefineAndMapFaces(*domain, *domainValues, sheetIds, features, thresholds, progress, maps);
+      seconds = CheckRefineAndMapFaces(*domain, *domainValues, sheetIds, features, thresholds, progress, sharing, maps, faceSharing);
       break;
     }
     catch (const ResolutionError& e)
@@ -217,6 +262,7 @@ PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValue
   maps.Timings += "refined mesh " + std::to_string(maps.Refined.Tets.Points.size()) + " points, " +
     std::to_string(maps.Refined.Tets.Tets.size()) + " tets\n";
   clock.Add("2D parameterization (6.1)", seconds[1]);
+  maps.Timings += faceSharing;
   maps.Cells = MapDualCells(maps.Refined, maps.Faces, sharing, ProgressPart(progress, 0.72, 1), maps.Timings);
   clock.Lap("3D parameterization (6.2, 6.3)");
   int refinedCells = 0, added = 0, before = 0;

@@ -45,18 +45,23 @@ struct LocalRefinementOptions
   double Reach = 1.5;      // around each place, in mean tet edges of the domain
 };
 
-// The 3D maps spread over processes (MPI ranks; the VTK filter implements this with
-// vtkMultiProcessController): each runs the same check, refinement and 2D maps, maps the dual
-// cells Mine marks, and Exchange sends its share (WriteCellMaps; empty where it failed). On the
-// process that goes on to the lattice Exchange returns the other processes' shares, elsewhere
-// nothing. There, the cells of a missing share or of one solved on another refined mesh are
-// mapped again, so the maps are always those one process would make.
-struct CellMapSharing
+// The 2D and 3D maps spread over processes (MPI ranks; the VTK filter implements this with
+// vtkMultiProcessController): each runs the same check and refinement, maps the dual faces and
+// dual cells Mine marks, and sends its share (WriteFaceMaps, WriteCellMaps). The 2D maps of each
+// refinement attempt go to every process (ShareFaces), which combines them into the same verdict
+// on the attempt (accepted, or the error of its first face). The 3D maps go to the process that
+// goes on to the lattice (ShareCells: there the other processes' shares, elsewhere nothing).
+// Whatever a process does not receive (an empty or unfitting share: another process stopped, or
+// solved on another refined mesh) it maps itself, so the maps are always those one process would
+// make; once Live is false (a process stopped) each maps everything itself.
+struct MapSharing
 {
-  // Given each dual cell's tets (its map's cost), the cells mapped here.
-  std::function<std::vector<char>(const std::vector<size_t>& cellTets)> Mine;
-  std::function<std::vector<std::string>(const std::string& share)> Exchange;
-  bool Active() const { return Mine && Exchange; }
+  std::function<bool()> Live;
+  // Given each dual face's or cell's size (its map's cost), those mapped here.
+  std::function<std::vector<char>(const std::vector<size_t>& sizes)> Mine;
+  std::function<std::vector<std::string>(const std::string& share)> ShareFaces;
+  std::function<std::vector<std::string>(const std::string& share)> ShareCells;
+  bool Active() const { return Live && Mine && ShareFaces && ShareCells && Live(); }
 };
 
 // What re-subdivision reuses. The maps depend on the tets, the sheets' values and the features.
@@ -98,10 +103,10 @@ struct PrimalizationResult
 // Checks the configuration first, with the configuration's thresholds (InputError listing the
 // violations: only a valid one is primalized), then refines and maps. `progress` goes from 0 to 1.
 // A ResolutionError is met by local refinement (`local`) if it can evaluate the sheets. With
-// `sharing`, the 3D maps are spread over processes.
+// `sharing`, the 2D and 3D maps are spread over processes.
 PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValues& values,
   const std::vector<int>& sheetIds, const FeatureGraph& features, const ConfigurationThresholds& thresholds = {},
-  const ProgressCallback& progress = {}, const LocalRefinementOptions& local = {}, const CellMapSharing& sharing = {});
+  const ProgressCallback& progress = {}, const LocalRefinementOptions& local = {}, const MapSharing& sharing = {});
 
 // The sheets' subdivisions as `options` decide them (override, target edge length or the
 // sheets' own); throws InputError for a count past MaximumSubdivisions.
