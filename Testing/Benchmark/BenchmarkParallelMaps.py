@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 """pvbatch BenchmarkParallelMaps.py PLUGIN CONFIG [SUBDIVISIONS]: one Harmonic Primalize run, timed,
 and one table row: ranks, the whole update, the refinement, 2D and 3D map stages (the first rank's
-Timings), and how the 3D maps were shared. scripts/benchmark runs it serially and under
+Timings), and how the 2D and 3D maps were shared. scripts/benchmark runs it serially and under
 mpiexec -n 2 in one go, so the rows compare."""
 import re
 import sys
@@ -28,7 +28,11 @@ def seconds(stage):
     return float(match.group(1)) if match else float("nan")
 
 
-shared = re.search(r"3D maps shared by \d+ processes: (.*)", timings)
+def shared(maps):
+    match = re.search(maps + r" maps shared by \d+ processes: (.*)", timings)
+    return match.group(1) if match else "-"
+
+
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-print("| %d | %.2f | %.2f | %.2f | %.2f | %s |" % (ranks, wall, seconds("refinement (7.1)"), seconds("2D parameterization (6.1)"),
-                                              seconds("3D parameterization (6.2, 6.3)"), shared.group(1) if shared else "-"))
+print("| %d | %.2f | %.2f | %.2f | %.2f | %s | %s |" % (ranks, wall, seconds("refinement (7.1)"), seconds("2D parameterization (6.1)"),
+                                                   seconds("3D parameterization (6.2, 6.3)"), shared("2D"), shared("3D")))

@@ -47,6 +47,24 @@ match = re.search(r"split sphere: domain of (\d+) tets on (\d+) surface points",
 check(match is not None and int(match.group(1)) > 0 and int(match.group(2)) == 530,
       "a sphere source's pieces on two ranks make one closed surface: its 530 points, a domain of tets (%s)"
       % (match.group(0) if match else None))
+# One rank stopped (aborted) while the maps are shared: the other never waits for it; where the
+# second stops, the first maps what it did not receive and makes the mesh both make together.
+stopper = os.path.join(os.path.dirname(script), "ParallelStop.py")
+result = subprocess.run(command[:6] + ["--symmetric", stopper, ARGS.plugin, ARGS.data], capture_output=True, text=True,
+                        timeout=300, env=environment)
+out = result.stdout + result.stderr
+print(out[-3000:])
+errors = [line for line in out.splitlines() if "ERR|" in line or "Traceback" in line or "WARN|" in line]
+check(result.returncode == 0 and not errors and "rank 0: both ranks: 640 hexes" in out,
+      "a rank stopped while the maps are shared: every rank finishes, exit 0, no error line (%s)" % errors[:3])
+for expected in ("rank 0: second rank stops in the 2D maps: 640 hexes, the same mesh; 2D maps shared by 2 processes: "
+                 "36 of 72 dual faces mapped here, 36 again",
+                 "rank 0: second rank stops in the 3D maps: 640 hexes, the same mesh; 2D maps shared by 2 processes: "
+                 "36 of 72 dual faces mapped here, 0 again for a missing share; 3D maps shared by 2 processes: "
+                 "12 of 24 dual cells mapped here, 12 again",
+                 "rank 0: first rank stops in the 2D maps: 0 hexes, no mesh",
+                 "rank 1: first rank stops in the 2D maps: 0 hexes, no mesh"):
+    check(expected in out, "stopped rank: " + expected)
 # A pvserver of two ranks, pvpython its client: the same chain, the same file.
 with pvserver(2) as (port, server_lines):
     if os.path.exists(temp("cylinder-ogrid-pvserver.msh")):

@@ -23,14 +23,6 @@ EdgeKey Undirected(int a, int b)
   return { std::min(a, b), std::max(a, b) };
 }
 
-struct FaceKeyHash
-{
-  size_t operator()(const std::array<int, 3>& k) const
-  {
-    return (size_t(k[0]) * 73856093u) ^ (size_t(k[1]) * 19349663u) ^ (size_t(k[2]) * 83492791u);
-  }
-};
-
 Vec2 Corner(int k, int n)
 {
   const double a = 2 * M_PI * k / n;
@@ -190,20 +182,30 @@ std::vector<DualFaceMap> GroupIntoDualFaces(const RefinedMesh& refined)
 {
   const auto& points = refined.Tets.Points;
   const auto& triangles = refined.FacetTriangles;
-  // The refined tets on each side of each facet triangle, to orient it.
-  std::unordered_map<std::array<int, 3>, std::vector<int>, FaceKeyHash> tetsOfTriangle;
-  for (const auto& t : triangles)
-    tetsOfTriangle[SortedFace(t)];
-  for (size_t t = 0; t < refined.Tets.Tets.size(); ++t)
-  {
-    const auto& tet = refined.Tets.Tets[t];
-    for (const auto& fc : TetFaces)
+  // The tets at each point, in tet order (offsets into one list), to find the first tet beside
+  // each facet triangle, which orients it: a search around its first point, not a hash of every
+  // tet face (that took half a second on fandisk).
+  const auto& tets = refined.Tets.Tets;
+  std::vector<int> first(points.size() + 1, 0), tetsAt(4 * tets.size());
+  for (const auto& tet : tets)
+    for (int v : tet)
+      ++first[size_t(v) + 1];
+  for (size_t p = 0; p < points.size(); ++p)
+    first[p + 1] += first[p];
+  std::vector<int> next(first.begin(), first.end() - 1);
+  for (size_t t = 0; t < tets.size(); ++t)
+    for (int v : tets[t])
+      tetsAt[size_t(next[size_t(v)]++)] = int(t);
+  const auto tetBeside = [&](const std::array<int, 3>& tri) {
+    for (int i = first[size_t(tri[0])]; i < first[size_t(tri[0]) + 1]; ++i)
     {
-      auto it = tetsOfTriangle.find(SortedFace({ tet[fc[0]], tet[fc[1]], tet[fc[2]] }));
-      if (it != tetsOfTriangle.end())
-        it->second.push_back(int(t));
+      const auto& tet = tets[size_t(tetsAt[size_t(i)])];
+      const auto has = [&tet](int v) { return std::find(tet.begin(), tet.end(), v) != tet.end(); };
+      if (has(tri[1]) && has(tri[2]))
+        return tetsAt[size_t(i)];
     }
-  }
+    return -1;
+  };
   std::map<std::pair<int, ElementCode>, DualFaceMap> faces;
   for (size_t t = 0; t < triangles.size(); ++t)
   {
@@ -213,7 +215,7 @@ std::vector<DualFaceMap> GroupIntoDualFaces(const RefinedMesh& refined)
     face.Code = facet.Code;
     std::array<int, 3> tri = triangles[t];
     const Vec3 normal = (points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]);
-    for (int tet : tetsOfTriangle.at(SortedFace(tri)))
+    if (const int tet = tetBeside(tri); tet >= 0)
     {
       const bool front = facet.Sheet < 0 || refined.DualCellCodes[refined.TetDualCell[tet]][facet.Sheet] == '+';
       const auto& v = refined.Tets.Tets[tet];
@@ -223,7 +225,6 @@ std::vector<DualFaceMap> GroupIntoDualFaces(const RefinedMesh& refined)
       const bool intoTet = facet.Sheet >= 0 && front;
       if (intoTet ? side < 0 : side > 0)
         std::swap(tri[1], tri[2]);
-      break;
     }
     face.Triangles.push_back(tri);
   }
