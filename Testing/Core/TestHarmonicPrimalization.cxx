@@ -268,6 +268,43 @@ TEST(HarmonicPrimalization, FandiskKeepsEveryFeatureAfterTheFinalAdjustment)
   EXPECT_LT(after.SurfaceCoverage, 0.03); // chords of the curved faces
 }
 
+// Fandisk's 3D maps: no folded tet is left with all four corners on its cell's faces (no free
+// vertex could open it; there were 439 such tets, and the report, which counted only tets with a
+// free vertex, did not show them), and the report counts every folded tet, as counted here
+// independently from the maps' tets and values.
+TEST(HarmonicPrimalization, FandiskMapsKeepNoFoldBetweenBoundaryPointsAndReportEveryFold)
+{
+  const ChainRun r = RunDataConfiguration("fandisk.json");
+  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  const dsm::PrimalizationMaps maps =
+    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  int folded = 0, betweenBoundaryPoints = 0;
+  for (const dsm::DualCellMap& cell : maps.Cells)
+  {
+    std::map<std::array<int, 3>, int> uses; // a triangle one tet uses is on the cell's faces
+    for (const auto& t : cell.Tets)
+      for (const auto& f : dsm::TetFaces)
+        ++uses[dsm::SortedFace({ t[f[0]], t[f[1]], t[f[2]] })];
+    std::vector<char> onFaces(cell.Points.size(), 0);
+    for (const auto& [triangle, count] : uses)
+      if (count == 1)
+        for (int p : triangle)
+          onFaces[size_t(p)] = 1;
+    for (const auto& t : cell.Tets)
+    {
+      const dsm::Vec3& a = cell.UVW[size_t(t[0])];
+      if ((cell.UVW[size_t(t[1])] - a).cross(cell.UVW[size_t(t[2])] - a).dot(cell.UVW[size_t(t[3])] - a) > 0)
+        continue;
+      ++folded;
+      betweenBoundaryPoints += std::all_of(t.begin(), t.end(), [&](int p) { return onFaces[size_t(p)]; });
+    }
+  }
+  EXPECT_EQ(betweenBoundaryPoints, 0);
+  EXPECT_EQ(dsm::InvertedMapTets(maps), folded);
+  EXPECT_LE(folded, 60); // 52 on 2026-12-21, each with a free vertex the untangling could not place
+  EXPECT_NE(maps.Timings.find(" -> " + std::to_string(folded) + "\n"), std::string::npos) << maps.Timings;
+}
+
 // The final adjustment does not follow the last digits of its input: fandisk's lattice, moved by
 // 1e-12 of a hex edge (what another summation order would change), ends with nearly the same
 // mean and 1st percentile (before each round of the shape optimization converged and step 5b

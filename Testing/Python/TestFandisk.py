@@ -34,8 +34,8 @@ grid = fetch(mesh)
 check(grid.GetNumberOfCells() == 39 * 64, "2 subdivisions per side: 2496 hexes (got %d)" % grid.GetNumberOfCells())
 valid, min_sj, _ = validate(mesh)
 check(valid and min_sj > 0, "the fandisk mesh is valid (min scaled Jacobian %.3f)" % min_sj)
-check(0 <= field(grid, "InvertedMapTets") <= 45,
-      "the 3D maps keep at most 45 inverted tets (README 43), which the hex stage untangles (got %s)"
+check(0 <= field(grid, "InvertedMapTets") <= 60,
+      "the 3D maps keep at most 60 inverted tets of any kind (README 52), which the hex stage untangles (got %s)"
       % field(grid, "InvertedMapTets"))
 report = dsmtest.report_of(mesh)
 check("feature nodes missing 0 of 24, feature arcs missing 0 of 34" in report,

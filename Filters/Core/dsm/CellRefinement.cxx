@@ -15,19 +15,35 @@ Edge Sorted(int a, int b)
   return { std::min(a, b), std::max(a, b) };
 }
 
-// Edges of the triangles that only one tet uses: the cell's boundary.
-std::set<Edge> BoundaryEdges(const std::vector<std::array<int, 4>>& tets)
+// Of `candidates`, those on the cell's boundary: an edge of a triangle that only one tet uses.
+// Around an edge each of its triangles is a third point, which an inner triangle has twice.
+std::set<Edge> OnTheBoundary(const std::set<Edge>& candidates, const std::vector<std::array<int, 4>>& tets)
 {
-  std::map<std::array<int, 3>, int> uses;
+  std::map<Edge, std::vector<int>> thirdPoints;
+  for (const Edge& e : candidates)
+    thirdPoints[e];
   for (const auto& t : tets)
-    for (const auto& f : TetFaces)
-      ++uses[SortedFace({ t[f[0]], t[f[1]], t[f[2]] })];
-  std::set<Edge> edges;
-  for (const auto& [f, count] : uses)
-    if (count == 1)
-      for (int k = 0; k < 3; ++k)
-        edges.insert(Sorted(f[k], f[(k + 1) % 3]));
-  return edges;
+    for (const auto& e : TetEdges)
+    {
+      const auto found = thirdPoints.find(Sorted(t[e[0]], t[e[1]]));
+      if (found == thirdPoints.end())
+        continue;
+      for (int k = 0; k < 4; ++k)
+        if (k != e[0] && k != e[1])
+          found->second.push_back(t[k]);
+    }
+  std::set<Edge> boundary;
+  for (auto& [edge, points] : thirdPoints)
+  {
+    std::sort(points.begin(), points.end());
+    for (size_t i = 0; i < points.size(); ++i)
+      if ((i == 0 || points[i - 1] != points[i]) && (i + 1 == points.size() || points[i + 1] != points[i]))
+      {
+        boundary.insert(edge);
+        break;
+      }
+  }
+  return boundary;
 }
 
 // Splits each edge at its middle; every tet around it becomes two (a by m in one, b by m in the
@@ -67,7 +83,6 @@ void SplitEdgesAtMidpoints(std::vector<Vec3>& xyz, std::vector<std::array<int, 4
 int SplitInteriorEdgesBetweenBoundaryPoints(std::vector<Vec3>& xyz, std::vector<char>& onBoundary,
   std::vector<std::array<int, 4>>& tets, const std::vector<char>& where)
 {
-  const std::set<Edge> boundary = BoundaryEdges(tets);
   std::set<Edge> split;
   for (size_t i = 0; i < tets.size(); ++i)
     for (const auto& e : TetEdges)
@@ -76,9 +91,11 @@ int SplitInteriorEdgesBetweenBoundaryPoints(std::vector<Vec3>& xyz, std::vector<
         break;
       const auto& t = tets[i];
       const Edge edge = Sorted(t[e[0]], t[e[1]]);
-      if (onBoundary[edge[0]] && onBoundary[edge[1]] && !boundary.count(edge))
+      if (onBoundary[edge[0]] && onBoundary[edge[1]])
         split.insert(edge);
     }
+  for (const Edge& edge : OnTheBoundary(split, tets))
+    split.erase(edge);
   const int before = int(xyz.size());
   SplitEdgesAtMidpoints(xyz, tets, split);
   onBoundary.resize(xyz.size(), 0);

@@ -3,7 +3,10 @@
 // its tets has tets whose four corners all lie on the cell's faces; the 3D map there is the
 // boundary values alone, and it folds where those do not make a positive tet. Splitting each
 // interior edge between two boundary points at its middle adds free points there and leaves the
-// cell's boundary triangles, hence its faces' 2D maps and its neighbours, as they are.
+// cell's boundary triangles, hence its faces' 2D maps and its neighbours, as they are. Used around
+// the folds an untangling leaves (RefineWhereFolded), then around the folded tets of four boundary
+// corners that are left, alone, with the rest of the map kept (OpenFoldsBetweenBoundaryPoints;
+// both in HarmonicPrimalization.cxx).
 #pragma once
 
 #include "dsm/Types.h"

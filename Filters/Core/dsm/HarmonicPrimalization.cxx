@@ -251,8 +251,8 @@ int CountInverted(const std::vector<Vec3>& uvw, const std::vector<std::array<int
   return int(std::count_if(tets.begin(), tets.end(), [&](const auto& t) { return IsInverted(uvw, t); }));
 }
 
-// The 3D harmonic map with cotangent weights, then the untangling where it folds.
-void SolveCellMap(DualCellMap& cell, const std::unordered_map<int, Vec3>& fixed, const UntanglingOptions& untangling)
+// The cell's harmonic map with cotangent weights and the values `fixed` gives.
+std::vector<Vec3> HarmonicCellMap(const DualCellMap& cell, const std::unordered_map<int, Vec3>& fixed)
 {
   DirichletSystem<3> system(cell.Points, fixed);
   for (const auto& tet : cell.Tets)
@@ -267,7 +267,15 @@ void SolveCellMap(DualCellMap& cell, const std::unordered_map<int, Vec3>& fixed,
       system.Add(i, j, w);
       system.Add(j, i, w);
     }
-  cell.UVW = system.Solve("dual cell " + cell.Code);
+  return system.Solve("dual cell " + cell.Code);
+}
+
+// The 3D harmonic map with cotangent weights, then the untangling where it folds. InvertedTets
+// are then the folds with a free vertex (what the untangling could move), which decide on the
+// refinement; ParameterizeDualCells counts every fold at the end.
+void SolveCellMap(DualCellMap& cell, const std::unordered_map<int, Vec3>& fixed, const UntanglingOptions& untangling)
+{
+  cell.UVW = HarmonicCellMap(cell, fixed);
   cell.InvertedTets = CountInverted(cell.UVW, cell.Tets);
   if (cell.InvertedTets == 0)
     return;
@@ -295,7 +303,6 @@ std::vector<char> NearInverted(const std::vector<Vec3>& uvw, const std::vector<s
 // (CellRefinement.h) and mapped again, round after round while that folds less.
 void RefineWhereFolded(DualCellMap& cell, const std::unordered_map<int, Vec3>& fixed, const UntanglingOptions& untangling)
 {
-  const int before = cell.InvertedTets;
   for (int round = 0; round < CellRefinementRounds && CountInverted(cell.UVW, cell.Tets) > 0; ++round)
   {
     DualCellMap refined = cell;
@@ -315,8 +322,70 @@ void RefineWhereFolded(DualCellMap& cell, const std::unordered_map<int, Vec3>& f
       break;
     cell = std::move(refined);
   }
-  if (cell.AddedPoints > 0)
-    cell.InvertedBeforeRefinement = before;
+}
+
+// A tet whose four corners lie on the cell's faces has only boundary values, so no untangling
+// can open its fold (UntangleMap moves free vertices). Its interior edges are split and only the
+// new points are mapped (harmonic, every other point where it is) and repaired: the rest of the
+// map, and so the lattice away from these tets, stays as it was.
+void OpenFoldsBetweenBoundaryPoints(DualCellMap& cell, const std::unordered_map<int, Vec3>& fixed,
+  const UntanglingOptions& untangling)
+{
+  std::vector<char> onBoundary(cell.Points.size()), held(cell.Tets.size(), 0);
+  for (size_t i = 0; i < cell.Points.size(); ++i)
+    onBoundary[i] = fixed.count(cell.Points[i]) ? 1 : 0;
+  for (size_t t = 0; t < cell.Tets.size(); ++t)
+    held[t] = IsInverted(cell.UVW, cell.Tets[t]) &&
+      std::all_of(cell.Tets[t].begin(), cell.Tets[t].end(), [&](int p) { return onBoundary[p]; });
+  if (std::count(held.begin(), held.end(), char(1)) == 0)
+    return;
+  DualCellMap refined = cell;
+  const size_t old = refined.Points.size();
+  const int added = SplitInteriorEdgesBetweenBoundaryPoints(refined.XYZ, onBoundary, refined.Tets, held);
+  if (added == 0)
+    return;
+  for (int k = 0; k < added; ++k)
+    refined.Points.push_back(-1 - (refined.AddedPoints + k));
+  refined.AddedPoints += added;
+  refined.UVW.resize(refined.Points.size());
+  // Only the tets at the new points can change: they are mapped on their own.
+  DualCellMap patch;
+  std::vector<int> local(refined.Points.size(), -1), global;
+  for (const auto& tet : refined.Tets)
+  {
+    if (std::none_of(tet.begin(), tet.end(), [old](int p) { return size_t(p) >= old; }))
+      continue;
+    std::array<int, 4> t;
+    for (int k = 0; k < 4; ++k)
+    {
+      if (local[tet[k]] < 0)
+      {
+        local[tet[k]] = int(global.size());
+        global.push_back(tet[k]);
+      }
+      t[k] = local[tet[k]];
+    }
+    patch.Tets.push_back(t);
+  }
+  std::unordered_map<int, Vec3> kept;
+  std::vector<char> isFixed(global.size(), 0);
+  for (size_t i = 0; i < global.size(); ++i)
+  {
+    patch.Points.push_back(refined.Points[global[i]]);
+    patch.XYZ.push_back(refined.XYZ[global[i]]);
+    if (size_t(global[i]) < old)
+    {
+      kept[patch.Points.back()] = cell.UVW[global[i]];
+      isFixed[i] = 1;
+    }
+  }
+  patch.Code = cell.Code;
+  patch.UVW = HarmonicCellMap(patch, kept);
+  UntangleMap<3>(patch.UVW, patch.Tets, isFixed, TetShapes(patch.XYZ, patch.Tets), untangling);
+  for (size_t i = 0; i < global.size(); ++i)
+    refined.UVW[global[i]] = patch.UVW[i];
+  if (CountInverted(refined.UVW, refined.Tets) < CountInverted(cell.UVW, cell.Tets))
+    cell = std::move(refined);
 }
 }
 
@@ -342,8 +411,13 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
     for (const auto& [f, reversed] : cellFaces[c])
       options.Feasible = options.Feasible && faces[f].FlippedTriangles == 0;
     SolveCellMap(cell, fixed, options);
+    const int before = CountInverted(cell.UVW, cell.Tets);
     if (cell.InvertedTets > 0)
       RefineWhereFolded(cell, fixed, options);
+    OpenFoldsBetweenBoundaryPoints(cell, fixed, options);
+    cell.InvertedTets = CountInverted(cell.UVW, cell.Tets);
+    if (cell.AddedPoints > 0)
+      cell.InvertedBeforeRefinement = before;
     std::vector<int> local(cell.Points.size());
     std::iota(local.begin(), local.end(), 0);
     cell.Locator = std::make_shared<ParameterLocator>(cell.UVW, cell.Tets, local, "dual cell " + cell.Code);

@@ -28,7 +28,7 @@ struct DualCellMap
   std::vector<Vec3> XYZ;             // per entry of Points
   std::vector<Vec3> UVW;             // per entry of Points
   std::vector<std::array<int, 4>> Tets; // indices into Points
-  int InvertedTets = 0;              // tets with a free vertex whose UVW image stays inverted after untangling
+  int InvertedTets = 0;              // tets whose UVW image stays inverted after untangling and refinement
   int AddedPoints = 0;               // by the local refinement (CellRefinement.h), where the map folded
   int InvertedBeforeRefinement = 0;  // the inverted tets that made it refine
   std::shared_ptr<const ParameterLocator> Locator; // UVW -> XYZ, built with the map
