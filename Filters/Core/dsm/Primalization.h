@@ -53,7 +53,8 @@ struct LocalRefinementOptions
 // goes on to the lattice (ShareCells: there the other processes' shares, elsewhere nothing).
 // Whatever a process does not receive (an empty or unfitting share: another process stopped, or
 // solved on another refined mesh) it maps itself, so the maps are always those one process would
-// make; once Live is false (a process stopped) each maps everything itself.
+// make; once Live is false (a process stopped) each maps everything itself. An exchange may also
+// throw Aborted where this process's work is no longer wanted (the VTK filter's other ranks).
 struct MapSharing
 {
   std::function<bool()> Live;
