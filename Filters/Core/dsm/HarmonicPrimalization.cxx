@@ -324,32 +324,12 @@ void RefineWhereFolded(DualCellMap& cell, const std::unordered_map<int, Vec3>& f
   }
 }
 
-// A tet whose four corners lie on the cell's faces has only boundary values, so no untangling
-// can open its fold (UntangleMap moves free vertices). Its interior edges are split and only the
-// new points are mapped (harmonic, every other point where it is) and repaired: the rest of the
-// map, and so the lattice away from these tets, stays as it was.
-void OpenFoldsBetweenBoundaryPoints(DualCellMap& cell, const std::unordered_map<int, Vec3>& fixed,
-  const UntanglingOptions& untangling)
+// The UVW of `refined`'s points from `old` on (new points): harmonic on the tets at them, with every
+// other point where `uvw` has it, then the repair; the other points keep `uvw`.
+void MapNewPointsOnly(DualCellMap& refined, const std::vector<Vec3>& uvw, size_t old, const UntanglingOptions& untangling)
 {
-  std::vector<char> onBoundary(cell.Points.size()), held(cell.Tets.size(), 0);
-  for (size_t i = 0; i < cell.Points.size(); ++i)
-    onBoundary[i] = fixed.count(cell.Points[i]) ? 1 : 0;
-  for (size_t t = 0; t < cell.Tets.size(); ++t)
-    held[t] = IsInverted(cell.UVW, cell.Tets[t]) &&
-      std::all_of(cell.Tets[t].begin(), cell.Tets[t].end(), [&](int p) { return onBoundary[p]; });
-  if (std::count(held.begin(), held.end(), char(1)) == 0)
-    return;
-  DualCellMap refined = cell;
-  const size_t old = refined.Points.size();
-  const int added = SplitInteriorEdgesBetweenBoundaryPoints(refined.XYZ, onBoundary, refined.Tets, held);
-  if (added == 0)
-    return;
-  for (int k = 0; k < added; ++k)
-    refined.Points.push_back(-1 - (refined.AddedPoints + k));
-  refined.AddedPoints += added;
-  refined.UVW.resize(refined.Points.size());
-  // Only the tets at the new points can change: they are mapped on their own.
-  DualCellMap patch;
+  DualCellMap patch; // the tets at the new points, on their own points
+  patch.Code = refined.Code;
   std::vector<int> local(refined.Points.size(), -1), global;
   for (const auto& tet : refined.Tets)
   {
@@ -375,15 +355,42 @@ void OpenFoldsBetweenBoundaryPoints(DualCellMap& cell, const std::unordered_map<
     patch.XYZ.push_back(refined.XYZ[global[i]]);
     if (size_t(global[i]) < old)
     {
-      kept[patch.Points.back()] = cell.UVW[global[i]];
+      kept[patch.Points.back()] = uvw[global[i]];
       isFixed[i] = 1;
     }
   }
-  patch.Code = cell.Code;
   patch.UVW = HarmonicCellMap(patch, kept);
   UntangleMap<3>(patch.UVW, patch.Tets, isFixed, TetShapes(patch.XYZ, patch.Tets), untangling);
+  refined.UVW = uvw;
+  refined.UVW.resize(refined.Points.size());
   for (size_t i = 0; i < global.size(); ++i)
     refined.UVW[global[i]] = patch.UVW[i];
+}
+
+// A tet whose four corners lie on the cell's faces has only boundary values, so no untangling
+// can open its fold (UntangleMap moves free vertices). Its interior edges are split and only the
+// new points are mapped: the rest of the map, and so the lattice away from these tets, stays as
+// it was.
+void OpenFoldsBetweenBoundaryPoints(DualCellMap& cell, const std::unordered_map<int, Vec3>& fixed,
+  const UntanglingOptions& untangling)
+{
+  std::vector<char> onBoundary(cell.Points.size()), held(cell.Tets.size(), 0);
+  for (size_t i = 0; i < cell.Points.size(); ++i)
+    onBoundary[i] = fixed.count(cell.Points[i]) ? 1 : 0;
+  for (size_t t = 0; t < cell.Tets.size(); ++t)
+    held[t] = IsInverted(cell.UVW, cell.Tets[t]) &&
+      std::all_of(cell.Tets[t].begin(), cell.Tets[t].end(), [&](int p) { return onBoundary[p]; });
+  if (std::count(held.begin(), held.end(), char(1)) == 0)
+    return;
+  DualCellMap refined = cell;
+  const size_t old = refined.Points.size();
+  const int added = SplitInteriorEdgesBetweenBoundaryPoints(refined.XYZ, onBoundary, refined.Tets, held);
+  if (added == 0)
+    return;
+  for (int k = 0; k < added; ++k)
+    refined.Points.push_back(-1 - (refined.AddedPoints + k));
+  refined.AddedPoints += added;
+  MapNewPointsOnly(refined, cell.UVW, old, untangling);
   if (CountInverted(refined.UVW, refined.Tets) < CountInverted(cell.UVW, cell.Tets))
     cell = std::move(refined);
 }
