@@ -4,7 +4,9 @@
 
 #include "dsm/DualFaceParameterization.h"
 
+#include <cmath>
 #include <map>
+#include <set>
 
 using namespace dsmtest;
 using dsm::Vec2;
@@ -96,4 +98,66 @@ TEST(DualFaceParameterization, CylinderOGrid)
     triangles += f.Sheet >= 0 && !f.TouchesBoundary && f.Sides == 3 ? 1 : 0;
   EXPECT_EQ(triangles, 8);
   ExpectBijective(faces);
+}
+
+// A closed feature loop (a rim, no nodes) starts somewhere along its polyline, and that start
+// is no node: where it lies inside a boundary dual face, the face's center still goes to the
+// middle of the loop's run through the face (paper Fig. 18c), not to where the polyline starts.
+// The O-grid's cross planes are turned so that the top rim starts a quarter of the way into a
+// quadrant (before the fix, its center sat at that start, 22.5 degrees off: raw lattice hexes of
+// 0.14 at 6 per side, 0.06 at 12 where every other hex was above 0.76).
+TEST(DualFaceParameterization, AClosedLoopsStartInsideAFaceIsNotTheFaceCenter)
+{
+  const ChainRun plain = RunConfiguration(Configuration("cylinder.off", CylinderOGridSheets()));
+  const auto& points = plain.Domain.Tets.Points;
+  const dsm::FeatureGraph& features = plain.Domain.Features;
+  int rim = -1;
+  for (size_t a = 0; a < features.Arcs.size(); ++a)
+    if (features.IsClosedLoop(a) && points[features.Arcs[a].front()].z() > 0.49)
+      rim = int(a);
+  ASSERT_GE(rim, 0) << "the cylinder's top rim is a closed loop";
+  const auto angle = [&](int p) { return std::atan2(points[p].y(), points[p].x()) * 180 / M_PI; };
+  const double start = angle(features.Arcs[rim].front());
+  // The planes meet the rim at alpha + k 90 degrees; alpha = start - 22.5.
+  const double alpha = (start - 22.5) * M_PI / 180;
+  const std::string sheets = R"({"type": "cylinder", "center": [0,0,0], "axis": [0,0,1], "radius": 0.25},)" +
+    Plane(0, 0, 0, -std::sin(alpha), std::cos(alpha), 0) + "," + Plane(0, 0, 0, std::cos(alpha), std::sin(alpha), 0) +
+    "," + Plane(0, 0, -0.2, 0, 0, 1) + "," + Plane(0, 0, 0.2, 0, 0, 1);
+  const ChainRun r = RunConfiguration(Configuration("cylinder.off", sheets));
+  ASSERT_TRUE(r.Diagnostics.empty());
+  const dsm::FeatureGraph& turned = r.Domain.Features;
+  const dsm::RefinedMesh refined = dsm::RefineConforming(r.Domain.Tets, r.Values);
+  const auto faces = dsm::ParameterizeDualFaces(refined, turned);
+  ExpectBijective(faces);
+  std::set<int> onRim;
+  for (size_t a = 0; a < turned.Arcs.size(); ++a)
+    if (turned.IsClosedLoop(a) && points[turned.Arcs[a].front()].z() > 0.49)
+      onRim.insert(turned.Arcs[a].begin(), turned.Arcs[a].end());
+  ASSERT_EQ(onRim.size(), 48u) << "the same surface, the same rim";
+  int checked = 0;
+  for (const auto& f : faces)
+  {
+    if (f.Sheet >= 0)
+      continue;
+    int center = -1;
+    double from = 180, to = -180; // the face's rim points, in degrees from its center
+    for (size_t i = 0; i < f.Points.size(); ++i)
+      if (onRim.count(f.Points[i]) && f.UV[i].norm() < 1e-12)
+        center = f.Points[i];
+    if (center < 0)
+      continue;
+    for (int p : f.Points)
+      if (onRim.count(p))
+      {
+        const double d = std::remainder(angle(p) - angle(center), 360.0);
+        from = std::min(from, d);
+        to = std::max(to, d);
+      }
+    ++checked;
+    // One rim edge is 7.5 degrees; the middle vertex is the one nearest the middle.
+    EXPECT_LE(std::abs(from + to), 7.5 + 1e-9)
+      << "dual face " << f.Code << ": its center is at " << angle(center) << " degrees, its rim runs from " << from
+      << " to " << to << " degrees from there (the rim's polyline starts at " << start << ")";
+  }
+  EXPECT_EQ(checked, 4) << "the four top outer quadrants, each with the rim running through";
 }

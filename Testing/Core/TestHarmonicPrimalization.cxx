@@ -138,6 +138,9 @@ TEST(HarmonicPrimalization, CylinderOGrid)
   EXPECT_EQ(p.Report.FeatureArcsMissing, 0); // the two rims
   EXPECT_LT(p.Report.BoundaryDistance, 0.005);
   EXPECT_LT(p.Report.SurfaceCoverage, 0.05); // the rims' chords
+  // The lattice itself, before any adjustment: 0.82, as even in every quadrant as the design
+  // (0.16 while the top rim's start, inside a boundary dual face, was taken for its center).
+  EXPECT_GT(p.Report.MinScaledJacobian, 0.8);
   std::cout << "cylinder O-grid: min scaled Jacobian " << p.Report.MinScaledJacobian << ", mean "
             << p.Report.MeanScaledJacobian << std::endl;
 }
@@ -578,8 +581,8 @@ TEST(HexSmoothing, ImprovesTheOGridAndKeepsItValidAndOnItsFeatures)
             << p.Report.MeanScaledJacobian << " -> " << after.MeanScaledJacobian << std::endl;
   EXPECT_TRUE(after.Valid()) << after.Describe();
   EXPECT_GE(after.MinScaledJacobian, p.Report.MinScaledJacobian);
-  EXPECT_GT(after.MinScaledJacobian, 0.84);  // the README's 0.85
-  EXPECT_GT(after.MeanScaledJacobian, 0.955); // the README's 0.96
+  EXPECT_GT(after.MinScaledJacobian, 0.845); // the README's 0.857
+  EXPECT_GT(after.MeanScaledJacobian, 0.955); // the README's 0.962
   EXPECT_EQ(after.FeatureArcsMissing, 0);
   EXPECT_LT(after.BoundaryDistance, 1e-6);
   EXPECT_LT(after.SurfaceCoverage, 0.05); // chords of the cylinder's rims
@@ -596,7 +599,7 @@ TEST(HarmonicPrimalization, CylinderOGridAtEightPerSideKeepsItsQuality)
   ASSERT_TRUE(p.Accepted()) << p.Refusal;
   std::cout << p.Report.Describe() << std::endl;
   EXPECT_EQ(p.Mesh.Hexes.size(), 10u * 16 * 16 * 16);
-  EXPECT_GT(p.Report.MinScaledJacobian, 0.85);           // the README's 0.860
+  EXPECT_GT(p.Report.MinScaledJacobian, 0.85);           // the README's 0.861
   EXPECT_GT(p.Report.Percentile1ScaledJacobian, 0.97);   // 0.975
   EXPECT_GT(p.Report.Percentile5ScaledJacobian, 0.99);   // 0.993
   EXPECT_GT(p.Report.MeanScaledJacobian, 0.995);         // 0.996

@@ -509,6 +509,19 @@ void FeatureValuesInside(const FaceMesh& mesh, const DualFaceMap& face, const st
       if (onLoop(p) && pieces.back().size() > 1)
         pieces.push_back({ p });
     }
+    // A closed loop's first point is where its polyline starts, not a node: where it lies inside
+    // the face, the run through it is one piece, not two ending there (which would put the face's
+    // center at that point; the cylinder O-grid's top rim, hexes of 0.06 at 12 per side).
+    const bool closed = arc.size() > 2 && arc.front() == arc.back();
+    if (closed && inFace.count(arc.front()) && !onLoop(arc.front()) && pieces.size() > 1)
+    {
+      std::vector<int>& last = pieces.back().empty() ? pieces[pieces.size() - 2] : pieces.back();
+      if (&last != &pieces.front() && !last.empty() && last.back() == arc.front())
+      {
+        last.insert(last.end(), pieces.front().begin() + 1, pieces.front().end());
+        pieces.front().clear();
+      }
+    }
     for (const auto& piece : pieces)
     {
       if (piece.size() < 2)
