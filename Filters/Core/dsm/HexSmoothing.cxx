@@ -54,7 +54,8 @@ double MoveQuality(const std::vector<Vec3>& points, const std::array<int, 8>& he
 // Where each hex-mesh vertex may go: anywhere, on the surface, along one arc, or nowhere.
 struct VertexPlaces
 {
-  std::vector<std::set<int>> Neighbors, BoundaryNeighbors;
+  // Sorted and without repeats (vectors, not sets: a set's nodes cost several times the memory).
+  std::vector<std::vector<int>> Neighbors, BoundaryNeighbors;
   std::vector<std::vector<int>> HexesOf;
   std::vector<char> OnBoundary;
   std::vector<Kind> Places;
@@ -77,8 +78,8 @@ struct VertexPlaces
         HexesOf[v].push_back(int(h));
       for (const auto& e : HexEdges)
       {
-        Neighbors[hexes[h][e[0]]].insert(hexes[h][e[1]]);
-        Neighbors[hexes[h][e[1]]].insert(hexes[h][e[0]]);
+        Neighbors[hexes[h][e[0]]].push_back(hexes[h][e[1]]);
+        Neighbors[hexes[h][e[1]]].push_back(hexes[h][e[0]]);
       }
     }
     OnBoundary.assign(n, 0);
@@ -86,8 +87,15 @@ struct VertexPlaces
       for (int k = 0; k < 4; ++k)
       {
         OnBoundary[q[k]] = 1;
-        BoundaryNeighbors[q[k]].insert(q[(k + 1) % 4]);
-        BoundaryNeighbors[q[(k + 1) % 4]].insert(q[k]);
+        BoundaryNeighbors[q[k]].push_back(q[(k + 1) % 4]);
+        BoundaryNeighbors[q[(k + 1) % 4]].push_back(q[k]);
+      }
+    for (auto* lists : { &Neighbors, &BoundaryNeighbors })
+      for (auto& list : *lists)
+      {
+        std::sort(list.begin(), list.end());
+        list.erase(std::unique(list.begin(), list.end()), list.end());
+        list.shrink_to_fit();
       }
     for (const auto& arc : features.Arcs)
     {
@@ -384,7 +392,8 @@ void RecoverClosedLoop(std::vector<Vec3>& points, VertexPlaces& places, const st
   {
     const auto [sFrom, from] = onLoop[i];
     auto [sTo, to] = onLoop[(i + 1) % onLoop.size()];
-    if (places.BoundaryNeighbors[size_t(from)].count(to))
+    const auto& around = places.BoundaryNeighbors[size_t(from)];
+    if (std::binary_search(around.begin(), around.end(), to))
       continue;
     if (sTo <= sFrom)
       sTo += arcLength.Total();
@@ -653,7 +662,7 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
     const std::vector<Vec3> kept = points;
     CornerTets(points, near, tets, shapes);
     const HexVertexPlaces onPlaces(places, distance, freedom);
-    if (SmoothMap<3>(points, tets, fixed, shapes, options.Untangling, freedom, &onPlaces,
+    if (SmoothMap<3>(points, tets, fixed, std::move(shapes), options.Untangling, freedom, &onPlaces,
           options.ShapeOptimizationIterations) == 0)
     {
       points = kept;

@@ -121,27 +121,33 @@ public:
     , Theta(options.VolumeWeight)
     , MinimumQuality(options.MinimumQuality)
   {
-    // Rest shapes scaled so that their total measure is the image's: det J is 1 on average.
+    // Rest shapes scaled so that their total measure is the image's: det J is 1 on average. Each
+    // rest shape is made twice rather than kept: on a large hex mesh a second copy of them all
+    // would be most of the optimization's memory.
+    const auto restShape = [&](int s) {
+      Mat<D> rest = shapes.empty() ? RegularSimplex<D>() : shapes[s];
+      const double size = rest.colwise().norm().mean();
+      if (!(rest.determinant() > 1e-15 * std::pow(size, D))) // a flat shape has no inverse
+        rest = size * RegularSimplex<D>();
+      return rest;
+    };
     double restTotal = 0, imageSigned = 0, imageAbsolute = 0;
-    std::vector<Mat<D>> rest(involved.size());
-    for (size_t i = 0; i < involved.size(); ++i)
+    for (const int s : involved)
     {
-      const int s = involved[i];
-      rest[i] = shapes.empty() ? RegularSimplex<D>() : shapes[s];
-      const double size = rest[i].colwise().norm().mean();
-      if (!(rest[i].determinant() > 1e-15 * std::pow(size, D))) // a flat shape has no inverse
-        rest[i] = size * RegularSimplex<D>();
-      restTotal += rest[i].determinant();
+      restTotal += restShape(s).determinant();
       const double m = ImageEdges<D>(Image, Simplices[s]).determinant();
       imageSigned += m;
       imageAbsolute += std::abs(m);
     }
     const double target = imageSigned > 0 ? imageSigned : imageAbsolute;
     const double scale = restTotal > 0 && target > 0 ? std::pow(target / restTotal, 1.0 / D) : 1.0;
-    for (size_t i = 0; i < involved.size(); ++i)
+    Weight.reserve(involved.size());
+    InverseRest.reserve(involved.size());
+    for (const int s : involved)
     {
-      Weight.push_back(rest[i].determinant() / restTotal);
-      InverseRest.push_back((scale * rest[i]).inverse());
+      const Mat<D> rest = restShape(s);
+      Weight.push_back(rest.determinant() / restTotal);
+      InverseRest.push_back((scale * rest).inverse());
     }
   }
 
@@ -634,7 +640,7 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
 
 template <int D>
 int SmoothMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector<std::array<int, D + 1>>& simplices,
-  const std::vector<char>& fixed, const std::vector<SimplexShape<D>>& shapes, const UntanglingOptions& options,
+  const std::vector<char>& fixed, std::vector<SimplexShape<D>> shapes, const UntanglingOptions& options,
   const std::vector<Freedom<D>>& slidingAtStart, const SlidingPlaces<D>* places, int iterations)
 {
   std::vector<Freedom<D>> sliding = slidingAtStart;
@@ -647,6 +653,7 @@ int SmoothMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector
     return 0;
   const RegionIndex index = IndexRegion(image.size(), simplices.size(), region, around);
   RegionEnergy<D> energy(image, simplices, region, index.VariableOf, index.Involved, shapes, sliding, options);
+  std::vector<SimplexShape<D>>().swap(shapes); // the energy has their inverses
   // The regularization at its floor: chi(det) is det where the map is injective, and the
   // energy's barrier at det = 0 keeps it so.
   energy.Eps = 1e-10;
@@ -677,7 +684,7 @@ template UntanglingResult UntangleMap<3>(std::vector<Vec3>&, const std::vector<s
   const std::vector<char>&, const std::vector<SimplexShape<3>>&, const UntanglingOptions&, const std::vector<Freedom<3>>&,
   const SlidingPlaces<3>*);
 template int SmoothMap<3>(std::vector<Vec3>&, const std::vector<std::array<int, 4>>&, const std::vector<char>&,
-  const std::vector<SimplexShape<3>>&, const UntanglingOptions&, const std::vector<Freedom<3>>&, const SlidingPlaces<3>*, int);
+  std::vector<SimplexShape<3>>, const UntanglingOptions&, const std::vector<Freedom<3>>&, const SlidingPlaces<3>*, int);
 template int CountFolded<2>(const std::vector<Vec2>&, const std::vector<std::array<int, 3>>&, const std::vector<char>&, double);
 template int CountFolded<3>(const std::vector<Vec3>&, const std::vector<std::array<int, 4>>&, const std::vector<char>&, double);
 template bool IsFolded<2>(const std::vector<Vec2>&, const std::array<int, 3>&, double);

@@ -116,9 +116,10 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
 // `iterations` L-BFGS iterations, sliding vertices put back on their places at the end. Nothing
 // moves on a map that is not injective (that is UntangleMap's). Returns the iterations run. The
 // caller judges the result (the hex stage keeps it only if no hex got worse than the worst).
+// `shapes` is taken (move it in): it is freed once the energy has their inverses.
 template <int D>
 int SmoothMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector<std::array<int, D + 1>>& simplices,
-  const std::vector<char>& fixed, const std::vector<SimplexShape<D>>& shapes, const UntanglingOptions& options,
+  const std::vector<char>& fixed, std::vector<SimplexShape<D>> shapes, const UntanglingOptions& options,
   const std::vector<Freedom<D>>& sliding, const SlidingPlaces<D>* places, int iterations);
 
 // A simplex folded in the sense of UntanglingOptions::MinimumQuality.
