@@ -3,6 +3,7 @@
 
 #include "dsm/CellRefinement.h"
 #include "dsm/DirichletSystem.h"
+#include "dsm/HexMeshTopology.h"
 #include "dsm/HexMeshValidator.h"
 #include "dsm/MapShares.h"
 #include "dsm/MapUntangling.h"
@@ -745,7 +746,7 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
         withSide({ 0, 2 }), cell.Code, withSide({ 1, 2 }) };
       const std::array<int, 3> n = BlockSize(cell, block, subdivisions);
       // Trilinear corner order: bit pattern (s, t, u) of each of the 8 corners above.
-      static const int bits[8][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
+      const auto& bits = HexCornerBits;
       std::vector<int> lattice((n[0] + 1) * (n[1] + 1) * (n[2] + 1));
       for (int i = 0; i <= n[0]; ++i)
         for (int j = 0; j <= n[1]; ++j)

@@ -48,8 +48,7 @@ HexLayout BuildHexLayout(const DualStructure& dual)
     std::array<int, 3> axes = t.Sheets;
     if (t.Orientation < 0)
       std::swap(axes[1], axes[2]);
-    // VTK corner k sits at (x, y, z) = bits of {0:000, 1:100, 2:110, 3:010, 4:001, 5:101, 6:111, 7:011}.
-    static const int bits[8][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
+    const auto& bits = HexCornerBits; // where VTK corner k sits
     std::array<int, 8> hex;
     for (int corner = 0; corner < 8; ++corner)
     {

@@ -11,6 +11,8 @@ namespace dsm
 // Quad faces of a VTK hexahedron, outward for a positively oriented hex.
 constexpr int HexFaces[6][4] = { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 }, { 3, 0, 4, 7 } };
 constexpr int HexEdges[12][2] = { { 0, 1 }, { 1, 2 }, { 2, 3 }, { 3, 0 }, { 4, 5 }, { 5, 6 }, { 6, 7 }, { 7, 4 }, { 0, 4 }, { 1, 5 }, { 2, 6 }, { 3, 7 } };
+// Where each VTK hex corner sits in the unit cube: (x, y, z) bits, 0:000 1:100 2:110 3:010 ...
+constexpr int HexCornerBits[8][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
 
 // Corner k and its three edges' ends, ordered so that a positive hex gives a positive
 // determinant: the corner tets of the scaled Jacobian.

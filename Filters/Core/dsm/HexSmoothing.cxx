@@ -193,39 +193,63 @@ MeshQuality QualityOf(const std::vector<Vec3>& points, const std::vector<std::ar
   return quality;
 }
 
-// Each hex as its eight corner tets (HexCorners), with the rest shape of a box whose edges have
-// the hex's mean lengths along its three directions: the energy then asks for right angles and
-// keeps thin layers thin instead of making every hex a cube.
-void CornerTets(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
-  std::vector<std::array<int, 4>>& tets, std::vector<SimplexShape<3>>& shapes)
+// The rest shapes of the hex stage: a box whose edges have the hex's mean lengths along its three
+// directions (the energy then asks for right angles and keeps thin layers thin instead of making
+// every hex a cube), per hex; each corner tet's shape follows from them (CornerTetShape).
+std::vector<Vec3> BoxLengths(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes)
 {
-  static const int unit[8][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 },
-    { 0, 1, 1 } };
-  tets.clear();
-  shapes.clear();
+  std::vector<Vec3> lengths;
+  lengths.reserve(hexes.size());
   for (const auto& hex : hexes)
   {
     Vec3 length = Vec3::Zero();
     for (const auto& e : HexEdges)
     {
       int axis = 0;
-      while (unit[e[0]][axis] == unit[e[1]][axis])
+      while (HexCornerBits[e[0]][axis] == HexCornerBits[e[1]][axis])
         ++axis;
       length[axis] += 0.25 * (points[hex[e[1]]] - points[hex[e[0]]]).norm();
     }
     const double mean = length.mean();
     for (int a = 0; a < 3; ++a) // a collapsed direction would give a flat rest shape
       length[a] = std::max(length[a], 0.05 * mean);
-    for (const auto& c : HexCorners)
-    {
-      tets.push_back({ hex[c[0]], hex[c[1]], hex[c[2]], hex[c[3]] });
-      SimplexShape<3> shape;
-      for (int k = 1; k <= 3; ++k)
-        for (int a = 0; a < 3; ++a)
-          shape(a, k - 1) = length[a] * (unit[c[k]][a] - unit[c[0]][a]);
-      shapes.push_back(shape);
-    }
+    lengths.push_back(length);
   }
+  return lengths;
+}
+
+// Corner tet `corner` (HexCorners) of a box with these lengths.
+SimplexShape<3> CornerTetShape(const Vec3& length, int corner)
+{
+  const auto& c = HexCorners[size_t(corner)];
+  SimplexShape<3> shape;
+  for (int k = 1; k <= 3; ++k)
+    for (int a = 0; a < 3; ++a)
+      shape(a, k - 1) = length[a] * (HexCornerBits[c[k]][a] - HexCornerBits[c[0]][a]);
+  return shape;
+}
+
+// Each hex as its eight corner tets, tet 8 h + k being corner k of hex h.
+std::vector<std::array<int, 4>> CornerTets(const std::vector<std::array<int, 8>>& hexes)
+{
+  std::vector<std::array<int, 4>> tets;
+  tets.reserve(8 * hexes.size());
+  for (const auto& hex : hexes)
+    for (const auto& c : HexCorners)
+      tets.push_back({ hex[c[0]], hex[c[1]], hex[c[2]], hex[c[3]] });
+  return tets;
+}
+
+// The corner tets with their rest shapes, for the untangler (which takes them as a list).
+void CornerTets(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
+  std::vector<std::array<int, 4>>& tets, std::vector<SimplexShape<3>>& shapes)
+{
+  tets = CornerTets(hexes);
+  const std::vector<Vec3> lengths = BoxLengths(points, hexes);
+  shapes.clear();
+  shapes.reserve(tets.size());
+  for (size_t t = 0; t < tets.size(); ++t)
+    shapes.push_back(CornerTetShape(lengths[t / 8], int(t % 8)));
 }
 
 // Moves vertex v by a compass search, on its place, to raise the worst scaled Jacobian of the
@@ -638,8 +662,6 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
 {
   result.MeanBeforeShapeOptimization = result.MeanAfterShapeOptimization =
     QualityOf(points, hexes, options.ScaledJacobianFloor).Mean;
-  std::vector<std::array<int, 4>> tets;
-  std::vector<SimplexShape<3>> shapes;
   std::vector<char> moves;
   for (int round = 0; round < options.ShapeOptimizationRounds; ++round)
   {
@@ -660,9 +682,11 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
         freedom[v] = SlidingDirection(places, distance, int(v), points[v]);
     }
     const std::vector<Vec3> kept = points;
-    CornerTets(points, near, tets, shapes);
+    const std::vector<std::array<int, 4>> tets = CornerTets(near);
+    const std::vector<Vec3> lengths = BoxLengths(points, near);
+    const auto shapeOf = [&lengths](int t) { return CornerTetShape(lengths[size_t(t / 8)], t % 8); };
     const HexVertexPlaces onPlaces(places, distance, freedom);
-    if (SmoothMap<3>(points, tets, fixed, std::move(shapes), options.Untangling, freedom, &onPlaces,
+    if (SmoothMap<3>(points, tets, fixed, shapeOf, options.Untangling, freedom, &onPlaces,
           options.ShapeOptimizationIterations) == 0)
     {
       points = kept;

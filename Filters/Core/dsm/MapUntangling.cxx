@@ -111,7 +111,7 @@ class RegionEnergy
 public:
   RegionEnergy(std::vector<Vec<D>>& image, const std::vector<std::array<int, D + 1>>& simplices,
     const std::vector<int>& region, const std::vector<int>& variableOf, const std::vector<int>& involved,
-    const std::vector<SimplexShape<D>>& shapes, const std::vector<Freedom<D>>& sliding, const UntanglingOptions& options)
+    const RestShapeOf<D>& shapeOf, const std::vector<Freedom<D>>& sliding, const UntanglingOptions& options)
     : Image(image)
     , Simplices(simplices)
     , Region(region)
@@ -122,10 +122,10 @@ public:
     , MinimumQuality(options.MinimumQuality)
   {
     // Rest shapes scaled so that their total measure is the image's: det J is 1 on average. Each
-    // rest shape is made twice rather than kept: on a large hex mesh a second copy of them all
-    // would be most of the optimization's memory.
+    // rest shape is asked for twice rather than kept: on a large hex mesh a second copy of them
+    // all would be most of the optimization's memory.
     const auto restShape = [&](int s) {
-      Mat<D> rest = shapes.empty() ? RegularSimplex<D>() : shapes[s];
+      Mat<D> rest = shapeOf ? shapeOf(s) : RegularSimplex<D>();
       const double size = rest.colwise().norm().mean();
       if (!(rest.determinant() > 1e-15 * std::pow(size, D))) // a flat shape has no inverse
         rest = size * RegularSimplex<D>();
@@ -585,6 +585,7 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
 {
   std::vector<Freedom<D>> sliding = slidingAtStart; // taken anew where vertices move on their places
   const double quality = options.MinimumQuality;
+  const RestShapeOf<D> shapeOf = shapes.empty() ? RestShapeOf<D>() : [&shapes](int s) { return shapes[size_t(s)]; };
   UntanglingResult result;
   result.Folded = result.FoldedBefore = CountFolded<D>(image, simplices, fixed, quality);
   if (result.Folded == 0)
@@ -615,7 +616,7 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
     previous = region.size();
     const bool whole = region.size() == freeVertices;
     const RegionIndex index = IndexRegion(image.size(), simplices.size(), region, around);
-    RegionEnergy<D> energy(image, simplices, region, index.VariableOf, index.Involved, shapes, sliding, options);
+    RegionEnergy<D> energy(image, simplices, region, index.VariableOf, index.Involved, shapeOf, sliding, options);
     const std::function<void(Eigen::VectorXd&)> retract = Retraction<D>(region, places, sliding);
     result.Steps +=
       OptimizeRegion<D>(energy, options, whole ? options.MaximumSteps : options.StepsPerPartialRegion, retract);
@@ -640,7 +641,7 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
 
 template <int D>
 int SmoothMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector<std::array<int, D + 1>>& simplices,
-  const std::vector<char>& fixed, std::vector<SimplexShape<D>> shapes, const UntanglingOptions& options,
+  const std::vector<char>& fixed, const RestShapeOf<D>& shapeOf, const UntanglingOptions& options,
   const std::vector<Freedom<D>>& slidingAtStart, const SlidingPlaces<D>* places, int iterations)
 {
   std::vector<Freedom<D>> sliding = slidingAtStart;
@@ -652,8 +653,7 @@ int SmoothMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector
   if (region.empty() || CountFolded<D>(image, simplices, fixed, 0) > 0)
     return 0;
   const RegionIndex index = IndexRegion(image.size(), simplices.size(), region, around);
-  RegionEnergy<D> energy(image, simplices, region, index.VariableOf, index.Involved, shapes, sliding, options);
-  std::vector<SimplexShape<D>>().swap(shapes); // the energy has their inverses
+  RegionEnergy<D> energy(image, simplices, region, index.VariableOf, index.Involved, shapeOf, sliding, options);
   // The regularization at its floor: chi(det) is det where the map is injective, and the
   // energy's barrier at det = 0 keeps it so.
   energy.Eps = 1e-10;
@@ -684,7 +684,7 @@ template UntanglingResult UntangleMap<3>(std::vector<Vec3>&, const std::vector<s
   const std::vector<char>&, const std::vector<SimplexShape<3>>&, const UntanglingOptions&, const std::vector<Freedom<3>>&,
   const SlidingPlaces<3>*);
 template int SmoothMap<3>(std::vector<Vec3>&, const std::vector<std::array<int, 4>>&, const std::vector<char>&,
-  std::vector<SimplexShape<3>>, const UntanglingOptions&, const std::vector<Freedom<3>>&, const SlidingPlaces<3>*, int);
+  const RestShapeOf<3>&, const UntanglingOptions&, const std::vector<Freedom<3>>&, const SlidingPlaces<3>*, int);
 template int CountFolded<2>(const std::vector<Vec2>&, const std::vector<std::array<int, 3>>&, const std::vector<char>&, double);
 template int CountFolded<3>(const std::vector<Vec3>&, const std::vector<std::array<int, 4>>&, const std::vector<char>&, double);
 template bool IsFolded<2>(const std::vector<Vec2>&, const std::array<int, 3>&, double);

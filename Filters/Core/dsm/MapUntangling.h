@@ -74,6 +74,10 @@ struct UntanglingResult
 template <int D>
 using SimplexShape = Eigen::Matrix<double, D, D>;
 
+// A simplex's rest shape by its index (SmoothMap).
+template <int D>
+using RestShapeOf = std::function<SimplexShape<D>(int)>;
+
 // Tets as they lie in space (a negatively oriented one as its mirror image); triangles
 // in their own plane, in a frame whose normal is their own (so their shape is positive).
 std::vector<SimplexShape<3>> TetShapes(const std::vector<Vec3>& points, const std::vector<std::array<int, 4>>& tets);
@@ -116,10 +120,11 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
 // `iterations` L-BFGS iterations, sliding vertices put back on their places at the end. Nothing
 // moves on a map that is not injective (that is UntangleMap's). Returns the iterations run. The
 // caller judges the result (the hex stage keeps it only if no hex got worse than the worst).
-// `shapes` is taken (move it in): it is freed once the energy has their inverses.
+// `shapeOf` gives each simplex's rest shape (empty: regular simplices), so that a large mesh
+// need not hold them all as well as the energy's inverses of them.
 template <int D>
 int SmoothMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector<std::array<int, D + 1>>& simplices,
-  const std::vector<char>& fixed, std::vector<SimplexShape<D>> shapes, const UntanglingOptions& options,
+  const std::vector<char>& fixed, const RestShapeOf<D>& shapeOf, const UntanglingOptions& options,
   const std::vector<Freedom<D>>& sliding, const SlidingPlaces<D>* places, int iterations);
 
 // A simplex folded in the sense of UntanglingOptions::MinimumQuality.
