@@ -493,8 +493,9 @@ void FeatureValuesInside(const FaceMesh& mesh, const DualFaceMap& face, const st
   for (int node : mesh.Features.Nodes)
     if (inFace.count(node) && !onLoop(node) && !values.Fixed.count(node))
       values.Fixed[node] = Vec2::Zero();
-  for (const auto& arc : mesh.Arcs)
+  for (size_t a = 0; a < mesh.Arcs.size(); ++a)
   {
+    const std::vector<int>& arc = mesh.Arcs[a]; // features.Arcs[a], refined
     // Maximal runs of the arc inside this face, cut at the face's boundary loop.
     std::vector<std::vector<int>> pieces{ {} };
     for (int p : arc)
@@ -509,18 +510,14 @@ void FeatureValuesInside(const FaceMesh& mesh, const DualFaceMap& face, const st
       if (onLoop(p) && pieces.back().size() > 1)
         pieces.push_back({ p });
     }
-    // A closed loop's first point is where its polyline starts, not a node: where it lies inside
-    // the face, the run through it is one piece, not two ending there (which would put the face's
-    // center at that point; the cylinder O-grid's top rim, hexes of 0.06 at 12 per side).
-    const bool closed = arc.size() > 2 && arc.front() == arc.back();
-    if (closed && inFace.count(arc.front()) && !onLoop(arc.front()) && pieces.size() > 1)
+    // A closed loop without a node starts its polyline at a point that is no node: where that
+    // lies inside the face, the run through it is one piece, not two ending there (which would
+    // put the face's center at that point; the cylinder O-grid's top rim, hexes of 0.06 at 12 per
+    // side). The last piece then ends at that point, which is the first piece's start.
+    if (mesh.Features.IsClosedLoop(a) && inFace.count(arc.front()) && !onLoop(arc.front()) && pieces.size() > 1)
     {
-      std::vector<int>& last = pieces.back().empty() ? pieces[pieces.size() - 2] : pieces.back();
-      if (&last != &pieces.front() && !last.empty() && last.back() == arc.front())
-      {
-        last.insert(last.end(), pieces.front().begin() + 1, pieces.front().end());
-        pieces.front().clear();
-      }
+      pieces.back().insert(pieces.back().end(), pieces.front().begin() + 1, pieces.front().end());
+      pieces.front().clear();
     }
     for (const auto& piece : pieces)
     {
