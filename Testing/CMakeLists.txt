@@ -117,7 +117,8 @@ foreach (name IN ITEMS PreviewSubdivisions Smoothing InvalidConfigurationDoesNot
 endforeach ()
 
 # Add Suggested Sheet from the plugin's toolbar: a Python set-up picks a diagnostic, the event script presses
-# the button; each run passes on its image and on the line the action prints (every violation gone).
+# the button; each run passes on its image and on the line the action prints (every violation gone; the C1
+# case's 17 include two D6 edges of the wedge's hex on the flat faces y = +-0.5, which the turn opens too).
 foreach (case IN ITEMS D4 C1 C1File)
   if (case STREQUAL "D4")
     set(name AddSuggestedSheet)
@@ -127,7 +128,7 @@ foreach (case IN ITEMS D4 C1 C1File)
     set(expect "diagnostic 0 \\( C1 \\) names a sheet with no Dual Sheet source to change; created AddSuggestedSheet1 with Diagnostic Index 0")
   else ()
     set(name AddSuggestedSheetTurn)
-    set(expect "diagnostic 0 \\( C1 \\): turned sheet 2 to [^\n]*normal \\([-0-9.e]+, 1, [-0-9.e]+\\)[^\n]*violations 15 -> 0")
+    set(expect "diagnostic 0 \\( C1 \\): turned sheet 2 to [^\n]*normal \\([-0-9.e]+, 1, [-0-9.e]+\\)[^\n]*violations 17 -> 0")
   endif ()
   set(arguments ${playback} "--script=${CMAKE_CURRENT_SOURCE_DIR}/Gui/GuiAddSuggestedSheet.py"
     "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/Gui/GuiAddSuggestedSheet.xml"

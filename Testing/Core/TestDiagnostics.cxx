@@ -408,6 +408,13 @@ TEST(Diagnostics, D5ArcAlongTwoSidesOfABoundaryQuad)
   const dsm::Diagnostic* top = nullptr;
   for (const auto& v : r.Diagnostics)
   {
+    // The same flat hex seen from its edge on the face y = 0.5: two of its faces lie there (D6).
+    if (v.Type == DiagnosticType::D6)
+    {
+      EXPECT_NE(v.Message.find("turns at most 0.0 degrees"), std::string::npos) << v.Message;
+      EXPECT_NEAR(v.Location[1], 0.5, 1e-9) << v.Message;
+      continue;
+    }
     EXPECT_EQ(v.Type, DiagnosticType::D5) << v.Message;
     if (v.Arcs == std::vector<int>{ edge })
       top = &v;
@@ -496,6 +503,30 @@ TEST(Diagnostics, D6HexCornersWithThreeFacesOnASmoothBoundary)
   const ChainRun offset = RunConfiguration(Configuration("sphere.off",
     R"({"type": "offset", "distance": 0.15},)" + CenterPlanes(), R"("target_edge_length": 0.05,)"));
   EXPECT_TRUE(offset.Diagnostics.empty()) << dsm::Describe(offset.Diagnostics);
+}
+
+TEST(Diagnostics, D6AnEdgeOfOneHexOnAFlatFaceIsAViolation)
+{
+  // Planes x = 0 and y = 0 and a sphere around the top face's center: one layout hex, eight of
+  // whose edges run on the flat top face between two of its faces (angle 180 degrees): the four
+  // between the quadrants inside the sphere and the four where the sphere meets the top face.
+  // Violations, with the hex's three sheets, on the top face; the other four cross the cube's
+  // creases.
+  const ChainRun r = RunConfiguration(Configuration("cube.off", Plane(0, 0, 0, 1, 0, 0) + "," + Plane(0, 0, 0, 0, 1, 0) +
+      "," + R"({"type": "sphere", "center": [0, 0, 0.5], "radius": 0.3})"));
+  int flatEdges = 0;
+  for (const auto& d : r.Diagnostics)
+  {
+    if (d.Type != DiagnosticType::D6 || d.Message.find("a boundary layout edge") == std::string::npos)
+      continue;
+    ++flatEdges;
+    EXPECT_FALSE(d.Warning) << d.Message;
+    EXPECT_NE(d.Message.find("turns at most 0.0 degrees"), std::string::npos) << d.Message;
+    EXPECT_NE(d.Message.find("no hex there reaches the scaled Jacobian floor"), std::string::npos) << d.Message;
+    EXPECT_EQ(d.Sheets, (std::vector<int>{ 0, 1, 2 })) << d.Message;
+    EXPECT_NEAR(d.Location[2], 0.5, 1e-9) << d.Message;
+  }
+  EXPECT_EQ(flatEdges, 8) << dsm::Describe(r.Diagnostics);
 }
 
 TEST(Diagnostics, SheetOutsideTheVolume)

@@ -12,6 +12,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 
 namespace
 {
@@ -47,6 +49,43 @@ TEST(RandomConfigurationChecks, ARegionMeetingTheBoundaryInTwoPiecesIsC3)
   // On the side wall (radius 0.5) and on the bottom face (z = -0.5).
   EXPECT_NEAR(std::hypot(found->Location[0], found->Location[1]), 0.5, 0.03) << found->Message;
   EXPECT_NE(found->Message.find(", -0.5))"), std::string::npos) << found->Message;
+}
+
+// The two random cases the benchmark refuses at one subdivision more (sphere 380, 1463) have a
+// layout hex with two faces on the sphere along an edge of that one hex, where the sphere turns
+// little between them: D6 warns before the long run, naming that hex's sheets and the turn (the
+// largest angle between the normals of the boundary triangles its boundary dual edge crosses).
+TEST(RandomConfigurationChecks, ASmoothEdgeOfOneHexWhereTheSurfaceTurnsLittleIsAD6Warning)
+{
+  struct Expected
+  {
+    uint32_t Seed;
+    std::vector<int> Sheets;
+    double Turn;
+  };
+  for (const Expected& e : { Expected{ 380, { 1, 2, 3 }, 7.9 }, Expected{ 1463, { 0, 1, 3 }, 17.3 } })
+  {
+    const dsmtest::RandomCase c = dsmtest::MakeRandomCase(e.Seed);
+    ASSERT_EQ(c.Model->Surface, std::string("sphere.off")) << c.Summary;
+    const dsm::Domain& domain = dsmtest::RandomModelDomain(*c.Model);
+    const std::vector<dsm::DualSheet> sheets = dsmtest::RandomCaseSheets(c, domain);
+    const auto diagnostics = dsm::CheckConfiguration(domain.Tets, dsm::EvaluateSheets(sheets, domain.Tets.Points),
+      dsm::SheetIds(sheets), domain.Features, c.Configuration.Thresholds);
+    std::vector<const dsm::Diagnostic*> smoothEdges;
+    for (const auto& d : diagnostics)
+    {
+      EXPECT_TRUE(d.Warning) << d.Message; // the case passes the checks
+      if (d.Type == dsm::DiagnosticType::D6)
+        smoothEdges.push_back(&d);
+    }
+    ASSERT_EQ(smoothEdges.size(), 1u) << "seed " << e.Seed << ": " << dsm::Describe(diagnostics);
+    const dsm::Diagnostic& d = *smoothEdges[0];
+    EXPECT_EQ(d.Sheets, e.Sheets) << d.Message;
+    std::ostringstream turn;
+    turn << std::fixed << std::setprecision(1) << "turns at most " << e.Turn << " degrees";
+    EXPECT_NE(d.Message.find(turn.str()), std::string::npos) << d.Message;
+    EXPECT_NEAR(d.Location.norm(), 0.5, 0.02) << d.Message; // on the sphere (radius 0.5)
+  }
 }
 
 // Sphere seed 380 (hrbf, plane, plane, cylinder), 3 per side everywhere: the untangling opened

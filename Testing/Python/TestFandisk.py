@@ -11,10 +11,12 @@ dsmtest.load_plugin(globals())
 config = DualSheetConfigurationReader(FileName=data("fandisk.json"))
 intersect = DualSheetIntersect(Input=OutputPort(config, 0), FeatureGraph=OutputPort(config, 1))
 layout = HexLayoutExtract(Input=OutputPort(intersect, 0))
-# No violation; two D5 warnings, where its worst hexes are: arcs 11 and 28 run along two sides of
-# a boundary layout quad whose corner is 176-178 degrees; and the warnings before the long run:
-# the layers thinner than two tets (sheet 8, 1.3 cm under the top face, among them) and the nodes
-# nearer a sheet than a tet edge.
+# No violation. Warnings where its worst hexes are: two D5, arcs 11 and 28 along two sides of a
+# boundary layout quad whose corner is 176-178 degrees; beside arc 28's, a D6 on sheet 10 'left
+# wall', whose layout hex there has two faces on the fan's flank, which turns only 9 degrees
+# between them (the worst hex of the mesh lies there); and the warnings before the long run: the layers thinner than
+# two tets (sheet 8, 1.3 cm under the top face, among them) and the nodes nearer a sheet than a
+# tet edge.
 diagnostics = fetch(intersect, 1)
 data = diagnostics.GetPointData()
 kinds = [data.GetAbstractArray("Type").GetValue(i) for i in range(diagnostics.GetNumberOfPoints())]
@@ -22,11 +24,18 @@ warned = sorted(data.GetAbstractArray("ArcIds").GetValue(i) for i in range(diagn
                 if kinds[i] == "D5" and data.GetArray("Warning").GetValue(i) == 1)
 thin_top = [data.GetAbstractArray("Message").GetValue(i) for i in range(diagnostics.GetNumberOfPoints())
             if kinds[i] == "ThinRegion" and data.GetAbstractArray("SheetIds").GetValue(i) == "8"]
+flat_edges = [i for i in range(diagnostics.GetNumberOfPoints()) if kinds[i] == "D6"]
 check(all(data.GetArray("Warning").GetValue(i) == 1 for i in range(diagnostics.GetNumberOfPoints()))
-      and warned == ["11", "28"] and set(kinds) == {"D5", "ThinRegion", "NodeNearSheet"} and len(thin_top) == 1
+      and warned == ["11", "28"] and set(kinds) == {"D5", "D6", "ThinRegion", "NodeNearSheet"} and len(thin_top) == 1
       and "the layer between sheet 8 'under the top face y=0.243' and the boundary is 0.01" in thin_top[0],
-      "the design passes C1-C4 and D1-D5, with D5 warnings on arcs 11 and 28 and the thin layer under the top face "
+      "the design passes C1-C4 and D1-D6, with D5 warnings on arcs 11 and 28, a D6 warning and the thin layer under the top face "
       "among the warnings before the long run (got %s, %s)" % (warned, sorted(set(kinds))))
+flat_message = data.GetAbstractArray("Message").GetValue(flat_edges[0]) if len(flat_edges) == 1 else ""
+check(len(flat_edges) == 1 and "10" in data.GetAbstractArray("SheetIds").GetValue(flat_edges[0]).split()
+      and "with two faces on a smooth part of the boundary, which turns at most 9.3 degrees" in flat_message,
+      "one D6 warning: sheet 10's layout hex at the left wall has two faces on the fan's flank, 9.3 degrees apart (got %s)"
+      % [data.GetAbstractArray("Message").GetValue(i) for i in flat_edges])
+flat_at = diagnostics.GetPoint(flat_edges[0]) if len(flat_edges) == 1 else (0, 0, 0)
 check(fetch(layout).GetNumberOfCells() == 39, "39 layout hexes (got %d)" % fetch(layout).GetNumberOfCells())
 
 mesh = HarmonicPrimalize(Input=OutputPort(config, 0), FeatureGraph=OutputPort(config, 1), SubdivisionOverride=2)
@@ -37,6 +46,13 @@ check(valid and min_sj > 0, "the fandisk mesh is valid (min scaled Jacobian %.3f
 check(0 <= field(grid, "InvertedMapTets") <= 60,
       "the 3D maps keep at most 60 inverted tets of any kind (README 52), which the hex stage untangles (got %s)"
       % field(grid, "InvertedMapTets"))
+# The warning points at the worst hex: within two tet edges (0.08) of its center.
+quality_array = grid.GetCellData().GetArray("ScaledJacobian")
+worst = min(range(grid.GetNumberOfCells()), key=quality_array.GetValue)
+worst_center = [sum(grid.GetPoint(grid.GetCell(worst).GetPointId(k))[j] for k in range(8)) / 8 for j in range(3)]
+gap = sum((worst_center[j] - flat_at[j]) ** 2 for j in range(3)) ** 0.5
+check(gap < 0.08, "the D6 warning at %s is %.3f from the worst hex (scaled Jacobian %.3f) at %s"
+      % (flat_at, gap, quality_array.GetValue(worst), worst_center))
 report = dsmtest.report_of(mesh)
 check("feature nodes missing 0 of 24, feature arcs missing 0 of 34" in report,
       "every feature node is a hex vertex and every arc a run of hex edges")

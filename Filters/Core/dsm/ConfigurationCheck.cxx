@@ -810,46 +810,156 @@ private:
     CheckArcsAlongQuadCorners(crossingsOf);
   }
 
-  // D6: a boundary layout edge with one hex has two of that hex's faces on the boundary, one on
-  // each side of it; where no feature arc crosses the edge's boundary dual edge, it follows no
-  // crease (section 6.4). A layout vertex with three such edges of one hex is that hex's corner
-  // with three faces on a smooth part of the boundary: its three edges there lie in the tangent
+  // A boundary layout edge with one hex has two of that hex's faces on the boundary, one on each
+  // side of it; where no feature arc crosses the edge's boundary dual edge, it follows no crease
+  // (section 6.4). Such edges, each with its hex.
+  std::vector<std::pair<LayoutEdge, int>> SmoothEdgesOfOneHex(const HexLayout& layout) const
+  {
+    std::map<EdgeKey, int> hexOfEdge;
+    for (size_t h = 0; h < layout.Hexes.size(); ++h)
+      for (const auto& edge : HexEdges)
+      {
+        const int a = layout.Hexes[h][edge[0]], b = layout.Hexes[h][edge[1]];
+        hexOfEdge[{ std::min(a, b), std::max(a, b) }] = int(h);
+      }
+    std::vector<std::pair<LayoutEdge, int>> smooth;
+    for (const LayoutEdge& e : ComputeLayoutEdges(layout))
+      if (e.OnBoundary && e.Valence == 1 && !CrossedDualEdges.count(e.EdgeCode))
+        smooth.emplace_back(e, hexOfEdge.at({ std::min(e.Points[0], e.Points[1]), std::max(e.Points[0], e.Points[1]) }));
+    return smooth;
+  }
+
+  // The sheets of a layout hex (the three its cell code has on '0').
+  static std::vector<int> SheetsOfHex(const ElementCode& cellCode)
+  {
+    std::vector<int> sheets;
+    for (size_t s = 0; s < cellCode.size(); ++s)
+      if (cellCode[s] == '0')
+        sheets.push_back(int(s));
+    return sheets;
+  }
+
+  // D6 at corners: a layout vertex with three smooth edges of one hex is that hex's corner with
+  // three faces on a smooth part of the boundary: its three edges there lie in the tangent
   // plane, so a subdivided hex's corner has a scaled Jacobian of the order of its edge length
   // over the curvature radius, 0 in the limit (random sphere seed 30044: 0.15 with one
-  // subdivision per side, 1e-14 with one more). An edge of one hex alone is not reported: across
-  // a fillet the two faces are far from flat at the layout's size (fandisk, top face).
+  // subdivision per side, 1e-14 with one more). Single edges: CheckSmoothEdgesOfOneHex.
   void CheckCornersOnSmoothBoundary()
   {
     if (!CodesNameOneElement() || Dual.TriplePoints.empty())
       return;
     const HexLayout& layout = Layout();
+    const auto smooth = SmoothEdgesOfOneHex(layout);
     std::set<EdgeKey> smoothEdgesOfOneHex;
-    for (const LayoutEdge& e : ComputeLayoutEdges(layout))
-      if (e.OnBoundary && e.Valence == 1 && !CrossedDualEdges.count(e.EdgeCode))
-        smoothEdgesOfOneHex.insert(e.Points);
+    for (const auto& [e, hex] : smooth)
+      smoothEdgesOfOneHex.insert(e.Points);
     for (size_t h = 0; h < layout.Hexes.size(); ++h)
       for (int corner = 0; corner < 8; ++corner)
       {
         const auto& hex = layout.Hexes[h];
-        int smooth = 0;
+        int smoothAtCorner = 0;
         for (const auto& edge : HexEdges)
           if (edge[0] == corner || edge[1] == corner)
-            smooth += smoothEdgesOfOneHex.count({ std::min(hex[edge[0]], hex[edge[1]]), std::max(hex[edge[0]], hex[edge[1]]) })
+            smoothAtCorner += smoothEdgesOfOneHex.count({ std::min(hex[edge[0]], hex[edge[1]]), std::max(hex[edge[0]], hex[edge[1]]) })
               ? 1 : 0;
-        if (smooth < 3)
+        if (smoothAtCorner < 3)
           continue;
         const ElementCode& code = layout.VertexCodes[hex[corner]];
-        std::vector<int> sheets;
-        for (size_t s = 0; s < code.size(); ++s)
-          if (layout.CellCodes[h][s] == '0')
-            sheets.push_back(int(s));
-        Add(DiagnosticType::D6, layout.Points[hex[corner]], sheets, {}, {},
+        Add(DiagnosticType::D6, layout.Points[hex[corner]], SheetsOfHex(layout.CellCodes[h]), {}, {},
           "the layout vertex of boundary dual cell " + Spelled(code) + " is a corner of one hex (code " + Spelled(layout.CellCodes[h]) +
             ") with three faces on a smooth part of the boundary, so its subdivisions there flatten (a scaled "
             "Jacobian that tends to 0 as they get finer); "
             "add a sheet that cuts this corner off (the vertex then has more hexes), or move these three so that "
             "they meet farther inside");
       }
+    CheckSmoothEdgesOfOneHex(layout, smooth);
+  }
+
+  // Per boundary dual edge (its code: '0' on its sheet), the normals of the boundary triangles
+  // it runs through and where it crosses their edges.
+  struct BoundaryDualEdgeTrace
+  {
+    std::vector<Vec3> Normals, Points;
+  };
+  std::map<ElementCode, BoundaryDualEdgeTrace> TraceBoundaryDualEdges(const std::set<ElementCode>& wanted) const
+  {
+    std::map<ElementCode, BoundaryDualEdgeTrace> traces;
+    for (const auto& t : Mesh.BoundaryTriangles)
+    {
+      std::set<ElementCode> here;
+      for (int k = 0; k < 3; ++k)
+      {
+        const int a = t[k], b = t[(k + 1) % 3];
+        for (size_t s = 0; s < Values.size(); ++s)
+        {
+          const double fa = Values[s][a], fb = Values[s][b];
+          if (SignOf(fa) == SignOf(fb))
+            continue;
+          const double u = fa / (fa - fb);
+          ElementCode code(Values.size(), '0');
+          for (size_t q = 0; q < Values.size(); ++q)
+            if (q != s)
+              code[q] = SignOf(Values[q][a] + u * (Values[q][b] - Values[q][a]));
+          if (!wanted.count(code))
+            continue;
+          traces[code].Points.push_back(Mesh.Points[a] + u * (Mesh.Points[b] - Mesh.Points[a]));
+          here.insert(code);
+        }
+      }
+      const Vec3 normal = (Mesh.Points[t[1]] - Mesh.Points[t[0]]).cross(Mesh.Points[t[2]] - Mesh.Points[t[0]]).normalized();
+      for (const ElementCode& code : here)
+        traces[code].Normals.push_back(normal);
+    }
+    return traces;
+  }
+
+  // D6 on single edges (ours): the hex of a smooth boundary layout edge of one hex has its two
+  // faces there about where the edge's boundary dual edge begins and ends (at the two boundary
+  // dual vertices, section 6.4), so its angle along the edge is 180 degrees less the turn of the
+  // surface's normal along that dual edge; its subdivisions there see less of that turn, so their
+  // scaled Jacobian is below sin(turn) (fandisk's shipped design: sheet 10 meets the fan's flank
+  // where it turns 9 degrees; the mesh's worst hex lies there, beside arc 28's D5). The turn is the
+  // largest angle between the normals of the boundary triangles the dual edge runs through:
+  // below `min_angle` a warning, below the scaled Jacobian floor (flat) a violation, as D5.
+  void CheckSmoothEdgesOfOneHex(const HexLayout& layout, const std::vector<std::pair<LayoutEdge, int>>& smooth)
+  {
+    if (smooth.empty() || Thresholds.MinimumAngleDegrees <= 0)
+      return;
+    std::set<ElementCode> wanted;
+    for (const auto& [e, hex] : smooth)
+      wanted.insert(e.EdgeCode);
+    const auto traces = TraceBoundaryDualEdges(wanted);
+    for (const auto& [e, hex] : smooth)
+    {
+      const auto found = traces.find(e.EdgeCode);
+      if (found == traces.end() || found->second.Points.empty())
+        continue;
+      const BoundaryDualEdgeTrace& trace = found->second;
+      double turn = 0;
+      for (size_t i = 0; i < trace.Normals.size(); ++i)
+        for (size_t j = i + 1; j < trace.Normals.size(); ++j)
+          turn = std::max(turn, std::acos(std::clamp(trace.Normals[i].dot(trace.Normals[j]), -1.0, 1.0)));
+      turn *= 180 / M_PI;
+      if (turn >= Thresholds.MinimumAngleDegrees)
+        continue;
+      const Vec3 mean = std::accumulate(trace.Points.begin(), trace.Points.end(), Vec3(Vec3::Zero())) / double(trace.Points.size());
+      const Vec3 middle = *std::min_element(trace.Points.begin(), trace.Points.end(),
+        [&mean](const Vec3& a, const Vec3& b) { return (a - mean).squaredNorm() < (b - mean).squaredNorm(); });
+      const double best = std::sin(turn * M_PI / 180);
+      const bool warning = best >= DefaultScaledJacobianFloor;
+      std::ostringstream what;
+      what << std::fixed << std::setprecision(1) << "a boundary layout edge is an edge of one hex (code "
+           << Spelled(layout.CellCodes[hex]) << ") with two faces on a smooth part of "
+           << "the boundary, which turns at most " << turn << " degrees along the edge's boundary dual edge (code "
+           << Spelled(e.EdgeCode) << ", below the " << Thresholds.MinimumAngleDegrees << "-degree minimum), so the hex's angle "
+           << "there is " << 180 - turn << " degrees or more: " << std::setprecision(3)
+           << (warning ? "hexes along it have a scaled Jacobian below " : "no hex there reaches the scaled Jacobian floor ")
+           << (warning ? best : DefaultScaledJacobianFloor)
+           << "; add a sheet that cuts this edge off from the hex's inside, along the boundary (the edge then has two "
+              "hexes, as an offset sheet gives a sphere's), or move a sheet of that hex so that the edge meets the "
+              "boundary where the surface turns more";
+      Add(DiagnosticType::D6, middle, SheetsOfHex(layout.CellCodes[hex]), {}, {}, what.str(), warning);
+    }
   }
 
   // How much the arc (tet-mesh point indices; a closed loop repeats its first point) turns

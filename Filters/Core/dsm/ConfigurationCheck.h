@@ -61,8 +61,8 @@ struct Diagnostic
 
 struct ConfigurationThresholds
 {
-  // C1; D5 (a corner of 180 degrees minus this is a warning; one no hex can make valid, below
-  // the default scaled Jacobian floor, a violation). 0 turns both off.
+  // C1; D5 and D6 on single edges (a corner of 180 degrees minus this is a warning; one no hex
+  // can make valid, below the default scaled Jacobian floor, a violation). 0 turns them off.
   double MinimumAngleDegrees = 20;
   double C2Distance = 0;           // <= 0: the mean tet edge length
   // SheetOnBoundary: a boundary triangle whose three corners have a sheet value within this

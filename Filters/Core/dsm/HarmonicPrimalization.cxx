@@ -825,6 +825,11 @@ std::string DescribeInvertedHexes(const HexMesh& mesh, const std::vector<DualCel
   std::map<ElementCode, int> invertedTets;
   for (const auto& cell : cells)
     invertedTets[cell.Code] = cell.InvertedTets;
+  // Faces on the boundary: two on a smooth part of it make a flat hex (the checks' D6 warns).
+  std::vector<int> boundaryFaces(mesh.Hexes.size(), 0);
+  if (!inverted.empty())
+    for (const HexFaceUse& use : BoundaryFaceUses(mesh.Hexes))
+      ++boundaryFaces[size_t(use.Hex)];
   std::ostringstream text;
   for (int i = 0; i < std::min(count, int(inverted.size())); ++i)
   {
@@ -834,7 +839,9 @@ std::string DescribeInvertedHexes(const HexMesh& mesh, const std::vector<DualCel
       center += mesh.Points[v] / 8;
     text << "  hex " << h << " (scaled Jacobian " << inverted[i].first << ") at (" << center.x() << ", " << center.y()
          << ", " << center.z() << ") in layout cell " << named(mesh.HexLayoutCell[h]) << ", dual cell " << named(mesh.HexDualCell[h])
-         << " (its map has " << invertedTets[mesh.HexDualCell[h]] << " inverted tets)\n";
+         << " (its map has " << invertedTets[mesh.HexDualCell[h]] << " inverted tets)"
+         << (boundaryFaces[size_t(h)] > 1 ? ", " + std::to_string(boundaryFaces[size_t(h)]) + " of its faces on the boundary" : "")
+         << "\n";
   }
   if (int(inverted.size()) > count)
     text << "  and " << inverted.size() - count << " more\n";
