@@ -2,6 +2,7 @@
 // From a valid configuration to a validated all-hex mesh (paper sections 6 and 7).
 #include "TestSupport.h"
 
+#include "dsm/CompressedRows.h"
 #include "dsm/DualFaceParameterization.h"
 #include "dsm/HarmonicPrimalization.h"
 #include "dsm/HexMeshTopology.h"
@@ -566,6 +567,28 @@ TEST(HarmonicPrimalization, SubdivisionsFromATargetEdgeLength)
   const dsm::HexMesh mesh = dsm::GenerateHexLattice(refined, cells, subdivisions);
   EXPECT_EQ(mesh.Hexes.size(), 512u);
   EXPECT_TRUE(dsm::ValidateHexMesh(mesh.Points, mesh.Hexes).Valid());
+}
+
+// The final adjustment's per-vertex lists (a vertex's hexes, its neighbours) as compressed rows:
+// in the order given, or sorted without repeats; an item with no entries has an empty row.
+TEST(CompressedRows, RowsKeepTheOrderGivenOrAreSortedWithoutRepeats)
+{
+  const std::vector<std::pair<int, int>> pairs{ { 2, 7 }, { 0, 5 }, { 2, 3 }, { 0, 5 }, { 2, 7 }, { 0, 1 } };
+  const auto emitAll = [&pairs](const auto& emit) {
+    for (const auto& [item, entry] : pairs)
+      emit(item, entry);
+  };
+  const auto rowOf = [](const dsm::CompressedRows& a, size_t i) { return std::vector<int>(a[i].begin(), a[i].end()); };
+  const dsm::CompressedRows ordered(4, emitAll, false), unique(4, emitAll, true);
+  ASSERT_EQ(ordered.size(), 4u);
+  EXPECT_EQ(rowOf(ordered, 0), (std::vector<int>{ 5, 5, 1 }));
+  EXPECT_TRUE(ordered[1].empty());
+  EXPECT_EQ(rowOf(ordered, 2), (std::vector<int>{ 7, 3, 7 }));
+  EXPECT_EQ(rowOf(unique, 0), (std::vector<int>{ 1, 5 }));
+  EXPECT_EQ(rowOf(unique, 2), (std::vector<int>{ 3, 7 }));
+  EXPECT_EQ(unique[2].size(), 2u);
+  EXPECT_EQ(unique[2][1], 7);
+  EXPECT_TRUE(unique[1].empty() && unique[3].empty());
 }
 
 TEST(HexSmoothing, ImprovesTheOGridAndKeepsItValidAndOnItsFeatures)

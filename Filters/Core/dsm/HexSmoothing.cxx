@@ -2,6 +2,7 @@
 #include "dsm/HexSmoothing.h"
 
 #include "dsm/CompassSearch.h"
+#include "dsm/CompressedRows.h"
 #include "dsm/HexMeshTopology.h"
 #include "dsm/HexMeshValidator.h"
 #include "dsm/Polyline.h"
@@ -54,9 +55,9 @@ double MoveQuality(const std::vector<Vec3>& points, const std::array<int, 8>& he
 // Where each hex-mesh vertex may go: anywhere, on the surface, along one arc, or nowhere.
 struct VertexPlaces
 {
-  // Sorted and without repeats (vectors, not sets: a set's nodes cost several times the memory).
-  std::vector<std::vector<int>> Neighbors, BoundaryNeighbors;
-  std::vector<std::vector<int>> HexesOf;
+  // Neighbors: along hex edges; BoundaryNeighbors: along boundary quads' edges (both sorted,
+  // without repeats); HexesOf: in the hexes' order.
+  CompressedRows Neighbors, BoundaryNeighbors, HexesOf;
   std::vector<char> OnBoundary;
   std::vector<Kind> Places;
   std::vector<std::vector<Vec3>> Arcs;
@@ -69,34 +70,32 @@ struct VertexPlaces
   {
     const size_t n = points.size();
     Tolerance = 1e-7 * BoundingBoxDiagonal(surface.Points);
-    Neighbors.resize(n);
-    BoundaryNeighbors.resize(n);
-    HexesOf.resize(n);
-    for (size_t h = 0; h < hexes.size(); ++h)
-    {
-      for (int v : hexes[h])
-        HexesOf[v].push_back(int(h));
-      for (const auto& e : HexEdges)
-      {
-        Neighbors[hexes[h][e[0]]].push_back(hexes[h][e[1]]);
-        Neighbors[hexes[h][e[1]]].push_back(hexes[h][e[0]]);
-      }
-    }
+    HexesOf = CompressedRows(n, [&hexes](const auto& emit) {
+      for (size_t h = 0; h < hexes.size(); ++h)
+        for (int v : hexes[h])
+          emit(v, int(h));
+    }, false);
+    Neighbors = CompressedRows(n, [&hexes](const auto& emit) {
+      for (const auto& hex : hexes)
+        for (const auto& e : HexEdges)
+        {
+          emit(hex[e[0]], hex[e[1]]);
+          emit(hex[e[1]], hex[e[0]]);
+        }
+    }, true);
+    const std::vector<std::array<int, 4>> quads = BoundaryQuads(hexes);
+    BoundaryNeighbors = CompressedRows(n, [&quads](const auto& emit) {
+      for (const auto& q : quads)
+        for (int k = 0; k < 4; ++k)
+        {
+          emit(q[k], q[(k + 1) % 4]);
+          emit(q[(k + 1) % 4], q[k]);
+        }
+    }, true);
     OnBoundary.assign(n, 0);
-    for (const auto& q : BoundaryQuads(hexes))
-      for (int k = 0; k < 4; ++k)
-      {
-        OnBoundary[q[k]] = 1;
-        BoundaryNeighbors[q[k]].push_back(q[(k + 1) % 4]);
-        BoundaryNeighbors[q[(k + 1) % 4]].push_back(q[k]);
-      }
-    for (auto* lists : { &Neighbors, &BoundaryNeighbors })
-      for (auto& list : *lists)
-      {
-        std::sort(list.begin(), list.end());
-        list.erase(std::unique(list.begin(), list.end()), list.end());
-        list.shrink_to_fit();
-      }
+    for (const auto& q : quads)
+      for (int v : q)
+        OnBoundary[v] = 1;
     for (const auto& arc : features.Arcs)
     {
       Arcs.emplace_back();
