@@ -935,11 +935,11 @@ private:
       if (found == traces.end() || found->second.Points.empty())
         continue;
       const BoundaryDualEdgeTrace& trace = found->second;
-      double turn = 0;
+      double leastCosine = 1;
       for (size_t i = 0; i < trace.Normals.size(); ++i)
         for (size_t j = i + 1; j < trace.Normals.size(); ++j)
-          turn = std::max(turn, std::acos(std::clamp(trace.Normals[i].dot(trace.Normals[j]), -1.0, 1.0)));
-      turn *= 180 / M_PI;
+          leastCosine = std::min(leastCosine, trace.Normals[i].dot(trace.Normals[j]));
+      const double turn = std::acos(std::clamp(leastCosine, -1.0, 1.0)) * 180 / M_PI;
       if (turn >= Thresholds.MinimumAngleDegrees)
         continue;
       const Vec3 mean = std::accumulate(trace.Points.begin(), trace.Points.end(), Vec3(Vec3::Zero())) / double(trace.Points.size());
