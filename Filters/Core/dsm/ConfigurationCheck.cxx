@@ -661,6 +661,18 @@ private:
     Vec3 Location;
   };
 
+  // The code where sheet `s` crosses the segment from point a to point b at parameter u: the
+  // other sheets' signs there, '0' on s (a boundary dual edge's code, where a and b lie on the
+  // boundary).
+  ElementCode CodeAtCrossing(int a, int b, double u, size_t s) const
+  {
+    ElementCode code(Values.size(), '0');
+    for (size_t k = 0; k < Values.size(); ++k)
+      if (k != s)
+        code[k] = SignOf(Values[k][a] + u * (Values[k][b] - Values[k][a]));
+    return code;
+  }
+
   std::vector<Crossing> Crossings(const std::vector<int>& arc) const
   {
     std::vector<Crossing> result;
@@ -673,12 +685,10 @@ private:
         const double fa = Values[s][a], fb = Values[s][b];
         if (SignOf(fa) == SignOf(fb))
           continue;
-        Crossing c{ i, fa / (fa - fb), int(s), {}, ElementCode(Values.size(), '?'), {} };
+        Crossing c{ i, fa / (fa - fb), int(s), {}, {}, {} };
         c.Position = Mesh.Points[a] + c.T * (Mesh.Points[b] - Mesh.Points[a]);
-        for (size_t k = 0; k < Values.size(); ++k)
-          c.EdgeCode[k] = SignOf(Values[k][a] + c.T * (Values[k][b] - Values[k][a]));
+        c.EdgeCode = CodeAtCrossing(a, b, c.T, s);
         c.CodeAfter = c.EdgeCode;
-        c.EdgeCode[s] = '0';
         c.CodeAfter[s] = SignOf(fb);
         here.push_back(c);
       }
@@ -896,10 +906,7 @@ private:
           if (SignOf(fa) == SignOf(fb))
             continue;
           const double u = fa / (fa - fb);
-          ElementCode code(Values.size(), '0');
-          for (size_t q = 0; q < Values.size(); ++q)
-            if (q != s)
-              code[q] = SignOf(Values[q][a] + u * (Values[q][b] - Values[q][a]));
+          const ElementCode code = CodeAtCrossing(a, b, u, s);
           if (!wanted.count(code))
             continue;
           traces[code].Points.push_back(Mesh.Points[a] + u * (Mesh.Points[b] - Mesh.Points[a]));
