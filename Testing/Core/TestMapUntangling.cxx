@@ -4,6 +4,7 @@
 
 #include "dsm/CellRefinement.h"
 #include "dsm/DirichletSystem.h"
+#include "dsm/HexMeshTopology.h"
 #include "dsm/MapUntangling.h"
 
 #include <map>
@@ -223,6 +224,77 @@ TEST(MapUntangling, AThinDentedCellWhoseHarmonicMapFolds)
           boundary[id(i, j, k)] = p;
         }
   ExpectUntangled<3>(HarmonicMap<3>(rest.size(), tets, boundary), tets, boundary, dsm::TetShapes(rest, tets));
+}
+
+TEST(MapUntangling, PatternShapesGiveTheEnergyOfTheirShapesOneByOne)
+{
+  // A 3 x 3 x 3 grid of boxes of unequal sides as their corner tets (tet 8 h + k: corner k of
+  // box h), its 8 inner points moved and one of them through a neighbour (a fold): untangled
+  // and smoothed with the rest shapes given one by one and as the corner patterns scaled by each
+  // box's lengths, the two runs end at the same points.
+  const double ticks[3][4] = { { 0, 1, 1.5, 3 }, { 0, 0.5, 1, 2 }, { 0, 2, 3, 3.5 } };
+  auto id = [](int i, int j, int k) { return (i * 4 + j) * 4 + k; };
+  std::vector<Vec3> points(64);
+  std::vector<char> fixed(64, 1);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k)
+      {
+        points[id(i, j, k)] = Vec3(ticks[0][i], ticks[1][j], ticks[2][k]);
+        fixed[id(i, j, k)] = i % 3 == 0 || j % 3 == 0 || k % 3 == 0;
+      }
+  dsm::PatternShapes<3> patterns;
+  for (const auto& c : dsm::HexCorners)
+  {
+    dsm::SimplexShape<3> unit;
+    for (int e = 1; e <= 3; ++e)
+      for (int a = 0; a < 3; ++a)
+        unit(a, e - 1) = dsm::HexCornerBits[c[e]][a] - dsm::HexCornerBits[c[0]][a];
+    ASSERT_GT(unit.determinant(), 0);
+    patterns.Patterns.push_back(unit);
+  }
+  std::vector<std::array<int, 4>> tets;
+  std::vector<dsm::SimplexShape<3>> oneByOne;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k)
+      {
+        const Vec3 length(ticks[0][i + 1] - ticks[0][i], ticks[1][j + 1] - ticks[1][j], ticks[2][k + 1] - ticks[2][k]);
+        patterns.Lengths.push_back(length);
+        for (int c = 0; c < 8; ++c)
+        {
+          std::array<int, 4> tet;
+          for (int m = 0; m < 4; ++m)
+          {
+            const int* bits = dsm::HexCornerBits[dsm::HexCorners[c][m]];
+            tet[m] = id(i + bits[0], j + bits[1], k + bits[2]);
+          }
+          tets.push_back(tet);
+          oneByOne.push_back(length.asDiagonal() * patterns.Patterns[size_t(c)]);
+        }
+      }
+  std::vector<Vec3> moved = points;
+  for (size_t v = 0; v < moved.size(); ++v)
+    if (!fixed[v])
+      moved[v] += 0.15 * Vec3(std::sin(3.0 * v), std::cos(5.0 * v), std::sin(7.0 * v + 1));
+  moved[id(1, 1, 1)].x() = ticks[0][2] + 0.2; // past its neighbour (2, 1, 1)
+  ASSERT_GT(dsm::CountFolded<3>(moved, tets, fixed), 0);
+
+  std::vector<Vec3> a = moved, b = moved;
+  EXPECT_EQ(dsm::UntangleMap<3>(a, tets, fixed, oneByOne).Folded, 0);
+  EXPECT_EQ(dsm::UntangleMap<3>(b, tets, fixed, patterns).Folded, 0);
+  const dsm::UntanglingOptions options;
+  EXPECT_GT(dsm::SmoothMap<3>(a, tets, fixed, oneByOne, options, {}, nullptr, 200), 0);
+  EXPECT_GT(dsm::SmoothMap<3>(b, tets, fixed, patterns, options, {}, nullptr, 200), 0);
+  double apart = 0, fromRest = 0;
+  for (size_t v = 0; v < points.size(); ++v)
+  {
+    apart = std::max(apart, (a[v] - b[v]).norm());
+    fromRest = std::max(fromRest, (a[v] - points[v]).norm());
+  }
+  EXPECT_LT(apart, 1e-9);
+  // The energy of these shapes is least at the grid itself.
+  EXPECT_LT(fromRest, 1e-3);
 }
 
 namespace

@@ -776,22 +776,30 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
                 origin = elements[q];
               }
             }
-            std::sort(weights.begin(), weights.end());
-            std::string key;
-            for (const auto& [code, w] : weights)
-              key += code + ":" + std::to_string(w.first) + "/" + std::to_string(w.second) + ";";
-            auto [it, inserted] = handles.emplace(key, int(mesh.Points.size()));
-            if (inserted)
+            int& point = lattice[(i * (n[1] + 1) + j) * (n[2] + 1) + k];
+            point = int(mesh.Points.size());
+            // A point inside the block has weights on all eight of its elements, among them
+            // its layout hex and dual cell, which no other block has: it needs no name (the
+            // names of the O-grid's 1.3M points at 25 per side were 0.2 GB).
+            const bool inside = weights.size() == 8;
+            if (!inside)
             {
-              // On the polyhedron's surface: the block's faces through its corner, and its
-              // far faces towards a cut-off corner (the boundary dual face's cross-section).
-              bool onSurface = false;
-              for (int a = 0; a < 3; ++a)
-                onSurface |= idx[a] == 0 || (idx[a] == n[a] && !cell.CornerIsDualVertex[end[a]]);
-              mesh.Points.push_back(onSurface ? locator.LocateOnSurface(uvw, cell.XYZ) : locator.Locate(uvw, cell.XYZ));
-              mesh.PointLayoutElement.push_back(origin);
+              std::sort(weights.begin(), weights.end());
+              std::string key;
+              for (const auto& [code, w] : weights)
+                key += code + ":" + std::to_string(w.first) + "/" + std::to_string(w.second) + ";";
+              const auto [it, inserted] = handles.emplace(key, point);
+              point = it->second;
+              if (!inserted)
+                continue;
             }
-            lattice[(i * (n[1] + 1) + j) * (n[2] + 1) + k] = it->second;
+            // On the polyhedron's surface: the block's faces through its corner, and its
+            // far faces towards a cut-off corner (the boundary dual face's cross-section).
+            bool onSurface = false;
+            for (int a = 0; a < 3; ++a)
+              onSurface |= idx[a] == 0 || (idx[a] == n[a] && !cell.CornerIsDualVertex[end[a]]);
+            mesh.Points.push_back(onSurface ? locator.LocateOnSurface(uvw, cell.XYZ) : locator.Locate(uvw, cell.XYZ));
+            mesh.PointLayoutElement.push_back(origin);
           }
       auto at = [&](int i, int j, int k) { return lattice[(i * (n[1] + 1) + j) * (n[2] + 1) + k]; };
       for (int i = 0; i < n[0]; ++i)

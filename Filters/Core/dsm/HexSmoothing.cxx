@@ -194,7 +194,7 @@ MeshQuality QualityOf(const std::vector<Vec3>& points, const std::vector<std::ar
 
 // The rest shapes of the hex stage: a box whose edges have the hex's mean lengths along its three
 // directions (the energy then asks for right angles and keeps thin layers thin instead of making
-// every hex a cube), per hex; each corner tet's shape follows from them (CornerTetShape).
+// every hex a cube), per hex; each corner tet's shape follows from them (CornerTetShapes).
 std::vector<Vec3> BoxLengths(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes)
 {
   std::vector<Vec3> lengths;
@@ -217,17 +217,6 @@ std::vector<Vec3> BoxLengths(const std::vector<Vec3>& points, const std::vector<
   return lengths;
 }
 
-// Corner tet `corner` (HexCorners) of a box with these lengths.
-SimplexShape<3> CornerTetShape(const Vec3& length, int corner)
-{
-  const auto& c = HexCorners[size_t(corner)];
-  SimplexShape<3> shape;
-  for (int k = 1; k <= 3; ++k)
-    for (int a = 0; a < 3; ++a)
-      shape(a, k - 1) = length[a] * (HexCornerBits[c[k]][a] - HexCornerBits[c[0]][a]);
-  return shape;
-}
-
 // Each hex as its eight corner tets, tet 8 h + k being corner k of hex h.
 std::vector<std::array<int, 4>> CornerTets(const std::vector<std::array<int, 8>>& hexes)
 {
@@ -239,16 +228,21 @@ std::vector<std::array<int, 4>> CornerTets(const std::vector<std::array<int, 8>>
   return tets;
 }
 
-// The corner tets with their rest shapes, for the untangler (which takes them as a list).
-void CornerTets(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
-  std::vector<std::array<int, 4>>& tets, std::vector<SimplexShape<3>>& shapes)
+// The corner tets' rest shapes: tet 8 h + k is corner k (HexCorners) of a box with hex h's
+// lengths, whose edges run along the box's axes.
+PatternShapes<3> CornerTetShapes(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes)
 {
-  tets = CornerTets(hexes);
-  const std::vector<Vec3> lengths = BoxLengths(points, hexes);
-  shapes.clear();
-  shapes.reserve(tets.size());
-  for (size_t t = 0; t < tets.size(); ++t)
-    shapes.push_back(CornerTetShape(lengths[t / 8], int(t % 8)));
+  PatternShapes<3> shapes;
+  for (const auto& c : HexCorners)
+  {
+    SimplexShape<3> unit;
+    for (int k = 1; k <= 3; ++k)
+      for (int a = 0; a < 3; ++a)
+        unit(a, k - 1) = HexCornerBits[c[k]][a] - HexCornerBits[c[0]][a];
+    shapes.Patterns.push_back(unit);
+  }
+  shapes.Lengths = BoxLengths(points, hexes);
+  return shapes;
 }
 
 // Moves vertex v by a compass search, on its place, to raise the worst scaled Jacobian of the
@@ -569,9 +563,8 @@ void UntangleHexes(std::vector<Vec3>& points, const std::vector<std::array<int, 
   result.BelowFloorBefore = result.BelowFloorAfterUntangling = best.Below;
   if (best.Below == 0)
     return;
-  std::vector<std::array<int, 4>> tets;
-  std::vector<SimplexShape<3>> shapes;
-  CornerTets(points, hexes, tets, shapes);
+  const std::vector<std::array<int, 4>> tets = CornerTets(hexes);
+  const PatternShapes<3> shapes = CornerTetShapes(points, hexes);
   const size_t n = points.size();
   std::vector<char> fixed(n, 0);
   for (size_t v = 0; v < n; ++v)
@@ -682,10 +675,9 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
     }
     const std::vector<Vec3> kept = points;
     const std::vector<std::array<int, 4>> tets = CornerTets(near);
-    const std::vector<Vec3> lengths = BoxLengths(points, near);
-    const auto shapeOf = [&lengths](int t) { return CornerTetShape(lengths[size_t(t / 8)], t % 8); };
+    const PatternShapes<3> shapes = CornerTetShapes(points, near);
     const HexVertexPlaces onPlaces(places, distance, freedom);
-    if (SmoothMap<3>(points, tets, fixed, shapeOf, options.Untangling, freedom, &onPlaces,
+    if (SmoothMap<3>(points, tets, fixed, shapes, options.Untangling, freedom, &onPlaces,
           options.ShapeOptimizationIterations) == 0)
     {
       points = kept;

@@ -5,6 +5,7 @@
 #include <LBFGS.h>
 
 #include "dsm/CompassSearch.h"
+#include "dsm/CompressedRows.h"
 
 #include <cmath>
 #include <functional>
@@ -80,15 +81,18 @@ double ChiDerivative(double det, double eps)
   return 0.5 + det / (2 * std::sqrt(eps * eps + det * det));
 }
 
-// The simplices at each vertex.
+// The simplices at each vertex, in their order.
 template <int D>
-std::vector<std::vector<int>> SimplicesAround(size_t vertices, const std::vector<std::array<int, D + 1>>& simplices)
+CompressedRows SimplicesAround(size_t vertices, const std::vector<std::array<int, D + 1>>& simplices)
 {
-  std::vector<std::vector<int>> around(vertices);
-  for (size_t s = 0; s < simplices.size(); ++s)
-    for (int v : simplices[s])
-      around[v].push_back(int(s));
-  return around;
+  return CompressedRows(
+    vertices,
+    [&simplices](const auto& emit) {
+      for (size_t s = 0; s < simplices.size(); ++s)
+        for (int v : simplices[s])
+          emit(v, int(s));
+    },
+    false);
 }
 
 // L-BFGS stopping at a gradient norm of `epsilon`, a relative energy change of `delta` over one
@@ -111,7 +115,7 @@ class RegionEnergy
 public:
   RegionEnergy(std::vector<Vec<D>>& image, const std::vector<std::array<int, D + 1>>& simplices,
     const std::vector<int>& region, const std::vector<int>& variableOf, const std::vector<int>& involved,
-    const RestShapeOf<D>& shapeOf, const std::vector<Freedom<D>>& sliding, const UntanglingOptions& options)
+    const RestShapes<D>& shapes, const std::vector<Freedom<D>>& sliding, const UntanglingOptions& options)
     : Image(image)
     , Simplices(simplices)
     , Region(region)
@@ -120,27 +124,44 @@ public:
     , Slide(sliding)
     , Theta(options.VolumeWeight)
     , MinimumQuality(options.MinimumQuality)
+    , Patterned(shapes.Patterned)
   {
-    // Rest shapes scaled so that their total measure is the image's: det J is 1 on average. Each
-    // rest shape is asked for twice rather than kept: on a large hex mesh a second copy of them
-    // all would be most of the optimization's memory.
+    // Rest shapes scaled so that their total measure is the image's: det J is 1 on average.
     const auto restShape = [&](int s) {
-      Mat<D> rest = shapeOf ? shapeOf(s) : RegularSimplex<D>();
+      Mat<D> rest = shapes.PerSimplex ? (*shapes.PerSimplex)[size_t(s)] : RegularSimplex<D>();
       const double size = rest.colwise().norm().mean();
       if (!(rest.determinant() > 1e-15 * std::pow(size, D))) // a flat shape has no inverse
         rest = size * RegularSimplex<D>();
       return rest;
     };
+    const auto restDeterminant = [&](int s) {
+      if (!Patterned)
+        return restShape(s).determinant();
+      const size_t n = Patterned->Patterns.size();
+      return Patterned->Patterns[size_t(s) % n].determinant() * Patterned->Lengths[size_t(s) / n].prod();
+    };
     double restTotal = 0, imageSigned = 0, imageAbsolute = 0;
     for (const int s : involved)
     {
-      restTotal += restShape(s).determinant();
+      restTotal += restDeterminant(s);
       const double m = ImageEdges<D>(Image, Simplices[s]).determinant();
       imageSigned += m;
       imageAbsolute += std::abs(m);
     }
     const double target = imageSigned > 0 ? imageSigned : imageAbsolute;
     const double scale = restTotal > 0 && target > 0 ? std::pow(target / restTotal, 1.0 / D) : 1.0;
+    if (Patterned)
+    {
+      // Only the patterns' inverses: (scale diag(l) P)^-1 = P^-1 diag(l)^-1 / scale.
+      for (const auto& pattern : Patterned->Patterns)
+      {
+        PatternInverse.push_back(pattern.inverse() / scale);
+        PatternWeight.push_back(pattern.determinant() / restTotal);
+      }
+      return;
+    }
+    // Each rest shape is asked for twice rather than kept: on a large mesh a second copy of
+    // them all would be most of the optimization's memory.
     Weight.reserve(involved.size());
     InverseRest.reserve(involved.size());
     for (const int s : involved)
@@ -178,7 +199,10 @@ public:
   {
     double worst = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < Involved.size(); ++i)
-      worst = std::min(worst, (ImageEdges<D>(Image, Simplices[Involved[i]]) * InverseRest[i]).determinant());
+    {
+      double weight = 0;
+      worst = std::min(worst, (ImageEdges<D>(Image, Simplices[Involved[i]]) * InverseRestOf(i, weight)).determinant());
+    }
     return worst;
   }
 
@@ -232,16 +256,18 @@ public:
     for (long long i = first; i < end; ++i)
     {
       const auto& s = Simplices[Involved[size_t(i)]];
-      const Mat<D> j = ImageEdges<D>(Image, s) * InverseRest[size_t(i)];
+      double weight = 0;
+      const Mat<D> inverseRest = InverseRestOf(size_t(i), weight);
+      const Mat<D> j = ImageEdges<D>(Image, s) * inverseRest;
       const double det = j.determinant(), chi = Chi(det, Eps), dchi = ChiDerivative(det, Eps);
       const double frobenius = j.squaredNorm(), chiPower = std::pow(chi, 2.0 / D);
       const double shape = frobenius / chiPower, volume = (det * det + 1) / chi;
-      energy += Weight[size_t(i)] * ((1 - Theta) * shape + Theta * volume);
+      energy += weight * ((1 - Theta) * shape + Theta * volume);
       const Mat<D> cofactor = Cofactor(j);
       const Mat<D> dShape = 2 * j / chiPower - (2.0 / D) * shape / chi * dchi * cofactor;
       const Mat<D> dVolume = (2 * det / chi - volume / chi * dchi) * cofactor;
       const Mat<D> dEdges =
-        Weight[size_t(i)] * ((1 - Theta) * dShape + Theta * dVolume) * InverseRest[size_t(i)].transpose();
+        weight * ((1 - Theta) * dShape + Theta * dVolume) * inverseRest.transpose();
       const Vec<D> sum = dEdges.rowwise().sum();
       if (VariableOf[s[0]] >= 0)
         gradient.template segment<D>(D * (VariableOf[s[0]] - offset)) -= sum;
@@ -277,6 +303,20 @@ public:
   Eigen::VectorXd BestX;
 
 private:
+  // Involved simplex i's inverse rest shape, scaled, and its weight.
+  Mat<D> InverseRestOf(size_t i, double& weight) const
+  {
+    if (!Patterned)
+    {
+      weight = Weight[i];
+      return InverseRest[i];
+    }
+    const size_t s = size_t(Involved[i]), n = PatternInverse.size();
+    const Vec<D>& length = Patterned->Lengths[s / n];
+    weight = PatternWeight[s % n] * length.prod();
+    return PatternInverse[s % n] * length.cwiseInverse().asDiagonal();
+  }
+
   std::vector<Vec<D>>& Image;
   const std::vector<std::array<int, D + 1>>& Simplices;
   const std::vector<int>& Region;
@@ -284,8 +324,9 @@ private:
   const std::vector<int>& Involved;
   const std::vector<Freedom<D>>& Slide;
   double Theta, MinimumQuality;
-  std::vector<double> Weight;
-  std::vector<Mat<D>> InverseRest;
+  const PatternShapes<D>* Patterned;
+  std::vector<double> Weight, PatternWeight;
+  std::vector<Mat<D>> InverseRest, PatternInverse;
   std::vector<std::pair<int, int>> BlockVariables;
 };
 
@@ -350,7 +391,7 @@ struct RegionIndex
 };
 
 RegionIndex IndexRegion(size_t vertices, size_t simplices, const std::vector<int>& region,
-  const std::vector<std::vector<int>>& around)
+  const CompressedRows& around)
 {
   RegionIndex index{ std::vector<int>(vertices, -1), {} };
   std::vector<char> seen(simplices, 0);
@@ -389,7 +430,7 @@ std::function<void(Eigen::VectorXd&)> Retraction(
 // Free vertices within `rings` simplex rings of the folded simplices.
 template <int D>
 std::vector<int> GrowRegion(const std::vector<Vec<D>>& image, const std::vector<std::array<int, D + 1>>& simplices,
-  const std::vector<char>& fixed, const std::vector<std::vector<int>>& around, int rings, double minimumQuality)
+  const std::vector<char>& fixed, const CompressedRows& around, int rings, double minimumQuality)
 {
   std::vector<char> in(image.size(), 0);
   std::vector<int> front;
@@ -433,7 +474,7 @@ std::vector<int> GrowRegion(const std::vector<Vec<D>>& image, const std::vector<
 // neighbours' search steps, pass after pass (fandisk at 3 per side: a hex vertex sent to 4e15).
 template <int D>
 void RepairFoldsLocally(std::vector<Vec<D>>& image, const std::vector<std::array<int, D + 1>>& simplices,
-  const std::vector<char>& fixed, const std::vector<std::vector<int>>& around, const std::vector<Freedom<D>>& sliding,
+  const std::vector<char>& fixed, const CompressedRows& around, const std::vector<Freedom<D>>& sliding,
   const SlidingPlaces<D>* places, double minimumQuality)
 {
   for (int pass = 0; pass < 20; ++pass)
@@ -580,17 +621,16 @@ int CountFolded(const std::vector<Eigen::Matrix<double, D, 1>>& image, const std
 template <int D>
 UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
   const std::vector<std::array<int, D + 1>>& simplices, const std::vector<char>& fixed,
-  const std::vector<SimplexShape<D>>& shapes, const UntanglingOptions& options, const std::vector<Freedom<D>>& slidingAtStart,
+  const RestShapes<D>& shapes, const UntanglingOptions& options, const std::vector<Freedom<D>>& slidingAtStart,
   const SlidingPlaces<D>* places)
 {
   std::vector<Freedom<D>> sliding = slidingAtStart; // taken anew where vertices move on their places
   const double quality = options.MinimumQuality;
-  const RestShapeOf<D> shapeOf = shapes.empty() ? RestShapeOf<D>() : [&shapes](int s) { return shapes[size_t(s)]; };
   UntanglingResult result;
   result.Folded = result.FoldedBefore = CountFolded<D>(image, simplices, fixed, quality);
   if (result.Folded == 0)
     return result;
-  const std::vector<std::vector<int>> around = SimplicesAround<D>(image.size(), simplices);
+  const CompressedRows around = SimplicesAround<D>(image.size(), simplices);
   // Mild folds (a vertex or two past a neighbour) go by moving single vertices, which leaves the
   // harmonic map as it is everywhere else.
   RepairFoldsLocally<D>(image, simplices, fixed, around, sliding, places, quality);
@@ -616,7 +656,7 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
     previous = region.size();
     const bool whole = region.size() == freeVertices;
     const RegionIndex index = IndexRegion(image.size(), simplices.size(), region, around);
-    RegionEnergy<D> energy(image, simplices, region, index.VariableOf, index.Involved, shapeOf, sliding, options);
+    RegionEnergy<D> energy(image, simplices, region, index.VariableOf, index.Involved, shapes, sliding, options);
     const std::function<void(Eigen::VectorXd&)> retract = Retraction<D>(region, places, sliding);
     result.Steps +=
       OptimizeRegion<D>(energy, options, whole ? options.MaximumSteps : options.StepsPerPartialRegion, retract);
@@ -641,11 +681,10 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
 
 template <int D>
 int SmoothMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector<std::array<int, D + 1>>& simplices,
-  const std::vector<char>& fixed, const RestShapeOf<D>& shapeOf, const UntanglingOptions& options,
-  const std::vector<Freedom<D>>& slidingAtStart, const SlidingPlaces<D>* places, int iterations)
+  const std::vector<char>& fixed, const RestShapes<D>& shapes, const UntanglingOptions& options,
+  const std::vector<Freedom<D>>& sliding, const SlidingPlaces<D>* places, int iterations)
 {
-  std::vector<Freedom<D>> sliding = slidingAtStart;
-  const std::vector<std::vector<int>> around = SimplicesAround<D>(image.size(), simplices);
+  const CompressedRows around = SimplicesAround<D>(image.size(), simplices);
   std::vector<int> region;
   for (size_t v = 0; v < image.size(); ++v)
     if (!fixed[v] && !around[v].empty())
@@ -653,7 +692,7 @@ int SmoothMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector
   if (region.empty() || CountFolded<D>(image, simplices, fixed, 0) > 0)
     return 0;
   const RegionIndex index = IndexRegion(image.size(), simplices.size(), region, around);
-  RegionEnergy<D> energy(image, simplices, region, index.VariableOf, index.Involved, shapeOf, sliding, options);
+  RegionEnergy<D> energy(image, simplices, region, index.VariableOf, index.Involved, shapes, sliding, options);
   // The regularization at its floor: chi(det) is det where the map is injective, and the
   // energy's barrier at det = 0 keeps it so.
   energy.Eps = 1e-10;
@@ -671,20 +710,21 @@ int SmoothMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector
     // The line search gave up: keep the best point it evaluated.
   }
   x = energy.BestX;
-  if (const auto retract = Retraction<D>(region, places, sliding))
+  std::vector<Freedom<D>> noDirections; // the caller takes them anew: no copy of them all here
+  if (const auto retract = Retraction<D>(region, places, noDirections))
     retract(x);
   energy.Apply(x);
   return used;
 }
 
 template UntanglingResult UntangleMap<2>(std::vector<Vec2>&, const std::vector<std::array<int, 3>>&,
-  const std::vector<char>&, const std::vector<SimplexShape<2>>&, const UntanglingOptions&, const std::vector<Freedom<2>>&,
+  const std::vector<char>&, const RestShapes<2>&, const UntanglingOptions&, const std::vector<Freedom<2>>&,
   const SlidingPlaces<2>*);
 template UntanglingResult UntangleMap<3>(std::vector<Vec3>&, const std::vector<std::array<int, 4>>&,
-  const std::vector<char>&, const std::vector<SimplexShape<3>>&, const UntanglingOptions&, const std::vector<Freedom<3>>&,
+  const std::vector<char>&, const RestShapes<3>&, const UntanglingOptions&, const std::vector<Freedom<3>>&,
   const SlidingPlaces<3>*);
 template int SmoothMap<3>(std::vector<Vec3>&, const std::vector<std::array<int, 4>>&, const std::vector<char>&,
-  const RestShapeOf<3>&, const UntanglingOptions&, const std::vector<Freedom<3>>&, const SlidingPlaces<3>*, int);
+  const RestShapes<3>&, const UntanglingOptions&, const std::vector<Freedom<3>>&, const SlidingPlaces<3>*, int);
 template int CountFolded<2>(const std::vector<Vec2>&, const std::vector<std::array<int, 3>>&, const std::vector<char>&, double);
 template int CountFolded<3>(const std::vector<Vec3>&, const std::vector<std::array<int, 4>>&, const std::vector<char>&, double);
 template bool IsFolded<2>(const std::vector<Vec2>&, const std::array<int, 3>&, double);

@@ -74,9 +74,37 @@ struct UntanglingResult
 template <int D>
 using SimplexShape = Eigen::Matrix<double, D, D>;
 
-// A simplex's rest shape by its index (SmoothMap).
+// Rest shapes that are one of a few patterns scaled along the axes: simplex s has the shape
+// diag(Lengths[s / n]) * Patterns[s % n], n = Patterns.size(). The hexes' corner tets are so
+// (simplex 8 h + k: corner k of a box with hex h's lengths, HexSmoothing.cxx); the energy then
+// applies their inverses without holding one per simplex (80 bytes each with its weight: 0.8 GB
+// for the O-grid's 10M corner tets at 25 per side). Patterns with positive determinants and
+// lengths that are positive.
 template <int D>
-using RestShapeOf = std::function<SimplexShape<D>(int)>;
+struct PatternShapes
+{
+  std::vector<SimplexShape<D>> Patterns;
+  std::vector<Eigen::Matrix<double, D, 1>> Lengths;
+};
+
+// The rest shapes the energy takes: regular simplices (the article's choice; the default), one
+// per simplex, or patterns. It refers to what it is made from, which must outlive it.
+template <int D>
+class RestShapes
+{
+public:
+  RestShapes() = default;
+  RestShapes(const std::vector<SimplexShape<D>>& perSimplex)
+    : PerSimplex(perSimplex.empty() ? nullptr : &perSimplex)
+  {
+  }
+  RestShapes(const PatternShapes<D>& patterns)
+    : Patterned(&patterns)
+  {
+  }
+  const std::vector<SimplexShape<D>>* PerSimplex = nullptr;
+  const PatternShapes<D>* Patterned = nullptr;
+};
 
 // Tets as they lie in space (a negatively oriented one as its mirror image); triangles
 // in their own plane, in a frame whose normal is their own (so their shape is positive).
@@ -100,7 +128,7 @@ struct SlidingPlaces
 };
 
 // `image`: the map's values per vertex; `fixed`: vertices with boundary values, which do not
-// move; `shapes`: per simplex, or empty for regular simplices (the article's choice);
+// move; `shapes`: the simplices' rest shapes;
 // `sliding`: per vertex its Freedom, or empty for every free vertex moving anywhere (the
 // gradient is projected, so L-BFGS stays in those planes and lines). With `places`, the
 // vertex-by-vertex repair moves sliding vertices on their places, and after each
@@ -111,7 +139,7 @@ struct SlidingPlaces
 template <int D>
 UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
   const std::vector<std::array<int, D + 1>>& simplices, const std::vector<char>& fixed,
-  const std::vector<SimplexShape<D>>& shapes = {}, const UntanglingOptions& options = {},
+  const RestShapes<D>& shapes = {}, const UntanglingOptions& options = {},
   const std::vector<Freedom<D>>& sliding = {}, const SlidingPlaces<D>* places = nullptr);
 
 // The untangler's energy continued on an injective map as a smoother, as Garanzha et al. do
@@ -120,11 +148,9 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
 // `iterations` L-BFGS iterations, sliding vertices put back on their places at the end. Nothing
 // moves on a map that is not injective (that is UntangleMap's). Returns the iterations run. The
 // caller judges the result (the hex stage keeps it only if no hex got worse than the worst).
-// `shapeOf` gives each simplex's rest shape (empty: regular simplices), so that a large mesh
-// need not hold them all as well as the energy's inverses of them.
 template <int D>
 int SmoothMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector<std::array<int, D + 1>>& simplices,
-  const std::vector<char>& fixed, const RestShapeOf<D>& shapeOf, const UntanglingOptions& options,
+  const std::vector<char>& fixed, const RestShapes<D>& shapes, const UntanglingOptions& options,
   const std::vector<Freedom<D>>& sliding, const SlidingPlaces<D>* places, int iterations);
 
 // A simplex folded in the sense of UntanglingOptions::MinimumQuality.
