@@ -820,8 +820,10 @@ vtkSmartPointer<vtkDoubleArray> ScaledJacobianArray(vtkUnstructuredGrid* grid)
   return quality;
 }
 
-vtkSmartPointer<vtkSignedCharArray> ElementCodeArray(
-  const char* name, const std::vector<ElementCode>& codes, const std::vector<int>& sheetIds)
+namespace
+{
+template <class Codes>
+vtkSmartPointer<vtkSignedCharArray> CodesAsNumbers(const char* name, const Codes& codes, const std::vector<int>& sheetIds)
 {
   auto array = vtkSmartPointer<vtkSignedCharArray>::New();
   array->SetName(name);
@@ -833,6 +835,19 @@ vtkSmartPointer<vtkSignedCharArray> ElementCodeArray(
     for (size_t s = 0; s < sheetIds.size(); ++s)
       array->SetTypedComponent(vtkIdType(i), int(s), codes[i].at(s) == '+' ? 1 : codes[i].at(s) == '-' ? -1 : 0);
   return array;
+}
+}
+
+vtkSmartPointer<vtkSignedCharArray> ElementCodeArray(
+  const char* name, const std::vector<ElementCode>& codes, const std::vector<int>& sheetIds)
+{
+  return CodesAsNumbers(name, codes, sheetIds);
+}
+
+vtkSmartPointer<vtkSignedCharArray> ElementCodeArray(
+  const char* name, const ElementCodeColumn& codes, const std::vector<int>& sheetIds)
+{
+  return CodesAsNumbers(name, codes, sheetIds);
 }
 
 std::vector<ElementCode> ElementCodes(vtkDataArray* array)

@@ -106,6 +106,8 @@ vtkSmartPointer<vtkDoubleArray> ScaledJacobianArray(vtkUnstructuredGrid* grid);
 // back, 0 on it.
 vtkSmartPointer<vtkSignedCharArray> ElementCodeArray(
   const char* name, const std::vector<ElementCode>& codes, const std::vector<int>& sheetIds);
+vtkSmartPointer<vtkSignedCharArray> ElementCodeArray(
+  const char* name, const ElementCodeColumn& codes, const std::vector<int>& sheetIds);
 // Throws InputError for values other than -1, 0, +1.
 std::vector<ElementCode> ElementCodes(vtkDataArray* array);
 // VTK_HEXAHEDRON cells with their ScaledJacobian.

@@ -93,8 +93,8 @@ vtkSmartPointer<vtkUnstructuredGrid> MeshGrid(const dsm::PrimalizationResult& re
   vtkNew<vtkIntArray> layoutCellId;
   layoutCellId->SetName("LayoutCellId");
   std::map<dsm::ElementCode, int> ids;
-  for (const auto& code : hexes.HexLayoutCell)
-    layoutCellId->InsertNextValue(ids.emplace(code, int(ids.size())).first->second);
+  for (size_t h = 0; h < hexes.HexLayoutCell.size(); ++h)
+    layoutCellId->InsertNextValue(ids.emplace(hexes.HexLayoutCell[h], int(ids.size())).first->second);
   grid->GetCellData()->AddArray(dsm::vtk::ElementCodeArray("LayoutCell", hexes.HexLayoutCell, sheetIds));
   grid->GetCellData()->AddArray(dsm::vtk::ElementCodeArray("DualCell", hexes.HexDualCell, sheetIds));
   grid->GetCellData()->AddArray(layoutCellId);

@@ -853,7 +853,7 @@ TEST(LayoutPreview, SheetQuadsAndTheSelectedSheetsTwoSides)
   const Primalized p = Primalize(r, { { 2, 3 }, { 1, 2 }, { 2, 2 } });
   ASSERT_TRUE(p.Report.Valid());
   ASSERT_EQ(p.Mesh.HexDualCell.size(), p.Mesh.Hexes.size());
-  const dsm::LayoutPreview preview = dsm::PreviewLayout(p.Mesh.Points, p.Mesh.Hexes, p.Mesh.HexDualCell, 0, 0.01);
+  const dsm::LayoutPreview preview = dsm::PreviewLayout(p.Mesh.Points, p.Mesh.Hexes, p.Mesh.HexDualCell.Expanded(), 0, 0.01);
   std::map<int, int> quadsOn;
   for (int s : preview.QuadSheet)
     ++quadsOn[s];

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 namespace dsm
 {
@@ -24,4 +26,34 @@ inline int NumberOfZeros(const ElementCode& code)
     n += c == '0' ? 1 : 0;
   return n;
 }
+
+// An element code per item (each hex's layout cell, each point's layout element), each distinct
+// code held once: a lattice of a million hexes has a few hundred (on the O-grid at 25 per side, a
+// string per hex and point took 0.1 GB).
+class ElementCodeColumn
+{
+public:
+  void push_back(const ElementCode& code)
+  {
+    const auto [it, inserted] = Lookup.emplace(code, int(Distinct.size()));
+    if (inserted)
+      Distinct.push_back(code);
+    Index.push_back(it->second);
+  }
+  const ElementCode& operator[](size_t i) const { return Distinct[size_t(Index[i])]; }
+  size_t size() const { return Index.size(); }
+  std::vector<ElementCode> Expanded() const
+  {
+    std::vector<ElementCode> codes;
+    codes.reserve(Index.size());
+    for (int i : Index)
+      codes.push_back(Distinct[size_t(i)]);
+    return codes;
+  }
+
+private:
+  std::vector<ElementCode> Distinct;
+  std::vector<int> Index;
+  std::unordered_map<ElementCode, int> Lookup;
+};
 }

@@ -57,10 +57,10 @@ struct HexMesh
 {
   std::vector<Vec3> Points;
   std::vector<std::array<int, 8>> Hexes; // VTK_HEXAHEDRON order
-  std::vector<ElementCode> HexLayoutCell; // the layout hex (cell code) each hex subdivides
-  std::vector<ElementCode> HexDualCell;   // the dual cell (vertex code) whose regular subregion holds it
-  std::vector<ElementCode> PointLayoutElement; // the layout element a point came from: the
-                                               // code of the element with the largest weight
+  ElementCodeColumn HexLayoutCell; // the layout hex (cell code) each hex subdivides
+  ElementCodeColumn HexDualCell;   // the dual cell (vertex code) whose regular subregion holds it
+  ElementCodeColumn PointLayoutElement; // the layout element a point came from: the code of
+                                        // the element with the largest weight
 };
 
 // Subdivisions per sheet side (front, back) for hex edges of about `edgeLength` (paper section

@@ -26,7 +26,12 @@ std::map<QuadKey, std::vector<HexFaceUse>> CollectHexFaces(const std::vector<std
   return faces;
 }
 
-std::vector<HexFaceUse> BoundaryFaceUses(const std::vector<std::array<int, 8>>& hexes)
+namespace
+{
+// The faces that one hex alone uses, in the order of their sorted corners: by sorting every face
+// use once, not by a map of faces, whose 3.8M nodes on the O-grid at 25 per side stayed in the
+// heap after it was freed (the final adjustment's peak grew by 0.5 GB so).
+std::vector<HexFaceUse> FacesUsedOnce(const std::vector<std::array<int, 8>>& hexes)
 {
   std::vector<std::pair<QuadKey, HexFaceUse>> faces;
   faces.reserve(6 * hexes.size());
@@ -34,16 +39,23 @@ std::vector<HexFaceUse> BoundaryFaceUses(const std::vector<std::array<int, 8>>& 
     for (int f = 0; f < 6; ++f)
       faces.push_back({ KeyOfFace(hexes[h], f), { int(h), f } });
   std::sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<HexFaceUse> boundary;
+  std::vector<HexFaceUse> once;
   for (size_t i = 0; i < faces.size();)
   {
     size_t j = i + 1;
     while (j < faces.size() && faces[j].first == faces[i].first)
       ++j;
     if (j - i == 1)
-      boundary.push_back(faces[i].second);
+      once.push_back(faces[i].second);
     i = j;
   }
+  return once;
+}
+}
+
+std::vector<HexFaceUse> BoundaryFaceUses(const std::vector<std::array<int, 8>>& hexes)
+{
+  std::vector<HexFaceUse> boundary = FacesUsedOnce(hexes);
   std::sort(boundary.begin(), boundary.end(),
     [](const HexFaceUse& a, const HexFaceUse& b) { return a.Hex != b.Hex ? a.Hex < b.Hex : a.Face < b.Face; });
   return boundary;
@@ -52,13 +64,11 @@ std::vector<HexFaceUse> BoundaryFaceUses(const std::vector<std::array<int, 8>>& 
 std::vector<std::array<int, 4>> BoundaryQuads(const std::vector<std::array<int, 8>>& hexes)
 {
   std::vector<std::array<int, 4>> quads;
-  for (const auto& [key, uses] : CollectHexFaces(hexes))
+  for (const HexFaceUse& use : FacesUsedOnce(hexes))
   {
-    if (uses.size() != 1)
-      continue;
     std::array<int, 4> q;
     for (int k = 0; k < 4; ++k)
-      q[k] = hexes[uses[0].Hex][HexFaces[uses[0].Face][k]];
+      q[k] = hexes[use.Hex][HexFaces[use.Face][k]];
     quads.push_back(q);
   }
   return quads;

@@ -660,10 +660,14 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
     const MeshQuality before = QualityOf(points, hexes, options.ScaledJacobianFloor);
     if (before.Below > 0)
       return; // not valid: what the untangler could not open, this does not touch
-    const std::vector<std::array<int, 8>> near =
+    std::vector<std::array<int, 8>> some =
       HexesToOptimize(points, hexes, options.ShapeOptimizationTarget, options.ShapeOptimizationRings, moves);
-    if (near.empty())
+    if (some.empty())
       return;
+    const bool all = some.size() == hexes.size();
+    if (all) // the first round on a fine mesh: no second copy of the hexes beside the energy
+      std::vector<std::array<int, 8>>().swap(some);
+    const std::vector<std::array<int, 8>>& near = all ? hexes : some;
     std::vector<char> fixed(points.size(), 0);
     // Only the moving vertices' directions are used: the others' stay zero (no surface queries).
     std::vector<Freedom<3>> freedom(points.size(), Freedom<3>::Zero());

@@ -7,6 +7,7 @@
 #include "dsm/CompassSearch.h"
 #include "dsm/CompressedRows.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -684,14 +685,41 @@ int SmoothMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector
   const std::vector<char>& fixed, const RestShapes<D>& shapes, const UntanglingOptions& options,
   const std::vector<Freedom<D>>& sliding, const SlidingPlaces<D>* places, int iterations)
 {
-  const CompressedRows around = SimplicesAround<D>(image.size(), simplices);
+  // Every free vertex of a simplex moves, so every simplex with one is involved (found without
+  // lists of the simplices around each vertex: 0.17 GB on the O-grid at 25 per side).
+  RegionIndex index{ std::vector<int>(image.size(), -1), {} };
   std::vector<int> region;
+  for (const auto& simplex : simplices)
+    for (int v : simplex)
+      if (!fixed[v] && index.VariableOf[v] < 0)
+        index.VariableOf[v] = 0; // in the region; numbered below
   for (size_t v = 0; v < image.size(); ++v)
-    if (!fixed[v] && !around[v].empty())
+    if (index.VariableOf[v] >= 0)
+    {
+      index.VariableOf[v] = int(region.size());
       region.push_back(int(v));
+    }
   if (region.empty() || CountFolded<D>(image, simplices, fixed, 0) > 0)
     return 0;
-  const RegionIndex index = IndexRegion(image.size(), simplices.size(), region, around);
+  // Each involved simplex after those of the region's earlier vertices, as IndexRegion orders them
+  // (the energy's sum follows this order, and with it the last digits of the result).
+  const auto firstVariable = [&](const std::array<int, D + 1>& simplex) {
+    int first = -1;
+    for (int v : simplex)
+      if (index.VariableOf[v] >= 0 && (first < 0 || index.VariableOf[v] < first))
+        first = index.VariableOf[v];
+    return first;
+  };
+  std::vector<size_t> next(region.size() + 1, 0);
+  for (const auto& simplex : simplices)
+    if (const int first = firstVariable(simplex); first >= 0)
+      ++next[size_t(first) + 1];
+  for (size_t i = 0; i < region.size(); ++i)
+    next[i + 1] += next[i];
+  index.Involved.resize(next.back());
+  for (size_t s = 0; s < simplices.size(); ++s)
+    if (const int first = firstVariable(simplices[s]); first >= 0)
+      index.Involved[next[size_t(first)]++] = int(s);
   RegionEnergy<D> energy(image, simplices, region, index.VariableOf, index.Involved, shapes, sliding, options);
   // The regularization at its floor: chi(det) is det where the map is injective, and the
   // energy's barrier at det = 0 keeps it so.
