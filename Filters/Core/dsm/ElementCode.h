@@ -28,8 +28,8 @@ inline int NumberOfZeros(const ElementCode& code)
 }
 
 // An element code per item (each hex's layout cell, each point's layout element), each distinct
-// code held once: a lattice of a million hexes has a few hundred (on the O-grid at 25 per side, a
-// string per hex and point took 0.1 GB).
+// code held once: a lattice of a million hexes has a few hundred (a string is 32 bytes, 0.12 GB
+// for the O-grid's hexes and points at 25 per side).
 class ElementCodeColumn
 {
 public:

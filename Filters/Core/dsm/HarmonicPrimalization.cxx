@@ -779,8 +779,9 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
             int& point = lattice[(i * (n[1] + 1) + j) * (n[2] + 1) + k];
             point = int(mesh.Points.size());
             // A point inside the block has weights on all eight of its elements, among them
-            // its layout hex and dual cell, which no other block has: it needs no name (the
-            // names of the O-grid's 1.3M points at 25 per side were 0.2 GB).
+            // its layout hex and dual cell, which no other block has: it needs no name (with a
+            // name for every point the O-grid's lattice at 25 per side grew the run by 0.44 GB,
+            // by 0.19 GB so).
             const bool inside = weights.size() == 8;
             if (!inside)
             {

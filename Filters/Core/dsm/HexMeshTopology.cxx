@@ -30,7 +30,7 @@ namespace
 {
 // The faces that one hex alone uses, in the order of their sorted corners: by sorting every face
 // use once, not by a map of faces, whose 3.8M nodes on the O-grid at 25 per side stayed in the
-// heap after it was freed (the final adjustment's peak grew by 0.5 GB so).
+// heap after it was freed (the hex stage's set-up grew the run by 0.49 GB so, 0.07 GB now).
 std::vector<HexFaceUse> FacesUsedOnce(const std::vector<std::array<int, 8>>& hexes)
 {
   std::vector<std::pair<QuadKey, HexFaceUse>> faces;
