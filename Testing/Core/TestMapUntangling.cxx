@@ -5,6 +5,7 @@
 #include "dsm/CellRefinement.h"
 #include "dsm/DirichletSystem.h"
 #include "dsm/HexMeshTopology.h"
+#include "dsm/HexSmoothing.h"
 #include "dsm/MapUntangling.h"
 
 #include <map>
@@ -243,36 +244,30 @@ TEST(MapUntangling, PatternShapesGiveTheEnergyOfTheirShapesOneByOne)
         points[id(i, j, k)] = Vec3(ticks[0][i], ticks[1][j], ticks[2][k]);
         fixed[id(i, j, k)] = i % 3 == 0 || j % 3 == 0 || k % 3 == 0;
       }
-  dsm::PatternShapes<3> patterns;
-  for (const auto& c : dsm::HexCorners)
-  {
-    dsm::SimplexShape<3> unit;
-    for (int e = 1; e <= 3; ++e)
-      for (int a = 0; a < 3; ++a)
-        unit(a, e - 1) = dsm::HexCornerBits[c[e]][a] - dsm::HexCornerBits[c[0]][a];
-    ASSERT_GT(unit.determinant(), 0);
-    patterns.Patterns.push_back(unit);
-  }
-  std::vector<std::array<int, 4>> tets;
-  std::vector<dsm::SimplexShape<3>> oneByOne;
+  std::vector<std::array<int, 8>> hexes;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       for (int k = 0; k < 3; ++k)
       {
-        const Vec3 length(ticks[0][i + 1] - ticks[0][i], ticks[1][j + 1] - ticks[1][j], ticks[2][k + 1] - ticks[2][k]);
-        patterns.Lengths.push_back(length);
+        std::array<int, 8> hex;
         for (int c = 0; c < 8; ++c)
-        {
-          std::array<int, 4> tet;
-          for (int m = 0; m < 4; ++m)
-          {
-            const int* bits = dsm::HexCornerBits[dsm::HexCorners[c][m]];
-            tet[m] = id(i + bits[0], j + bits[1], k + bits[2]);
-          }
-          tets.push_back(tet);
-          oneByOne.push_back(length.asDiagonal() * patterns.Patterns[size_t(c)]);
-        }
+          hex[size_t(c)] = id(i + dsm::HexCornerBits[c][0], j + dsm::HexCornerBits[c][1], k + dsm::HexCornerBits[c][2]);
+        hexes.push_back(hex);
       }
+  const dsm::PatternShapes<3> patterns = dsm::CornerTetShapes(points, hexes);
+  ASSERT_EQ(patterns.Lengths.size(), hexes.size());
+  std::vector<std::array<int, 4>> tets;
+  std::vector<dsm::SimplexShape<3>> oneByOne;
+  for (size_t h = 0; h < hexes.size(); ++h)
+    for (int c = 0; c < 8; ++c)
+    {
+      ASSERT_GT(patterns.Patterns[size_t(c)].determinant(), 0);
+      std::array<int, 4> tet;
+      for (int m = 0; m < 4; ++m)
+        tet[size_t(m)] = hexes[h][size_t(dsm::HexCorners[c][m])];
+      tets.push_back(tet);
+      oneByOne.push_back(patterns.Lengths[h].asDiagonal() * patterns.Patterns[size_t(c)]);
+    }
   std::vector<Vec3> moved = points;
   for (size_t v = 0; v < moved.size(); ++v)
     if (!fixed[v])

@@ -228,8 +228,8 @@ std::vector<std::array<int, 4>> CornerTets(const std::vector<std::array<int, 8>>
   return tets;
 }
 
-// The corner tets' rest shapes: tet 8 h + k is corner k (HexCorners) of a box with hex h's
-// lengths, whose edges run along the box's axes.
+}
+
 PatternShapes<3> CornerTetShapes(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes)
 {
   PatternShapes<3> shapes;
@@ -244,6 +244,9 @@ PatternShapes<3> CornerTetShapes(const std::vector<Vec3>& points, const std::vec
   shapes.Lengths = BoxLengths(points, hexes);
   return shapes;
 }
+
+namespace
+{
 
 // Moves vertex v by a compass search, on its place, to raise the worst scaled Jacobian of the
 // hexes around it plus `meanWeight` times their mean, never lowering that worst value and never

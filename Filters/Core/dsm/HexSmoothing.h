@@ -31,6 +31,10 @@ namespace dsm
 // The map untangler's options for hexes: regions of at most 9 rings of corner tets around the folds.
 UntanglingOptions HexUntangling();
 
+// The rest shapes of the hexes' corner tets: tet 8 h + k is corner k (HexCorners) of a box with
+// hex h's mean edge lengths along its three directions, whose edges run along the box's axes.
+PatternShapes<3> CornerTetShapes(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes);
+
 struct FinalAdjustmentOptions
 {
   int SmoothingIterations = 10; // Laplacian sweeps (step 4)

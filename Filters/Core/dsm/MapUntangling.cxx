@@ -391,21 +391,32 @@ struct RegionIndex
   std::vector<int> VariableOf, Involved;
 };
 
-RegionIndex IndexRegion(size_t vertices, size_t simplices, const std::vector<int>& region,
-  const CompressedRows& around)
+// Each involved simplex comes after those of the region's earlier vertices (the energy's sum
+// follows this order, and with it the last digits of the result); found by counting per vertex,
+// without lists of the simplices around each (0.17 GB on the O-grid at 25 per side).
+template <int D>
+RegionIndex IndexRegion(size_t vertices, const std::vector<std::array<int, D + 1>>& simplices, const std::vector<int>& region)
 {
   RegionIndex index{ std::vector<int>(vertices, -1), {} };
-  std::vector<char> seen(simplices, 0);
   for (size_t i = 0; i < region.size(); ++i)
-  {
     index.VariableOf[region[i]] = int(i);
-    for (int s : around[region[i]])
-      if (!seen[s])
-      {
-        seen[s] = 1;
-        index.Involved.push_back(s);
-      }
-  }
+  const auto firstVariable = [&](const std::array<int, D + 1>& simplex) {
+    int first = -1;
+    for (int v : simplex)
+      if (index.VariableOf[v] >= 0 && (first < 0 || index.VariableOf[v] < first))
+        first = index.VariableOf[v];
+    return first;
+  };
+  std::vector<size_t> next(region.size() + 1, 0);
+  for (const auto& simplex : simplices)
+    if (const int first = firstVariable(simplex); first >= 0)
+      ++next[size_t(first) + 1];
+  for (size_t i = 0; i < region.size(); ++i)
+    next[i + 1] += next[i];
+  index.Involved.resize(next.back());
+  for (size_t s = 0; s < simplices.size(); ++s)
+    if (const int first = firstVariable(simplices[s]); first >= 0)
+      index.Involved[next[size_t(first)]++] = int(s);
   return index;
 }
 
@@ -656,7 +667,7 @@ UntanglingResult UntangleMap(std::vector<Eigen::Matrix<double, D, 1>>& image,
       break;
     previous = region.size();
     const bool whole = region.size() == freeVertices;
-    const RegionIndex index = IndexRegion(image.size(), simplices.size(), region, around);
+    const RegionIndex index = IndexRegion<D>(image.size(), simplices, region);
     RegionEnergy<D> energy(image, simplices, region, index.VariableOf, index.Involved, shapes, sliding, options);
     const std::function<void(Eigen::VectorXd&)> retract = Retraction<D>(region, places, sliding);
     result.Steps +=
@@ -685,41 +696,18 @@ int SmoothMap(std::vector<Eigen::Matrix<double, D, 1>>& image, const std::vector
   const std::vector<char>& fixed, const RestShapes<D>& shapes, const UntanglingOptions& options,
   const std::vector<Freedom<D>>& sliding, const SlidingPlaces<D>* places, int iterations)
 {
-  // Every free vertex of a simplex moves, so every simplex with one is involved (found without
-  // lists of the simplices around each vertex: 0.17 GB on the O-grid at 25 per side).
-  RegionIndex index{ std::vector<int>(image.size(), -1), {} };
-  std::vector<int> region;
+  // Every free vertex of a simplex moves.
+  std::vector<char> inMesh(image.size(), 0);
   for (const auto& simplex : simplices)
     for (int v : simplex)
-      if (!fixed[v] && index.VariableOf[v] < 0)
-        index.VariableOf[v] = 0; // in the region; numbered below
+      inMesh[v] = 1;
+  std::vector<int> region;
   for (size_t v = 0; v < image.size(); ++v)
-    if (index.VariableOf[v] >= 0)
-    {
-      index.VariableOf[v] = int(region.size());
+    if (!fixed[v] && inMesh[v])
       region.push_back(int(v));
-    }
   if (region.empty() || CountFolded<D>(image, simplices, fixed, 0) > 0)
     return 0;
-  // Each involved simplex after those of the region's earlier vertices, as IndexRegion orders them
-  // (the energy's sum follows this order, and with it the last digits of the result).
-  const auto firstVariable = [&](const std::array<int, D + 1>& simplex) {
-    int first = -1;
-    for (int v : simplex)
-      if (index.VariableOf[v] >= 0 && (first < 0 || index.VariableOf[v] < first))
-        first = index.VariableOf[v];
-    return first;
-  };
-  std::vector<size_t> next(region.size() + 1, 0);
-  for (const auto& simplex : simplices)
-    if (const int first = firstVariable(simplex); first >= 0)
-      ++next[size_t(first) + 1];
-  for (size_t i = 0; i < region.size(); ++i)
-    next[i + 1] += next[i];
-  index.Involved.resize(next.back());
-  for (size_t s = 0; s < simplices.size(); ++s)
-    if (const int first = firstVariable(simplices[s]); first >= 0)
-      index.Involved[next[size_t(first)]++] = int(s);
+  const RegionIndex index = IndexRegion<D>(image.size(), simplices, region);
   RegionEnergy<D> energy(image, simplices, region, index.VariableOf, index.Involved, shapes, sliding, options);
   // The regularization at its floor: chi(det) is det where the map is injective, and the
   // energy's barrier at det = 0 keeps it so.
