@@ -39,6 +39,8 @@ void Usage()
             << "  --smooth S           S sweeps of feature-preserving smoothing where the shape optimization keeps\n"
                "                       nothing (default 10; 0: none; feature recovery and untangling run anyway)\n"
                "  --shape-optimization R  at most R rounds of shape optimization of the valid mesh (default 8; 0: off)\n"
+               "  --nested-start N     a lattice of more than N hexes starts its final adjustment from the\n"
+               "                       adjusted lattice at half the subdivisions (default 20000; 0: off)\n"
                "  --min-scaled-jacobian F  hexes below F are degenerate: no mesh is written (default 0.001)\n"
                "  --quality-threshold Q  the report counts the hexes below Q, beside its histogram (default 0.3)\n"
                "  --allow-missing-features  write a mesh that misses feature nodes or arcs (with a warning)\n"
@@ -58,19 +60,20 @@ struct Options
   double EdgeLength = 0, Floor = dsm::DefaultScaledJacobianFloor, MaxHexes = dsm::DefaultMaximumHexes;
   double QualityThreshold = dsm::DefaultQualityThreshold;
   int Subdivisions = 0, Smoothing = 10, LocalRefinement = 3, ShapeRounds = 8;
+  int NestedStartHexes = int(dsm::FinalAdjustmentOptions{}.NestedStartHexes);
   bool AllowMissingFeatures = false;
 };
 
 // -1 to go on, else the exit code (after the usage or the bad option's message).
 int Parse(int argc, char* argv[], Options& o)
 {
-  std::string edgeText, smoothText, subdivisionText, floorText, maxHexesText, thresholdText, localText, shapeText;
+  std::string edgeText, smoothText, subdivisionText, floorText, maxHexesText, thresholdText, localText, shapeText, nestedText;
   dsmcli::DomainLimitTexts domainTexts;
   auto options = domainTexts.Options();
   options.insert({ { "--edge-length", &edgeText }, { "--smooth", &smoothText }, { "--subdivisions", &subdivisionText },
     { "--min-scaled-jacobian", &floorText }, { "--refused-mesh", &o.RefusedPath }, { "--max-hexes", &maxHexesText },
     { "--quality-threshold", &thresholdText }, { "--local-refinement", &localText },
-    { "--shape-optimization", &shapeText } });
+    { "--shape-optimization", &shapeText }, { "--nested-start", &nestedText } });
   if (const int code = dsmcli::ParseArguments(argc, argv, o.Config, o.Output, options, Usage,
         { { "--allow-missing-features", &o.AllowMissingFeatures } });
       code >= 0)
@@ -80,6 +83,7 @@ int Parse(int argc, char* argv[], Options& o)
     dsmcli::ParseInteger(smoothText, "--smooth", o.Smoothing, 0, 1000) &&
     dsmcli::ParseInteger(localText, "--local-refinement", o.LocalRefinement, 0, 8) &&
     dsmcli::ParseInteger(shapeText, "--shape-optimization", o.ShapeRounds, 0, 100) &&
+    dsmcli::ParseInteger(nestedText, "--nested-start", o.NestedStartHexes, 0, 2000000000) &&
     dsmcli::ParseInteger(subdivisionText, "--subdivisions", o.Subdivisions, 1, dsm::MaximumSubdivisions) &&
     dsmcli::ParseScaledJacobian(floorText, "--min-scaled-jacobian", o.Floor) &&
     dsmcli::ParseScaledJacobian(thresholdText, "--quality-threshold", o.QualityThreshold) &&
@@ -135,6 +139,7 @@ int Run(int argc, char* argv[])
   primalize->SetTargetEdgeLength(o.EdgeLength);
   primalize->SetSmoothingIterations(o.Smoothing);
   primalize->SetShapeOptimizationRounds(o.ShapeRounds);
+  primalize->SetNestedStartHexes(o.NestedStartHexes);
   primalize->SetMinimumScaledJacobian(o.Floor);
   primalize->SetAllowMissingFeatures(o.AllowMissingFeatures);
   primalize->SetMaximumHexes(o.MaxHexes);

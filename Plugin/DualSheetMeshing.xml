@@ -623,6 +623,10 @@
         <IntRangeDomain name="range" min="0" max="100" />
         <Documentation>Final adjustment: rounds of shape optimization of the valid mesh (the untangling's energy continued as a smoother, all vertices at once, each on its surface or arc), each of at most 400 L-BFGS iterations (enough to converge); it stops at the first round that does not raise the mean scaled Jacobian and never lowers the worst. 0 turns it off (then the smoothing sweeps run).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="NestedStartHexes" command="SetNestedStartHexes" number_of_elements="1" default_values="20000" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Final adjustment: a lattice of more hexes than this starts from the lattice at half the subdivisions, adjusted first (and itself started so), its moves interpolated, so that the shape optimization's iterations do not grow with the subdivisions. 0 turns it off.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="MinimumScaledJacobian" command="SetMinimumScaledJacobian" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.999" />
         <Documentation>Hexes whose scaled Jacobian is below this are degenerate: the mesh is not valid and not output.</Documentation>

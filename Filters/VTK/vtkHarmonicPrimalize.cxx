@@ -63,6 +63,7 @@ void vtkHarmonicPrimalize::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "ShapeOptimizationRounds: " << this->ShapeOptimizationRounds << "\n";
+  os << indent << "NestedStartHexes: " << this->NestedStartHexes << "\n";
   os << indent << "MinimumScaledJacobian: " << this->MinimumScaledJacobian << "\n";
   os << indent << "AllowMissingFeatures: " << this->AllowMissingFeatures << "\n";
   os << indent << "LocalRefinementRounds: " << this->LocalRefinementRounds << "\n";
@@ -180,6 +181,7 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     options.SubdivisionOverride = this->SubdivisionOverride;
     options.Adjustment.SmoothingIterations = this->SmoothingIterations;
     options.Adjustment.ShapeOptimizationRounds = this->ShapeOptimizationRounds;
+    options.Adjustment.NestedStartHexes = this->NestedStartHexes;
     options.Adjustment.ScaledJacobianFloor = this->MinimumScaledJacobian;
     options.AllowMissingFeatures = this->AllowMissingFeatures;
     options.MaximumHexes = this->MaximumHexes;

@@ -41,6 +41,10 @@ public:
   // continued as a smoother); 0 turns it off (dsm::FinalAdjustmentOptions::ShapeOptimizationRounds).
   vtkSetClampMacro(ShapeOptimizationRounds, int, 0, 100);
   vtkGetMacro(ShapeOptimizationRounds, int);
+  // Final adjustment: a lattice of more hexes than this starts from the adjusted lattice at half
+  // the subdivisions, its moves interpolated; 0 turns it off (dsm::FinalAdjustmentOptions::NestedStartHexes).
+  vtkSetClampMacro(NestedStartHexes, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(NestedStartHexes, double);
 
   // Strict validity: hexes with a scaled Jacobian below MinimumScaledJacobian are degenerate and
   // the mesh is not output; nor is a mesh that misses feature nodes or arcs unless
@@ -83,6 +87,7 @@ protected:
   double TargetEdgeLength = 0;
   int SmoothingIterations = 10;
   int ShapeOptimizationRounds = 8; // dsm::FinalAdjustmentOptions::ShapeOptimizationRounds
+  double NestedStartHexes = 20000; // dsm::FinalAdjustmentOptions::NestedStartHexes
   double MinimumScaledJacobian; // dsm::DefaultScaledJacobianFloor, set in the constructor
   bool AllowMissingFeatures = false;
   int LocalRefinementRounds = 3; // dsm::LocalRefinementOptions::Rounds

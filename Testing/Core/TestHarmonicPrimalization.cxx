@@ -878,3 +878,85 @@ TEST(LayoutPreview, SheetQuadsAndTheSelectedSheetsTwoSides)
       EXPECT_NEAR(preview.LoopPoints[v].x(), 0.01 * preview.LoopSide[e], 1e-9);
   EXPECT_THROW(dsm::PreviewLayout(p.Mesh.Points, p.Mesh.Hexes, {}, 0, 0.01), dsm::InputError);
 }
+
+// The nested start's interpolation between two lattices of the same maps: a point both lattices
+// have (the O-grid's lattice at 2 per side is every second point of the one at 4) gets that
+// point's move exactly, a constant move stays constant, and the moves of the coarse points'
+// positions give every fine point a place within a fine hex edge of its own.
+TEST(HarmonicPrimalization, LatticeMovesInterpolateBetweenSubdivisions)
+{
+  const ChainRun r = RunDataConfiguration("cylinder-ogrid.json");
+  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  const dsm::PrimalizationMaps maps =
+    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  std::vector<dsm::LatticeBlockPoints> coarseBlocks, fineBlocks;
+  const dsm::HexMesh coarse = dsm::GenerateHexLattice(
+    maps.Refined, maps.Cells, std::vector<std::array<int, 2>>(r.Sheets.size(), { 2, 2 }), {}, &coarseBlocks);
+  const dsm::HexMesh fine = dsm::GenerateHexLattice(
+    maps.Refined, maps.Cells, std::vector<std::array<int, 2>>(r.Sheets.size(), { 4, 4 }), {}, &fineBlocks);
+  ASSERT_EQ(coarseBlocks.size(), fineBlocks.size());
+  ASSERT_EQ(coarseBlocks.size(), 80u); // 10 layout hexes, each of 8 regular subregions
+  EXPECT_EQ(fineBlocks[0].Size, (std::array<int, 3>{ 4, 4, 4 }));
+  EXPECT_EQ(fineBlocks[0].Points.size(), 125u);
+
+  const dsm::Vec3 shift(0.25, -0.5, 1);
+  const auto shifted = dsm::InterpolateLatticeMoves(
+    coarseBlocks, std::vector<dsm::Vec3>(coarse.Points.size(), shift), fineBlocks, fine.Points.size());
+  ASSERT_EQ(shifted.size(), fine.Points.size());
+  for (const auto& move : shifted)
+    ASSERT_LT((move - shift).norm(), 1e-12);
+
+  const auto moved = dsm::InterpolateLatticeMoves(coarseBlocks, coarse.Points, fineBlocks, fine.Points.size());
+  double edge = 0;
+  for (const auto& hex : fine.Hexes)
+    edge += (fine.Points[hex[0]] - fine.Points[hex[1]]).norm() / fine.Hexes.size();
+  int shared = 0;
+  for (size_t b = 0; b < fineBlocks.size(); ++b)
+    for (int i = 0; i <= 4; ++i)
+      for (int j = 0; j <= 4; ++j)
+        for (int k = 0; k <= 4; ++k)
+        {
+          const int v = fineBlocks[b].Points[size_t((i * 5 + j) * 5 + k)];
+          ASSERT_LT((moved[size_t(v)] - fine.Points[size_t(v)]).norm(), edge) << "point " << v;
+          if (i % 2 || j % 2 || k % 2)
+            continue;
+          const int c = coarseBlocks[b].Points[size_t((i / 2 * 3 + j / 2) * 3 + k / 2)];
+          ASSERT_LT((fine.Points[size_t(v)] - coarse.Points[size_t(c)]).norm(), 1e-9);
+          ASSERT_EQ(moved[size_t(v)], coarse.Points[size_t(c)]);
+          ++shared;
+        }
+  EXPECT_EQ(shared, 80 * 27);
+}
+
+// The nested start on the O-grid at 8 per side (40,960 hexes, over NestedStartHexes): the
+// adjusted lattice at 4 per side gives the fine one its start. The mesh is as good as without
+// it, and the fine lattice's shape optimization does less: fewer L-BFGS iterations over fewer
+// hexes (work counted, not timed).
+TEST(HarmonicPrimalization, NestedStartKeepsTheQualityWithLessWork)
+{
+  const ChainRun r = RunDataConfiguration("cylinder-ogrid.json");
+  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  const dsm::PrimalizationMaps maps =
+    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  const std::vector<std::array<int, 2>> subdivisions(r.Sheets.size(), { 8, 8 });
+  dsm::PrimalizationOptions off;
+  off.Adjustment.NestedStartHexes = 0;
+  const dsm::PrimalizationResult nested = dsm::PrimalizeWithMaps(maps, subdivisions, {});
+  const dsm::PrimalizationResult plain = dsm::PrimalizeWithMaps(maps, subdivisions, off);
+  ASSERT_TRUE(nested.Accepted()) << nested.Refusal;
+  ASSERT_TRUE(plain.Accepted()) << plain.Refusal;
+  EXPECT_TRUE(nested.Adjustment.StartMovesGiven && nested.Adjustment.StartMovesTaken);
+  EXPECT_FALSE(plain.Adjustment.StartMovesGiven);
+  EXPECT_NE(nested.Timings.find("nested start"), std::string::npos) << nested.Timings;
+  std::cout << "nested start: min " << nested.Report.MinScaledJacobian << ", mean " << nested.Report.MeanScaledJacobian
+            << ", " << nested.Adjustment.ShapeIterations << " iterations over " << nested.Adjustment.ShapeHexesMoved
+            << " hexes; without: min " << plain.Report.MinScaledJacobian << ", mean " << plain.Report.MeanScaledJacobian
+            << ", " << plain.Adjustment.ShapeIterations << " iterations over " << plain.Adjustment.ShapeHexesMoved
+            << " hexes" << std::endl;
+  EXPECT_GT(nested.Report.MinScaledJacobian, plain.Report.MinScaledJacobian - 0.005);
+  EXPECT_GT(nested.Report.MeanScaledJacobian, plain.Report.MeanScaledJacobian - 0.0005);
+  EXPECT_GT(nested.Report.Percentile1ScaledJacobian, plain.Report.Percentile1ScaledJacobian - 0.002);
+  EXPECT_EQ(nested.Report.FeatureNodesMissing + nested.Report.FeatureArcsMissing, 0) << nested.Report.Describe();
+  EXPECT_LT(nested.Adjustment.ShapeIterations, plain.Adjustment.ShapeIterations);
+  EXPECT_LT(nested.Adjustment.ShapeHexesMoved, plain.Adjustment.ShapeHexesMoved);
+}

@@ -699,8 +699,11 @@ double CountLatticeHexes(const std::vector<DualCellMap>& cells, const std::vecto
 }
 
 HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCellMap>& cells,
-  const std::vector<std::array<int, 2>>& subdivisions, const ProgressCallback& progress)
+  const std::vector<std::array<int, 2>>& subdivisions, const ProgressCallback& progress,
+  std::vector<LatticeBlockPoints>* blocks)
 {
+  if (blocks)
+    blocks->clear();
   HexMesh mesh;
   // A lattice point is named by the layout elements at its trilinear corners with their
   // rational weights (paper section 7.2): equal names are one point.
@@ -803,6 +806,8 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
             mesh.PointLayoutElement.push_back(origin);
           }
       auto at = [&](int i, int j, int k) { return lattice[(i * (n[1] + 1) + j) * (n[2] + 1) + k]; };
+      if (blocks)
+        blocks->push_back({ n, lattice });
       for (int i = 0; i < n[0]; ++i)
         for (int j = 0; j < n[1]; ++j)
           for (int k = 0; k < n[2]; ++k)
@@ -817,6 +822,48 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
   if (progress)
     progress(1.0);
   return mesh;
+}
+
+std::vector<Vec3> InterpolateLatticeMoves(const std::vector<LatticeBlockPoints>& fromBlocks,
+  const std::vector<Vec3>& fromMoves, const std::vector<LatticeBlockPoints>& blocks, size_t points)
+{
+  if (fromBlocks.size() != blocks.size())
+    throw std::logic_error("InterpolateLatticeMoves: lattices of different layouts");
+  std::vector<Vec3> moves(points, Vec3::Zero());
+  for (size_t b = 0; b < blocks.size(); ++b)
+  {
+    const std::array<int, 3>& n = blocks[b].Size;
+    const std::array<int, 3>& m = fromBlocks[b].Size;
+    const auto from = [&](int i, int j, int k) {
+      return fromMoves[size_t(fromBlocks[b].Points[size_t((i * (m[1] + 1) + j) * (m[2] + 1) + k)])];
+    };
+    for (int i = 0; i <= n[0]; ++i)
+      for (int j = 0; j <= n[1]; ++j)
+        for (int k = 0; k <= n[2]; ++k)
+        {
+          // The cell of the other lattice holding block parameter (i, j, k) / n, and the place in it.
+          const int idx[3] = { i, j, k };
+          int low[3];
+          double t[3];
+          for (int a = 0; a < 3; ++a)
+          {
+            const double x = double(idx[a]) * m[a] / n[a];
+            low[a] = std::min(int(std::floor(x)), m[a] - 1);
+            t[a] = x - low[a];
+          }
+          Vec3 move = Vec3::Zero();
+          for (const auto& bit : HexCornerBits)
+          {
+            double w = 1;
+            for (int a = 0; a < 3; ++a)
+              w *= bit[a] ? t[a] : 1 - t[a];
+            if (w != 0)
+              move += w * from(low[0] + bit[0], low[1] + bit[1], low[2] + bit[2]);
+          }
+          moves[size_t(blocks[b].Points[size_t((i * (n[1] + 1) + j) * (n[2] + 1) + k)])] = move;
+        }
+  }
+  return moves;
 }
 
 std::string DescribeInvertedHexes(const HexMesh& mesh, const std::vector<DualCellMap>& cells,

@@ -73,9 +73,27 @@ std::vector<std::array<int, 2>> SubdivisionsForEdgeLength(const RefinedMesh& ref
 // How many hexes GenerateHexLattice makes with these subdivisions, before making any.
 double CountLatticeHexes(const std::vector<DualCellMap>& cells, const std::vector<std::array<int, 2>>& subdivisions);
 
-// Subdivisions per sheet (front, back), indexed like the sheets.
+// The lattice points of one regular subregion (section 7.2): Size hexes along its three axes,
+// the mesh point at (i, j, k) in Points[(i * (Size[1] + 1) + j) * (Size[2] + 1) + k].
+struct LatticeBlockPoints
+{
+  std::array<int, 3> Size;
+  std::vector<int> Points;
+};
+
+// Subdivisions per sheet (front, back), indexed like the sheets. `blocks`, if given, receives
+// each regular subregion's points, in an order that does not depend on the subdivisions.
 HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCellMap>& cells,
-  const std::vector<std::array<int, 2>>& subdivisions, const ProgressCallback& progress = {});
+  const std::vector<std::array<int, 2>>& subdivisions, const ProgressCallback& progress = {},
+  std::vector<LatticeBlockPoints>* blocks = nullptr);
+
+// Moves of the points of one lattice (`blocks`, `points` of them), interpolated trilinearly in
+// each regular subregion from the moves of another lattice of the same maps at other
+// subdivisions (`fromBlocks`, `fromMoves`): the block parameter (i / Size) is the same place in
+// both. A point shared by blocks gets the same move from each, since a shared face has the same
+// points in both lattices.
+std::vector<Vec3> InterpolateLatticeMoves(const std::vector<LatticeBlockPoints>& fromBlocks,
+  const std::vector<Vec3>& fromMoves, const std::vector<LatticeBlockPoints>& blocks, size_t points);
 
 // Where a mesh is not valid: the worst `count` hexes with a scaled Jacobian <= 0, each with its
 // layout cell, dual cell, center and that dual cell's inverted map tets (empty when none).

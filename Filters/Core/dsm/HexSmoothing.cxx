@@ -603,6 +603,21 @@ void UntangleHexes(std::vector<Vec3>& points, const std::vector<std::array<int, 
   result.BelowFloorAfterUntangling = best.Below;
 }
 
+// The nested start's moves, each vertex kept on its place (a node stays); not taken where they
+// leave more hexes below the floor than there were.
+bool TakeStartMoves(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, const VertexPlaces& places,
+  const SurfaceDistance& distance, std::vector<Vec3> moves, double floor)
+{
+  if (moves.empty())
+    return false;
+  for (size_t v = 0; v < points.size(); ++v)
+    moves[v] = places.Places[v] == Kind::Fixed ? points[v] : places.Constrain(int(v), points[v] + moves[v], distance);
+  if (QualityOf(moves, hexes, floor).Below > QualityOf(points, hexes, floor).Below)
+    return false;
+  points = std::move(moves);
+  return true;
+}
+
 // The hexes that a move of all vertices left below `worst` (the worst before it) get their eight
 // vertices back from `kept`, until none is below it: the worst hex of a mesh bound by its
 // geometry (fandisk's corners of 177 degrees) stays as it was, and the rest keep the move.
@@ -655,12 +670,11 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
   const SurfaceDistance& distance, const FinalAdjustmentOptions& options, SmoothingResult& result,
   const ProgressCallback& progress)
 {
-  result.MeanBeforeShapeOptimization = result.MeanAfterShapeOptimization =
-    QualityOf(points, hexes, options.ScaledJacobianFloor).Mean;
+  MeshQuality before = QualityOf(points, hexes, options.ScaledJacobianFloor); // each round's start
+  result.MeanBeforeShapeOptimization = result.MeanAfterShapeOptimization = before.Mean;
   std::vector<char> moves;
   for (int round = 0; round < options.ShapeOptimizationRounds; ++round)
   {
-    const MeshQuality before = QualityOf(points, hexes, options.ScaledJacobianFloor);
     if (before.Below > 0)
       return; // not valid: what the untangler could not open, this does not touch
     std::vector<std::array<int, 8>> some =
@@ -684,8 +698,11 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
     const std::vector<std::array<int, 4>> tets = CornerTets(near);
     const PatternShapes<3> shapes = CornerTetShapes(points, near);
     const HexVertexPlaces onPlaces(places, distance, freedom);
-    if (SmoothMap<3>(points, tets, fixed, shapes, options.Untangling, freedom, &onPlaces,
-          options.ShapeOptimizationIterations) == 0)
+    const int iterations =
+      SmoothMap<3>(points, tets, fixed, shapes, options.Untangling, freedom, &onPlaces, options.ShapeOptimizationIterations);
+    result.ShapeIterations += iterations;
+    result.ShapeHexesMoved += static_cast<long long>(near.size());
+    if (iterations == 0)
     {
       points = kept;
       return;
@@ -701,6 +718,7 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
       return;
     }
     result.MeanAfterShapeOptimization = after.Mean;
+    before = after;
     ++result.ShapeRoundsKept;
     if (progress)
       progress(double(round + 1) / options.ShapeOptimizationRounds);
@@ -776,8 +794,10 @@ UntanglingOptions HexUntangling()
 
 SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const SurfaceMesh& surface, const FeatureGraph& features, const FinalAdjustmentOptions& options,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress, std::vector<Vec3> startMoves)
 {
+  if (!startMoves.empty() && startMoves.size() != points.size())
+    throw std::logic_error("SmoothHexMesh: start moves for another mesh");
   if (options.SmoothingIterations < 0 || options.UntanglingRounds < 0 || options.UntanglingStallRounds < 1 ||
     !(options.ScaledJacobianFloor >= 0) ||
     !(options.ScaledJacobianFloor < 1))
@@ -790,6 +810,8 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
   result.MinScaledJacobianBefore = MinScaledJacobian(points, hexes);
   RecoverFeatures(points, hexes, places, surface, features, distance);
   places.Classify(points, surface, features);
+  result.StartMovesGiven = !startMoves.empty();
+  result.StartMovesTaken = TakeStartMoves(points, hexes, places, distance, std::move(startMoves), options.ScaledJacobianFloor);
   const std::vector<Vec3> recovered = points;
   result.RecoverySeconds = SecondsSince(start);
   if (progress)
@@ -813,6 +835,8 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
   Smooth(alone, hexes, places, distance, options.SmoothingIterations, {}, options, other, true,
     ProgressPart(progress, 0.9, 1));
   result.ShapeSeconds = other.ShapeSeconds; // both tries, whichever is kept
+  result.ShapeIterations = other.ShapeIterations;
+  result.ShapeHexesMoved = other.ShapeHexesMoved;
   result.SmoothingSeconds = other.SmoothingSeconds;
   if (QualityOf(alone, hexes, options.ScaledJacobianFloor).BetterThan(untangled))
   {

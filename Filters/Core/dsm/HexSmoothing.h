@@ -64,6 +64,9 @@ struct FinalAdjustmentOptions
   // took 2.8 s but left the cross plate at 0.95 / 0.996 instead of 0.99998 / 0.999997.
   double ShapeOptimizationTarget = 0.99;
   int ShapeOptimizationRings = 2;
+  // The nested start (dsm::PrimalizeWithMaps): a lattice of more hexes than this starts from the
+  // adjusted lattice at half the subdivisions, its moves interpolated; 0 turns it off.
+  double NestedStartHexes = 20000;
   // Step 5a moves the vertices of hexes below this scaled Jacobian for the worst hex around each
   // (the mean of those hexes, weighted 0.001, breaks ties).
   double WorstHexTarget = 0.3;
@@ -84,8 +87,12 @@ struct SmoothingResult
   int AcceptedMoves = 0, RejectedMoves = 0;
   // Hexes below the floor before and after step 2, its rounds and the vertices it moved.
   int BelowFloorBefore = 0, BelowFloorAfterUntangling = 0, UntanglingRounds = 0, UntangledVertices = 0;
-  // Step 3's rounds kept, and the mean scaled Jacobian before and after them.
-  int ShapeRoundsKept = 0;
+  // Step 3's rounds kept, and the mean scaled Jacobian before and after them; its L-BFGS
+  // iterations and the hexes its rounds moved, summed over every round tried.
+  int ShapeRoundsKept = 0, ShapeIterations = 0;
+  long long ShapeHexesMoved = 0;
+  // Whether the start moves were given, and taken.
+  bool StartMovesGiven = false, StartMovesTaken = false;
   double MeanBeforeShapeOptimization = 0, MeanAfterShapeOptimization = 0;
   // False when the untangling left hexes below the floor and steps 3 to 5 alone, from the
   // recovered lattice, did better: that mesh is the result.
@@ -94,10 +101,12 @@ struct SmoothingResult
   double RecoverySeconds = 0, UntanglingSeconds = 0, ShapeSeconds = 0, SmoothingSeconds = 0;
 };
 
-// `progress` after each step and each round of step 3.
+// `progress` after each step and each round of step 3. `startMoves` (empty, or one per point):
+// moves added after step 1, each vertex kept on its place, unless they leave more hexes below
+// the floor than there were (the nested start: a coarser lattice's adjustment, interpolated).
 SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const SurfaceMesh& surface, const FeatureGraph& features, const FinalAdjustmentOptions& options,
-  const ProgressCallback& progress = {});
+  const ProgressCallback& progress = {}, std::vector<Vec3> startMoves = {});
 
 // Steps 4 and 5 only, on the vertices `only` (local smoothing after a drag); the others stay.
 // With `only` empty, the whole final adjustment with `iterations` sweeps and default options.

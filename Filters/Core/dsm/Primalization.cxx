@@ -298,6 +298,63 @@ std::vector<std::array<int, 2>> ChooseSubdivisions(const PrimalizationMaps& maps
   return sheetSubdivisions;
 }
 
+namespace
+{
+using Subdivisions = std::vector<std::array<int, 2>>;
+
+// About half the subdivisions on every sheet side (at least 1).
+Subdivisions Halved(Subdivisions subdivisions)
+{
+  for (auto& side : subdivisions)
+    for (int& n : side)
+      n = std::max(1, (n + 1) / 2);
+  return subdivisions;
+}
+
+// A coarser lattice's adjustment as moves of its points, and its blocks to interpolate them.
+struct LatticeMoves
+{
+  std::vector<LatticeBlockPoints> Blocks;
+  std::vector<Vec3> Moves;
+};
+
+// The nested start (ours, not the paper's): a lattice of more than NestedStartHexes hexes
+// starts its final adjustment from the adjusted lattice at half the subdivisions (itself
+// started so), its moves interpolated. L-BFGS carries a move across the mesh in about as many
+// iterations as there are hexes along it (the O-grid's first shape round: 126 at 12 per side),
+// so the coarse moves cost an eighth of the hexes per level, and the fine rounds are left with
+// what only the fine lattice has.
+LatticeMoves CoarseLatticeMoves(const PrimalizationMaps& maps, const Subdivisions& subdivisions,
+  const FinalAdjustmentOptions& options, const ProgressCallback& progress);
+
+std::vector<Vec3> NestedStartMoves(const PrimalizationMaps& maps, const Subdivisions& subdivisions,
+  const std::vector<LatticeBlockPoints>& blocks, size_t points, const FinalAdjustmentOptions& options,
+  const ProgressCallback& progress)
+{
+  const Subdivisions coarser = Halved(subdivisions);
+  if (!(options.NestedStartHexes > 0) || coarser == subdivisions ||
+    !(CountLatticeHexes(maps.Cells, subdivisions) > options.NestedStartHexes))
+    return {};
+  const LatticeMoves coarse = CoarseLatticeMoves(maps, coarser, options, progress);
+  return InterpolateLatticeMoves(coarse.Blocks, coarse.Moves, blocks, points);
+}
+
+LatticeMoves CoarseLatticeMoves(const PrimalizationMaps& maps, const Subdivisions& subdivisions,
+  const FinalAdjustmentOptions& options, const ProgressCallback& progress)
+{
+  LatticeMoves coarse;
+  HexMesh mesh = GenerateHexLattice(maps.Refined, maps.Cells, subdivisions, {}, &coarse.Blocks);
+  std::vector<Vec3> start =
+    NestedStartMoves(maps, subdivisions, coarse.Blocks, mesh.Points.size(), options, ProgressPart(progress, 0, 0.15));
+  coarse.Moves = mesh.Points;
+  SmoothHexMesh(mesh.Points, mesh.Hexes, maps.Boundary, maps.Features, options, ProgressPart(progress, 0.15, 1),
+    std::move(start));
+  for (size_t v = 0; v < mesh.Points.size(); ++v)
+    coarse.Moves[v] = mesh.Points[v] - coarse.Moves[v];
+  return coarse;
+}
+}
+
 PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
   const std::vector<std::array<int, 2>>& sheetSubdivisions, const PrimalizationOptions& options,
   const ProgressCallback& progress)
@@ -315,23 +372,32 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
             "Maximum Hexes)";
     throw InputError(what.str());
   }
-  result.Mesh = GenerateHexLattice(maps.Refined, maps.Cells, subdivisions, ProgressPart(progress, 0, 0.02));
+  std::vector<LatticeBlockPoints> blocks;
+  result.Mesh = GenerateHexLattice(maps.Refined, maps.Cells, subdivisions, ProgressPart(progress, 0, 0.02), &blocks);
   clock.Lap("lattice (6.3, 7.2)");
-  // The final adjustment runs with no smoothing too: it recovers features and untangles.
   const FinalAdjustmentOptions& adjustment = options.Adjustment;
-  result.Adjustment = SmoothHexMesh(
-    result.Mesh.Points, result.Mesh.Hexes, maps.Boundary, maps.Features, adjustment, ProgressPart(progress, 0.02, 0.95));
+  std::vector<Vec3> start = NestedStartMoves(
+    maps, subdivisions, blocks, result.Mesh.Points.size(), adjustment, ProgressPart(progress, 0.02, 0.15));
+  std::vector<LatticeBlockPoints>().swap(blocks);
+  if (!start.empty())
+    clock.Lap("nested start: coarser lattices adjusted");
+  // The final adjustment runs with no smoothing too: it recovers features and untangles.
+  result.Adjustment = SmoothHexMesh(result.Mesh.Points, result.Mesh.Hexes, maps.Boundary, maps.Features, adjustment,
+    ProgressPart(progress, 0.15, 0.95), std::move(start));
   clock.Lap("final adjustment (4.3)");
   if (progress)
     progress(0.95); // validation next
   const SmoothingResult& a = result.Adjustment;
   std::ostringstream line;
+  if (a.StartMovesGiven)
+    line << "nested start: the coarser lattice's moves " << (a.StartMovesTaken ? "taken" : "not taken (more hexes below the floor)") << "\n";
   line << "hexes below the floor " << a.BelowFloorBefore << " -> " << a.BelowFloorAfterUntangling << " after untangling ("
        << a.UntanglingRounds << " rounds, " << a.UntangledVertices << " vertices"
        << (a.UntanglingKept ? "" : "; not kept: the one-by-one moves alone did better") << ")\nmin scaled Jacobian "
        << a.MinScaledJacobianBefore << " -> " << a.MinScaledJacobianAfter << "\nsteps of the final adjustment: recovery "
        << a.RecoverySeconds << " s, untangling " << a.UntanglingSeconds << " s, shape optimization " << a.ShapeSeconds
-       << " s, smoothing and worst hexes " << a.SmoothingSeconds << " s\n";
+       << " s (" << a.ShapeRoundsKept << " rounds kept, " << a.ShapeIterations << " L-BFGS iterations over "
+       << a.ShapeHexesMoved << " hexes in all), smoothing and worst hexes " << a.SmoothingSeconds << " s\n";
   result.Timings += line.str();
   result.Report = ValidateHexMesh(result.Mesh.Points, result.Mesh.Hexes, adjustment.ScaledJacobianFloor, options.QualityThreshold);
   if (!result.Report.Valid())
