@@ -622,8 +622,8 @@ TEST(HarmonicPrimalization, CylinderOGridAtEightPerSideKeepsItsQuality)
   ASSERT_TRUE(p.Accepted()) << p.Refusal;
   std::cout << p.Report.Describe() << std::endl;
   EXPECT_EQ(p.Mesh.Hexes.size(), 10u * 16 * 16 * 16);
-  EXPECT_GT(p.Report.MinScaledJacobian, 0.85);           // the README's 0.861
-  EXPECT_GT(p.Report.Percentile1ScaledJacobian, 0.97);   // 0.975
+  EXPECT_GT(p.Report.MinScaledJacobian, 0.85);           // the README's 0.860
+  EXPECT_GT(p.Report.Percentile1ScaledJacobian, 0.97);   // 0.976
   EXPECT_GT(p.Report.Percentile5ScaledJacobian, 0.99);   // 0.993
   EXPECT_GT(p.Report.MeanScaledJacobian, 0.995);         // 0.996
   EXPECT_EQ(p.Report.FeatureNodesMissing + p.Report.FeatureArcsMissing, 0) << p.Report.Describe();

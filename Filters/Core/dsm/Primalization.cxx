@@ -327,15 +327,20 @@ struct LatticeMoves
 LatticeMoves CoarseLatticeMoves(const PrimalizationMaps& maps, const Subdivisions& subdivisions,
   const FinalAdjustmentOptions& options, const ProgressCallback& progress);
 
+bool HasNestedStart(const PrimalizationMaps& maps, const Subdivisions& subdivisions, const FinalAdjustmentOptions& options)
+{
+  return options.NestedStartHexes > 0 && Halved(subdivisions) != subdivisions &&
+    CountLatticeHexes(maps.Cells, subdivisions) > options.NestedStartHexes;
+}
+
+// Empty without a nested start.
 std::vector<Vec3> NestedStartMoves(const PrimalizationMaps& maps, const Subdivisions& subdivisions,
   const std::vector<LatticeBlockPoints>& blocks, size_t points, const FinalAdjustmentOptions& options,
   const ProgressCallback& progress)
 {
-  const Subdivisions coarser = Halved(subdivisions);
-  if (!(options.NestedStartHexes > 0) || coarser == subdivisions ||
-    !(CountLatticeHexes(maps.Cells, subdivisions) > options.NestedStartHexes))
+  if (!HasNestedStart(maps, subdivisions, options))
     return {};
-  const LatticeMoves coarse = CoarseLatticeMoves(maps, coarser, options, progress);
+  const LatticeMoves coarse = CoarseLatticeMoves(maps, Halved(subdivisions), options, progress);
   return InterpolateLatticeMoves(coarse.Blocks, coarse.Moves, blocks, points);
 }
 
@@ -376,14 +381,15 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
   result.Mesh = GenerateHexLattice(maps.Refined, maps.Cells, subdivisions, ProgressPart(progress, 0, 0.02), &blocks);
   clock.Lap("lattice (6.3, 7.2)");
   const FinalAdjustmentOptions& adjustment = options.Adjustment;
+  const double adjusting = HasNestedStart(maps, subdivisions, adjustment) ? 0.15 : 0.02; // progress
   std::vector<Vec3> start = NestedStartMoves(
-    maps, subdivisions, blocks, result.Mesh.Points.size(), adjustment, ProgressPart(progress, 0.02, 0.15));
+    maps, subdivisions, blocks, result.Mesh.Points.size(), adjustment, ProgressPart(progress, 0.02, adjusting));
   std::vector<LatticeBlockPoints>().swap(blocks);
   if (!start.empty())
     clock.Lap("nested start: coarser lattices adjusted");
   // The final adjustment runs with no smoothing too: it recovers features and untangles.
   result.Adjustment = SmoothHexMesh(result.Mesh.Points, result.Mesh.Hexes, maps.Boundary, maps.Features, adjustment,
-    ProgressPart(progress, 0.15, 0.95), std::move(start));
+    ProgressPart(progress, adjusting, 0.95), std::move(start));
   clock.Lap("final adjustment (4.3)");
   if (progress)
     progress(0.95); // validation next
