@@ -17,38 +17,43 @@ QuadKey KeyOfFace(const std::array<int, 8>& hex, int face)
 }
 }
 
-std::map<QuadKey, std::vector<HexFaceUse>> CollectHexFaces(const std::vector<std::array<int, 8>>& hexes)
-{
-  std::map<QuadKey, std::vector<HexFaceUse>> faces;
-  for (size_t h = 0; h < hexes.size(); ++h)
-    for (int f = 0; f < 6; ++f)
-      faces[KeyOfFace(hexes[h], f)].push_back({ int(h), f });
-  return faces;
-}
-
-namespace
-{
-// The faces that one hex alone uses, in the order of their sorted corners: by sorting every face
-// use once, not by a map of faces, whose 3.8M nodes on the O-grid at 25 per side stayed in the
-// heap after it was freed (the hex stage's set-up grew the run by 0.49 GB so, 0.07 GB now).
-std::vector<HexFaceUse> FacesUsedOnce(const std::vector<std::array<int, 8>>& hexes)
+HexFaceTable::HexFaceTable(const std::vector<std::array<int, 8>>& hexes)
 {
   std::vector<std::pair<QuadKey, HexFaceUse>> faces;
   faces.reserve(6 * hexes.size());
   for (size_t h = 0; h < hexes.size(); ++h)
     for (int f = 0; f < 6; ++f)
       faces.push_back({ KeyOfFace(hexes[h], f), { int(h), f } });
-  std::sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<HexFaceUse> once;
-  for (size_t i = 0; i < faces.size();)
+  // Corner by corner, then by hex and face (std::array's own comparison calls memcmp).
+  std::sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) {
+    for (int k = 0; k < 4; ++k)
+      if (a.first[k] != b.first[k])
+        return a.first[k] < b.first[k];
+    return a.second.Hex != b.second.Hex ? a.second.Hex < b.second.Hex : a.second.Face < b.second.Face;
+  });
+  UseList.reserve(faces.size());
+  for (size_t i = 0; i < faces.size(); ++i)
   {
-    size_t j = i + 1;
-    while (j < faces.size() && faces[j].first == faces[i].first)
-      ++j;
-    if (j - i == 1)
-      once.push_back(faces[i].second);
-    i = j;
+    if (i == 0 || faces[i].first != faces[i - 1].first)
+    {
+      Keys.push_back(faces[i].first);
+      Start.push_back(i);
+    }
+    UseList.push_back(faces[i].second);
   }
+  Start.push_back(faces.size());
+}
+
+namespace
+{
+// The faces that one hex alone uses, in the order of their sorted corners.
+std::vector<HexFaceUse> FacesUsedOnce(const std::vector<std::array<int, 8>>& hexes)
+{
+  const HexFaceTable faces(hexes);
+  std::vector<HexFaceUse> once;
+  for (size_t f = 0; f < faces.size(); ++f)
+    if (faces.Uses(f).size() == 1)
+      once.push_back(faces.Uses(f)[0]);
   return once;
 }
 }
@@ -74,12 +79,24 @@ std::vector<std::array<int, 4>> BoundaryQuads(const std::vector<std::array<int, 
   return quads;
 }
 
-std::map<EdgeKey, int> CountHexEdges(const std::vector<std::array<int, 8>>& hexes)
+std::vector<std::pair<EdgeKey, int>> CountHexEdges(const std::vector<std::array<int, 8>>& hexes)
 {
-  std::map<EdgeKey, int> edges;
+  // Each edge as one 64-bit number, smaller point first: sorted as numbers, in the edges' order.
+  std::vector<unsigned long long> uses;
+  uses.reserve(12 * hexes.size());
   for (const auto& hex : hexes)
     for (const auto& e : HexEdges)
-      ++edges[{ std::min(hex[e[0]], hex[e[1]]), std::max(hex[e[0]], hex[e[1]]) }];
+    {
+      const auto [a, b] = std::minmax(hex[e[0]], hex[e[1]]);
+      uses.push_back((static_cast<unsigned long long>(static_cast<unsigned int>(a)) << 32) | static_cast<unsigned int>(b));
+    }
+  std::sort(uses.begin(), uses.end());
+  std::vector<std::pair<EdgeKey, int>> edges;
+  for (size_t i = 0; i < uses.size(); ++i)
+    if (i == 0 || uses[i] != uses[i - 1])
+      edges.push_back({ EdgeKey{ int(uses[i] >> 32), int(uses[i] & 0xffffffffull) }, 1 });
+    else
+      ++edges.back().second;
   return edges;
 }
 }

@@ -3,7 +3,8 @@
 #pragma once
 
 #include <array>
-#include <map>
+#include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace dsm
@@ -28,11 +29,37 @@ struct HexFaceUse
   int Face;
 };
 
-std::map<QuadKey, std::vector<HexFaceUse>> CollectHexFaces(const std::vector<std::array<int, 8>>& hexes);
-// The faces used by one hex only (the boundary), sorted by hex and face: by sorting, not a map,
-// so that a million hexes take a second.
+// The uses of one face of the hexes (one on the boundary, two inside, more where the mesh is
+// broken).
+struct HexFaceUses
+{
+  const HexFaceUse* First;
+  size_t Count;
+  size_t size() const { return Count; }
+  const HexFaceUse& operator[](size_t i) const { return First[i]; }
+};
+
+// Every face of the hexes with its uses, in the order of the faces' sorted corners: by sorting
+// every face use once, not by a map of faces (on the O-grid at 25 per side a map's 3.8M nodes
+// took most of the validation's 6 s, and stayed in the heap after it was freed).
+class HexFaceTable
+{
+public:
+  explicit HexFaceTable(const std::vector<std::array<int, 8>>& hexes);
+  size_t size() const { return Keys.size(); }
+  const QuadKey& Key(size_t face) const { return Keys[face]; }
+  HexFaceUses Uses(size_t face) const { return { UseList.data() + Start[face], Start[face + 1] - Start[face] }; }
+
+private:
+  std::vector<QuadKey> Keys;
+  std::vector<HexFaceUse> UseList;
+  std::vector<size_t> Start; // face f's uses: [Start[f], Start[f + 1])
+};
+
+// The faces used by one hex only (the boundary), sorted by hex and face.
 std::vector<HexFaceUse> BoundaryFaceUses(const std::vector<std::array<int, 8>>& hexes);
 // The quads used by one hex, outward, as point IDs.
 std::vector<std::array<int, 4>> BoundaryQuads(const std::vector<std::array<int, 8>>& hexes);
-std::map<EdgeKey, int> CountHexEdges(const std::vector<std::array<int, 8>>& hexes);
+// Every edge of the hexes with the count of hexes around it, sorted by the edge (by sorting).
+std::vector<std::pair<EdgeKey, int>> CountHexEdges(const std::vector<std::array<int, 8>>& hexes);
 }

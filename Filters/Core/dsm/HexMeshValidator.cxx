@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -180,8 +181,10 @@ HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector
         }
   }
   std::map<EdgeKey, int> boundaryEdgeUse;
-  for (const auto& [key, uses] : CollectHexFaces(hexes))
+  const HexFaceTable faces(hexes);
+  for (size_t face = 0; face < faces.size(); ++face)
   {
+    const HexFaceUses uses = faces.Uses(face);
     if (uses.size() > 2)
       ++r.OverSharedFaces;
     else if (uses.size() == 2)

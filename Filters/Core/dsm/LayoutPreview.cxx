@@ -3,6 +3,7 @@
 
 #include "dsm/HexMeshTopology.h"
 
+#include <map>
 #include <set>
 
 namespace dsm
@@ -22,8 +23,10 @@ LayoutPreview PreviewLayout(const std::vector<Vec3>& points, const std::vector<s
   LayoutPreview preview;
   std::set<EdgeKey> boundaryEdges;
   std::vector<std::pair<std::array<int, 4>, Vec3>> sheetQuads; // the selected sheet's, toward its front
-  for (const auto& [key, uses] : CollectHexFaces(hexes))
+  const HexFaceTable faces(hexes);
+  for (size_t face = 0; face < faces.size(); ++face)
   {
+    const HexFaceUses uses = faces.Uses(face);
     std::array<int, 4> quad;
     for (int k = 0; k < 4; ++k)
       quad[k] = hexes[uses[0].Hex][HexFaces[uses[0].Face][k]];
@@ -67,8 +70,8 @@ LayoutPreview PreviewLayout(const std::vector<Vec3>& points, const std::vector<s
       if (!boundaryEdges.count(e))
         continue;
       loop.push_back(e);
-      for (int v : e)
-        normal[v] += front;
+      for (int v : e) // Eigen's vectors start uninitialized: operator[] alone would add to garbage
+        normal.try_emplace(v, Vec3::Zero()).first->second += front;
     }
   for (int side : { +1, -1 })
   {
