@@ -45,6 +45,16 @@ double HexScaledJacobian(const std::vector<Vec3>& points, const std::array<int, 
   return HexScaledJacobian(corners);
 }
 
+std::vector<double> HexScaledJacobians(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes)
+{
+  std::vector<double> quality(hexes.size());
+  ParallelFor(0, static_cast<long long>(hexes.size()), [&](long long first, long long end) {
+    for (long long h = first; h < end; ++h)
+      quality[size_t(h)] = HexScaledJacobian(points, hexes[size_t(h)]);
+  });
+  return quality;
+}
+
 int HexMeshReport::SingularInteriorEdges() const
 {
   int n = 0;
@@ -130,26 +140,24 @@ HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector
   r.Cells = int(hexes.size());
   r.Points = int(points.size());
   std::vector<char> used(points.size(), 0);
-  std::vector<double> quality;
-  quality.reserve(hexes.size());
   for (const auto& hex : hexes)
   {
-    std::array<Vec3, 8> corners;
-    std::set<int> distinct;
+    std::array<int, 8> sorted = hex;
     for (int k = 0; k < 8; ++k)
     {
       if (hex[k] < 0 || hex[k] >= r.Points)
         throw InputError("hex point index " + std::to_string(hex[k]) + " out of range");
-      corners[k] = points[hex[k]];
       used[hex[k]] = 1;
-      distinct.insert(hex[k]);
     }
-    r.DegenerateCells += distinct.size() != 8 ? 1 : 0;
-    quality.push_back(HexScaledJacobian(corners));
-    r.InvertedCells += quality.back() <= 0 ? 1 : 0;
-    r.BelowFloorCells += quality.back() > 0 && quality.back() < scaledJacobianFloor ? 1 : 0;
-    r.BelowQualityThreshold += quality.back() < qualityThreshold ? 1 : 0;
-    const double q = quality.back();
+    std::sort(sorted.begin(), sorted.end());
+    r.DegenerateCells += std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end() ? 1 : 0;
+  }
+  const std::vector<double> quality = HexScaledJacobians(points, hexes);
+  for (const double q : quality)
+  {
+    r.InvertedCells += q <= 0 ? 1 : 0;
+    r.BelowFloorCells += q > 0 && q < scaledJacobianFloor ? 1 : 0;
+    r.BelowQualityThreshold += q < qualityThreshold ? 1 : 0;
     ++r.ScaledJacobianHistogram[size_t(q <= 0 ? 0 : std::clamp(int(std::ceil(q * 10 - 1e-12)), 1, HistogramBins - 1))];
   }
   r.UnusedPoints = int(std::count(used.begin(), used.end(), 0));

@@ -75,6 +75,8 @@ struct HexMeshReport
 double HexScaledJacobian(const std::array<Vec3, 8>& corners);
 // The same for the hex `hex` of a mesh's `points`.
 double HexScaledJacobian(const std::vector<Vec3>& points, const std::array<int, 8>& hex);
+// Every hex's, in hex order, over the cores (dsm::ParallelFor); the hexes' point IDs must exist.
+std::vector<double> HexScaledJacobians(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes);
 
 // Throws InputError for a floor or a quality threshold outside [0, 1).
 HexMeshReport ValidateHexMesh(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,

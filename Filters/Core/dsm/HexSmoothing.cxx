@@ -158,10 +158,8 @@ namespace
 {
 double MinScaledJacobian(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes)
 {
-  double q = 1;
-  for (size_t h = 0; h < hexes.size(); ++h)
-    q = std::min(q, HexScaledJacobian(points, hexes[h]));
-  return q;
+  const std::vector<double> quality = HexScaledJacobians(points, hexes);
+  return std::min(1.0, quality.empty() ? 1.0 : *std::min_element(quality.begin(), quality.end()));
 }
 
 // What the untangling and the choice between meshes compare: hexes below the floor first, then
@@ -177,19 +175,24 @@ struct MeshQuality
   }
 };
 
-MeshQuality QualityOf(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, double floor)
+// From each hex's scaled Jacobian, summed in hex order.
+MeshQuality QualityOf(const std::vector<double>& hexQuality, double floor)
 {
   MeshQuality quality;
-  for (const auto& hex : hexes)
+  for (const double q : hexQuality)
   {
-    const double q = HexScaledJacobian(points, hex);
     quality.Below += q < floor ? 1 : 0;
     quality.Minimum = std::min(quality.Minimum, q);
     quality.Mean += q;
   }
-  if (!hexes.empty())
-    quality.Mean /= double(hexes.size());
+  if (!hexQuality.empty())
+    quality.Mean /= double(hexQuality.size());
   return quality;
+}
+
+MeshQuality QualityOf(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, double floor)
+{
+  return QualityOf(HexScaledJacobians(points, hexes), floor);
 }
 
 // The rest shapes of the hex stage: a box whose edges have the hex's mean lengths along its three
@@ -300,8 +303,9 @@ void OptimizeWorstHexes(std::vector<Vec3>& points, const std::vector<std::array<
   for (int pass = 0; pass < 30; ++pass)
   {
     std::set<int> candidates;
+    const std::vector<double> quality = HexScaledJacobians(points, hexes);
     for (size_t h = 0; h < hexes.size(); ++h)
-      if (HexScaledJacobian(points, hexes[h]) < target)
+      if (quality[h] < target)
         for (int v : hexes[h])
         {
           if (!movable[v] || places.Places[v] == Kind::Fixed || candidates.count(v))
@@ -641,13 +645,13 @@ void KeepTheWorstFromDropping(std::vector<Vec3>& points, const std::vector<Vec3>
 // Step 3 (see the header): shape optimization of the valid mesh by the untangler's energy.
 // The hexes below `target` and those within `rings` rings of hexes around them: their vertices
 // move (but for the fixed ones), the other hexes' vertices stay. Empty when no hex is below it.
-std::vector<std::array<int, 8>> HexesToOptimize(const std::vector<Vec3>& points,
-  const std::vector<std::array<int, 8>>& hexes, double target, int rings, std::vector<char>& moves)
+std::vector<std::array<int, 8>> HexesToOptimize(size_t points, const std::vector<std::array<int, 8>>& hexes,
+  const std::vector<double>& quality, double target, int rings, std::vector<char>& moves)
 {
-  moves.assign(points.size(), 0);
-  for (const auto& hex : hexes)
-    if (HexScaledJacobian(points, hex) < target)
-      for (int v : hex)
+  moves.assign(points, 0);
+  for (size_t h = 0; h < hexes.size(); ++h)
+    if (quality[h] < target)
+      for (int v : hexes[h])
         moves[v] = 1;
   const auto touched = [&](const std::array<int, 8>& hex) {
     return std::any_of(hex.begin(), hex.end(), [&](int v) { return moves[v] != 0; });
@@ -670,15 +674,16 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
   const SurfaceDistance& distance, const FinalAdjustmentOptions& options, SmoothingResult& result,
   const ProgressCallback& progress)
 {
-  MeshQuality before = QualityOf(points, hexes, options.ScaledJacobianFloor); // each round's start
+  std::vector<double> quality = HexScaledJacobians(points, hexes); // each round's start
+  MeshQuality before = QualityOf(quality, options.ScaledJacobianFloor);
   result.MeanBeforeShapeOptimization = result.MeanAfterShapeOptimization = before.Mean;
   std::vector<char> moves;
   for (int round = 0; round < options.ShapeOptimizationRounds; ++round)
   {
     if (before.Below > 0)
       return; // not valid: what the untangler could not open, this does not touch
-    std::vector<std::array<int, 8>> some =
-      HexesToOptimize(points, hexes, options.ShapeOptimizationTarget, options.ShapeOptimizationRings, moves);
+    std::vector<std::array<int, 8>> some = HexesToOptimize(
+      points.size(), hexes, quality, options.ShapeOptimizationTarget, options.ShapeOptimizationRings, moves);
     if (some.empty())
       return;
     const bool all = some.size() == hexes.size();
@@ -711,7 +716,8 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
       if (!fixed[v])
         points[v] = places.Constrain(int(v), points[v], distance);
     KeepTheWorstFromDropping(points, kept, near, before.Minimum); // only `near` has moved vertices
-    const MeshQuality after = QualityOf(points, hexes, options.ScaledJacobianFloor);
+    std::vector<double> afterQuality = HexScaledJacobians(points, hexes);
+    const MeshQuality after = QualityOf(afterQuality, options.ScaledJacobianFloor);
     if (after.Below > 0 || after.Minimum < before.Minimum || after.Mean <= result.MeanAfterShapeOptimization)
     {
       points = kept;
@@ -719,6 +725,7 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
     }
     result.MeanAfterShapeOptimization = after.Mean;
     before = after;
+    quality = std::move(afterQuality);
     ++result.ShapeRoundsKept;
     if (progress)
       progress(double(round + 1) / options.ShapeOptimizationRounds);
