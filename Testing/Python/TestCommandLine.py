@@ -339,6 +339,19 @@ plain = re.search(r"scaled Jacobian min (\S+), mean (\S+),", out)
 check(code == 0 and "VALID hex mesh: 1088 hexes" in out and plain and float(plain.group(1)) < 0.5 and float(plain.group(2)) < 0.9,
       "dsm-mesh --shape-optimization 0: valid, but the worst hex and the mean are far lower (%s, %s)"
       % (plain.group(1) if plain else "-", plain.group(2) if plain else "-"))
+# The nested start (the final adjustment of a lattice over 20,000 hexes begins from the adjusted
+# lattice at half the subdivisions): the O-grid at 8 per side, 40,960 hexes, with and without it.
+nested = {}
+for name, extra in (("on", []), ("off", ["--nested-start", "0"])):
+    code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("ogrid8-%s.vtu" % name), "--subdivisions", "8", *extra)
+    quality = re.search(r"scaled Jacobian min (\S+), mean (\S+),", out)
+    nested[name] = (code, "nested start: the coarser lattice's moves taken" in out, quality)
+    check(code == 0 and "VALID hex mesh: 40960 hexes" in out and quality and float(quality.group(1)) > 0.85
+          and float(quality.group(2)) > 0.995,
+          "dsm-mesh: the O-grid at 8 per side, nested start %s: valid, min > 0.85, mean > 0.995" % name)
+check(nested["on"][1] and not nested["off"][1], "dsm-mesh says when the nested start's moves were taken; --nested-start 0 turns it off")
+code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("nested.vtu"), "--nested-start", "-5")
+check(code == 1 and "--nested-start" in out, "dsm-mesh: a negative --nested-start exits 1 and names the option")
 # Tolerances follow the model's size: the unit cube scaled by 1e-6 meshes like the unit cube
 # (every triangle used to be "degenerate").
 with open(data("cube.off")) as f:
