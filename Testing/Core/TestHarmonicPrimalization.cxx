@@ -629,6 +629,25 @@ TEST(HarmonicPrimalization, CylinderOGridAtEightPerSideKeepsItsQuality)
   EXPECT_EQ(p.Report.FeatureNodesMissing + p.Report.FeatureArcsMissing, 0) << p.Report.Describe();
 }
 
+// The quality issue's large case: 1.25M hexes, the figures the README gives for it as floors.
+// Its time and peak memory are the benchmark's (scripts/quality-table), not asserted here.
+TEST(HarmonicPrimalization, CylinderOGridAtTwentyFivePerSideKeepsItsQuality)
+{
+  const ChainRun r = RunDataConfiguration("cylinder-ogrid.json");
+  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  const dsm::PrimalizationResult p = dsm::Primalize(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets),
+    std::vector<std::array<int, 2>>(r.Sheets.size(), { 25, 25 }), r.Domain.Features);
+  ASSERT_TRUE(p.Accepted()) << p.Refusal;
+  std::cout << p.Report.Describe() << "\n" << p.Timings << std::endl;
+  EXPECT_EQ(p.Mesh.Hexes.size(), 10u * 50 * 50 * 50);
+  EXPECT_TRUE(p.Adjustment.StartMovesTaken);
+  EXPECT_GT(p.Report.MinScaledJacobian, 0.85);           // the README's 0.861
+  EXPECT_GT(p.Report.Percentile1ScaledJacobian, 0.99);   // 0.993
+  EXPECT_GT(p.Report.Percentile5ScaledJacobian, 0.993);  // 0.996
+  EXPECT_GT(p.Report.MeanScaledJacobian, 0.997);         // 0.998
+  EXPECT_EQ(p.Report.FeatureNodesMissing + p.Report.FeatureArcsMissing, 0) << p.Report.Describe();
+}
+
 // Step 3 of the final adjustment (the untangler's energy continued as a smoother): on the
 // O-grid it raises the mean, never lowers the worst hex, keeps the rims; without it the mesh is
 // worse on both counts.
