@@ -158,8 +158,10 @@ namespace
 {
 double MinScaledJacobian(const std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes)
 {
-  const std::vector<double> quality = HexScaledJacobians(points, hexes);
-  return std::min(1.0, quality.empty() ? 1.0 : *std::min_element(quality.begin(), quality.end()));
+  double q = 1;
+  for (const double hex : HexScaledJacobians(points, hexes))
+    q = std::min(q, hex);
+  return q;
 }
 
 // What the untangling and the choice between meshes compare: hexes below the floor first, then
