@@ -611,16 +611,27 @@ TEST(HexSmoothing, ImprovesTheOGridAndKeepsItValidAndOnItsFeatures)
   EXPECT_LT(after.SurfaceCoverage, 0.05); // chords of the cylinder's rims
 }
 
-// The shipped O-grid (Data/cylinder-ogrid.json) at 8 per side, 41k hexes, as the README's quality
-// table prints it: the minimum does not drop as the mesh gets finer, and the mean rises.
-TEST(HarmonicPrimalization, CylinderOGridAtEightPerSideKeepsItsQuality)
+// The shipped O-grid (Data/cylinder-ogrid.json) with `perSide` subdivisions on every sheet side,
+// through the one entry point; the report and the timings printed.
+namespace
+{
+dsm::PrimalizationResult PrimalizeShippedOGrid(int perSide)
 {
   const ChainRun r = RunDataConfiguration("cylinder-ogrid.json");
-  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
-  const dsm::PrimalizationResult p = dsm::Primalize(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets),
-    std::vector<std::array<int, 2>>(r.Sheets.size(), { 8, 8 }), r.Domain.Features);
+  EXPECT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  dsm::PrimalizationResult p = dsm::Primalize(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets),
+    std::vector<std::array<int, 2>>(r.Sheets.size(), { perSide, perSide }), r.Domain.Features);
+  std::cout << p.Report.Describe() << "\n" << p.Timings << std::endl;
+  return p;
+}
+}
+
+// The shipped O-grid at 8 per side, 41k hexes, as the README's quality table prints it: the
+// minimum does not drop as the mesh gets finer, and the mean rises.
+TEST(HarmonicPrimalization, CylinderOGridAtEightPerSideKeepsItsQuality)
+{
+  const dsm::PrimalizationResult p = PrimalizeShippedOGrid(8);
   ASSERT_TRUE(p.Accepted()) << p.Refusal;
-  std::cout << p.Report.Describe() << std::endl;
   EXPECT_EQ(p.Mesh.Hexes.size(), 10u * 16 * 16 * 16);
   EXPECT_GT(p.Report.MinScaledJacobian, 0.85);           // the README's 0.860
   EXPECT_GT(p.Report.Percentile1ScaledJacobian, 0.97);   // 0.976
@@ -633,12 +644,8 @@ TEST(HarmonicPrimalization, CylinderOGridAtEightPerSideKeepsItsQuality)
 // Its time and peak memory are the benchmark's (scripts/quality-table), not asserted here.
 TEST(HarmonicPrimalization, CylinderOGridAtTwentyFivePerSideKeepsItsQuality)
 {
-  const ChainRun r = RunDataConfiguration("cylinder-ogrid.json");
-  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
-  const dsm::PrimalizationResult p = dsm::Primalize(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets),
-    std::vector<std::array<int, 2>>(r.Sheets.size(), { 25, 25 }), r.Domain.Features);
+  const dsm::PrimalizationResult p = PrimalizeShippedOGrid(25);
   ASSERT_TRUE(p.Accepted()) << p.Refusal;
-  std::cout << p.Report.Describe() << "\n" << p.Timings << std::endl;
   EXPECT_EQ(p.Mesh.Hexes.size(), 10u * 50 * 50 * 50);
   EXPECT_TRUE(p.Adjustment.StartMovesTaken);
   EXPECT_GT(p.Report.MinScaledJacobian, 0.85);           // the README's 0.861
@@ -935,11 +942,11 @@ TEST(HarmonicPrimalization, LatticeMovesInterpolateBetweenSubdivisions)
       for (int j = 0; j <= 4; ++j)
         for (int k = 0; k <= 4; ++k)
         {
-          const int v = fineBlocks[b].Points[size_t((i * 5 + j) * 5 + k)];
+          const int v = fineBlocks[b].At(i, j, k);
           ASSERT_LT((moved[size_t(v)] - fine.Points[size_t(v)]).norm(), edge) << "point " << v;
           if (i % 2 || j % 2 || k % 2)
             continue;
-          const int c = coarseBlocks[b].Points[size_t((i / 2 * 3 + j / 2) * 3 + k / 2)];
+          const int c = coarseBlocks[b].At(i / 2, j / 2, k / 2);
           ASSERT_LT((fine.Points[size_t(v)] - coarse.Points[size_t(c)]).norm(), 1e-9);
           ASSERT_EQ(moved[size_t(v)], coarse.Points[size_t(c)]);
           ++shared;

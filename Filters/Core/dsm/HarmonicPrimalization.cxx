@@ -750,7 +750,7 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
       const std::array<int, 3> n = BlockSize(cell, block, subdivisions);
       // Trilinear corner order: bit pattern (s, t, u) of each of the 8 corners above.
       const auto& bits = HexCornerBits;
-      std::vector<int> lattice((n[0] + 1) * (n[1] + 1) * (n[2] + 1));
+      LatticeBlockPoints lattice{ n, std::vector<int>(size_t((n[0] + 1) * (n[1] + 1) * (n[2] + 1))) };
       for (int i = 0; i <= n[0]; ++i)
         for (int j = 0; j <= n[1]; ++j)
           for (int k = 0; k <= n[2]; ++k)
@@ -779,7 +779,7 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
                 origin = elements[q];
               }
             }
-            int& point = lattice[(i * (n[1] + 1) + j) * (n[2] + 1) + k];
+            int& point = lattice.Points[lattice.Index(i, j, k)];
             point = int(mesh.Points.size());
             // A point inside the block has weights on all eight of its elements, among them
             // its layout hex and dual cell, which no other block has: it needs no name (with a
@@ -805,9 +805,9 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
             mesh.Points.push_back(onSurface ? locator.LocateOnSurface(uvw, cell.XYZ) : locator.Locate(uvw, cell.XYZ));
             mesh.PointLayoutElement.push_back(origin);
           }
-      auto at = [&](int i, int j, int k) { return lattice[(i * (n[1] + 1) + j) * (n[2] + 1) + k]; };
+      auto at = [&lattice](int i, int j, int k) { return lattice.At(i, j, k); };
       if (blocks)
-        blocks->push_back({ n, lattice });
+        blocks->push_back(lattice);
       for (int i = 0; i < n[0]; ++i)
         for (int j = 0; j < n[1]; ++j)
           for (int k = 0; k < n[2]; ++k)
@@ -834,9 +834,7 @@ std::vector<Vec3> InterpolateLatticeMoves(const std::vector<LatticeBlockPoints>&
   {
     const std::array<int, 3>& n = blocks[b].Size;
     const std::array<int, 3>& m = fromBlocks[b].Size;
-    const auto from = [&](int i, int j, int k) {
-      return fromMoves[size_t(fromBlocks[b].Points[size_t((i * (m[1] + 1) + j) * (m[2] + 1) + k)])];
-    };
+    const auto from = [&](int i, int j, int k) { return fromMoves[size_t(fromBlocks[b].At(i, j, k))]; };
     for (int i = 0; i <= n[0]; ++i)
       for (int j = 0; j <= n[1]; ++j)
         for (int k = 0; k <= n[2]; ++k)
@@ -860,7 +858,7 @@ std::vector<Vec3> InterpolateLatticeMoves(const std::vector<LatticeBlockPoints>&
             if (w != 0)
               move += w * from(low[0] + bit[0], low[1] + bit[1], low[2] + bit[2]);
           }
-          moves[size_t(blocks[b].Points[size_t((i * (n[1] + 1) + j) * (n[2] + 1) + k)])] = move;
+          moves[size_t(blocks[b].At(i, j, k))] = move;
         }
   }
   return moves;

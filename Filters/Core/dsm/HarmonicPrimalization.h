@@ -74,11 +74,13 @@ std::vector<std::array<int, 2>> SubdivisionsForEdgeLength(const RefinedMesh& ref
 double CountLatticeHexes(const std::vector<DualCellMap>& cells, const std::vector<std::array<int, 2>>& subdivisions);
 
 // The lattice points of one regular subregion (section 7.2): Size hexes along its three axes,
-// the mesh point at (i, j, k) in Points[(i * (Size[1] + 1) + j) * (Size[2] + 1) + k].
+// the mesh point at (i, j, k) in Points[Index(i, j, k)].
 struct LatticeBlockPoints
 {
   std::array<int, 3> Size;
   std::vector<int> Points;
+  size_t Index(int i, int j, int k) const { return size_t((i * (Size[1] + 1) + j) * (Size[2] + 1) + k); }
+  int At(int i, int j, int k) const { return Points[Index(i, j, k)]; }
 };
 
 // Subdivisions per sheet (front, back), indexed like the sheets. `blocks`, if given, receives
