@@ -20,7 +20,8 @@ void Usage()
                "  Proposes dual sheets for the surface: a frame from its sharp edges, a plane across each\n"
                "  axis, then the checks' suggested sheets one by one until C1-C4 and D1-D6 hold.\n"
                "  --feature-angle A    dihedral angle (degrees) that makes an edge sharp (default 30)\n"
-               "  --max-rounds N       checks to run, one sheet added or taken back each (default 60)\n"
+               "  --max-rounds N       checks to run, each of one candidate design (default 150)\n"
+               "  --candidates K       suggestions checked per round, the best taken (default 3; 1: the first)\n"
                "  --max-sheets N       sheets at most (default 40)\n"
                "  --smallest-gap G     feature levels G mean tet edges apart or more get a sheet between them (default 2)\n"
                "  --keep-invalid       write the best configuration found even if it fails the checks\n"
@@ -31,12 +32,13 @@ void Usage()
 
 int Run(int argc, char* argv[])
 {
-  std::string surfacePath, output, angleText, roundsText, sheetsText, gapText;
+  std::string surfacePath, output, angleText, roundsText, candidatesText, sheetsText, gapText;
   bool keepInvalid = false;
   dsmcli::DomainLimitTexts limitTexts;
   auto options = limitTexts.Options();
   options["--feature-angle"] = &angleText;
   options["--max-rounds"] = &roundsText;
+  options["--candidates"] = &candidatesText;
   options["--max-sheets"] = &sheetsText;
   options["--smallest-gap"] = &gapText;
   if (const int code =
@@ -49,6 +51,7 @@ int Run(int argc, char* argv[])
   if (!dsmcli::ParseDomainLimits(limitTexts, limits) || !dsmcli::HasExtension(output, { ".json" }) ||
     (!angleText.empty() && !dsmcli::ParseNumber(angleText, "--feature-angle", angle)) ||
     !dsmcli::ParseInteger(roundsText, "--max-rounds", suggestion.MaximumRounds, 1, 10000) ||
+    !dsmcli::ParseInteger(candidatesText, "--candidates", suggestion.CandidatesPerRound, 1, 100) ||
     !dsmcli::ParseInteger(sheetsText, "--max-sheets", suggestion.MaximumSheets, 3, 1000) ||
     !dsmcli::ParseLength(gapText, "--smallest-gap", suggestion.SmallestGapTets))
     return 1;

@@ -391,9 +391,13 @@
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData" /></DataTypeDomain>
         <Documentation>Dual Sheet Domain's feature graph (its output 1).</Documentation>
       </InputProperty>
-      <IntVectorProperty name="MaximumRounds" command="SetMaximumRounds" number_of_elements="1" default_values="60">
+      <IntVectorProperty name="MaximumRounds" command="SetMaximumRounds" number_of_elements="1" default_values="150">
         <IntRangeDomain name="range" min="1" max="10000" />
-        <Documentation>Checks to run, each after one sheet is added or taken back.</Documentation>
+        <Documentation>Checks to run at most, each of one candidate design.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CandidatesPerRound" command="SetCandidatesPerRound" number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="100" />
+        <Documentation>Suggestions checked per round; the one that leaves the fewest violations (then the fewest thin-layer and node-near-sheet warnings) is taken. 1 takes the first that leaves no more violations.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaximumSheets" command="SetMaximumSheets" number_of_elements="1" default_values="40">
         <IntRangeDomain name="range" min="3" max="1000" />

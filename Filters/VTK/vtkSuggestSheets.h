@@ -20,10 +20,13 @@ public:
   vtkTypeMacro(vtkSuggestSheets, vtkUnstructuredGridAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  // dsm::SuggestionOptions: checks to run, sheets at most, the smallest gap between feature
-  // levels (in mean tet edges) that gets a sheet of its own.
+  // dsm::SuggestionOptions: checks to run, suggestions checked per round (the best taken), sheets
+  // at most, the smallest gap between feature levels (in mean tet edges) that gets a sheet of its
+  // own.
   vtkSetClampMacro(MaximumRounds, int, 1, 10000);
   vtkGetMacro(MaximumRounds, int);
+  vtkSetClampMacro(CandidatesPerRound, int, 1, 100);
+  vtkGetMacro(CandidatesPerRound, int);
   vtkSetClampMacro(MaximumSheets, int, 3, 1000);
   vtkGetMacro(MaximumSheets, int);
   vtkSetClampMacro(SmallestGapTets, double, 0.0, 1000.0);
@@ -42,7 +45,8 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int MaximumRounds = 60;
+  int MaximumRounds = 150;
+  int CandidatesPerRound = 3;
   int MaximumSheets = 40;
   double SmallestGapTets = 2;
   int Valid = 0;

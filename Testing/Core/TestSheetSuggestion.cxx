@@ -64,7 +64,8 @@ TEST(SheetSuggestion, ACubeGetsThreeSquarePlanesThatPass)
 // The models whose suggestion passes (scripts/suggest-table, the README's table): meshed at 2 per
 // side, as the table does, valid with every feature and above the table's figures less a margin.
 // A tube's two rims on each end face lie in one boundary dual face unless a sheet runs between
-// them, and no plane can: its suggestion has a cylinder on their axis.
+// them, and no plane can: its suggestion has a cylinder on their axis. The joint's boss hole gets
+// a cylinder in the middle of its wall.
 struct SuggestedCase
 {
   const char* Surface;
@@ -102,6 +103,7 @@ TEST_P(SuggestedDesigns, PassTheChecksAndMeshValidWithEveryFeature)
 
 INSTANTIATE_TEST_SUITE_P(CGAL, SuggestedDesigns,
   ::testing::Values(SuggestedCase{ "external/pipe.off", 256, 0.97, 0.97, true },
+    SuggestedCase{ "external/joint.off", 2496, 0.63, 0.96, true },
     SuggestedCase{ "external/cross.off", 320, 0.98, 0.99, false }),
   [](const ::testing::TestParamInfo<SuggestedCase>& info) { return TestNameOf(info.param.Surface + 9); });
 

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -157,55 +158,127 @@ private:
       }
   }
 
-  // Check after check, one suggested sheet more (or turned); the design with the fewest
-  // violations so far is the result.
+  // Round after round, one suggested sheet more (or one turned): of the first CandidatesPerRound
+  // suggestions not yet tried, the one that leaves the fewest violations (then the fewest
+  // ThinRegion and NodeNearSheet warnings) is taken, as long as it leaves no more violations than
+  // there were: one that leaves as many splits the boundary so that the next ones can do more.
+  // A suggestion that leaves more is not suggested again (an acute angle, four sheets in one
+  // place, a region without a layout vertex: what it opens costs more than what it closes).
   void Improve(const ProgressCallback& progress)
   {
-    Before = std::numeric_limits<size_t>::max();
-    Added = false;
-    const Checker check{ D, Options.Thresholds };
-    std::vector<SheetSpec> best;
-    std::vector<Diagnostic> bestDiagnostics;
-    for (int round = 0; round < Options.MaximumRounds; ++round)
+    Score current;
+    if (!CheckFirstSheets(current))
+      return;
+    while (!current.Violations.empty() && Result.Rounds < Options.MaximumRounds)
     {
       if (progress)
-        progress(double(round) / Options.MaximumRounds);
-      ++Result.Rounds;
-      std::vector<Diagnostic> diagnostics;
-      try
+        progress(double(Result.Rounds) / Options.MaximumRounds);
+      if (int(Result.Sheets.size()) >= Options.MaximumSheets)
       {
-        diagnostics = check(Result.Sheets);
+        Result.Steps.push_back("at the most sheets, " + std::to_string(Options.MaximumSheets));
+        break;
       }
-      catch (const InputError& e)
+      std::vector<Change> candidates = Candidates(current.Violations);
+      if (candidates.empty())
       {
-        Result.Steps.push_back(std::string("the sheets cannot be checked: ") + e.what());
-        if (!TakeBackLast("it made the sheets impossible to check"))
+        Result.Steps.push_back("no further suggestion helps: " + std::to_string(current.Violations.size()) + " violation(s) left");
+        break;
+      }
+      std::optional<std::pair<Change, Score>> best;
+      for (const Change& change : candidates)
+      {
+        if (Result.Rounds >= Options.MaximumRounds)
           break;
-        continue;
+        std::optional<Score> score = Evaluate(Applied(change));
+        if (!score || score->Violations.size() > current.Violations.size())
+        {
+          TakenBack.push_back(change.Sheet);
+          Result.Steps.push_back("tried " + change.Step + ": " +
+            (score ? std::to_string(score->Violations.size()) + " violation(s) with it, " : std::string("it made the sheets impossible to check, ")) +
+            std::to_string(current.Violations.size()) + " without");
+          continue;
+        }
+        if (!best || score->Better(best->second))
+          best.emplace(change, std::move(*score));
       }
-      const std::vector<Diagnostic> violations = Violations(diagnostics);
-      // Greedy: a sheet that leaves more violations than there were goes back, and is not
-      // suggested again (an acute angle, four sheets in one place, a region without a layout
-      // vertex: what it opens costs more than what it closes). One that leaves as many stays: it
-      // splits the boundary so that the next suggestions can do more.
-      if (Added && violations.size() > Before)
-      {
-        TakeBackLast(std::to_string(violations.size()) + " violation(s) with it, " + std::to_string(Before) + " without");
-        continue;
-      }
-      best = Result.Sheets;
-      bestDiagnostics = diagnostics;
-      Before = violations.size();
-      if (violations.empty())
-        break;
-      if (!AddSuggestion(violations) || int(Result.Sheets.size()) > Options.MaximumSheets)
-      {
-        Result.Steps.push_back("no further suggestion helps: " + std::to_string(violations.size()) + " violation(s) left");
-        break;
-      }
+      if (!best)
+        continue; // each was refused, and is not suggested again: the next ones
+      if (best->first.Replaces >= 0)
+        TakenBack.push_back(Result.Sheets[size_t(best->first.Replaces)]);
+      Result.Sheets = Applied(best->first);
+      Result.Steps.push_back(best->first.Step + " (" + std::to_string(best->second.Violations.size()) + " violation(s) left)");
+      current = std::move(best->second);
     }
-    Result.Sheets = best;
-    Result.Diagnostics = bestDiagnostics;
+    Result.Diagnostics = current.Diagnostics;
+  }
+
+  // What a check leaves: its diagnostics, the violations and the design warnings among them.
+  struct Score
+  {
+    std::vector<Diagnostic> Diagnostics, Violations;
+    size_t DesignWarnings = 0;
+    bool Better(const Score& other) const
+    {
+      return Violations.size() != other.Violations.size() ? Violations.size() < other.Violations.size()
+                                                          : DesignWarnings < other.DesignWarnings;
+    }
+  };
+
+  // One sheet added, or one in place of another (C1's turn); what the step says.
+  struct Change
+  {
+    SheetSpec Sheet;
+    int Replaces = -1;
+    std::string Step;
+  };
+
+  std::optional<Score> Evaluate(const std::vector<SheetSpec>& sheets)
+  {
+    ++Result.Rounds;
+    Score score;
+    try
+    {
+      score.Diagnostics = Checker{ D, Options.Thresholds }(sheets);
+    }
+    catch (const InputError& e)
+    {
+      Result.Steps.push_back(std::string("the sheets cannot be checked: ") + e.what());
+      return std::nullopt;
+    }
+    score.Violations = Violations(score.Diagnostics);
+    for (const Diagnostic& d : score.Diagnostics)
+      score.DesignWarnings += d.Type == DiagnosticType::ThinRegion || d.Type == DiagnosticType::NodeNearSheet;
+    return score;
+  }
+
+  // The first sheets checked; where they cannot be, the last of them is left out, once.
+  bool CheckFirstSheets(Score& score)
+  {
+    for (int attempt = 0; attempt < 2 && !Result.Sheets.empty(); ++attempt)
+    {
+      if (std::optional<Score> s = Evaluate(Result.Sheets))
+      {
+        score = std::move(*s);
+        return true;
+      }
+      Result.Steps.push_back("left out sheet " + std::to_string(Result.Sheets.back().Id) + " '" + Result.Sheets.back().Name + "'");
+      Result.Sheets.pop_back();
+    }
+    Result.Sheets.clear();
+    return false;
+  }
+
+  std::vector<SheetSpec> Applied(const Change& change) const
+  {
+    std::vector<SheetSpec> sheets = Result.Sheets;
+    if (change.Replaces >= 0)
+      sheets[size_t(change.Replaces)] = change.Sheet;
+    else
+    {
+      sheets.push_back(change.Sheet);
+      sheets.back().Id = int(sheets.size()) - 1;
+    }
+    return sheets;
   }
 
   // Where planes across `axis` go: halfway between two feature-node levels (and the surface's
@@ -270,20 +343,117 @@ private:
       std::ostringstream what;
       what.precision(4);
       what << "the rims around (" << base.x() << ", " << base.y() << ", " << base.z() << ")";
-      for (double level : Gaps(levels))
-        if (!Known(axis, base + axis * level))
-          AddPlane(axis, base + axis * level, "square to " + what.str() + ", between their levels");
-      for (double radius : Gaps(radii))
+      std::sort(levels.begin(), levels.end());
+      const double at = axis.dot(base);
+      for (size_t k = 1; k < levels.size(); ++k)
+      {
+        const double low = at + levels[k - 1], high = at + levels[k];
+        if (high - low < Options.SmallestGapTets * Edge || HasPlaneBetween(axis, low, high))
+          continue;
+        const double moved = GapMiddleNear(axis, 0.5 * (low + high), low, high);
+        AddPlane(axis, base + axis * (moved - at), "square to " + what.str() + ", between their levels");
+      }
+      const std::vector<double> between = Gaps(radii);
+      for (double radius : between)
         AddCylinderSheet(base, axis, radius, "between the radii of " + what.str());
+      if (between.empty())
+        AddWallCylinder(base, axis, radii.front(), at + levels.front(), at + levels.back(), what.str());
       int across = 0;
       for (int a = 1; a < 3; ++a)
         if (std::abs(Result.Frame[a].dot(axis)) < std::abs(Result.Frame[across].dot(axis)))
           across = a;
       const Vec3 u = (Result.Frame[across] - axis * axis.dot(Result.Frame[across])).normalized(), v = axis.cross(u);
+      const double reach = *std::min_element(radii.begin(), radii.end()) *
+        std::cos(Options.AxisPlaneCrossingDegrees * M_PI / 180);
       for (const Vec3& n : { u, v })
-        if (!Known(n, base))
-          AddPlane(n, base, "through the axis of " + what.str());
+      {
+        const double moved = GapMiddleNear(n, n.dot(base), n.dot(base) - reach, n.dot(base) + reach);
+        const Vec3 origin = base + n * (moved - n.dot(base));
+        if (!Known(n, origin))
+          AddPlane(n, origin, "through the axis of " + what.str());
+      }
     }
+  }
+
+  // Where a plane square to `normal` near `offset` goes: the middle of the gap between feature-node
+  // levels (and the surface's extremes) nearest to `offset`, if one lies in [low, high]; else
+  // `offset` itself.
+  double GapMiddleNear(const Vec3& normal, double offset, double low, double high) const
+  {
+    std::vector<double> levels;
+    double first = std::numeric_limits<double>::infinity(), last = -first;
+    for (const Vec3& p : D.Surface.Points)
+    {
+      first = std::min(first, normal.dot(p));
+      last = std::max(last, normal.dot(p));
+    }
+    levels = { first, last };
+    for (int v : D.Features.Nodes)
+      levels.push_back(normal.dot(D.Surface.Points[size_t(v)]));
+    double best = offset, distance = std::numeric_limits<double>::infinity();
+    for (double middle : Gaps(levels))
+      if (middle >= low && middle <= high && std::abs(middle - offset) < distance)
+      {
+        distance = std::abs(middle - offset);
+        best = middle;
+      }
+    return best;
+  }
+
+  // A plane through `origin` that would pass nearer a feature node than NodeNearSheet allows
+  // moves to the middle of the nearest gap between node levels (a layer that thin squeezes the
+  // node's boundary dual face: joint's plane 0.009 from the nodes of arc 17 left flat hexes at 3
+  // per side).
+  Vec3 AwayFromNodes(const Vec3& normal, const Vec3& origin) const
+  {
+    const double offset = normal.dot(origin), near = Options.Thresholds.NodeNearSheetTets * Edge;
+    if (!std::any_of(D.Features.Nodes.begin(), D.Features.Nodes.end(),
+          [&](int v) { return std::abs(normal.dot(D.Surface.Points[size_t(v)]) - offset) < near; }))
+      return origin;
+    const double inf = std::numeric_limits<double>::infinity();
+    return origin + normal * (GapMiddleNear(normal, offset, -inf, inf) - offset);
+  }
+
+  // A plane square to `normal` whose offset lies in (low, high).
+  bool HasPlaneBetween(const Vec3& normal, double low, double high) const
+  {
+    return std::any_of(Result.Sheets.begin(), Result.Sheets.end(), [&](const SheetSpec& s) {
+      const double offset = normal.dot(s.Origin);
+      return s.Type == "plane" && std::abs(s.Normal.normalized().dot(normal)) > std::cos(M_PI / 180) &&
+        offset > low && offset < high;
+    });
+  }
+
+  // A rim of one radius is a hole's (the boundary's normals there point to the axis) or a boss's
+  // edge: a cylinder goes in the middle of the wall around it, between the rim's radius and the
+  // nearest other boundary on the material's side within the rims' levels (the axis itself for a
+  // solid boss), as a designer puts an O-grid's ring around a hole.
+  void AddWallCylinder(const Vec3& base, const Vec3& axis, double radius, double low, double high, const std::string& what)
+  {
+    const auto& tets = D.Tets;
+    double side = 0, nearest = std::numeric_limits<double>::infinity(), inner = 0;
+    for (const auto& t : tets.BoundaryTriangles)
+    {
+      const Vec3 &a = tets.Points[size_t(t[0])], &b = tets.Points[size_t(t[1])], &c = tets.Points[size_t(t[2])];
+      const Vec3 centroid = (a + b + c) / 3, normal = (b - a).cross(c - a);
+      const double level = axis.dot(centroid);
+      if (level <= low + 0.5 * Edge || level >= high - 0.5 * Edge)
+        continue;
+      const Vec3 radial = centroid - base - axis * axis.dot(centroid - base);
+      const double rho = radial.norm();
+      if (std::abs(rho - radius) < 0.5 * Edge)
+        side += normal.dot(radial) / std::max(rho, 1e-12);
+      else if (rho > radius)
+        nearest = std::min(nearest, rho);
+      else
+        inner = std::max(inner, rho);
+    }
+    const bool hole = side < 0;
+    const double wall = hole ? nearest : inner;
+    if (!std::isfinite(wall) || std::abs(wall - radius) < Options.SmallestGapTets * Edge)
+      return;
+    AddCylinderSheet(base, axis, 0.5 * (radius + wall),
+      std::string("in the wall ") + (hole ? "around the hole of " : "inside the boss of ") + what);
   }
 
   // The middles of the gaps of at least two tet edges between sorted values.
@@ -344,7 +514,7 @@ private:
       std::any_of(TakenBack.begin(), TakenBack.end(), same);
   }
 
-  void AddCylinderSheet(const Vec3& center, const Vec3& axis, double radius, const std::string& why)
+  SheetSpec Cylinder(const Vec3& center, const Vec3& axis, double radius, const std::string& why) const
   {
     SheetSpec cylinder;
     cylinder.Type = "cylinder";
@@ -356,10 +526,10 @@ private:
     name.precision(4);
     name << "cylinder r=" << radius << " " << why;
     cylinder.Name = name.str();
-    Push(cylinder);
+    return cylinder;
   }
 
-  void AddPlane(const Vec3& normal, const Vec3& origin, const std::string& why)
+  SheetSpec Plane(const Vec3& normal, const Vec3& origin, const std::string& why) const
   {
     SheetSpec plane;
     plane.Type = "plane";
@@ -370,35 +540,32 @@ private:
     name.precision(4);
     name << "plane " << why;
     plane.Name = name.str();
-    Push(plane);
+    return plane;
   }
 
-  // The last change (a sheet added or replaced) as it can be taken back.
+  void AddCylinderSheet(const Vec3& center, const Vec3& axis, double radius, const std::string& why)
+  {
+    Push(Cylinder(center, axis, radius, why));
+  }
+
+  void AddPlane(const Vec3& normal, const Vec3& origin, const std::string& why) { Push(Plane(normal, origin, why)); }
+
   void Push(const SheetSpec& sheet)
   {
-    Previous = Result.Sheets;
-    Changed = sheet;
     Result.Sheets.push_back(sheet);
     Result.Steps.push_back("added sheet " + std::to_string(sheet.Id) + ": " + sheet.Name);
-    Added = true;
   }
 
-  // C1's suggestion: the sheet turned, in its place.
-  void Replace(const SheetSpec& sheet)
+  Change Added(const SheetSpec& sheet) const
   {
-    Previous = Result.Sheets;
-    Changed = sheet;
-    Result.Steps.push_back("turned sheet " + std::to_string(sheet.Id) + " '" + Result.Sheets[size_t(sheet.Id)].Name +
-      "' about its line with the other sheet of a C1");
-    Result.Sheets[size_t(sheet.Id)] = sheet;
-    Added = true;
+    return { sheet, -1, "added sheet " + std::to_string(sheet.Id) + ": " + sheet.Name };
   }
 
   // Closed arcs that are circles cannot be told from their surroundings by planes: two concentric
   // ones in a plane (a tube's end) get a cylinder between them, on their axis; a single one (a
-  // hole's rim, a boss) a coaxial cylinder half a radius outside it, else inside it (the one that
-  // does not cut the volume, or makes a region without layout vertex, is taken back).
-  bool AddCylinder(const Diagnostic& d)
+  // hole's rim, a boss) a coaxial cylinder half a radius outside it, else inside it. The first
+  // not yet there nor tried.
+  std::optional<Change> CylinderFor(const Diagnostic& d) const
   {
     std::vector<Circle> circles;
     for (int a : d.Arcs)
@@ -428,70 +595,81 @@ private:
       for (int arc : d.Arcs)
         why << " " << arc;
       why << ", for " << ToString(d.Type);
-      AddCylinderSheet(circle.Center, circle.Normal, radius, why.str());
-      return true;
+      return Added(Cylinder(circle.Center, circle.Normal, radius, why.str()));
     }
-    return false;
+    return std::nullopt;
   }
 
-  // Adds the first violation's suggestion that is neither there nor tried; false if none is.
-  bool AddSuggestion(const std::vector<Diagnostic>& violations)
+  // The violation's suggested plane, turned onto the frame where it is near it; on the frame,
+  // also moved away from the feature-node levels it would pass too near (AwayFromNodes).
+  std::vector<Change> PlanesFor(const Diagnostic& d) const
   {
-    for (const Diagnostic& d : violations)
-      if (d.Type != DiagnosticType::D4 && AddCylinder(d))
-        return true;
-    for (const Diagnostic& d : violations)
+    SheetSpec suggested = ParseSheetSpec(d.SuggestedSheet, 0);
+    if (d.ReplacesSheet >= 0)
     {
-      if (d.SuggestedSheet.empty())
-        continue;
-      SheetSpec suggested = ParseSheetSpec(d.SuggestedSheet, 0);
-      if (d.ReplacesSheet >= 0)
-      {
-        if (size_t(d.ReplacesSheet) >= Result.Sheets.size() || Known(suggested.Normal, suggested.Origin))
-          continue;
-        suggested.Name = Result.Sheets[size_t(d.ReplacesSheet)].Name + ", turned for C1";
-        Replace(suggested);
-        return true;
-      }
-      int axis = -1;
-      const Vec3 normal = Snapped(suggested.Normal, axis);
-      if (Known(normal, suggested.Origin))
+      if (size_t(d.ReplacesSheet) >= Result.Sheets.size() || Known(suggested.Normal, suggested.Origin))
+        return {};
+      const SheetSpec& old = Result.Sheets[size_t(d.ReplacesSheet)];
+      suggested.Id = old.Id;
+      suggested.Name = old.Name + ", turned for C1";
+      return { { suggested, d.ReplacesSheet,
+        "turned sheet " + std::to_string(old.Id) + " '" + old.Name + "' about its line with the other sheet of a C1" } };
+    }
+    int axis = -1;
+    const Vec3 normal = Snapped(suggested.Normal, axis);
+    std::vector<Vec3> origins{ suggested.Origin };
+    if (axis >= 0)
+      origins.push_back(AwayFromNodes(normal, suggested.Origin));
+    std::vector<Change> changes;
+    for (const Vec3& origin : origins)
+    {
+      if (Known(normal, origin) || (!changes.empty() && std::abs(normal.dot(origin - changes.front().Sheet.Origin)) < 0.5 * Edge))
         continue;
       std::ostringstream why;
       why.precision(4);
       if (axis >= 0)
-        why << "across axis " << axis << " at " << normal.dot(suggested.Origin) * (normal.dot(Result.Frame[axis]) < 0 ? -1 : 1) << ", ";
+        why << "across axis " << axis << " at " << normal.dot(origin) * (normal.dot(Result.Frame[axis]) < 0 ? -1 : 1) << ", ";
       why << "for " << ToString(d.Type);
       for (int a : d.Arcs)
         why << " arc " << a;
       for (int n : d.Nodes)
         why << " node " << n;
-      AddPlane(normal, suggested.Origin, why.str());
-      return true;
+      changes.push_back(Added(Plane(normal, origin, why.str())));
     }
-    return false;
+    return changes;
   }
 
-  bool TakeBackLast(const std::string& why)
+  // The first CandidatesPerRound distinct suggestions not yet there nor tried: cylinders around
+  // circular arcs first, then each violation's suggested sheet, in the order of the violations
+  // (the probable cause first).
+  std::vector<Change> Candidates(const std::vector<Diagnostic>& violations) const
   {
-    if (!Added)
-      return false;
-    TakenBack.push_back(Changed);
-    Result.Steps.push_back("took back sheet " + std::to_string(Changed.Id) + " '" + Changed.Name + "': " + why);
-    Result.Sheets = Previous;
-    Added = false;
-    return true;
+    std::vector<Change> candidates;
+    const auto same = [](const SheetSpec& a, const SheetSpec& b) {
+      return a.Type == b.Type && (a.Origin - b.Origin).norm() < 1e-9 && (a.Normal - b.Normal).norm() < 1e-9 &&
+        (a.Axis - b.Axis).norm() < 1e-9 && std::abs(a.Radius - b.Radius) < 1e-9;
+    };
+    const auto add = [&](const Change& c) {
+      if (int(candidates.size()) < Options.CandidatesPerRound &&
+        std::none_of(candidates.begin(), candidates.end(), [&](const Change& o) { return same(o.Sheet, c.Sheet); }))
+        candidates.push_back(c);
+    };
+    for (const Diagnostic& d : violations)
+      if (d.Type != DiagnosticType::D4)
+        if (const std::optional<Change> c = CylinderFor(d))
+          add(*c);
+    for (const Diagnostic& d : violations)
+      if (!d.SuggestedSheet.empty())
+        for (const Change& c : PlanesFor(d))
+          add(c);
+    return candidates;
   }
 
   const Domain& D;
   const SuggestionOptions& Options;
   const double Edge;
   SuggestionResult Result;
-  std::vector<SheetSpec> TakenBack;
-  bool Added = false; // the last change added or replaced a sheet (so it can be taken back)
-  std::vector<SheetSpec> Previous; // the sheets before it
-  SheetSpec Changed;               // the sheet it added, or the one it put in place of another
-  size_t Before = std::numeric_limits<size_t>::max(); // violations before the last sheet was added
+  std::vector<SheetSpec> TakenBack; // tried and refused, or replaced: not suggested again
 };
 }
 

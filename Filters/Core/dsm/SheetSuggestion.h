@@ -14,8 +14,10 @@ namespace dsm
 {
 struct SuggestionOptions
 {
-  // Checks run, each after adding (or taking back) one sheet.
-  int MaximumRounds = 60;
+  // Checks run at most (each of one candidate design).
+  int MaximumRounds = 150;
+  // Suggestions checked per round; the best of them is taken (one: the first, greedily).
+  int CandidatesPerRound = 3;
   int MaximumSheets = 40;
   // A suggested plane whose normal is within this angle of a frame axis is turned onto the axis
   // (through the same point): sheets along the part's own directions meet at right angles (C1)
@@ -25,6 +27,10 @@ struct SuggestionOptions
   // between them; closer ones are left to the checks' suggestions (a layer thinner than about
   // two tets is a ThinRegion warning, and its maps have few tets to fold in).
   double SmallestGapTets = 2;
+  // A plane through a rim's axis is moved off the axis to the middle of the nearest gap between
+  // feature-node levels (a plane through nodes or on a boundary face cannot be checked clean)
+  // as long as it still crosses the rim at this angle or more.
+  double AxisPlaneCrossingDegrees = 45;
   ConfigurationThresholds Thresholds;
 };
 
