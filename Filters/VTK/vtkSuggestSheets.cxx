@@ -7,6 +7,8 @@
 #include "dsm/SheetSuggestion.h"
 
 #include <vtkAppendPolyData.h>
+#include <vtkCellData.h>
+#include <vtkIntArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkNew.h>
@@ -72,7 +74,15 @@ int vtkSuggestSheets::RequestData(vtkInformation*, vtkInformationVector** inputV
       const dsm::DualSheet sheet = dsm::MakeDualSheet(spec, domain.Surface);
       const std::string json = dsm::WriteSheetSpec(spec);
       dsm::vtk::AppendSheet(output, sheet, dsm::EvaluateSheet(*sheet.Function, domain.Tets.Points), json);
-      surfaces->AddInputData(dsm::vtk::SheetSurface(output, spec.Id));
+      // The appended surfaces lose their field data: each cell carries its sheet's ID instead,
+      // so that a view can color the design by sheet.
+      vtkSmartPointer<vtkPolyData> surface = dsm::vtk::SheetSurface(output, spec.Id);
+      vtkNew<vtkIntArray> sheetId;
+      sheetId->SetName("SheetId");
+      sheetId->SetNumberOfTuples(surface->GetNumberOfCells());
+      sheetId->Fill(spec.Id);
+      surface->GetCellData()->AddArray(sheetId);
+      surfaces->AddInputData(surface);
       sheets += (sheets.size() > 1 ? ",\n" : "\n") + json;
     }
     surfaces->Update();

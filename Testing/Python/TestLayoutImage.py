@@ -1,8 +1,11 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
-"""Image baselines: the cylinder O-grid layout over its sheets, and fandisk's feature graph."""
+"""Image baselines: the cylinder O-grid layout over its sheets, fandisk's feature graph, and the
+design Suggest Sheets makes for CGAL's joint with its hex mesh."""
+import json
+
 from paraview.simple import *
 import dsmtest
-from dsmtest import check, compare_image, data, fetch, validate
+from dsmtest import check, compare_image, data, fetch, scaled_jacobian_view, validate
 
 dsmtest.load_plugin(globals())
 
@@ -62,5 +65,49 @@ graph.RenderPointsAsSpheres = 1
 v2.CameraPosition = [2, 1.5, 3]
 ResetCamera(v2)
 compare_image(v2, "FandiskFeatures.png")
+
+# A starting design with no user input: Suggest Sheets on CGAL's joint (a cylinder in the boss's
+# wall, ten planes), each sheet in its own color over the part and its feature graph; then its
+# hex mesh at 2 subdivisions per sheet side (the README's table), valid with every feature.
+joint = DualSheetDomain(Input=OFFSurfaceReader(FileName=data("external/joint.off")))
+suggested = SuggestSheets(Input=OutputPort(joint, 0), FeatureGraph=OutputPort(joint, 1))
+suggested.UpdatePipeline()
+suggested.UpdatePropertyInformation()
+sheets = json.loads(suggested.GetProperty("SuggestedSheets").GetElement(0))
+check(suggested.GetProperty("Valid").GetElement(0) == 1 and len(sheets) == 11
+      and [s["type"] for s in sheets].count("cylinder") == 1,
+      "Suggest Sheets on the joint: 11 sheets, one a cylinder, that pass (%s)" % [s["type"] for s in sheets])
+surfaces = fetch(suggested, 1).GetCellData().GetArray("SheetId")
+check(surfaces is not None and surfaces.GetRange() == (0.0, 10.0),
+      "the sheets' surfaces carry their SheetId per cell (%s)" % (surfaces.GetRange() if surfaces else None,))
+v3 = view()
+part = Show(OutputPort(joint, 2), v3)
+part.DiffuseColor = [0.75, 0.75, 0.75]
+part.Opacity = 0.25
+design = Show(OutputPort(suggested, 1), v3)
+ColorBy(design, ("CELLS", "SheetId"))
+design.LookupTable = GetColorTransferFunction("SheetId")
+design.LookupTable.ApplyPreset("Rainbow Uniform", True)
+design.LookupTable.RescaleTransferFunction(0, 10)
+edges = Show(OutputPort(joint, 1), v3)
+edges.AmbientColor = edges.DiffuseColor = [0, 0, 0]
+edges.ColorArrayName = ["POINTS", ""]
+edges.LineWidth = 2
+camera = dict(CameraPosition=[2.2, -1.6, 1.5], CameraFocalPoint=[0, 0, 0], CameraViewUp=[0, 0, 1])
+for name, value in camera.items():
+    setattr(v3, name, value)
+ResetCamera(v3)
+compare_image(v3, "JointSuggestedSheets.png")
+
+joint_mesh = HarmonicPrimalize(Input=OutputPort(suggested, 0), FeatureGraph=OutputPort(joint, 1), SubdivisionOverride=2)
+valid, lowest, _ = validate(joint_mesh)
+check(valid and fetch(joint_mesh).GetNumberOfCells() == 2496 and lowest > 0.63
+      and "feature nodes missing 0 of 12, feature arcs missing 0 of 22" in dsmtest.report_of(joint_mesh),
+      "the suggested design primalizes into 2,496 valid hexes with every feature (min %.3f > 0.63)" % lowest)
+v4 = scaled_jacobian_view(joint_mesh, 0.5)
+for name, value in camera.items():
+    setattr(v4, name, value)
+ResetCamera(v4)
+compare_image(v4, "JointSuggestedHexMesh.png")
 
 dsmtest.finish()
