@@ -286,17 +286,9 @@ private:
   // the middle of the extent (the middle itself without one).
   std::vector<double> Levels(const Vec3& axis, bool everyGap) const
   {
-    double low = std::numeric_limits<double>::infinity(), high = -low;
-    for (const Vec3& p : D.Surface.Points)
-    {
-      low = std::min(low, axis.dot(p));
-      high = std::max(high, axis.dot(p));
-    }
-    std::vector<double> levels{ low, high };
-    for (int v : D.Features.Nodes)
-      levels.push_back(axis.dot(D.Surface.Points[size_t(v)]));
+    const std::vector<double> levels = Extremes(axis, NodeLevels(axis));
+    const double middle = 0.5 * (levels.end()[-2] + levels.back());
     const std::vector<double> all = Gaps(levels);
-    const double middle = 0.5 * (low + high);
     if (all.empty())
       return { middle };
     if (everyGap)
@@ -380,16 +372,7 @@ private:
   // `offset` itself.
   double GapMiddleNear(const Vec3& normal, double offset, double low, double high) const
   {
-    std::vector<double> levels;
-    double first = std::numeric_limits<double>::infinity(), last = -first;
-    for (const Vec3& p : D.Surface.Points)
-    {
-      first = std::min(first, normal.dot(p));
-      last = std::max(last, normal.dot(p));
-    }
-    levels = { first, last };
-    for (int v : D.Features.Nodes)
-      levels.push_back(normal.dot(D.Surface.Points[size_t(v)]));
+    const std::vector<double> levels = Extremes(normal, NodeLevels(normal));
     double best = offset, distance = std::numeric_limits<double>::infinity();
     for (double middle : Gaps(levels))
       if (middle >= low && middle <= high && std::abs(middle - offset) < distance)
@@ -400,15 +383,38 @@ private:
     return best;
   }
 
+  // The feature nodes' levels along `normal`.
+  std::vector<double> NodeLevels(const Vec3& normal) const
+  {
+    std::vector<double> levels;
+    for (int v : D.Features.Nodes)
+      levels.push_back(normal.dot(D.Surface.Points[size_t(v)]));
+    return levels;
+  }
+
+  // `levels` and the surface's extremes along `normal` (the last two).
+  std::vector<double> Extremes(const Vec3& normal, std::vector<double> levels) const
+  {
+    double first = std::numeric_limits<double>::infinity(), last = -first;
+    for (const Vec3& p : D.Surface.Points)
+    {
+      first = std::min(first, normal.dot(p));
+      last = std::max(last, normal.dot(p));
+    }
+    levels.push_back(first);
+    levels.push_back(last);
+    return levels;
+  }
+
   // A plane through `origin` that would pass nearer a feature node than NodeNearSheet allows
   // moves to the middle of the nearest gap between node levels (a layer that thin squeezes the
   // node's boundary dual face: joint's plane 0.009 from the nodes of arc 17 left flat hexes at 3
   // per side).
   Vec3 AwayFromNodes(const Vec3& normal, const Vec3& origin) const
   {
+    const std::vector<double> levels = NodeLevels(normal);
     const double offset = normal.dot(origin), near = Options.Thresholds.NodeNearSheetTets * Edge;
-    if (!std::any_of(D.Features.Nodes.begin(), D.Features.Nodes.end(),
-          [&](int v) { return std::abs(normal.dot(D.Surface.Points[size_t(v)]) - offset) < near; }))
+    if (std::none_of(levels.begin(), levels.end(), [&](double level) { return std::abs(level - offset) < near; }))
       return origin;
     const double inf = std::numeric_limits<double>::infinity();
     return origin + normal * (GapMiddleNear(normal, offset, -inf, inf) - offset);
