@@ -19,6 +19,24 @@ def view():
     return v
 
 
+def translucent(port, v, opacity):
+    """The surface of `port` in light grey, see-through."""
+    display = Show(port, v)
+    display.DiffuseColor = [0.75, 0.75, 0.75]
+    display.Opacity = opacity
+    return display
+
+
+def rainbow(port, v, array, low, high):
+    """`port` colored by its cell array `array` from `low` to `high`, one hue per value."""
+    display = Show(port, v)
+    ColorBy(display, ("CELLS", array))
+    display.LookupTable = GetColorTransferFunction(array)
+    display.LookupTable.ApplyPreset("Rainbow Uniform", True)
+    display.LookupTable.RescaleTransferFunction(low, high)
+    return display
+
+
 # The O-grid: layout hexes (shrunk, by layout cell), singular edges thick, the dual vertices.
 reader = DualSheetConfigurationReader(FileName=data("cylinder-ogrid.json"))
 intersect = DualSheetIntersect(Input=OutputPort(reader, 0), FeatureGraph=OutputPort(reader, 1))
@@ -26,11 +44,7 @@ layout = HexLayoutExtract(Input=OutputPort(intersect, 0))
 check(fetch(layout).GetNumberOfCells() == 10, "10 layout hexes")
 check(validate(layout)[0], "the layout is valid")
 v = view()
-cells = Show(Shrink(Input=layout, ShrinkFactor=0.8), v)
-ColorBy(cells, ("CELLS", "LayoutCellId"))
-cells.LookupTable = GetColorTransferFunction("LayoutCellId")
-cells.LookupTable.ApplyPreset("Rainbow Uniform", True)
-cells.LookupTable.RescaleTransferFunction(0, 9)
+rainbow(Shrink(Input=layout, ShrinkFactor=0.8), v, "LayoutCellId", 0, 9)
 edges = Show(OutputPort(layout, 1), v)
 ColorBy(edges, ("CELLS", "Valence"))
 edges.LookupTable = GetColorTransferFunction("Valence")
@@ -51,14 +65,8 @@ fandisk = DualSheetDomain(Input=OFFSurfaceReader(FileName=data("external/fandisk
 counts = fetch(fandisk, 1).GetFieldData().GetArray("FeatureCounts").GetTuple2(0)
 check(counts == (24, 34), "fandisk: 24 feature nodes, 34 arcs (got %s)" % (counts,))
 v2 = view()
-body = Show(OutputPort(fandisk, 2), v2)
-body.DiffuseColor = [0.75, 0.75, 0.75]
-body.Opacity = 0.35
-graph = Show(OutputPort(fandisk, 1), v2)
-ColorBy(graph, ("CELLS", "ArcId"))
-graph.LookupTable = GetColorTransferFunction("ArcId")
-graph.LookupTable.ApplyPreset("Rainbow Uniform", True)
-graph.LookupTable.RescaleTransferFunction(-1, 33)
+translucent(OutputPort(fandisk, 2), v2, 0.35)
+graph = rainbow(OutputPort(fandisk, 1), v2, "ArcId", -1, 33)
 graph.LineWidth = 3
 graph.PointSize = 9
 graph.RenderPointsAsSpheres = 1
@@ -81,14 +89,8 @@ surfaces = fetch(suggested, 1).GetCellData().GetArray("SheetId")
 check(surfaces is not None and surfaces.GetRange() == (0.0, 10.0),
       "the sheets' surfaces carry their SheetId per cell (%s)" % (surfaces.GetRange() if surfaces else None,))
 v3 = view()
-part = Show(OutputPort(joint, 2), v3)
-part.DiffuseColor = [0.75, 0.75, 0.75]
-part.Opacity = 0.25
-design = Show(OutputPort(suggested, 1), v3)
-ColorBy(design, ("CELLS", "SheetId"))
-design.LookupTable = GetColorTransferFunction("SheetId")
-design.LookupTable.ApplyPreset("Rainbow Uniform", True)
-design.LookupTable.RescaleTransferFunction(0, 10)
+translucent(OutputPort(joint, 2), v3, 0.25)
+rainbow(OutputPort(suggested, 1), v3, "SheetId", 0, 10)
 edges = Show(OutputPort(joint, 1), v3)
 edges.AmbientColor = edges.DiffuseColor = [0, 0, 0]
 edges.ColorArrayName = ["POINTS", ""]
