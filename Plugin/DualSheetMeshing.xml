@@ -631,6 +631,10 @@
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Final adjustment: a lattice of more hexes than this starts from the lattice at half the subdivisions, adjusted first (and itself started so), its moves interpolated, so that the shape optimization's iterations do not grow with the subdivisions. 0 turns it off.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="WarmStart" command="SetWarmStart" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Final adjustment: when only subdivisions changed (the maps are reused), start from the last run's adjustment, its moves interpolated into the new lattice, where no nested start does: fandisk's re-subdivision takes 1.2 s instead of 4 s at about the same quality. The mesh then depends on the run before, so this is off by default (the same input gives the same mesh).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="MinimumScaledJacobian" command="SetMinimumScaledJacobian" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.999" />
         <Documentation>Hexes whose scaled Jacobian is below this are degenerate: the mesh is not valid and not output.</Documentation>

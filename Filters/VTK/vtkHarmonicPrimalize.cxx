@@ -32,6 +32,7 @@ struct vtkHarmonicPrimalize::Cache
   std::vector<long long> RawCells;
   dsm::SheetValues Values;
   dsm::PrimalizationMaps Maps;
+  dsm::AdjustedLattice Adjusted; // the last run's, for WarmStart (kept so that turning it on works at once)
   bool FeaturesKnown = true; // a feature graph was connected (the checks depend on it)
   int LocalRefinementRounds = 0; // with which the maps were made
   bool Valid = false;
@@ -64,6 +65,7 @@ void vtkHarmonicPrimalize::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "ShapeOptimizationRounds: " << this->ShapeOptimizationRounds << "\n";
   os << indent << "NestedStartHexes: " << this->NestedStartHexes << "\n";
+  os << indent << "WarmStart: " << this->WarmStart << "\n";
   os << indent << "MinimumScaledJacobian: " << this->MinimumScaledJacobian << "\n";
   os << indent << "AllowMissingFeatures: " << this->AllowMissingFeatures << "\n";
   os << indent << "LocalRefinementRounds: " << this->LocalRefinementRounds << "\n";
@@ -155,6 +157,7 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     if (!this->ReusedMaps)
     {
       cache.Valid = false;
+      cache.Adjusted = {};
       dsm::ConfigurationThresholds thresholds = dsm::vtk::ReadThresholds(domain);
       thresholds.FeaturesKnown = featureInput != nullptr;
       const dsm::TetMesh tets = dsm::vtk::ToTetMesh(domain);
@@ -186,8 +189,11 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     options.AllowMissingFeatures = this->AllowMissingFeatures;
     options.MaximumHexes = this->MaximumHexes;
     options.QualityThreshold = this->QualityThreshold;
+    dsm::AdjustedLattice adjusted;
     const dsm::PrimalizationResult result = dsm::PrimalizeWithMaps(cache.Maps, sheets.Subdivisions, options,
-      dsm::vtk::ProgressOf(this, this->ReusedMaps ? 0 : dsm::MapsShareOfProgress, 1));
+      dsm::vtk::ProgressOf(this, this->ReusedMaps ? 0 : dsm::MapsShareOfProgress, 1),
+      this->WarmStart && this->ReusedMaps ? &cache.Adjusted : nullptr, &adjusted);
+    cache.Adjusted = std::move(adjusted);
     cache.Timings = (this->ReusedMaps ? std::string("maps reused\n") : cache.Maps.Timings) + result.Timings;
     this->Report = result.Report.Describe();
     if (!result.Accepted())

@@ -45,6 +45,12 @@ public:
   // the subdivisions, its moves interpolated; 0 turns it off (dsm::FinalAdjustmentOptions::NestedStartHexes).
   vtkSetClampMacro(NestedStartHexes, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(NestedStartHexes, double);
+  // With the maps reused (a new subdivision), start the final adjustment from the last run's,
+  // interpolated: quicker, but the mesh then depends on the run before (off by default, so that
+  // the same input gives the same mesh).
+  vtkSetMacro(WarmStart, bool);
+  vtkGetMacro(WarmStart, bool);
+  vtkBooleanMacro(WarmStart, bool);
 
   // Strict validity: hexes with a scaled Jacobian below MinimumScaledJacobian are degenerate and
   // the mesh is not output; nor is a mesh that misses feature nodes or arcs unless
@@ -88,6 +94,7 @@ protected:
   int SmoothingIterations = 10;
   int ShapeOptimizationRounds = 8; // dsm::FinalAdjustmentOptions::ShapeOptimizationRounds
   double NestedStartHexes = 20000; // dsm::FinalAdjustmentOptions::NestedStartHexes
+  bool WarmStart = false;
   double MinimumScaledJacobian; // dsm::DefaultScaledJacobianFloor, set in the constructor
   bool AllowMissingFeatures = false;
   int LocalRefinementRounds = 3; // dsm::LocalRefinementOptions::Rounds

@@ -3,7 +3,8 @@
 // ~1 min for 3D maps and lattice, ~2 GB, with 150k-200k refined vertices). One row per run:
 // stage times, peak memory (this process and TetGen's child), and the time to apply a new
 // subdivision of one sheet (its front side + 1) with the cached maps (section 4.3's "quicker
-// this time"). Prints a table row; asserts nothing.
+// this time"), from the bare lattice and with Warm Start (from the run before's adjustment).
+// Prints a table row; asserts nothing.
 #include "vtkDualSheetConfigurationReader.h"
 #include "vtkHarmonicPrimalize.h"
 
@@ -55,8 +56,8 @@ int main(int argc, char* argv[])
   }
   if (argc > 4)
     std::printf("| case | domain points | refined points | hexes | domain [s] | refine [s] | 2D [s] | 3D [s] | lattice [s] | adjust [s] | "
-                "total [s] | one sheet re-subdivided [s] | hexes after | speed-up | peak MB (self / TetGen) |\n"
-                "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+                "total [s] | one sheet re-subdivided [s] | hexes after | speed-up | re-subdivided, Warm Start [s] | peak MB (self / TetGen) |\n"
+                "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   const std::string config = argv[1];
   const double edge = std::stod(argv[2]);
   const int subdivisions = std::stoi(argv[3]);
@@ -89,7 +90,20 @@ int main(int argc, char* argv[])
   const double resubdivide = Seconds(again);
   const long long hexesAfter = vtkUnstructuredGrid::SafeDownCast(primalize->GetOutputDataObject(0))->GetNumberOfCells();
   if (std::getenv("DSM_BENCHMARK_VERBOSE"))
-    std::fprintf(stderr, "first run:\n%s\nsecond run:\n%s\n", timings.c_str(), primalize->GetTimings());
+    std::fprintf(stderr, "first run:\n%s\nsecond run:\n%s%s\n", timings.c_str(), primalize->GetTimings(), primalize->GetReport());
+  // The same step with Warm Start: back to the first subdivisions (from the second run's
+  // adjustment), then the new one again from that run's.
+  primalize->WarmStartOn();
+  perSheet->SetTypedComponent(0, 0, subdivisions);
+  primalize->Modified();
+  primalize->Update();
+  perSheet->SetTypedComponent(0, 0, subdivisions + 1);
+  primalize->Modified();
+  const auto warm = std::chrono::steady_clock::now();
+  primalize->Update();
+  const double warmSeconds = Seconds(warm);
+  if (std::getenv("DSM_BENCHMARK_VERBOSE"))
+    std::fprintf(stderr, "warm run:\n%s%s\n", primalize->GetTimings(), primalize->GetReport());
   if (!primalize->GetReusedMaps())
     std::fprintf(stderr, "warning: the second run did not reuse the maps\n");
 
@@ -98,10 +112,10 @@ int main(int argc, char* argv[])
   const auto at = timings.find("refined mesh ");
   if (at != std::string::npos)
     refined = timings.substr(at + 13, timings.find(' ', at + 13) - at - 13);
-  std::printf("| %s h=%g | %lld | %s | %lld | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.3f | %lld | %.0fx | %.0f / %.0f |\n",
+  std::printf("| %s h=%g | %lld | %s | %lld | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.3f | %lld | %.0fx | %.3f | %.0f / %.0f |\n",
     name.c_str(), edge, static_cast<long long>(vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0))->GetNumberOfPoints()),
     refined.c_str(), hexes, domainSeconds, StageSeconds(timings, "refinement"), StageSeconds(timings, "2D"),
     StageSeconds(timings, "3D"), StageSeconds(timings, "lattice"), StageSeconds(timings, "final adjustment"), total, resubdivide, hexesAfter, total / resubdivide,
-    PeakMegabytes(RUSAGE_SELF), PeakMegabytes(RUSAGE_CHILDREN));
+    warmSeconds, PeakMegabytes(RUSAGE_SELF), PeakMegabytes(RUSAGE_CHILDREN));
   return 0;
 }

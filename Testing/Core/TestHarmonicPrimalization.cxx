@@ -986,3 +986,30 @@ TEST(HarmonicPrimalization, NestedStartKeepsTheQualityWithLessWork)
   EXPECT_LT(nested.Adjustment.ShapeIterations, plain.Adjustment.ShapeIterations);
   EXPECT_LT(nested.Adjustment.ShapeHexesMoved, plain.Adjustment.ShapeHexesMoved);
 }
+
+// A new subdivision of one sheet on the same maps (the user's next run, section 4.3) may start
+// its final adjustment from the last run's, interpolated: valid, as good a mesh as from the bare
+// lattice, with fewer L-BFGS iterations; without `previous` the run is as it was.
+TEST(Primalization, ANewSubdivisionStartsFromTheLastRunsAdjustment)
+{
+  const ChainRun r = RunConfiguration(Configuration("cylinder.off", CylinderOGridSheets()));
+  const dsm::PrimalizationMaps maps =
+    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  std::vector<std::array<int, 2>> subdivisions(5, { 2, 2 });
+  dsm::AdjustedLattice adjusted;
+  const dsm::PrimalizationResult first = dsm::PrimalizeWithMaps(maps, subdivisions, {}, {}, nullptr, &adjusted);
+  ASSERT_TRUE(first.Accepted()) << first.Refusal;
+  ASSERT_EQ(adjusted.Moves.size(), first.Mesh.Points.size());
+  EXPECT_FALSE(adjusted.Blocks.empty());
+  subdivisions[0][0] = 3;
+  const dsm::PrimalizationResult cold = dsm::PrimalizeWithMaps(maps, subdivisions, {});
+  const dsm::PrimalizationResult warm = dsm::PrimalizeWithMaps(maps, subdivisions, {}, {}, &adjusted);
+  ASSERT_TRUE(cold.Accepted()) << cold.Refusal;
+  ASSERT_TRUE(warm.Accepted()) << warm.Refusal;
+  EXPECT_EQ(cold.Timings.find("warm start"), std::string::npos);
+  EXPECT_NE(warm.Timings.find("warm start: the last run's moves taken"), std::string::npos) << warm.Timings;
+  EXPECT_EQ(warm.Mesh.Hexes.size(), cold.Mesh.Hexes.size());
+  EXPECT_LT(warm.Adjustment.ShapeIterations, cold.Adjustment.ShapeIterations);
+  EXPECT_GT(warm.Report.MinScaledJacobian, cold.Report.MinScaledJacobian - 0.01);
+  EXPECT_GT(warm.Report.MeanScaledJacobian, cold.Report.MeanScaledJacobian - 0.002);
+}

@@ -30,6 +30,19 @@ check(grid.GetNumberOfCells() == 10 * 6 * 6 * 6, "3 subdivisions: 2160 hexes (go
 check(field(grid, "ReusedMaps") == 1, "new subdivisions reuse the maps")
 check(validate(mesh)[0], "and the new mesh is valid")
 mesh.SubdivisionOverride = 2
+# Warm Start: the next subdivision starts from the last run's adjustment (its own filter, so that
+# the meshes below are the same input's alone).
+warm = HarmonicPrimalize(Input=OutputPort(reader, 0), FeatureGraph=OutputPort(reader, 1), SubdivisionOverride=2, WarmStart=1)
+fetch(warm)
+warm.SubdivisionOverride = 3
+grid = fetch(warm)
+warm.UpdatePropertyInformation()
+timings = warm.GetProperty("Timings").GetElement(0)
+check(field(grid, "ReusedMaps") == 1 and grid.GetNumberOfCells() == 2160 and validate(warm)[0]
+      and "warm start: the last run's moves taken" in timings,
+      "Warm Start: 3 subdivisions from the adjusted 2, the maps reused, 2160 valid hexes (%s)"
+      % [l for l in timings.splitlines() if "start" in l])
+Delete(warm)
 
 # Only numeric arrays: ParaView's Save Data writes a .vtu that meshio (no string arrays) reads,
 # with the element codes as one component per sheet. A layout cell is a dual vertex (three

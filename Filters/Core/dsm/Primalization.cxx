@@ -311,20 +311,13 @@ Subdivisions Halved(Subdivisions subdivisions)
   return subdivisions;
 }
 
-// A coarser lattice's adjustment as moves of its points, and its blocks to interpolate them.
-struct LatticeMoves
-{
-  std::vector<LatticeBlockPoints> Blocks;
-  std::vector<Vec3> Moves;
-};
-
 // The nested start (ours, not the paper's): a lattice of more than NestedStartHexes hexes
 // starts its final adjustment from the adjusted lattice at half the subdivisions (itself
 // started so), its moves interpolated. L-BFGS carries a move across the mesh in about as many
 // iterations as there are hexes along it (the O-grid's first shape round: 126 at 12 per side),
 // so the coarse moves cost an eighth of the hexes per level, and the fine rounds are left with
 // what only the fine lattice has.
-LatticeMoves CoarseLatticeMoves(const PrimalizationMaps& maps, const Subdivisions& subdivisions,
+AdjustedLattice CoarseLatticeMoves(const PrimalizationMaps& maps, const Subdivisions& subdivisions,
   const FinalAdjustmentOptions& options, const ProgressCallback& progress);
 
 bool HasNestedStart(const PrimalizationMaps& maps, const Subdivisions& subdivisions, const FinalAdjustmentOptions& options)
@@ -340,14 +333,14 @@ std::vector<Vec3> NestedStartMoves(const PrimalizationMaps& maps, const Subdivis
 {
   if (!HasNestedStart(maps, subdivisions, options))
     return {};
-  const LatticeMoves coarse = CoarseLatticeMoves(maps, Halved(subdivisions), options, progress);
+  const AdjustedLattice coarse = CoarseLatticeMoves(maps, Halved(subdivisions), options, progress);
   return InterpolateLatticeMoves(coarse.Blocks, coarse.Moves, blocks, points);
 }
 
-LatticeMoves CoarseLatticeMoves(const PrimalizationMaps& maps, const Subdivisions& subdivisions,
+AdjustedLattice CoarseLatticeMoves(const PrimalizationMaps& maps, const Subdivisions& subdivisions,
   const FinalAdjustmentOptions& options, const ProgressCallback& progress)
 {
-  LatticeMoves coarse;
+  AdjustedLattice coarse;
   HexMesh mesh = GenerateHexLattice(maps.Refined, maps.Cells, subdivisions, {}, &coarse.Blocks);
   std::vector<Vec3> start =
     NestedStartMoves(maps, subdivisions, coarse.Blocks, mesh.Points.size(), options, ProgressPart(progress, 0, 0.15));
@@ -362,7 +355,7 @@ LatticeMoves CoarseLatticeMoves(const PrimalizationMaps& maps, const Subdivision
 
 PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
   const std::vector<std::array<int, 2>>& sheetSubdivisions, const PrimalizationOptions& options,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress, const AdjustedLattice* previous, AdjustedLattice* adjusted)
 {
   PrimalizationResult result;
   StageClock clock(result.Timings);
@@ -384,19 +377,32 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
   const double adjusting = HasNestedStart(maps, subdivisions, adjustment) ? 0.15 : 0.02; // progress
   std::vector<Vec3> start = NestedStartMoves(
     maps, subdivisions, blocks, result.Mesh.Points.size(), adjustment, ProgressPart(progress, 0.02, adjusting));
-  std::vector<LatticeBlockPoints>().swap(blocks);
-  if (!start.empty())
+  const bool nested = !start.empty();
+  if (nested)
     clock.Lap("nested start: coarser lattices adjusted");
+  else if (previous && !previous->Moves.empty())
+    start = InterpolateLatticeMoves(previous->Blocks, previous->Moves, blocks, result.Mesh.Points.size());
+  const std::vector<Vec3> lattice = adjusted ? result.Mesh.Points : std::vector<Vec3>();
+  if (adjusted)
+    adjusted->Blocks = std::move(blocks);
+  std::vector<LatticeBlockPoints>().swap(blocks);
   // The final adjustment runs with no smoothing too: it recovers features and untangles.
   result.Adjustment = SmoothHexMesh(result.Mesh.Points, result.Mesh.Hexes, maps.Boundary, maps.Features, adjustment,
     ProgressPart(progress, adjusting, 0.95), std::move(start));
   clock.Lap("final adjustment (4.3)");
+  if (adjusted)
+  {
+    adjusted->Moves.resize(lattice.size());
+    for (size_t v = 0; v < lattice.size(); ++v)
+      adjusted->Moves[v] = result.Mesh.Points[v] - lattice[v];
+  }
   if (progress)
     progress(0.95); // validation next
   const SmoothingResult& a = result.Adjustment;
   std::ostringstream line;
   if (a.StartMovesGiven)
-    line << "nested start: the coarser lattice's moves " << (a.StartMovesTaken ? "taken" : "not taken (more hexes below the floor)") << "\n";
+    line << (nested ? "nested start: the coarser lattice's moves " : "warm start: the last run's moves ")
+         << (a.StartMovesTaken ? "taken" : "not taken (more hexes below the floor)") << "\n";
   line << "hexes below the floor " << a.BelowFloorBefore << " -> " << a.BelowFloorAfterUntangling << " after untangling ("
        << a.UntanglingRounds << " rounds, " << a.UntangledVertices << " vertices"
        << (a.UntanglingKept ? "" : "; not kept: the one-by-one moves alone did better") << ")\nmin scaled Jacobian "

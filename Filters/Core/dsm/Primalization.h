@@ -114,10 +114,22 @@ PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValue
 std::vector<std::array<int, 2>> ChooseSubdivisions(const PrimalizationMaps& maps,
   const std::vector<std::array<int, 2>>& sheetSubdivisions, const PrimalizationOptions& options);
 
-// Lattice, final adjustment, validation against the floor and the input's features.
+// A lattice's final adjustment as moves of its points, with its regular subregions' points to
+// interpolate them into another lattice of the same maps (InterpolateLatticeMoves).
+struct AdjustedLattice
+{
+  std::vector<LatticeBlockPoints> Blocks;
+  std::vector<Vec3> Moves;
+};
+
+// Lattice, final adjustment, validation against the floor and the input's features. With
+// `previous` (the `adjusted` of an earlier run on the same maps, at other subdivisions), the
+// final adjustment starts from its moves, interpolated, where no nested start does (a new
+// subdivision of a sheet, section 4.3: the user's next run); `adjusted`, if given, receives this
+// run's.
 PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
   const std::vector<std::array<int, 2>>& sheetSubdivisions, const PrimalizationOptions& options,
-  const ProgressCallback& progress = {});
+  const ProgressCallback& progress = {}, const AdjustedLattice* previous = nullptr, AdjustedLattice* adjusted = nullptr);
 
 // The maps' share of a whole run's progress (fandisk at 2 per side: 9 s of maps, 3 s after).
 // Progress is reported between stages and slices of them; a callback that throws Aborted stops
