@@ -754,7 +754,10 @@ SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<i
     OptimizeShapes(points, hexes, places, distance, options, result, ProgressPart(progress, 0, 0.9));
   result.ShapeSeconds += SecondsSince(start);
   start = std::chrono::steady_clock::now();
-  const int sweeps = result.ShapeRoundsKept > 0 ? 0 : iterations;
+  // A start taken from an adjusted lattice (nested or warm) is such a result already, even where
+  // no round improves on it.
+  const bool shaped = result.ShapeRoundsKept > 0 || (shapes && result.StartMovesTaken && options.ShapeOptimizationRounds > 0);
+  const int sweeps = shaped ? 0 : iterations;
   for (int it = 0; it < sweeps; ++it)
     for (size_t v = 0; v < n; ++v)
     {
