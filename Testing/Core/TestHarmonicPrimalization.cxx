@@ -1013,3 +1013,38 @@ TEST(Primalization, ANewSubdivisionStartsFromTheLastRunsAdjustment)
   EXPECT_GT(warm.Report.MinScaledJacobian, cold.Report.MinScaledJacobian - 0.01);
   EXPECT_GT(warm.Report.MeanScaledJacobian, cold.Report.MeanScaledJacobian - 0.002);
 }
+
+// The README's Warm Start figures (dsm-benchmark-primalize's steps on fandisk: sheet 0's front
+// side 3 from the bare lattice, then 2 and 3 again, each from the run before's adjustment): both
+// valid with every feature, the warm one with fewer iterations and at least as good.
+TEST(Primalization, FandisksWarmReSubdivisionIsAsGoodAsFromTheLattice)
+{
+  const ChainRun r = RunDataConfiguration("fandisk.json");
+  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  const dsm::PrimalizationMaps maps =
+    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  std::vector<std::array<int, 2>> base(r.Sheets.size(), { 2, 2 }), next = base;
+  next[0][0] = 3;
+  dsm::AdjustedLattice fromCold, fromBase, unused;
+  const dsm::PrimalizationResult cold = dsm::PrimalizeWithMaps(maps, next, {}, {}, nullptr, &fromCold);
+  ASSERT_TRUE(dsm::PrimalizeWithMaps(maps, base, {}, {}, &fromCold, &fromBase).Accepted());
+  const dsm::PrimalizationResult warm = dsm::PrimalizeWithMaps(maps, next, {}, {}, &fromBase, &unused);
+  for (const dsm::PrimalizationResult* p : { &cold, &warm })
+  {
+    ASSERT_TRUE(p->Accepted()) << p->Refusal;
+    EXPECT_EQ(p->Report.FeatureNodesMissing + p->Report.FeatureArcsMissing, 0) << p->Report.Describe();
+    EXPECT_EQ(p->Mesh.Hexes.size(), 2544u);
+  }
+  EXPECT_TRUE(warm.Adjustment.StartMovesTaken);
+  EXPECT_LT(warm.Adjustment.ShapeIterations, cold.Adjustment.ShapeIterations / 2);
+  // README: from the lattice min 0.0352, mean 0.9636, 1st percentile 0.585, 5th 0.817; warm
+  // 0.0404, 0.9660, 0.602, 0.839.
+  EXPECT_GT(cold.Report.MinScaledJacobian, 0.03);
+  EXPECT_GT(cold.Report.MeanScaledJacobian, 0.962);
+  EXPECT_GT(cold.Report.Percentile1ScaledJacobian, 0.57);
+  EXPECT_GT(cold.Report.Percentile5ScaledJacobian, 0.80);
+  EXPECT_GT(warm.Report.MinScaledJacobian, 0.035);
+  EXPECT_GT(warm.Report.MeanScaledJacobian, 0.964);
+  EXPECT_GT(warm.Report.Percentile1ScaledJacobian, 0.59);
+  EXPECT_GT(warm.Report.Percentile5ScaledJacobian, 0.825);
+}
