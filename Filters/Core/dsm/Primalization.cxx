@@ -380,7 +380,7 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
   const bool nested = !start.empty();
   if (nested)
     clock.Lap("nested start: coarser lattices adjusted");
-  else if (previous && !previous->Moves.empty())
+  else if (previous && !previous->Moves.empty() && previous->Blocks.size() == blocks.size()) // the same maps'
     start = InterpolateLatticeMoves(previous->Blocks, previous->Moves, blocks, result.Mesh.Points.size());
   const std::vector<Vec3> lattice = adjusted ? result.Mesh.Points : std::vector<Vec3>();
   if (adjusted)
