@@ -645,14 +645,19 @@ void KeepTheWorstFromDropping(std::vector<Vec3>& points, const std::vector<Vec3>
 }
 
 // Step 3 (see the header): shape optimization of the valid mesh by the untangler's energy.
-// The hexes below `target` and those within `rings` rings of hexes around them: their vertices
-// move (but for the fixed ones), the other hexes' vertices stay. Empty when no hex is below it.
+// The hexes below `target` (with a vertex not `settled`, where that is given) and those within
+// `rings` rings of hexes around them: their vertices move (but for the fixed ones), the other
+// hexes' vertices stay. Empty when no hex is below it.
 std::vector<std::array<int, 8>> HexesToOptimize(size_t points, const std::vector<std::array<int, 8>>& hexes,
-  const std::vector<double>& quality, double target, int rings, std::vector<char>& moves)
+  const std::vector<double>& quality, double target, int rings, const std::vector<char>& settled,
+  std::vector<char>& moves)
 {
   moves.assign(points, 0);
+  const auto unsettled = [&](const std::array<int, 8>& hex) {
+    return settled.empty() || std::any_of(hex.begin(), hex.end(), [&](int v) { return !settled[size_t(v)]; });
+  };
   for (size_t h = 0; h < hexes.size(); ++h)
-    if (quality[h] < target)
+    if (quality[h] < target && unsettled(hexes[h]))
       for (int v : hexes[h])
         moves[v] = 1;
   const auto touched = [&](const std::array<int, 8>& hex) {
@@ -674,7 +679,7 @@ std::vector<std::array<int, 8>> HexesToOptimize(size_t points, const std::vector
 
 void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes, const VertexPlaces& places,
   const SurfaceDistance& distance, const FinalAdjustmentOptions& options, SmoothingResult& result,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress, const std::vector<char>& settled)
 {
   std::vector<double> quality = HexScaledJacobians(points, hexes); // each round's start
   MeshQuality before = QualityOf(quality, options.ScaledJacobianFloor);
@@ -685,7 +690,7 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
     if (before.Below > 0)
       return; // not valid: what the untangler could not open, this does not touch
     std::vector<std::array<int, 8>> some = HexesToOptimize(
-      points.size(), hexes, quality, options.ShapeOptimizationTarget, options.ShapeOptimizationRings, moves);
+      points.size(), hexes, quality, options.ShapeOptimizationTarget, options.ShapeOptimizationRings, settled, moves);
     if (some.empty())
       return;
     const bool all = some.size() == hexes.size();
@@ -742,7 +747,7 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
 SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const VertexPlaces& places, const SurfaceDistance& distance, int iterations, const std::vector<int>& only,
   const FinalAdjustmentOptions& options, SmoothingResult& result, bool shapes = false,
-  const ProgressCallback& progress = {})
+  const ProgressCallback& progress = {}, const std::vector<char>& settled = {})
 {
   const size_t n = points.size();
   std::vector<char> movable(n, only.empty() ? 1 : 0);
@@ -751,7 +756,7 @@ SmoothingResult Smooth(std::vector<Vec3>& points, const std::vector<std::array<i
   auto worst = [&](int v) { return places.Worst(v, points, hexes); };
   auto start = std::chrono::steady_clock::now();
   if (shapes)
-    OptimizeShapes(points, hexes, places, distance, options, result, ProgressPart(progress, 0, 0.9));
+    OptimizeShapes(points, hexes, places, distance, options, result, ProgressPart(progress, 0, 0.9), settled);
   result.ShapeSeconds += SecondsSince(start);
   start = std::chrono::steady_clock::now();
   // A start taken from an adjusted lattice (nested or warm) is such a result already, even where
@@ -806,10 +811,11 @@ UntanglingOptions HexUntangling()
 
 SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const SurfaceMesh& surface, const FeatureGraph& features, const FinalAdjustmentOptions& options,
-  const ProgressCallback& progress, std::vector<Vec3> startMoves)
+  const ProgressCallback& progress, AdjustmentStart from)
 {
-  if (!startMoves.empty() && startMoves.size() != points.size())
-    throw std::logic_error("SmoothHexMesh: start moves for another mesh");
+  if ((!from.Moves.empty() && from.Moves.size() != points.size()) ||
+    (!from.Settled.empty() && from.Settled.size() != points.size()))
+    throw std::logic_error("SmoothHexMesh: a start for another mesh");
   if (options.SmoothingIterations < 0 || options.UntanglingRounds < 0 || options.UntanglingStallRounds < 1 ||
     !(options.ScaledJacobianFloor >= 0) ||
     !(options.ScaledJacobianFloor < 1))
@@ -822,8 +828,11 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
   result.MinScaledJacobianBefore = MinScaledJacobian(points, hexes);
   RecoverFeatures(points, hexes, places, surface, features, distance);
   places.Classify(points, surface, features);
-  result.StartMovesGiven = !startMoves.empty();
-  result.StartMovesTaken = TakeStartMoves(points, hexes, places, distance, std::move(startMoves), options.ScaledJacobianFloor);
+  result.StartMovesGiven = !from.Moves.empty();
+  result.StartMovesTaken = TakeStartMoves(points, hexes, places, distance, std::move(from.Moves), options.ScaledJacobianFloor);
+  std::vector<char>& settled = from.Settled;
+  if (!result.StartMovesTaken)
+    settled.clear();
   const std::vector<Vec3> recovered = points;
   result.RecoverySeconds = SecondsSince(start);
   if (progress)
@@ -833,8 +842,10 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
   result.UntanglingSeconds = SecondsSince(start);
   if (progress)
     progress(0.15);
+  for (size_t v = 0; v < settled.size(); ++v)
+    settled[v] = settled[v] && points[v] == recovered[v]; // what the untangling moved is not
   Smooth(points, hexes, places, distance, options.SmoothingIterations, {}, options, result, true,
-    ProgressPart(progress, 0.15, 0.9));
+    ProgressPart(progress, 0.15, 0.9), settled);
   const MeshQuality untangled = QualityOf(points, hexes, options.ScaledJacobianFloor);
   if (untangled.Below == 0 || result.UntanglingRounds == 0)
     return result;
@@ -845,7 +856,7 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
   std::vector<Vec3> alone = recovered;
   SmoothingResult other = result;
   Smooth(alone, hexes, places, distance, options.SmoothingIterations, {}, options, other, true,
-    ProgressPart(progress, 0.9, 1));
+    ProgressPart(progress, 0.9, 1), from.Settled);
   result.ShapeSeconds = other.ShapeSeconds; // both tries, whichever is kept
   result.ShapeIterations = other.ShapeIterations;
   result.ShapeHexesMoved = other.ShapeHexesMoved;

@@ -101,12 +101,22 @@ struct SmoothingResult
   double RecoverySeconds = 0, UntanglingSeconds = 0, ShapeSeconds = 0, SmoothingSeconds = 0;
 };
 
-// `progress` after each step and each round of step 3. `startMoves` (empty, or one per point):
-// moves added after step 1, each vertex kept on its place, unless they leave more hexes below
-// the floor than there were (the nested start: a coarser lattice's adjustment, interpolated).
+// Where the final adjustment starts beside the lattice (the nested start: a coarser lattice's
+// adjustment, interpolated; a warm start: the last run's). `Moves` (empty, or one per point) are
+// added after step 1, each vertex kept on its place, unless they leave more hexes below the floor
+// than there were. `Settled` (empty, or one per point): the vertices they put where an earlier
+// adjustment left them among the same neighbours (a warm start's regular subregions of unchanged
+// size); step 3's rounds start only at hexes with a vertex that is not.
+struct AdjustmentStart
+{
+  std::vector<Vec3> Moves;
+  std::vector<char> Settled;
+};
+
+// `progress` after each step and each round of step 3.
 SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::array<int, 8>>& hexes,
   const SurfaceMesh& surface, const FeatureGraph& features, const FinalAdjustmentOptions& options,
-  const ProgressCallback& progress = {}, std::vector<Vec3> startMoves = {});
+  const ProgressCallback& progress = {}, AdjustmentStart start = {});
 
 // Steps 4 and 5 only, on the vertices `only` (local smoothing after a drag); the others stay.
 // With `only` empty, the whole final adjustment with `iterations` sweeps and default options.

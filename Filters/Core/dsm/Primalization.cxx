@@ -337,6 +337,19 @@ std::vector<Vec3> NestedStartMoves(const PrimalizationMaps& maps, const Subdivis
   return InterpolateLatticeMoves(coarse.Blocks, coarse.Moves, blocks, points);
 }
 
+// The last run's moves in this lattice; the points of regular subregions whose size did not
+// change are where that run left them, among the same neighbours: settled.
+AdjustmentStart WarmStart(const AdjustedLattice& previous, const std::vector<LatticeBlockPoints>& blocks, size_t points)
+{
+  AdjustmentStart start{ InterpolateLatticeMoves(previous.Blocks, previous.Moves, blocks, points),
+    std::vector<char>(points, 1) };
+  for (size_t b = 0; b < blocks.size(); ++b)
+    if (blocks[b].Size != previous.Blocks[b].Size)
+      for (int v : blocks[b].Points)
+        start.Settled[size_t(v)] = 0;
+  return start;
+}
+
 AdjustedLattice CoarseLatticeMoves(const PrimalizationMaps& maps, const Subdivisions& subdivisions,
   const FinalAdjustmentOptions& options, const ProgressCallback& progress)
 {
@@ -346,7 +359,7 @@ AdjustedLattice CoarseLatticeMoves(const PrimalizationMaps& maps, const Subdivis
     NestedStartMoves(maps, subdivisions, coarse.Blocks, mesh.Points.size(), options, ProgressPart(progress, 0, 0.15));
   coarse.Moves = mesh.Points;
   SmoothHexMesh(mesh.Points, mesh.Hexes, maps.Boundary, maps.Features, options, ProgressPart(progress, 0.15, 1),
-    std::move(start));
+    { std::move(start), {} });
   for (size_t v = 0; v < mesh.Points.size(); ++v)
     coarse.Moves[v] = mesh.Points[v] - coarse.Moves[v];
   return coarse;
@@ -375,13 +388,14 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
   clock.Lap("lattice (6.3, 7.2)");
   const FinalAdjustmentOptions& adjustment = options.Adjustment;
   const double adjusting = HasNestedStart(maps, subdivisions, adjustment) ? 0.15 : 0.02; // progress
-  std::vector<Vec3> start = NestedStartMoves(
-    maps, subdivisions, blocks, result.Mesh.Points.size(), adjustment, ProgressPart(progress, 0.02, adjusting));
-  const bool nested = !start.empty();
+  AdjustmentStart start{ NestedStartMoves(maps, subdivisions, blocks, result.Mesh.Points.size(), adjustment,
+                           ProgressPart(progress, 0.02, adjusting)),
+    {} };
+  const bool nested = !start.Moves.empty();
   if (nested)
     clock.Lap("nested start: coarser lattices adjusted");
   else if (previous && !previous->Moves.empty() && previous->Blocks.size() == blocks.size()) // the same maps'
-    start = InterpolateLatticeMoves(previous->Blocks, previous->Moves, blocks, result.Mesh.Points.size());
+    start = WarmStart(*previous, blocks, result.Mesh.Points.size());
   const std::vector<Vec3> lattice = adjusted ? result.Mesh.Points : std::vector<Vec3>();
   if (adjusted)
     adjusted->Blocks = std::move(blocks);
