@@ -1038,13 +1038,13 @@ TEST(Primalization, FandisksWarmReSubdivisionIsAsGoodAsFromTheLattice)
   EXPECT_TRUE(warm.Adjustment.StartMovesTaken);
   EXPECT_LT(warm.Adjustment.ShapeIterations, cold.Adjustment.ShapeIterations / 2);
   // README: from the lattice min 0.0352, mean 0.9636, 1st percentile 0.585, 5th 0.817; warm
-  // 0.0404, 0.9660, 0.602, 0.839.
+  // 0.0417, 0.9650, 0.610, 0.856.
   EXPECT_GT(cold.Report.MinScaledJacobian, 0.03);
   EXPECT_GT(cold.Report.MeanScaledJacobian, 0.962);
   EXPECT_GT(cold.Report.Percentile1ScaledJacobian, 0.57);
   EXPECT_GT(cold.Report.Percentile5ScaledJacobian, 0.80);
-  EXPECT_GT(warm.Report.MinScaledJacobian, 0.035);
+  EXPECT_GT(warm.Report.MinScaledJacobian, 0.036);
   EXPECT_GT(warm.Report.MeanScaledJacobian, 0.964);
-  EXPECT_GT(warm.Report.Percentile1ScaledJacobian, 0.59);
-  EXPECT_GT(warm.Report.Percentile5ScaledJacobian, 0.825);
+  EXPECT_GT(warm.Report.Percentile1ScaledJacobian, 0.60);
+  EXPECT_GT(warm.Report.Percentile5ScaledJacobian, 0.845);
 }
