@@ -633,7 +633,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="WarmStart" command="SetWarmStart" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool" />
-        <Documentation>Final adjustment: when only subdivisions changed (the maps are reused), start from the last run's adjustment, its moves interpolated into the new lattice, where no nested start does: fandisk's re-subdivision takes 0.5 s instead of 3.4 s at about the same quality. The mesh then depends on the run before, so this is off by default (the same input gives the same mesh).</Documentation>
+        <Documentation>Final adjustment: when only subdivisions changed (the maps are reused), start from the last run's adjustment, its moves interpolated into the new lattice, where no nested start does: fandisk's re-subdivision takes 0.9 s instead of 3.4 s at about the same quality. The mesh then depends on the run before, so this is off by default (the same input gives the same mesh). A run's adjustment is kept only while this is on: the first run after turning it on starts from the lattice.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MinimumScaledJacobian" command="SetMinimumScaledJacobian" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.999" />

@@ -32,7 +32,7 @@ struct vtkHarmonicPrimalize::Cache
   std::vector<long long> RawCells;
   dsm::SheetValues Values;
   dsm::PrimalizationMaps Maps;
-  dsm::AdjustedLattice Adjusted; // the last run's, for WarmStart (kept so that turning it on works at once)
+  dsm::AdjustedLattice Adjusted; // the last run's, kept while WarmStart is on
   bool FeaturesKnown = true; // a feature graph was connected (the checks depend on it)
   int LocalRefinementRounds = 0; // with which the maps were made
   bool Valid = false;
@@ -192,7 +192,7 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     dsm::AdjustedLattice adjusted;
     const dsm::PrimalizationResult result = dsm::PrimalizeWithMaps(cache.Maps, sheets.Subdivisions, options,
       dsm::vtk::ProgressOf(this, this->ReusedMaps ? 0 : dsm::MapsShareOfProgress, 1),
-      this->WarmStart && this->ReusedMaps ? &cache.Adjusted : nullptr, &adjusted);
+      this->WarmStart && this->ReusedMaps ? &cache.Adjusted : nullptr, this->WarmStart ? &adjusted : nullptr);
     cache.Adjusted = std::move(adjusted);
     cache.Timings = (this->ReusedMaps ? std::string("maps reused\n") : cache.Maps.Timings) + result.Timings;
     this->Report = result.Report.Describe();

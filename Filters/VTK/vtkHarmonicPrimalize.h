@@ -47,7 +47,8 @@ public:
   vtkGetMacro(NestedStartHexes, double);
   // With the maps reused (a new subdivision), start the final adjustment from the last run's,
   // interpolated: quicker, but the mesh then depends on the run before (off by default, so that
-  // the same input gives the same mesh).
+  // the same input gives the same mesh). A run's adjustment is kept only while this is on (a
+  // copy of the lattice's moves): the first run after turning it on starts from the lattice.
   vtkSetMacro(WarmStart, bool);
   vtkGetMacro(WarmStart, bool);
   vtkBooleanMacro(WarmStart, bool);

@@ -91,8 +91,8 @@ int main(int argc, char* argv[])
   const long long hexesAfter = vtkUnstructuredGrid::SafeDownCast(primalize->GetOutputDataObject(0))->GetNumberOfCells();
   if (std::getenv("DSM_BENCHMARK_VERBOSE"))
     std::fprintf(stderr, "first run:\n%s\nsecond run:\n%s%s\n", timings.c_str(), primalize->GetTimings(), primalize->GetReport());
-  // The same step with Warm Start: back to the first subdivisions (from the second run's
-  // adjustment), then the new one again from that run's.
+  // The same step with Warm Start: turned on, the first subdivisions again (from the lattice,
+  // the adjustment kept), then the new one from that run's.
   primalize->WarmStartOn();
   perSheet->SetTypedComponent(0, 0, subdivisions);
   primalize->Modified();

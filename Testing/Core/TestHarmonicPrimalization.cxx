@@ -1015,8 +1015,8 @@ TEST(Primalization, ANewSubdivisionStartsFromTheLastRunsAdjustment)
 }
 
 // The README's Warm Start figures (dsm-benchmark-primalize's steps on fandisk: sheet 0's front
-// side 3 from the bare lattice, then 2 and 3 again, each from the run before's adjustment): both
-// valid with every feature, the warm one with fewer iterations and at least as good.
+// side 3 from the bare lattice; 2 from the lattice, then 3 from its adjustment): both valid with
+// every feature, the warm one with fewer than half the iterations and about as good.
 TEST(Primalization, FandisksWarmReSubdivisionIsAsGoodAsFromTheLattice)
 {
   const ChainRun r = RunDataConfiguration("fandisk.json");
@@ -1025,10 +1025,10 @@ TEST(Primalization, FandisksWarmReSubdivisionIsAsGoodAsFromTheLattice)
     dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
   std::vector<std::array<int, 2>> base(r.Sheets.size(), { 2, 2 }), next = base;
   next[0][0] = 3;
-  dsm::AdjustedLattice fromCold, fromBase, unused;
-  const dsm::PrimalizationResult cold = dsm::PrimalizeWithMaps(maps, next, {}, {}, nullptr, &fromCold);
-  ASSERT_TRUE(dsm::PrimalizeWithMaps(maps, base, {}, {}, &fromCold, &fromBase).Accepted());
-  const dsm::PrimalizationResult warm = dsm::PrimalizeWithMaps(maps, next, {}, {}, &fromBase, &unused);
+  dsm::AdjustedLattice fromBase;
+  const dsm::PrimalizationResult cold = dsm::PrimalizeWithMaps(maps, next, {});
+  ASSERT_TRUE(dsm::PrimalizeWithMaps(maps, base, {}, {}, nullptr, &fromBase).Accepted());
+  const dsm::PrimalizationResult warm = dsm::PrimalizeWithMaps(maps, next, {}, {}, &fromBase);
   for (const dsm::PrimalizationResult* p : { &cold, &warm })
   {
     ASSERT_TRUE(p->Accepted()) << p->Refusal;
@@ -1038,13 +1038,13 @@ TEST(Primalization, FandisksWarmReSubdivisionIsAsGoodAsFromTheLattice)
   EXPECT_TRUE(warm.Adjustment.StartMovesTaken);
   EXPECT_LT(warm.Adjustment.ShapeIterations, cold.Adjustment.ShapeIterations / 2);
   // README: from the lattice min 0.0352, mean 0.9636, 1st percentile 0.585, 5th 0.817; warm
-  // 0.0417, 0.9650, 0.610, 0.856.
+  // 0.0334, 0.9628, 0.619, 0.825.
   EXPECT_GT(cold.Report.MinScaledJacobian, 0.03);
   EXPECT_GT(cold.Report.MeanScaledJacobian, 0.962);
   EXPECT_GT(cold.Report.Percentile1ScaledJacobian, 0.57);
   EXPECT_GT(cold.Report.Percentile5ScaledJacobian, 0.80);
-  EXPECT_GT(warm.Report.MinScaledJacobian, 0.036);
-  EXPECT_GT(warm.Report.MeanScaledJacobian, 0.964);
+  EXPECT_GT(warm.Report.MinScaledJacobian, 0.03);
+  EXPECT_GT(warm.Report.MeanScaledJacobian, 0.962);
   EXPECT_GT(warm.Report.Percentile1ScaledJacobian, 0.60);
-  EXPECT_GT(warm.Report.Percentile5ScaledJacobian, 0.845);
+  EXPECT_GT(warm.Report.Percentile5ScaledJacobian, 0.81);
 }
