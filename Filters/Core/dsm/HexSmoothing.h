@@ -7,10 +7,12 @@
 //    boundary vertices sliding on the surface, arc vertices along their arcs, nodes fixed
 //    (UntangleHexes; a robustness step beyond the paper, whose section 8 leaves folds open);
 // 3. shape optimization: step 2's energy continued on the valid mesh as a smoother (SmoothMap),
-//    the free vertices of the hexes not yet near-perfect (and two rings around them) at once, on
+//    the free vertices of the hexes not yet near-perfect (but for the start's settled ones; and two
+//    rings around them) at once, on
 //    the same places; the hexes a round leaves below the worst hex before it get their vertices
 //    back, and a round is kept only if the mean rises;
-// 4. where step 3 could not run (hexes below the floor) or kept nothing: Laplacian smoothing
+// 4. where step 3 could not run (hexes below the floor) or kept nothing, and the mesh did not
+//    start from an adjusted lattice (AdjustmentStart, taken): Laplacian smoothing
 //    that keeps the same places and takes a move only if the worst scaled Jacobian around the
 //    vertex does not drop, so a valid element never becomes invalid;
 // 5. the vertices of hexes that stay poor are optimized one by one for the worst scaled
