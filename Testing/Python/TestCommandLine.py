@@ -506,6 +506,10 @@ check(result.returncode == 2 and not os.path.exists(temp("part-suggested.json"))
       "dsm-suggest part.off: no design found, exit 2, nothing written, the violations left are named")
 code = subprocess.run([suggester, data("external/pipe.off"), "-o", temp("x.vtu")], capture_output=True).returncode
 check(code == 1, "dsm-suggest writes .json only (exit %d)" % code)
+result = subprocess.run([suggester, data("external/pipe.off"), "-o", temp("pipe-zero.json"), "--candidates", "0"],
+                        capture_output=True, text=True)
+check(result.returncode == 1 and "--candidates" in result.stderr and not os.path.exists(temp("pipe-zero.json")),
+      "dsm-suggest: --candidates 0 exits 1, names the option and writes nothing (exit %d)" % result.returncode)
 
 # pvbatch loads the plugin and runs the chain too.
 script = temp("batch.py")
