@@ -286,7 +286,7 @@ private:
   // the middle of the extent (the middle itself without one).
   std::vector<double> Levels(const Vec3& axis, bool everyGap) const
   {
-    const std::vector<double> levels = Extremes(axis, NodeLevels(axis));
+    const std::vector<double> levels = FeatureLevels(axis);
     const double middle = 0.5 * (levels.end()[-2] + levels.back());
     const std::vector<double> all = Gaps(levels);
     if (all.empty())
@@ -337,12 +337,13 @@ private:
       what << "the rims around (" << base.x() << ", " << base.y() << ", " << base.z() << ")";
       std::sort(levels.begin(), levels.end());
       const double at = axis.dot(base);
+      const std::vector<double> alongAxis = FeatureLevels(axis);
       for (size_t k = 1; k < levels.size(); ++k)
       {
         const double low = at + levels[k - 1], high = at + levels[k];
         if (high - low < Options.SmallestGapTets * Edge || HasPlaneBetween(axis, low, high))
           continue;
-        const double moved = GapMiddleNear(axis, 0.5 * (low + high), low, high);
+        const double moved = GapMiddleNear(alongAxis, 0.5 * (low + high), low, high);
         AddPlane(axis, base + axis * (moved - at), "square to " + what.str() + ", between their levels");
       }
       const std::vector<double> between = Gaps(radii);
@@ -359,7 +360,7 @@ private:
         std::cos(Options.AxisPlaneCrossingDegrees * M_PI / 180);
       for (const Vec3& n : { u, v })
       {
-        const double moved = GapMiddleNear(n, n.dot(base), n.dot(base) - reach, n.dot(base) + reach);
+        const double moved = GapMiddleNear(FeatureLevels(n), n.dot(base), n.dot(base) - reach, n.dot(base) + reach);
         const Vec3 origin = base + n * (moved - n.dot(base));
         if (!Known(n, origin))
           AddPlane(n, origin, "through the axis of " + what.str());
@@ -367,12 +368,10 @@ private:
     }
   }
 
-  // Where a plane square to `normal` near `offset` goes: the middle of the gap between feature-node
-  // levels (and the surface's extremes) nearest to `offset`, if one lies in [low, high]; else
-  // `offset` itself.
-  double GapMiddleNear(const Vec3& normal, double offset, double low, double high) const
+  // Where a plane near `offset` goes: the middle of the gap between `levels` (FeatureLevels along
+  // its normal) nearest to `offset`, if one lies in [low, high]; else `offset` itself.
+  double GapMiddleNear(const std::vector<double>& levels, double offset, double low, double high) const
   {
-    const std::vector<double> levels = Extremes(normal, NodeLevels(normal));
     double best = offset, distance = std::numeric_limits<double>::infinity();
     for (double middle : Gaps(levels))
       if (middle >= low && middle <= high && std::abs(middle - offset) < distance)
@@ -382,6 +381,9 @@ private:
       }
     return best;
   }
+
+  // The feature nodes' levels along `normal` and the surface's extremes.
+  std::vector<double> FeatureLevels(const Vec3& normal) const { return Extremes(normal, NodeLevels(normal)); }
 
   // The feature nodes' levels along `normal`.
   std::vector<double> NodeLevels(const Vec3& normal) const
@@ -412,12 +414,12 @@ private:
   // per side).
   Vec3 AwayFromNodes(const Vec3& normal, const Vec3& origin) const
   {
-    const std::vector<double> levels = NodeLevels(normal);
+    std::vector<double> levels = NodeLevels(normal);
     const double offset = normal.dot(origin), near = Options.Thresholds.NodeNearSheetTets * Edge;
     if (std::none_of(levels.begin(), levels.end(), [&](double level) { return std::abs(level - offset) < near; }))
       return origin;
     const double inf = std::numeric_limits<double>::infinity();
-    return origin + normal * (GapMiddleNear(normal, offset, -inf, inf) - offset);
+    return origin + normal * (GapMiddleNear(Extremes(normal, std::move(levels)), offset, -inf, inf) - offset);
   }
 
   // A plane square to `normal` whose offset lies in (low, high).
