@@ -22,6 +22,8 @@ void Usage()
                "  --feature-angle A    dihedral angle (degrees) that makes an edge sharp (default 30)\n"
                "  --max-rounds N       checks to run, each of one candidate design (default 150)\n"
                "  --candidates K       suggestions checked per round, the best taken (default 3; 1: the first)\n"
+               "  --one-step           where every suggestion of a round leaves more violations, no pair of two\n"
+               "                       suggestions is tried (default: the least bad with each it leaves)\n"
                "  --max-sheets N       sheets at most (default 40)\n"
                "  --smallest-gap G     feature levels G mean tet edges apart or more get a sheet between them (default 2)\n"
                "  --keep-invalid       write the best configuration found even if it fails the checks\n"
@@ -33,7 +35,7 @@ void Usage()
 int Run(int argc, char* argv[])
 {
   std::string surfacePath, output, angleText, roundsText, candidatesText, sheetsText, gapText;
-  bool keepInvalid = false;
+  bool keepInvalid = false, oneStep = false;
   dsmcli::DomainLimitTexts limitTexts;
   auto options = limitTexts.Options();
   options["--feature-angle"] = &angleText;
@@ -42,12 +44,13 @@ int Run(int argc, char* argv[])
   options["--max-sheets"] = &sheetsText;
   options["--smallest-gap"] = &gapText;
   if (const int code =
-        dsmcli::ParseArguments(argc, argv, surfacePath, output, options, Usage, { { "--keep-invalid", &keepInvalid } });
+        dsmcli::ParseArguments(argc, argv, surfacePath, output, options, Usage, { { "--keep-invalid", &keepInvalid }, { "--one-step", &oneStep } });
       code >= 0)
     return code;
   dsmcli::DomainLimits limits;
   double angle = 30;
   dsm::SuggestionOptions suggestion;
+  suggestion.TwoSteps = !oneStep;
   if (!dsmcli::ParseDomainLimits(limitTexts, limits) || !dsmcli::HasExtension(output, { ".json" }) ||
     (!angleText.empty() && !dsmcli::ParseNumber(angleText, "--feature-angle", angle)) ||
     !dsmcli::ParseInteger(roundsText, "--max-rounds", suggestion.MaximumRounds, 1, 10000) ||

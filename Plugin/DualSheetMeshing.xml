@@ -399,6 +399,10 @@
         <IntRangeDomain name="range" min="1" max="100" />
         <Documentation>Suggestions checked per round; the one that leaves the fewest violations (then the fewest thin-layer and node-near-sheet warnings) is taken. 1 takes the first that leaves no more violations.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="TwoSteps" command="SetTwoSteps" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Where every suggestion of a round leaves more violations, the least bad of them is tried with each of the suggestions it leaves, and the pair is taken if it leaves fewer violations than the round began with.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MaximumSheets" command="SetMaximumSheets" number_of_elements="1" default_values="40">
         <IntRangeDomain name="range" min="3" max="1000" />
         <Documentation>Sheets at most.</Documentation>

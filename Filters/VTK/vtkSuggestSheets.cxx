@@ -59,6 +59,7 @@ int vtkSuggestSheets::RequestData(vtkInformation*, vtkInformationVector** inputV
     dsm::SuggestionOptions options;
     options.MaximumRounds = this->MaximumRounds;
     options.CandidatesPerRound = this->CandidatesPerRound;
+    options.TwoSteps = this->TwoSteps;
     options.MaximumSheets = this->MaximumSheets;
     options.SmallestGapTets = this->SmallestGapTets;
     options.Thresholds = dsm::vtk::ReadThresholds(input);
@@ -115,6 +116,7 @@ void vtkSuggestSheets::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "MaximumRounds: " << this->MaximumRounds << "\n";
   os << indent << "CandidatesPerRound: " << this->CandidatesPerRound << "\n";
+  os << indent << "TwoSteps: " << this->TwoSteps << "\n";
   os << indent << "MaximumSheets: " << this->MaximumSheets << "\n";
   os << indent << "SmallestGapTets: " << this->SmallestGapTets << "\n";
   os << indent << "Valid: " << this->Valid << "\n";

@@ -20,13 +20,16 @@ public:
   vtkTypeMacro(vtkSuggestSheets, vtkUnstructuredGridAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  // dsm::SuggestionOptions: checks to run, suggestions checked per round (the best taken), sheets
-  // at most, the smallest gap between feature levels (in mean tet edges) that gets a sheet of its
-  // own.
+  // dsm::SuggestionOptions: checks to run, suggestions checked per round (the best taken), pairs
+  // of suggestions where each alone leaves more violations, sheets at most, the smallest gap
+  // between feature levels (in mean tet edges) that gets a sheet of its own.
   vtkSetClampMacro(MaximumRounds, int, 1, 10000);
   vtkGetMacro(MaximumRounds, int);
   vtkSetClampMacro(CandidatesPerRound, int, 1, 100);
   vtkGetMacro(CandidatesPerRound, int);
+  vtkSetMacro(TwoSteps, bool);
+  vtkGetMacro(TwoSteps, bool);
+  vtkBooleanMacro(TwoSteps, bool);
   vtkSetClampMacro(MaximumSheets, int, 3, 1000);
   vtkGetMacro(MaximumSheets, int);
   vtkSetClampMacro(SmallestGapTets, double, 0.0, 1000.0);
@@ -47,6 +50,7 @@ protected:
 
   int MaximumRounds = 150;
   int CandidatesPerRound = 3;
+  bool TwoSteps = true;
   int MaximumSheets = 40;
   double SmallestGapTets = 2;
   int Valid = 0;

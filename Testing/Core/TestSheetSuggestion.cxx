@@ -118,3 +118,21 @@ TEST(SheetSuggestion, WhereNoDesignIsFoundTheViolationsAreLeftAndSaid)
   ASSERT_FALSE(r.Steps.empty());
   EXPECT_NE(r.Steps.back().find("no further suggestion helps"), std::string::npos) << r.Steps.back();
 }
+
+// Where every suggestion of a round leaves more violations, the least bad of them goes with one
+// of the suggestions it leaves if the two leave fewer than the round began with (CGAL's fandisk:
+// 20 violations left without, 17 with, on 2026-12-25). The pair is one step, said as such.
+TEST(SheetSuggestion, TwoStepsGoOnWhereEachSuggestionAloneLeavesMore)
+{
+  const dsm::Domain domain = DomainOf("external/fandisk.off");
+  dsm::SuggestionOptions greedy;
+  greedy.TwoSteps = false;
+  const dsm::SuggestionResult one = dsm::SuggestSheets(domain, greedy);
+  const dsm::SuggestionResult two = dsm::SuggestSheets(domain);
+  const auto paired = std::find_if(two.Steps.begin(), two.Steps.end(),
+    [](const std::string& s) { return s.find(", then added sheet") != std::string::npos; });
+  ASSERT_NE(paired, two.Steps.end());
+  std::cout << *paired << std::endl;
+  EXPECT_LT(dsm::Violations(two.Diagnostics).size(), dsm::Violations(one.Diagnostics).size());
+  EXPECT_LE(two.Rounds, dsm::SuggestionOptions{}.MaximumRounds);
+}

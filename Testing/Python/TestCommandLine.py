@@ -511,6 +511,18 @@ result = subprocess.run([suggester, data("external/pipe.off"), "-o", temp("pipe-
 check(result.returncode == 1 and "--candidates" in result.stderr and not os.path.exists(temp("pipe-zero.json")),
       "dsm-suggest: --candidates 0 exits 1, names the option and writes nothing (exit %d)" % result.returncode)
 
+# Pairs of suggestions (the default) against one at a time (--one-step) on CGAL's fandisk, where
+# every suggestion of some rounds alone leaves more violations: the pair is one step of the
+# output, and the design it ends with has fewer violations (17 against 20 on 2026-12-25).
+left = {}
+for flags in ([], ["--one-step"]):
+    result = subprocess.run([suggester, data("external/fandisk.off"), "-o", temp("fandisk-suggested.json"),
+                             "--keep-invalid", "--json"] + flags, capture_output=True, text=True)
+    left[bool(flags)] = (result.returncode, json.loads(result.stdout)["violations"], ", then added sheet" in result.stderr)
+check(left[False][0] == 2 and left[True][0] == 2 and left[False][2] and not left[True][2]
+      and left[False][1] < left[True][1],
+      "dsm-suggest fandisk.off: pairs of suggestions leave fewer violations than --one-step (%s)" % left)
+
 # pvbatch loads the plugin and runs the chain too.
 script = temp("batch.py")
 with open(script, "w") as f:

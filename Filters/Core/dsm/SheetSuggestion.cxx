@@ -185,6 +185,7 @@ private:
         break;
       }
       std::optional<std::pair<Change, Score>> best;
+      std::vector<std::pair<Change, Score>> refused;
       for (const Change& change : candidates)
       {
         if (Result.Rounds >= Options.MaximumRounds)
@@ -196,13 +197,19 @@ private:
           Result.Steps.push_back("tried " + change.Step + ": " +
             (score ? std::to_string(score->Violations.size()) + " violation(s) with it, " : std::string("it made the sheets impossible to check, ")) +
             std::to_string(current.Violations.size()) + " without");
+          if (score)
+            refused.emplace_back(change, std::move(*score));
           continue;
         }
         if (!best || score->Better(best->second))
           best.emplace(change, std::move(*score));
       }
       if (!best)
-        continue; // each was refused, and is not suggested again: the next ones
+      {
+        // Each was refused, and is not suggested again: two steps at once, else the next ones.
+        TakeTwoSteps(refused, current);
+        continue;
+      }
       if (best->first.Replaces >= 0)
         TakenBack.push_back(Result.Sheets[size_t(best->first.Replaces)]);
       Result.Sheets = Applied(best->first);
@@ -231,6 +238,44 @@ private:
     int Replaces = -1;
     std::string Step;
   };
+
+  // A suggestion that leaves more violations can open the way for one that leaves fewer than
+  // there were before both (a plane that splits a boundary face in two, each of which the next
+  // plane makes clean). Of the round's refused suggestions the least bad is taken with each of
+  // the first CandidatesPerRound suggestions it leaves; the best pair is kept if it leaves fewer
+  // violations than the round began with. Returns whether one was.
+  bool TakeTwoSteps(const std::vector<std::pair<Change, Score>>& refused, Score& current)
+  {
+    if (!Options.TwoSteps || refused.empty())
+      return false;
+    const auto first = std::min_element(refused.begin(), refused.end(),
+      [](const auto& a, const auto& b) { return a.second.Better(b.second); });
+    const std::vector<SheetSpec> before = Result.Sheets;
+    Result.Sheets = Applied(first->first);
+    std::optional<std::pair<Change, Score>> best;
+    for (const Change& next : Candidates(first->second.Violations))
+    {
+      if (Result.Rounds >= Options.MaximumRounds)
+        break;
+      std::optional<Score> score = Evaluate(Applied(next));
+      if (score && score->Violations.size() < current.Violations.size() && (!best || score->Better(best->second)))
+        best.emplace(next, std::move(*score));
+    }
+    if (!best)
+    {
+      Result.Sheets = before;
+      return false;
+    }
+    if (first->first.Replaces >= 0)
+      TakenBack.push_back(before[size_t(first->first.Replaces)]);
+    if (best->first.Replaces >= 0)
+      TakenBack.push_back(Result.Sheets[size_t(best->first.Replaces)]);
+    Result.Sheets = Applied(best->first);
+    Result.Steps.push_back(first->first.Step + ", then " + best->first.Step + " (" +
+      std::to_string(best->second.Violations.size()) + " violation(s) left)");
+    current = std::move(best->second);
+    return true;
+  }
 
   std::optional<Score> Evaluate(const std::vector<SheetSpec>& sheets)
   {

@@ -18,6 +18,9 @@ struct SuggestionOptions
   int MaximumRounds = 150;
   // Suggestions checked per round; the best of them is taken (one: the first, greedily).
   int CandidatesPerRound = 3;
+  // Where every suggestion of a round leaves more violations, the least bad of them with each
+  // of the suggestions it leaves (see Improve).
+  bool TwoSteps = true;
   int MaximumSheets = 40;
   // A suggested plane whose normal is within this angle of a frame axis is turned onto the axis
   // (through the same point): sheets along the part's own directions meet at right angles (C1)
