@@ -147,6 +147,27 @@ void UseSMPTools()
   (void)installed;
 }
 
+CoresForThisUpdate::CoresForThisUpdate()
+{
+  const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
+  if ((chosen && *chosen) || std::string(vtkSMPTools::GetBackend()) != "Sequential")
+    return;
+  if (vtkSMPTools::SetBackend("STDThread"))
+    this->Previous = "Sequential";
+}
+
+CoresForThisUpdate::~CoresForThisUpdate()
+{
+  if (!this->Previous.empty())
+    vtkSMPTools::SetBackend(this->Previous.c_str());
+}
+
+std::string CoresForThisUpdate::Describe()
+{
+  return std::string(vtkSMPTools::GetBackend()) + ", " + std::to_string(vtkSMPTools::GetEstimatedNumberOfThreads()) +
+    " threads";
+}
+
 SurfaceMesh ReadSurfaceFile(const std::string& path)
 {
   CheckReadableFile(path);

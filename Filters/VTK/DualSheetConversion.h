@@ -35,6 +35,26 @@ namespace vtk
 // Makes dsm::ParallelFor run on vtkSMPTools (ParaView's SMP backend).
 void UseSMPTools();
 
+// For the life of one update (a filter's RequestData): VTK's STDThread pool where the SMP
+// backend is the sequential one that Debian's ParaView, pvpython and pvbatch start on and the
+// user chose none (VTK_SMP_BACKEND_IN_USE unset), so the filters use the cores as the
+// command-line tools do; the backend is set back after. A backend the user chose (the variable,
+// or vtkSMPTools::SetBackend to another) is left as it is. The mesh is the same point for point
+// (the loops split their work by its size, not by the threads).
+class CoresForThisUpdate
+{
+public:
+  CoresForThisUpdate();
+  ~CoresForThisUpdate();
+  CoresForThisUpdate(const CoresForThisUpdate&) = delete;
+  CoresForThisUpdate& operator=(const CoresForThisUpdate&) = delete;
+  // "STDThread, 2 threads": what the update runs on.
+  static std::string Describe();
+
+private:
+  std::string Previous; // empty: nothing was switched
+};
+
 // OFF through Filters/Core; STL, OBJ, PLY and VTP through VTK's readers.
 // OFF here; STL, OBJ, PLY and VTP by VTK's readers in their own program (dsm-read-surface,
 // dsm/Isolated.h), since some of them abort on a broken file (the PLY reader's assertions).

@@ -64,6 +64,7 @@ std::tuple<std::string, std::string, int> Suggestion(vtkPolyData* diagnostics, i
 
 int vtkAddSuggestedSheet::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  const dsm::vtk::CoresForThisUpdate cores; // threads where ParaView starts sequential
   vtkSmartPointer<vtkDataObject> wholeDomain, wholeDiagnostics;
   vtkUnstructuredGrid* input = dsm::vtk::WholeOnFirstRank(vtkUnstructuredGrid::GetData(inputVector[0]), wholeDomain);
   vtkPolyData* diagnostics = dsm::vtk::WholeOnFirstRank(vtkPolyData::GetData(inputVector[1]), wholeDiagnostics);

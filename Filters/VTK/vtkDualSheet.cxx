@@ -144,6 +144,7 @@ bool vtkDualSheet::DescribeSheet(dsm::SheetSpec& spec)
 
 int vtkDualSheet::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  const dsm::vtk::CoresForThisUpdate cores; // threads where ParaView starts sequential
   vtkSmartPointer<vtkDataObject> whole;
   vtkUnstructuredGrid* input = dsm::vtk::WholeOnFirstRank(vtkUnstructuredGrid::GetData(inputVector[0]), whole);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);

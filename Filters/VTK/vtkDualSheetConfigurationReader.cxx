@@ -37,6 +37,7 @@ int vtkDualSheetConfigurationReader::FillOutputPortInformation(int port, vtkInfo
 
 int vtkDualSheetConfigurationReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
+  const dsm::vtk::CoresForThisUpdate cores; // threads where ParaView starts sequential
   if (!this->FileName || !*this->FileName)
   {
     vtkErrorMacro("No FileName given.");

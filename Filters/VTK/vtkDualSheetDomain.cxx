@@ -98,6 +98,7 @@ int vtkDualSheetDomain::FillOutputPortInformation(int port, vtkInformation* info
 
 int vtkDualSheetDomain::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  const dsm::vtk::CoresForThisUpdate cores; // threads where ParaView starts sequential
   vtkSmartPointer<vtkDataObject> whole; // a surface split over ranks, whole again
   vtkPolyData* input = dsm::vtk::WholeOnFirstRank(vtkPolyData::GetData(inputVector[0]), whole);
   if (!dsm::vtk::WorksOnThisRank(this))

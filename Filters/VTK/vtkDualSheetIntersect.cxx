@@ -39,6 +39,7 @@ int vtkDualSheetIntersect::FillOutputPortInformation(int port, vtkInformation* i
 
 int vtkDualSheetIntersect::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  const dsm::vtk::CoresForThisUpdate cores; // threads where ParaView starts sequential
   vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector, 0);
   vtkPolyData* diagnosticsOutput = vtkPolyData::GetData(outputVector, 1);
   this->NumberOfDiagnostics = 0;

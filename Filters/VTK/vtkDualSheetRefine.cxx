@@ -32,6 +32,7 @@ int vtkDualSheetRefine::FillOutputPortInformation(int port, vtkInformation* info
 
 int vtkDualSheetRefine::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  const dsm::vtk::CoresForThisUpdate cores; // threads where ParaView starts sequential
   vtkSmartPointer<vtkDataObject> whole;
   vtkUnstructuredGrid* domain = dsm::vtk::WholeOnFirstRank(vtkUnstructuredGrid::GetData(inputVector[0]), whole);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);

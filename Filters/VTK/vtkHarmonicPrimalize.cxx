@@ -110,6 +110,7 @@ vtkSmartPointer<vtkUnstructuredGrid> MeshGrid(const dsm::PrimalizationResult& re
 
 int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  const dsm::vtk::CoresForThisUpdate cores; // threads where ParaView starts sequential
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   this->RefusedMesh = nullptr;
   this->Report.clear();
@@ -194,7 +195,8 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
       dsm::vtk::ProgressOf(this, this->ReusedMaps ? 0 : dsm::MapsShareOfProgress, 1),
       this->WarmStart && this->ReusedMaps ? &cache.Adjusted : nullptr, this->WarmStart ? &adjusted : nullptr);
     cache.Adjusted = std::move(adjusted);
-    cache.Timings = (this->ReusedMaps ? std::string("maps reused\n") : cache.Maps.Timings) + result.Timings;
+    cache.Timings = "threads: " + dsm::vtk::CoresForThisUpdate::Describe() + "\n" +
+      (this->ReusedMaps ? std::string("maps reused\n") : cache.Maps.Timings) + result.Timings;
     this->Report = result.Report.Describe();
     if (!result.Accepted())
     {

@@ -80,6 +80,7 @@ vtkSmartPointer<vtkTable> HistogramTable(const dsm::HexMeshReport& report)
 
 int vtkHexMeshValidator::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  const dsm::vtk::CoresForThisUpdate cores; // threads where ParaView starts sequential
   vtkSmartPointer<vtkDataObject> whole;
   vtkUnstructuredGrid* input = dsm::vtk::WholeOnFirstRank(vtkUnstructuredGrid::GetData(inputVector[0]), whole);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);

@@ -39,6 +39,7 @@ int vtkSuggestSheets::FillOutputPortInformation(int port, vtkInformation* info)
 
 int vtkSuggestSheets::RequestData(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  const dsm::vtk::CoresForThisUpdate cores; // threads where ParaView starts sequential
   vtkSmartPointer<vtkDataObject> wholeDomain, wholeFeatures;
   vtkUnstructuredGrid* input = dsm::vtk::WholeOnFirstRank(vtkUnstructuredGrid::GetData(inputVector[0]), wholeDomain);
   vtkPolyData* featureInput = dsm::vtk::WholeOnFirstRank(vtkPolyData::GetData(inputVector[1]), wholeFeatures);

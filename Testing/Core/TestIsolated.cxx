@@ -6,6 +6,7 @@
 #include "dsm/Isolated.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <stdexcept>
@@ -196,3 +197,56 @@ TEST(Parallel, ParallelForWithProgressReportsEachStepAndStopsAtAnAbort)
     dsm::Aborted);
   EXPECT_EQ(std::count(done.begin(), done.end(), 1), 30);
 }
+
+// A backend that runs the loop on threads of its own (as VTK's STDThread pool does, where the
+// caller takes no part): the steps are still reported as they are done, on the caller's thread
+// only, ending at 1; an abort at the first report stops the items not yet begun, and an
+// exception of an item comes out too.
+TEST(Parallel, ProgressComesOnTheCallersThreadWhereAPoolRunsTheLoop)
+{
+  dsm::SetParallelFor([](long long begin, long long end, const std::function<void(long long, long long)>& body) {
+    const long long middle = begin + (end - begin) / 2;
+    std::thread first([&] { body(begin, middle); });
+    std::thread second([&] { body(middle, end); });
+    first.join();
+    second.join();
+  });
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<int> done{ 0 };
+  const auto slowItems = [&](long long b, long long e) {
+    for (long long i = b; i < e; ++i)
+    {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      ++done;
+    }
+  };
+  std::vector<double> seen;
+  bool elsewhere = false;
+  dsm::ParallelForWithProgress(0, 200, slowItems,
+    [&](double p) {
+      elsewhere = elsewhere || std::this_thread::get_id() != caller;
+      seen.push_back(p);
+    },
+    10);
+  EXPECT_EQ(done, 200);
+  EXPECT_FALSE(elsewhere);
+  ASSERT_GE(seen.size(), 5u); // steps done close together are reported once
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_LT(seen.front(), 0.5);
+  EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+
+  done = 0;
+  EXPECT_THROW(dsm::ParallelForWithProgress(0, 200, slowItems, [](double) { throw dsm::Aborted(); }, 10), dsm::Aborted);
+  EXPECT_LT(done, 100);
+
+  EXPECT_THROW(dsm::ParallelForWithProgress(
+                 0, 10,
+                 [](long long b, long long) {
+                   if (b == 7)
+                     throw std::out_of_range("item 7");
+                 },
+                 [](double) {}, 10),
+    std::out_of_range);
+  dsm::SetParallelFor({});
+}
+

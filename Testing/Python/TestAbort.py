@@ -75,6 +75,22 @@ check(after < 1.0, "the run ended within 1 s of the abort (%.3f s; %.1f s in all
 time.sleep(0.2)
 check(not tetgen_children(), "no dsm-tetgen child is left (%s)" % tetgen_children())
 
+# 2b. While the 3D maps run on the thread pool (pvpython starts on VTK's sequential backend, the
+# filter's update on STDThread, whose threads run the loop): their progress still comes, on
+# this thread, and an abort there stops the cells not yet begun.
+mesh.SubdivisionOverride = 4
+maps = AbortAt(algorithm, 0.7)
+start = time.monotonic()
+mesh.UpdatePipeline()
+maps.remove()
+after = time.monotonic() - maps.when if maps.when else float("nan")
+grid = fetch(mesh)
+during_maps = sorted(set(p for p in maps.seen if 0.3 < p < 0.7))
+check(maps.when is not None and grid.GetNumberOfCells() == 0 and after < 0.5,
+      "aborted in the 3D maps: an empty output, within 0.5 s of the abort (%.3f s)" % after)
+check(len(during_maps) >= 5, "the maps report their progress in steps (%d values between 0.3 and 0.7: %s)"
+      % (len(during_maps), ["%.3f" % p for p in during_maps]))
+
 # 3. The next update is a whole run, its progress rising to 1.0 only at the end.
 mesh.SubdivisionOverride = 2
 progress = AbortAt(algorithm, 2.0)  # never aborts: records only

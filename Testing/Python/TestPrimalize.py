@@ -24,6 +24,30 @@ check(types == {12}, "all cells are VTK_HEXAHEDRON")
 valid, min_sj, report = validate(mesh)
 check(valid, "O-grid mesh is valid (min scaled Jacobian %.3f)" % min_sj)
 check(field(grid, "ReusedMaps") == 0, "the first run computes the maps")
+# pvpython starts on VTK's sequential SMP backend: the filter's update runs on the STDThread
+# pool and sets the backend back; the mesh is the one dsm-mesh makes on the sequential backend,
+# point for point.
+import os
+import subprocess
+from vtkmodules.vtkCommonCore import vtkSMPTools
+mesh.UpdatePropertyInformation()
+first_line = mesh.GetProperty("Timings").GetElement(0).splitlines()[0]
+if not os.environ.get("VTK_SMP_BACKEND_IN_USE"):
+    check(first_line.startswith("threads: STDThread") and vtkSMPTools.GetBackend() == "Sequential",
+          "the update ran on the STDThread pool, ParaView's backend is sequential again (%s; %s)"
+          % (first_line, vtkSMPTools.GetBackend()))
+sequential = dict(os.environ, VTK_SMP_BACKEND_IN_USE="Sequential")
+subprocess.run([os.path.join(dsmtest.ARGS.bin, "dsm-mesh"), data("cylinder-ogrid.json"), "-o", dsmtest.temp("ogrid-sequential.vtu"),
+                "--subdivisions", "2", "--quiet"], env=sequential, check=True)
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+serial_reader = vtkXMLUnstructuredGridReader()
+serial_reader.SetFileName(dsmtest.temp("ogrid-sequential.vtu"))
+serial_reader.Update()
+serial = serial_reader.GetOutput()
+same = serial.GetNumberOfPoints() == grid.GetNumberOfPoints() and all(
+    serial.GetPoint(i) == grid.GetPoint(i) for i in range(grid.GetNumberOfPoints()))
+check(same, "the threaded filter's O-grid is dsm-mesh's on the sequential backend, point for point (%d and %d points)"
+      % (grid.GetNumberOfPoints(), serial.GetNumberOfPoints()))
 mesh.SubdivisionOverride = 3
 grid = fetch(mesh)
 check(grid.GetNumberOfCells() == 10 * 6 * 6 * 6, "3 subdivisions: 2160 hexes (got %d)" % grid.GetNumberOfCells())

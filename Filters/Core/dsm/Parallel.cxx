@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -54,47 +56,110 @@ void ParallelFor(long long begin, long long end, const std::function<void(long l
     std::rethrow_exception(first);
 }
 
+namespace
+{
+// Without an installed backend the loop runs here, in order: each step is reported as it is
+// done, and an abort stops the next item.
+void SerialWithProgress(long long begin, long long end, const std::function<void(long long, long long)>& body,
+  const ProgressCallback& progress, int steps)
+{
+  const long long count = end - begin;
+  long long reported = 0;
+  for (long long i = begin; i < end; ++i)
+  {
+    body(i, i + 1);
+    const long long step = (i - begin + 1) * steps / count;
+    if (step > reported)
+    {
+      reported = step;
+      progress(double(i - begin + 1) / double(count));
+    }
+  }
+  if (reported < steps)
+    progress(1.0);
+}
+}
+
 void ParallelForWithProgress(long long begin, long long end, const std::function<void(long long, long long)>& body,
   const ProgressCallback& progress, int steps)
 {
-  if (!progress)
+  if (!progress || begin >= end)
   {
     ParallelFor(begin, end, body);
+    if (progress)
+      progress(1.0);
     return;
   }
-  // One loop (slices with barriers between them cost fandisk's 2D maps 0.3-0.7 s): the items
-  // done are counted on every thread, and the caller's thread reports each step where it takes
-  // part in the loop (a sequential backend; VTK 9.2's STDThread pool runs the loop on its own
-  // threads, and then only the end is reported). What the report throws (Aborted) stops the
-  // items not yet begun.
+  if (!Installed())
+  {
+    SerialWithProgress(begin, end, body, progress, steps);
+    return;
+  }
+  // One loop (slices with barriers between them cost fandisk's 2D maps 0.3-0.7 s) on a thread
+  // of its own, which hands it to the backend; the caller's thread waits for each step and
+  // reports it. A pool (VTK's STDThread) runs the loop on its own threads, so a caller taking
+  // part in it could report only the end. What a report throws (Aborted) stops the items not
+  // yet begun, and comes out here once the loop has ended.
   const long long count = end - begin;
-  const std::thread::id caller = std::this_thread::get_id();
   std::atomic<long long> done{ 0 };
   std::atomic<bool> stop{ false };
-  std::exception_ptr stopped; // set on the caller's thread only
-  long long reported = 0;     // steps reported, on the caller's thread only
-  ParallelFor(begin, end, [&](long long first, long long last) {
-    for (long long i = first; i < last && !stop; ++i)
+  std::mutex guard;
+  std::condition_variable stepped;
+  bool finished = false;
+  std::exception_ptr failure, stopped;
+  std::thread loop([&] {
+    try
     {
-      body(i, i + 1);
-      const long long step = (++done) * steps / std::max<long long>(1, count);
-      if (std::this_thread::get_id() != caller || step <= reported)
-        continue;
-      reported = step;
-      try
-      {
-        progress(double(done) / double(count));
-      }
-      catch (...)
-      {
-        stopped = std::current_exception();
-        stop = true;
-      }
+      ParallelFor(begin, end, [&](long long first, long long last) {
+        for (long long i = first; i < last && !stop; ++i)
+        {
+          body(i, i + 1);
+          const long long now = ++done;
+          if (now * steps / count > (now - 1) * steps / count)
+            stepped.notify_one();
+        }
+      });
     }
+    catch (...)
+    {
+      failure = std::current_exception();
+    }
+    {
+      std::lock_guard<std::mutex> lock(guard);
+      finished = true;
+    }
+    stepped.notify_one();
   });
+  long long reported = 0;
+  for (bool last = false; !last;)
+  {
+    {
+      // The timeout covers a notification sent between the check and the wait.
+      std::unique_lock<std::mutex> lock(guard);
+      stepped.wait_for(lock, std::chrono::milliseconds(50),
+        [&] { return finished || done * steps / count > reported; });
+      last = finished;
+    }
+    const long long now = done, step = now * steps / count;
+    if (step <= reported || stopped)
+      continue;
+    reported = step;
+    try
+    {
+      progress(double(now) / double(count));
+    }
+    catch (...)
+    {
+      stopped = std::current_exception();
+      stop = true;
+    }
+  }
+  loop.join();
   if (stopped)
     std::rethrow_exception(stopped);
+  if (failure)
+    std::rethrow_exception(failure);
   if (reported < steps)
-    progress(1.0); // the last items were done on other threads
+    progress(1.0);
 }
 }

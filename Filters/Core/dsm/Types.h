@@ -105,9 +105,10 @@ void SetParallelFor(ParallelForFunction function);
 void ParallelFor(long long begin, long long end, const std::function<void(long long, long long)>& body);
 
 // The same with `progress` (the fraction of [begin, end) done) called on the caller's thread
-// each time another 1/`steps` of the items is done there (where the backend runs items on the
-// calling thread), and 1 at the end; an Aborted it throws stops the items not yet begun and
-// comes out here. `progress` is never called on another thread.
+// as each further 1/`steps` of the items is done (on whichever threads the backend runs them;
+// with an installed backend the loop runs on a thread of its own while the caller reports, so
+// steps done close together are reported once), and 1 at the end; an Aborted it throws stops
+// the items not yet begun and comes out here. `progress` is never called on another thread.
 // `progress` mapped onto [from, to] of a caller's range (empty if it is).
 inline ProgressCallback ProgressPart(const ProgressCallback& progress, double from, double to)
 {
