@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "DualSheetConversion.h"
+#include "ParallelRuns.h"
 
 #include "dsm/Isolated.h"
 
@@ -41,6 +42,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <thread>
 
 namespace dsm
 {
@@ -152,12 +154,20 @@ CoresForThisUpdate::CoresForThisUpdate()
   const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
   if ((chosen && *chosen) || std::string(vtkSMPTools::GetBackend()) != "Sequential")
     return;
-  if (vtkSMPTools::SetBackend("STDThread"))
-    this->Previous = "Sequential";
+  if (!vtkSMPTools::SetBackend("STDThread"))
+    return;
+  this->Previous = "Sequential";
+  if (const int ranks = RanksOnThisMachine(); ranks > 1)
+  {
+    this->PreviousThreads = vtkSMPTools::GetEstimatedNumberOfThreads();
+    vtkSMPTools::Initialize(std::max(1, int(std::thread::hardware_concurrency()) / ranks));
+  }
 }
 
 CoresForThisUpdate::~CoresForThisUpdate()
 {
+  if (this->PreviousThreads > 0)
+    vtkSMPTools::Initialize(this->PreviousThreads);
   if (!this->Previous.empty())
     vtkSMPTools::SetBackend(this->Previous.c_str());
 }

@@ -38,7 +38,8 @@ void UseSMPTools();
 // For the life of one update (a filter's RequestData): VTK's STDThread pool where the SMP
 // backend is the sequential one that Debian's ParaView, pvpython and pvbatch start on and the
 // user chose none (VTK_SMP_BACKEND_IN_USE unset), so the filters use the cores as the
-// command-line tools do; the backend is set back after. A backend the user chose (the variable,
+// command-line tools do, the ranks of an MPI run on one machine sharing its cores
+// (RanksOnThisMachine); the backend is set back after. A backend the user chose (the variable,
 // or vtkSMPTools::SetBackend to another) is left as it is. The mesh is the same point for point
 // (the loops split their work by its size, not by the threads).
 class CoresForThisUpdate
@@ -53,6 +54,7 @@ public:
 
 private:
   std::string Previous; // empty: nothing was switched
+  int PreviousThreads = 0; // > 0: the pool's threads were set for this update
 };
 
 // OFF through Filters/Core; STL, OBJ, PLY and VTP through VTK's readers.

@@ -17,6 +17,7 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <numeric>
 #include <vector>
 
@@ -81,6 +82,15 @@ vtkSmartPointer<vtkDataObject> Merge(const std::vector<vtkDataObject*>& pieces)
   merged->GetFieldData()->ShallowCopy(pieces[0]->GetFieldData());
   return merged;
 }
+}
+
+int RanksOnThisMachine()
+{
+  for (const char* name : { "OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS" })
+    if (const char* value = std::getenv(name); value && std::atoi(value) > 0)
+      return std::atoi(value);
+  vtkMultiProcessController* controller = Parallel();
+  return controller ? controller->GetNumberOfProcesses() : 1;
 }
 
 bool IsFirstRank()

@@ -21,6 +21,11 @@ namespace vtk
 {
 bool IsFirstRank();
 
+// The ranks of this run on this machine, which share its cores: the MPI launcher's count of
+// local ranks (Open MPI's OMPI_COMM_WORLD_LOCAL_SIZE, MPICH's MPI_LOCALNRANKS), else every
+// rank of the run (mpiexec on one workstation); 1 in a serial run.
+int RanksOnThisMachine();
+
 // A filter's first step in a parallel run: false on the ranks after the first, whose outputs it
 // clears (the filter then returns 1: an empty piece is no error).
 bool WorksOnThisRank(vtkAlgorithm* algorithm);

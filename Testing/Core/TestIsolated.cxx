@@ -139,10 +139,11 @@ TEST(Isolated, TheTruncatedDataOfARequestIsAnErrorNotAHugeAllocation)
   EXPECT_THROW(huge.Get<double>(), dsm::InputError);
 }
 
-TEST(Parallel, AnExceptionInAChunkComesOutOfParallelForOnItsThread)
+namespace
 {
-  // A backend that runs each half on a thread of its own, as vtkSMPTools does: an exception
-  // left in a chunk would reach std::terminate there.
+// A backend that runs each half of a loop on a thread of its own, as vtkSMPTools' pool does.
+void UseTwoThreads()
+{
   dsm::SetParallelFor([](long long begin, long long end, const std::function<void(long long, long long)>& body) {
     const long long middle = begin + (end - begin) / 2;
     std::thread first([&] { body(begin, middle); });
@@ -150,6 +151,13 @@ TEST(Parallel, AnExceptionInAChunkComesOutOfParallelForOnItsThread)
     first.join();
     second.join();
   });
+}
+}
+
+TEST(Parallel, AnExceptionInAChunkComesOutOfParallelForOnItsThread)
+{
+  // An exception left in a chunk would reach std::terminate on its thread.
+  UseTwoThreads();
   std::vector<int> values(10, 0);
   EXPECT_THROW(dsm::ParallelFor(0, 10,
                  [&](long long b, long long e) {
@@ -204,13 +212,7 @@ TEST(Parallel, ParallelForWithProgressReportsEachStepAndStopsAtAnAbort)
 // exception of an item comes out too.
 TEST(Parallel, ProgressComesOnTheCallersThreadWhereAPoolRunsTheLoop)
 {
-  dsm::SetParallelFor([](long long begin, long long end, const std::function<void(long long, long long)>& body) {
-    const long long middle = begin + (end - begin) / 2;
-    std::thread first([&] { body(begin, middle); });
-    std::thread second([&] { body(middle, end); });
-    first.join();
-    second.join();
-  });
+  UseTwoThreads();
   const std::thread::id caller = std::this_thread::get_id();
   std::atomic<int> done{ 0 };
   const auto slowItems = [&](long long b, long long e) {

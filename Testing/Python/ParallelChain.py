@@ -22,6 +22,7 @@ for name, subdivisions in (("cylinder-ogrid", 2), ("fandisk", 2)):
                                         validator.GetProperty("Report").GetElement(0).splitlines()[0]))
     mesh.UpdatePropertyInformation()
     timings = mesh.GetProperty("Timings").GetElement(0).splitlines()
+    print("%s: %s" % (name, timings[0]))
     for maps in ("2D", "3D"):
         shared = [line for line in timings if line.startswith(maps + " maps shared")]
         print("%s: %s" % (name, shared[0] if shared else maps + " maps not shared"))

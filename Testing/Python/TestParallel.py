@@ -36,6 +36,9 @@ check("cylinder-ogrid: fetched domain of" in out and "fandisk: fetched domain of
 for name, hexes in (("cylinder-ogrid", 640), ("fandisk", 2496)):
     check("%s: %d hexes; report: VALID hex mesh: %d hexes" % (name, hexes, hexes) in out,
           "%s: the validator's verdict is the whole mesh's (%d hexes, valid)" % (name, hexes))
+    # The two ranks share this machine's cores: each update runs on its half of them.
+    threads = "%s: threads: STDThread, %d threads" % (name, max(1, (os.cpu_count() or 1) // 2))
+    check(threads in out, "%s: each rank's update on its share of the cores (%s)" % (name, threads))
     for maps, items in (("2D", "faces"), ("3D", "cells")):
         match = re.search(r"%s: %s maps shared by 2 processes: (\d+) of (\d+) dual %s mapped here, 0 again" % (name, maps, items), out)
         check(match is not None and 0 < int(match.group(1)) < int(match.group(2)),
