@@ -86,6 +86,11 @@ foreach (name IN LISTS python_tests)
     ENVIRONMENT "${environment}")
 endforeach ()
 
+# After the set-up every package it lists is installed: a name dpkg never reports installed (a
+# virtual package such as libexpat-dev) made every later set-up run apt-get again.
+add_test(NAME setup.EveryPackageIsInstalled COMMAND "${CMAKE_SOURCE_DIR}/scripts/setup" --missing)
+set_tests_properties(setup.EveryPackageIsInstalled PROPERTIES LABELS core)
+
 # The GUI: the plugin loads in paraview and the chain renders in its view.
 find_program(PARAVIEW_GUI paraview REQUIRED)
 add_test(NAME gui.LoadPluginAndRender
