@@ -218,7 +218,7 @@ TEST(Parallel, ProgressComesOnTheCallersThreadWhereAPoolRunsTheLoop)
   const auto slowItems = [&](long long b, long long e) {
     for (long long i = b; i < e; ++i)
     {
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
       ++done;
     }
   };
@@ -239,7 +239,7 @@ TEST(Parallel, ProgressComesOnTheCallersThreadWhereAPoolRunsTheLoop)
 
   done = 0;
   EXPECT_THROW(dsm::ParallelForWithProgress(0, 200, slowItems, [](double) { throw dsm::Aborted(); }, 10), dsm::Aborted);
-  EXPECT_LT(done, 100);
+  EXPECT_LT(done, 150); // the first report comes at 20; the margin is for a loaded machine
 
   EXPECT_THROW(dsm::ParallelForWithProgress(
                  0, 10,

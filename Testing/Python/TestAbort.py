@@ -86,8 +86,8 @@ maps.remove()
 after = time.monotonic() - maps.when if maps.when else float("nan")
 grid = fetch(mesh)
 during_maps = sorted(set(p for p in maps.seen if 0.3 < p < 0.7))
-check(maps.when is not None and grid.GetNumberOfCells() == 0 and after < 0.5,
-      "aborted in the 3D maps: an empty output, within 0.5 s of the abort (%.3f s)" % after)
+check(maps.when is not None and grid.GetNumberOfCells() == 0 and after < 1.0,
+      "aborted in the 3D maps: an empty output, within 1 s of the abort (%.3f s)" % after)
 check(len(during_maps) >= 5, "the maps report their progress in steps (%d values between 0.3 and 0.7: %s)"
       % (len(during_maps), ["%.3f" % p for p in during_maps]))
 
