@@ -6,6 +6,7 @@
 
 #include "dsm/AtomicWrite.h"
 #include "dsm/Tetrahedralize.h"
+#include "DualSheetConversion.h"
 #include "vtkDualSheetConfigurationReader.h"
 #include "vtkDualSheetIntersect.h"
 #include "vtkHexLayoutExtract.h"
@@ -166,8 +167,7 @@ private:
 // fandisk at 2 per side 9.9 s -> 8.7 s).
 inline void UseTheCores()
 {
-  const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
-  if (!(chosen && *chosen) && std::string(vtkSMPTools::GetBackend()) == "Sequential")
+  if (dsm::vtk::SequentialByDefault())
     vtkSMPTools::SetBackend("STDThread");
 }
 

@@ -149,12 +149,15 @@ void UseSMPTools()
   (void)installed;
 }
 
-CoresForThisUpdate::CoresForThisUpdate()
+bool SequentialByDefault()
 {
   const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
-  if ((chosen && *chosen) || std::string(vtkSMPTools::GetBackend()) != "Sequential")
-    return;
-  if (!vtkSMPTools::SetBackend("STDThread"))
+  return !(chosen && *chosen) && std::string(vtkSMPTools::GetBackend()) == "Sequential";
+}
+
+CoresForThisUpdate::CoresForThisUpdate()
+{
+  if (!SequentialByDefault() || !vtkSMPTools::SetBackend("STDThread"))
     return;
   this->Previous = "Sequential";
   if (const int ranks = RanksOnThisMachine(); ranks > 1)

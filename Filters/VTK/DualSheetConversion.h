@@ -35,6 +35,11 @@ namespace vtk
 // Makes dsm::ParallelFor run on vtkSMPTools (ParaView's SMP backend).
 void UseSMPTools();
 
+// VTK runs on its sequential backend (where Debian's ParaView, pvpython and pvbatch start) and
+// the user chose none (VTK_SMP_BACKEND_IN_USE unset): the command-line tools then switch to the
+// STDThread pool for good, the filters for each update (CoresForThisUpdate).
+bool SequentialByDefault();
+
 // For the life of one update (a filter's RequestData): VTK's STDThread pool where the SMP
 // backend is the sequential one that Debian's ParaView, pvpython and pvbatch start on and the
 // user chose none (VTK_SMP_BACKEND_IN_USE unset), so the filters use the cores as the

@@ -856,7 +856,7 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
   std::vector<Vec3> alone = recovered;
   SmoothingResult other = result;
   Smooth(alone, hexes, places, distance, options.SmoothingIterations, {}, options, other, true,
-    ProgressPart(progress, 0.9, 1), from.Settled);
+    ProgressPart(progress, 0.9, 1), settled);
   result.ShapeSeconds = other.ShapeSeconds; // both tries, whichever is kept
   result.ShapeIterations = other.ShapeIterations;
   result.ShapeHexesMoved = other.ShapeHexesMoved;
