@@ -309,6 +309,35 @@ TEST(HarmonicPrimalization, FandiskMapsKeepNoFoldBetweenBoundaryPointsAndReportE
   EXPECT_NE(maps.Timings.find(" -> " + std::to_string(folded) + "\n"), std::string::npos) << maps.Timings;
 }
 
+// With RemeshFoldedCells the O-grid's 3D maps are injective: the edge splits leave 45 folded
+// tets, slivers of the refined mesh with their four corners on one face of their cell, flat in
+// space and in the map, which no free point could open; the cells that keep them are remeshed
+// inside their faces (TetGen, with a minimum dihedral angle) and mapped again. The faces stay,
+// so the 2D maps are the same, and the lattice is valid.
+TEST(HarmonicPrimalization, OGridMapsAreInjectiveAfterTheFoldedCellsAreRemeshed)
+{
+  const ChainRun r = RunDataConfiguration("cylinder-ogrid.json");
+  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  dsm::PrimalizationMaps maps =
+    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  EXPECT_GT(dsm::InvertedMapTets(maps), 0) << "the default leaves folds here (45 on 2026-12-25)";
+  dsm::UntanglingOptions remeshing = dsm::CellMapUntangling();
+  remeshing.RemeshFoldedCells = true;
+  maps.Cells = dsm::ParameterizeDualCells(maps.Refined, maps.Faces, {}, remeshing);
+  int folded = 0;
+  for (const dsm::DualCellMap& cell : maps.Cells)
+    for (const auto& t : cell.Tets)
+    {
+      const dsm::Vec3& a = cell.UVW[size_t(t[0])];
+      folded += (cell.UVW[size_t(t[1])] - a).cross(cell.UVW[size_t(t[2])] - a).dot(cell.UVW[size_t(t[3])] - a) <= 0;
+    }
+  EXPECT_EQ(folded, 0);
+  EXPECT_EQ(dsm::InvertedMapTets(maps), 0);
+  const dsm::HexMesh mesh = dsm::GenerateHexLattice(maps.Refined, maps.Cells, std::vector<std::array<int, 2>>(5, { 2, 2 }));
+  const dsm::HexMeshReport report = dsm::ValidateHexMesh(mesh.Points, mesh.Hexes);
+  EXPECT_TRUE(report.Valid()) << report.Describe();
+}
+
 // The final adjustment does not follow the last digits of its input: fandisk's lattice, moved by
 // 1e-12 of a hex edge (what another summation order would change), ends with nearly the same
 // mean and 1st percentile (before each round of the shape optimization converged and step 5b

@@ -346,6 +346,55 @@ TEST(CellRefinement, SplitsAnInteriorEdgeBetweenBoundaryPointsAndNothingElse)
   EXPECT_EQ(dsm::SplitInteriorEdgesBetweenBoundaryPoints(o.Points, o.OnBoundary, o.Tets), 0);
 }
 
+// The cell's tets made anew by TetGen inside its boundary triangles: the same triangles on the
+// same points (so the faces' maps and the neighbours stay), every tet positive, the same volume,
+// and what TetGen adds strictly inside. A unit cube cut into Kuhn's six tets around its diagonal.
+TEST(CellRefinement, RemeshedCellKeepsItsBoundaryTrianglesAndVolume)
+{
+  std::vector<Vec3> box;
+  for (int k = 0; k < 8; ++k)
+    box.emplace_back(k & 1, (k >> 1) & 1, (k >> 2) & 1);
+  std::vector<std::array<int, 4>> tets; // Kuhn's six tets around the diagonal 0-7
+  for (const auto& path : std::vector<std::array<int, 2>>{ { 1, 3 }, { 1, 5 }, { 2, 3 }, { 2, 6 }, { 4, 5 }, { 4, 6 } })
+  {
+    std::array<int, 4> t{ 0, path[0], path[1], 7 };
+    if (Volume(box, t) < 0)
+      std::swap(t[1], t[2]);
+    tets.push_back(t);
+  }
+  double volume = 0;
+  for (const auto& t : tets)
+  {
+    ASSERT_GT(Volume(box, t), 0);
+    volume += Volume(box, t);
+  }
+  ASSERT_NEAR(volume, 1, 1e-15);
+  const dsm::RemeshedCell remeshed = dsm::RemeshCellInterior(box, tets, 5);
+  ASSERT_EQ(remeshed.Kept.size(), 8u); // every corner is on a boundary triangle
+  for (size_t i = 0; i < remeshed.Kept.size(); ++i)
+    EXPECT_EQ(remeshed.XYZ[i], box[size_t(remeshed.Kept[i])]);
+  std::set<std::array<int, 3>> before = BoundaryTriangles(tets), after;
+  for (auto f : BoundaryTriangles(remeshed.Tets))
+  {
+    for (int& p : f)
+    {
+      ASSERT_LT(size_t(p), remeshed.Kept.size()) << "a point of TetGen's on the boundary";
+      p = remeshed.Kept[size_t(p)];
+    }
+    after.insert(dsm::SortedFace(f));
+  }
+  EXPECT_EQ(after, before);
+  double remeshedVolume = 0;
+  for (const auto& t : remeshed.Tets)
+  {
+    EXPECT_GT(Volume(remeshed.XYZ, t), 0);
+    remeshedVolume += Volume(remeshed.XYZ, t);
+  }
+  EXPECT_NEAR(remeshedVolume, volume, 1e-12);
+  for (size_t i = remeshed.Kept.size(); i < remeshed.XYZ.size(); ++i)
+    EXPECT_TRUE((remeshed.XYZ[i].array() > 0).all() && (remeshed.XYZ[i].array() < 1).all()) << remeshed.XYZ[i].transpose();
+}
+
 TEST(CellRefinement, OnlyWhereAsked)
 {
   Octahedron o;

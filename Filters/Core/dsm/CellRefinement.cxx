@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/CellRefinement.h"
 
+#include "dsm/TetGen.h"
+
 #include <map>
 #include <set>
+#include <sstream>
 
 namespace dsm
 {
@@ -100,6 +103,80 @@ int SplitInteriorEdgesBetweenBoundaryPoints(std::vector<Vec3>& xyz, std::vector<
   SplitEdgesAtMidpoints(xyz, tets, split);
   onBoundary.resize(xyz.size(), 0);
   return int(xyz.size()) - before;
+}
+
+namespace
+{
+using Triangle = std::array<int, 3>;
+
+// The faces that one tet uses, outward as the tet has them (the cell's boundary triangles).
+std::vector<Triangle> FacesUsedOnce(const std::vector<std::array<int, 4>>& tets)
+{
+  std::map<Triangle, std::pair<Triangle, int>> uses; // sorted -> oriented, count
+  for (const auto& t : tets)
+    for (const auto& f : TetFaces)
+    {
+      const Triangle oriented{ t[f[0]], t[f[1]], t[f[2]] };
+      Triangle key = oriented;
+      std::sort(key.begin(), key.end());
+      auto& use = uses[key];
+      use.first = oriented;
+      ++use.second;
+    }
+  std::vector<Triangle> once;
+  for (const auto& [key, use] : uses)
+    if (use.second == 1)
+      once.push_back(use.first);
+  return once;
+}
+
+std::set<Triangle> SortedSet(const std::vector<Triangle>& triangles)
+{
+  std::set<Triangle> sorted;
+  for (Triangle t : triangles)
+  {
+    std::sort(t.begin(), t.end());
+    sorted.insert(t);
+  }
+  return sorted;
+}
+}
+
+RemeshedCell RemeshCellInterior(const std::vector<Vec3>& xyz, const std::vector<std::array<int, 4>>& tets,
+  double minimumDihedralDegrees)
+{
+  const std::vector<Triangle> boundary = FacesUsedOnce(tets);
+  RemeshedCell cell;
+  std::vector<int> newIndex(xyz.size(), -1);
+  TetGenInput in;
+  for (const Triangle& t : boundary)
+  {
+    std::vector<int> facet;
+    for (int p : t)
+    {
+      if (newIndex[p] < 0)
+      {
+        newIndex[p] = int(cell.Kept.size());
+        cell.Kept.push_back(p);
+        in.Points.push_back(xyz[p]);
+      }
+      facet.push_back(newIndex[p]);
+    }
+    in.Facets.push_back(facet);
+  }
+  // The radius-edge bound is left out (1e3): it would add points all over the cell.
+  std::ostringstream switches;
+  switches << "pYzQq1000/" << minimumDihedralDegrees;
+  const double limit = std::max(10.0, 2e-3 * double(in.Points.size()));
+  TetGenOutput out = RunTetGen(in, switches.str(), "remeshing a dual cell", limit);
+  std::vector<Triangle> kept;
+  for (const Triangle& t : boundary)
+    kept.push_back({ newIndex[t[0]], newIndex[t[1]], newIndex[t[2]] });
+  if (SortedSet(FacesUsedOnce(out.Tets)) != SortedSet(kept))
+    throw InputError("remeshing a dual cell (TetGen) changed its boundary triangles");
+  cell.XYZ = std::move(out.Points);
+  cell.Tets = std::move(out.Tets);
+  return cell;
 }
 
 int RefineDomainAround(TetMesh& mesh, const std::vector<Vec3>& where, double reach)

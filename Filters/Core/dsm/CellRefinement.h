@@ -23,6 +23,30 @@ constexpr int CellRefinementRounds = 3;
 int SplitInteriorEdgesBetweenBoundaryPoints(std::vector<Vec3>& xyz, std::vector<char>& onBoundary,
   std::vector<std::array<int, 4>>& tets, const std::vector<char>& where = {});
 
+// The dihedral angles RemeshWhereStillFolded asks of TetGen (UntanglingOptions::RemeshFoldedCells),
+// one attempt each while the map folds (fandisk, 2 per side, measured alone: 5 degrees left 20
+// folded tets of 52, 10 left 15).
+constexpr double CellRemeshDihedralDegrees[] = { 5, 10 };
+
+// A dual cell's tets made anew inside its boundary triangles (ours, not the paper's), for a map
+// that splitting edges leaves folded: there the folds are slivers of the refined mesh, tets with
+// three corners on one face of the cell and a free point split off an edge, flat in space and
+// so in the map; no place of the free point opens them (measured on the O-grid: a linear program
+// over its place, its neighbours where they are, has no solution with every tet around it
+// positive). TetGen meshes the cell with dihedral angles of at least `minimumDihedralDegrees`
+// (-q) and keeps the boundary triangles as they are (-Y: no point on them, so the faces' 2D maps
+// and the neighbouring cells do not change). The cell's interior points are replaced. `xyz` and
+// `tets` as above, positively oriented.
+struct RemeshedCell
+{
+  std::vector<int> Kept;                // per new point below Kept.size(): its index in `xyz`
+  std::vector<Vec3> XYZ;                // the kept points, then TetGen's (inside the cell)
+  std::vector<std::array<int, 4>> Tets; // positively oriented
+};
+// Throws InputError where TetGen fails or does not keep the boundary triangles.
+RemeshedCell RemeshCellInterior(const std::vector<Vec3>& xyz, const std::vector<std::array<int, 4>>& tets,
+  double minimumDihedralDegrees);
+
 // Local refinement of the domain (ours, not the paper's), where the tets cannot represent an
 // element (ResolutionError): every interior edge of the tets whose centroid lies within `reach`
 // of a point of `where` is split at its middle, with the tets around it (the mesh stays

@@ -395,6 +395,64 @@ void OpenFoldsBetweenBoundaryPoints(DualCellMap& cell, const std::unordered_map<
   if (CountInverted(refined.UVW, refined.Tets) < CountInverted(cell.UVW, cell.Tets))
     cell = std::move(refined);
 }
+
+int FoldsBetweenBoundaryPoints(const DualCellMap& cell, const std::unordered_map<int, Vec3>& fixed)
+{
+  return int(std::count_if(cell.Tets.begin(), cell.Tets.end(), [&](const std::array<int, 4>& t) {
+    return IsInverted(cell.UVW, t) &&
+      std::all_of(t.begin(), t.end(), [&](int p) { return fixed.count(cell.Points[size_t(p)]) > 0; });
+  }));
+}
+
+// The cell remeshed inside its faces with dihedral angles of at least `degrees`
+// (RemeshCellInterior) and mapped again; the cell as it was where TetGen cannot.
+DualCellMap RemeshedAndMapped(const DualCellMap& cell, double degrees, const std::unordered_map<int, Vec3>& fixed,
+  const UntanglingOptions& untangling)
+{
+  RemeshedCell remeshed;
+  try
+  {
+    remeshed = RemeshCellInterior(cell.XYZ, cell.Tets, degrees);
+  }
+  catch (const InputError&)
+  {
+    return cell;
+  }
+  DualCellMap again = cell;
+  again.Points.clear();
+  for (int p : remeshed.Kept)
+    again.Points.push_back(cell.Points[p]);
+  again.AddedPoints = int(remeshed.XYZ.size() - remeshed.Kept.size());
+  for (int k = 0; k < again.AddedPoints; ++k)
+    again.Points.push_back(-1 - k);
+  again.XYZ = std::move(remeshed.XYZ);
+  again.Tets = std::move(remeshed.Tets);
+  SolveCellMap(again, fixed, untangling);
+  if (CountInverted(again.UVW, again.Tets) > 0)
+    RefineWhereFolded(again, fixed, untangling);
+  OpenFoldsBetweenBoundaryPoints(again, fixed, untangling);
+  return again;
+}
+
+// Where the map still folds after the refinement: the cell remeshed, at each angle of
+// CellRemeshDihedralDegrees while it folds, and the map that folds least kept.
+void RemeshWhereStillFolded(DualCellMap& cell, const std::unordered_map<int, Vec3>& fixed,
+  const UntanglingOptions& untangling)
+{
+  if (!untangling.RemeshFoldedCells)
+    return;
+  for (double degrees : CellRemeshDihedralDegrees)
+  {
+    const int folded = CountInverted(cell.UVW, cell.Tets);
+    if (folded == 0)
+      return;
+    DualCellMap again = RemeshedAndMapped(cell, degrees, fixed, untangling);
+    // Folds of four boundary corners are the ones nothing after this could open.
+    if (CountInverted(again.UVW, again.Tets) < folded &&
+      FoldsBetweenBoundaryPoints(again, fixed) <= FoldsBetweenBoundaryPoints(cell, fixed))
+      cell = std::move(again);
+  }
+}
 }
 
 std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const std::vector<DualFaceMap>& faces,
@@ -423,6 +481,7 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
     if (cell.InvertedTets > 0)
       RefineWhereFolded(cell, fixed, options);
     OpenFoldsBetweenBoundaryPoints(cell, fixed, options);
+    RemeshWhereStillFolded(cell, fixed, options);
     cell.InvertedTets = CountInverted(cell.UVW, cell.Tets);
     if (cell.AddedPoints > 0)
       cell.InvertedBeforeRefinement = before;

@@ -42,6 +42,12 @@ struct UntanglingOptions
   bool Feasible = true;
   // False: the vertex-by-vertex repair only (see CellMapUntangling).
   bool Optimize = true;
+  // 3D maps only (ParameterizeDualCells): a cell whose map still folds after the edge splits is
+  // remeshed inside its faces and mapped again (RemeshCellInterior in CellRefinement.h). Off by
+  // default: measured on 2026-12-25 it takes the O-grid's folded map tets from 45 to 0 at the same
+  // hexes, but fandisk's (2 per side) from 52 to 18 with its worst hex from 0.035 to 0.020 (three
+  // seeds of dsm-benchmark-adjustment's jitter: 0.0195-0.0199) and its 3D maps from 0.8 to 2.3 s.
+  bool RemeshFoldedCells = false;
   // A simplex counts as folded when its signed measure is at most this fraction of the product
   // of its edge lengths from corner 0: 0 for the maps; the hex stage gives the scaled Jacobian
   // floor, as a hex's corner tet is its scaled Jacobian at that corner.
