@@ -1077,3 +1077,33 @@ TEST(Primalization, FandisksWarmReSubdivisionIsAsGoodAsFromTheLattice)
   EXPECT_GT(warm.Report.Percentile1ScaledJacobian, 0.60);
   EXPECT_GT(warm.Report.Percentile5ScaledJacobian, 0.81);
 }
+
+// A shape round that uses all its iterations and lowers the mean is tried again with half of
+// them: fandisk at 3 per side (8,424 hexes) stopped after its third round of 400 (mean 0.907 ->
+// 0.905) at mean 0.928, 1st percentile 0.40, 36 hexes below 0.3; with rounds of 200 and 100 after
+// it, 0.953, 0.60 and 19 (2026-12-25). Valid, every feature, either way.
+TEST(HexSmoothing, AShapeRoundThatWentTooFarIsTriedAgainWithHalfTheIterations)
+{
+  const ChainRun r = RunDataConfiguration("fandisk.json");
+  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  const dsm::PrimalizationMaps maps =
+    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  const std::vector<std::array<int, 2>> three(r.Sheets.size(), { 3, 3 });
+  dsm::PrimalizationOptions once;
+  once.Adjustment.ShapeOptimizationFewestIterations = 0;
+  const dsm::PrimalizationResult halved = dsm::PrimalizeWithMaps(maps, three, {});
+  const dsm::PrimalizationResult stopped = dsm::PrimalizeWithMaps(maps, three, once);
+  for (const dsm::PrimalizationResult* p : { &halved, &stopped })
+  {
+    ASSERT_TRUE(p->Accepted()) << p->Refusal;
+    EXPECT_EQ(p->Mesh.Hexes.size(), 8424u);
+    EXPECT_EQ(p->Report.FeatureNodesMissing + p->Report.FeatureArcsMissing, 0) << p->Report.Describe();
+  }
+  std::cout << "halved: " << halved.Report.Describe() << "\nstopped: " << stopped.Report.Describe() << std::endl;
+  EXPECT_GT(halved.Adjustment.ShapeRoundsHalved, 0);
+  EXPECT_EQ(stopped.Adjustment.ShapeRoundsHalved, 0);
+  EXPECT_GT(halved.Report.MeanScaledJacobian, 0.945);
+  EXPECT_GT(halved.Report.Percentile1ScaledJacobian, 0.55);
+  EXPECT_GT(halved.Report.MeanScaledJacobian, stopped.Report.MeanScaledJacobian + 0.01);
+  EXPECT_GE(halved.Report.MinScaledJacobian, stopped.Report.MinScaledJacobian);
+}

@@ -685,6 +685,7 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
   MeshQuality before = QualityOf(quality, options.ScaledJacobianFloor);
   result.MeanBeforeShapeOptimization = result.MeanAfterShapeOptimization = before.Mean;
   std::vector<char> moves;
+  int budget = options.ShapeOptimizationIterations; // halved after a round that went too far
   for (int round = 0; round < options.ShapeOptimizationRounds; ++round)
   {
     if (before.Below > 0)
@@ -711,7 +712,7 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
     const PatternShapes<3> shapes = CornerTetShapes(points, near);
     const HexVertexPlaces onPlaces(places, distance, freedom);
     const int iterations =
-      SmoothMap<3>(points, tets, fixed, shapes, options.Untangling, freedom, &onPlaces, options.ShapeOptimizationIterations);
+      SmoothMap<3>(points, tets, fixed, shapes, options.Untangling, freedom, &onPlaces, budget);
     result.ShapeIterations += iterations;
     result.ShapeHexesMoved += static_cast<long long>(near.size());
     if (iterations == 0)
@@ -728,7 +729,12 @@ void OptimizeShapes(std::vector<Vec3>& points, const std::vector<std::array<int,
     if (after.Below > 0 || after.Minimum < before.Minimum || after.Mean <= result.MeanAfterShapeOptimization)
     {
       points = kept;
-      return;
+      if (iterations < budget || options.ShapeOptimizationFewestIterations <= 0 ||
+        budget / 2 < options.ShapeOptimizationFewestIterations)
+        return;
+      budget /= 2;
+      ++result.ShapeRoundsHalved;
+      continue;
     }
     result.MeanAfterShapeOptimization = after.Mean;
     before = after;

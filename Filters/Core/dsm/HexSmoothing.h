@@ -59,6 +59,15 @@ struct FinalAdjustmentOptions
   // stopped midway; 0.9622-0.9636 with 400, the same as with 1000, in 0.3 s more than 200.
   int ShapeOptimizationRounds = 8;
   int ShapeOptimizationIterations = 400;
+  // A round that uses all its iterations and does not raise the mean is tried again from where
+  // it started with half of them (each try a round), while they are at least this many: a long
+  // unconverged round slides the vertices far along the tangent planes it started with, and
+  // putting them back on the surface took back more than it gained. Fandisk at 3 per side
+  // (8,424 hexes; 2026-12-25): the third round of 400 lowered the mean (0.907 -> 0.905) and
+  // ended it at mean 0.928, 1st percentile 0.40, 36 hexes below 0.3; with the halving, rounds of
+  // 200 and 100 go on to mean 0.953, 1st percentile 0.60, 19 below 0.3. 0 turns it off; where
+  // every round raises the mean (fandisk at 2 per side) nothing changes.
+  int ShapeOptimizationFewestIterations = 50;
   // Each round moves the vertices of the hexes below this scaled Jacobian and of those within
   // this many rings of hexes around them, so that its cost follows the hexes that are not yet
   // near-perfect, not the mesh. The O-grid at 8 per side, 41k hexes: 24 s of final adjustment
@@ -92,6 +101,7 @@ struct SmoothingResult
   // Step 3's rounds kept, and the mean scaled Jacobian before and after them; its L-BFGS
   // iterations and the hexes its rounds moved, summed over every round tried.
   int ShapeRoundsKept = 0, ShapeIterations = 0;
+  int ShapeRoundsHalved = 0; // tried again with half the iterations (ShapeOptimizationFewestIterations)
   long long ShapeHexesMoved = 0;
   // Whether the start moves were given, and taken.
   bool StartMovesGiven = false, StartMovesTaken = false;

@@ -422,7 +422,7 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
        << (a.UntanglingKept ? "" : "; not kept: the one-by-one moves alone did better") << ")\nmin scaled Jacobian "
        << a.MinScaledJacobianBefore << " -> " << a.MinScaledJacobianAfter << "\nsteps of the final adjustment: recovery "
        << a.RecoverySeconds << " s, untangling " << a.UntanglingSeconds << " s, shape optimization " << a.ShapeSeconds
-       << " s (" << a.ShapeRoundsKept << " rounds kept, " << a.ShapeIterations << " L-BFGS iterations over "
+       << " s (" << a.ShapeRoundsKept << " rounds kept, " << a.ShapeRoundsHalved << " tried again with half the iterations, " << a.ShapeIterations << " L-BFGS iterations over "
        << a.ShapeHexesMoved << " hexes in all), smoothing and worst hexes " << a.SmoothingSeconds << " s\n";
   result.Timings += line.str();
   result.Report = ValidateHexMesh(result.Mesh.Points, result.Mesh.Hexes, adjustment.ScaledJacobianFloor, options.QualityThreshold);
