@@ -1102,8 +1102,12 @@ TEST(HexSmoothing, AShapeRoundThatWentTooFarIsTriedAgainWithHalfTheIterations)
   std::cout << "halved: " << halved.Report.Describe() << "\nstopped: " << stopped.Report.Describe() << std::endl;
   EXPECT_GT(halved.Adjustment.ShapeRoundsHalved, 0);
   EXPECT_EQ(stopped.Adjustment.ShapeRoundsHalved, 0);
+  // README's quality table: min 0.027, 1st percentile 0.601, 5th 0.721, mean 0.953, 19 below 0.3.
+  EXPECT_GT(halved.Report.MinScaledJacobian, 0.02);
   EXPECT_GT(halved.Report.MeanScaledJacobian, 0.945);
   EXPECT_GT(halved.Report.Percentile1ScaledJacobian, 0.55);
+  EXPECT_GT(halved.Report.Percentile5ScaledJacobian, 0.70);
+  EXPECT_LE(halved.Report.BelowQualityThreshold, 25);
   EXPECT_GT(halved.Report.MeanScaledJacobian, stopped.Report.MeanScaledJacobian + 0.01);
   EXPECT_GE(halved.Report.MinScaledJacobian, stopped.Report.MinScaledJacobian);
 }
