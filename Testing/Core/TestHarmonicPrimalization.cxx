@@ -1111,3 +1111,26 @@ TEST(HexSmoothing, AShapeRoundThatWentTooFarIsTriedAgainWithHalfTheIterations)
   EXPECT_GT(halved.Report.MeanScaledJacobian, stopped.Report.MeanScaledJacobian + 0.01);
   EXPECT_GE(halved.Report.MinScaledJacobian, stopped.Report.MinScaledJacobian);
 }
+
+// The shape optimization runs on a valid mesh only. Where the untangling leaves a hex below the
+// floor and the one-by-one moves after it open it, it runs then: fandisk at 3 per side from the
+// remeshed cells' maps (RemeshFoldedCells) has 1 hex below the floor after the untangling, and
+// was left at mean 0.863, 1st percentile 0.36 with no shape round; now 0.961 and 0.61 (2026-12-25).
+TEST(HexSmoothing, TheShapeOptimizationRunsOnceTheOneByOneMovesMadeTheMeshValid)
+{
+  const ChainRun r = RunDataConfiguration("fandisk.json");
+  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  dsm::PrimalizationMaps maps =
+    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  dsm::UntanglingOptions remeshing = dsm::CellMapUntangling();
+  remeshing.RemeshFoldedCells = true;
+  maps.Cells = dsm::ParameterizeDualCells(maps.Refined, maps.Faces, {}, remeshing);
+  const dsm::PrimalizationResult p = dsm::PrimalizeWithMaps(maps, std::vector<std::array<int, 2>>(r.Sheets.size(), { 3, 3 }), {});
+  ASSERT_TRUE(p.Accepted()) << p.Refusal;
+  std::cout << p.Report.Describe() << std::endl;
+  EXPECT_GT(p.Adjustment.BelowFloorAfterUntangling, 0) << "the case this test is for";
+  EXPECT_GT(p.Adjustment.ShapeRoundsKept, 0);
+  EXPECT_EQ(p.Report.FeatureNodesMissing + p.Report.FeatureArcsMissing, 0) << p.Report.Describe();
+  EXPECT_GT(p.Report.MeanScaledJacobian, 0.95);
+  EXPECT_GT(p.Report.Percentile1ScaledJacobian, 0.55);
+}

@@ -853,6 +853,12 @@ SmoothingResult SmoothHexMesh(std::vector<Vec3>& points, const std::vector<std::
   Smooth(points, hexes, places, distance, options.SmoothingIterations, {}, options, result, true,
     ProgressPart(progress, 0.15, 0.9), settled);
   const MeshQuality untangled = QualityOf(points, hexes, options.ScaledJacobianFloor);
+  // The shape optimization runs on a valid mesh only: where the untangling left hexes below the
+  // floor and the one-by-one moves after it opened them, it runs now, and the worst hexes' moves
+  // after it.
+  if (untangled.Below == 0 && result.BelowFloorAfterUntangling > 0 && result.ShapeRoundsKept == 0 &&
+    options.ShapeOptimizationRounds > 0)
+    Smooth(points, hexes, places, distance, 0, {}, options, result, true, {}, settled);
   if (untangled.Below == 0 || result.UntanglingRounds == 0)
     return result;
   // Where the untangling left hexes below the floor, steps 3 and 4 alone are tried from the

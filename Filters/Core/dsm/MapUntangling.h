@@ -46,7 +46,8 @@ struct UntanglingOptions
   // remeshed inside its faces and mapped again (RemeshCellInterior in CellRefinement.h). Off by
   // default: measured on 2026-12-25 it takes the O-grid's folded map tets from 45 to 0 at the same
   // hexes, but fandisk's (2 per side) from 52 to 18 with its worst hex from 0.035 to 0.020 (three
-  // seeds of dsm-benchmark-adjustment's jitter: 0.0195-0.0199) and its 3D maps from 0.8 to 2.3 s.
+  // seeds of dsm-benchmark-adjustment's jitter: 0.0195-0.0199) and its 3D maps from 0.8 to 2.3 s
+  // (at 3 per side: mean 0.961 against 0.953, 31 hexes below 0.3 against 19).
   bool RemeshFoldedCells = false;
   // A simplex counts as folded when its signed measure is at most this fraction of the product
   // of its edge lengths from corner 0: 0 for the maps; the hex stage gives the scaled Jacobian
