@@ -29,11 +29,31 @@ struct Primalized
   dsm::HexMeshReport Report;
 };
 
+// The maps (sections 6.1-6.3) of a run's configuration, with the default options.
+dsm::PrimalizationMaps MapsOf(const ChainRun& r)
+{
+  return dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+}
+
+// One data configuration's mesh at `perSide` subdivisions on every sheet side, from one set of
+// maps, with the default options and with `other`.
+struct TwoRuns
+{
+  dsm::PrimalizationResult Default, Other;
+};
+TwoRuns DefaultAndOther(const std::string& configuration, int perSide, const dsm::PrimalizationOptions& other)
+{
+  const ChainRun r = RunDataConfiguration(configuration);
+  EXPECT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
+  const dsm::PrimalizationMaps maps = MapsOf(r);
+  const std::vector<std::array<int, 2>> subdivisions(r.Sheets.size(), { perSide, perSide });
+  return { dsm::PrimalizeWithMaps(maps, subdivisions, {}), dsm::PrimalizeWithMaps(maps, subdivisions, other) };
+}
+
 Primalized Primalize(const ChainRun& r, const std::vector<std::array<int, 2>>& subdivisions)
 {
   Primalized p;
-  dsm::PrimalizationMaps maps =
-    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  dsm::PrimalizationMaps maps = MapsOf(r);
   p.Refined = std::move(maps.Refined);
   p.Faces = std::move(maps.Faces);
   p.Cells = std::move(maps.Cells);
@@ -280,8 +300,7 @@ TEST(HarmonicPrimalization, FandiskMapsKeepNoFoldBetweenBoundaryPointsAndReportE
 {
   const ChainRun r = RunDataConfiguration("fandisk.json");
   ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
-  const dsm::PrimalizationMaps maps =
-    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  const dsm::PrimalizationMaps maps = MapsOf(r);
   int folded = 0, betweenBoundaryPoints = 0;
   for (const dsm::DualCellMap& cell : maps.Cells)
   {
@@ -318,8 +337,7 @@ TEST(HarmonicPrimalization, OGridMapsAreInjectiveAfterTheFoldedCellsAreRemeshed)
 {
   const ChainRun r = RunDataConfiguration("cylinder-ogrid.json");
   ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
-  dsm::PrimalizationMaps maps =
-    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  dsm::PrimalizationMaps maps = MapsOf(r);
   EXPECT_GT(dsm::InvertedMapTets(maps), 0) << "the default leaves folds here (45 on 2026-12-25)";
   dsm::UntanglingOptions remeshing = dsm::CellMapUntangling();
   remeshing.RemeshFoldedCells = true;
@@ -347,8 +365,7 @@ TEST(HarmonicPrimalization, FandiskFinalAdjustmentDoesNotFollowTheLastDigits)
 {
   const ChainRun r = RunDataConfiguration("fandisk.json");
   ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
-  const dsm::PrimalizationMaps maps =
-    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  const dsm::PrimalizationMaps maps = MapsOf(r);
   const dsm::HexMesh lattice =
     dsm::GenerateHexLattice(maps.Refined, maps.Cells, std::vector<std::array<int, 2>>(r.Sheets.size(), { 2, 2 }));
   double meanLow = 1, meanHigh = 0, firstLow = 1, firstHigh = 0;
@@ -401,8 +418,7 @@ TEST(Primalization, ACornerD5ReportsIsFlatInTheMesh)
 TEST(Primalization, CountsItsHexesBeforeMakingThemAndRefusesPastTheLimit)
 {
   const ChainRun r = RunConfiguration(Configuration("cylinder.off", CylinderOGridSheets()));
-  const dsm::PrimalizationMaps maps =
-    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  const dsm::PrimalizationMaps maps = MapsOf(r);
   const std::vector<std::array<int, 2>> subdivisions{ { 1, 2 }, { 2, 1 }, { 1, 1 }, { 2, 2 }, { 1, 3 } };
   const double counted = dsm::CountLatticeHexes(maps.Cells, subdivisions);
   EXPECT_EQ(counted, double(dsm::GenerateHexLattice(maps.Refined, maps.Cells, subdivisions).Hexes.size()));
@@ -425,8 +441,7 @@ TEST(Primalization, CountsItsHexesBeforeMakingThemAndRefusesPastTheLimit)
 TEST(Primalization, RefusesAMeshBelowTheFloorAndReusesItsMaps)
 {
   const ChainRun r = RunConfiguration(Configuration("cylinder.off", CylinderOGridSheets()));
-  const dsm::PrimalizationMaps maps =
-    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  const dsm::PrimalizationMaps maps = MapsOf(r);
   const std::vector<std::array<int, 2>> subdivisions(5, { 2, 2 });
   const dsm::PrimalizationResult accepted = dsm::PrimalizeWithMaps(maps, subdivisions, {});
   ASSERT_TRUE(accepted.Accepted()) << accepted.Refusal;
@@ -942,8 +957,7 @@ TEST(HarmonicPrimalization, LatticeMovesInterpolateBetweenSubdivisions)
 {
   const ChainRun r = RunDataConfiguration("cylinder-ogrid.json");
   ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
-  const dsm::PrimalizationMaps maps =
-    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  const dsm::PrimalizationMaps maps = MapsOf(r);
   std::vector<dsm::LatticeBlockPoints> coarseBlocks, fineBlocks;
   const dsm::HexMesh coarse = dsm::GenerateHexLattice(
     maps.Refined, maps.Cells, std::vector<std::array<int, 2>>(r.Sheets.size(), { 2, 2 }), {}, &coarseBlocks);
@@ -989,15 +1003,10 @@ TEST(HarmonicPrimalization, LatticeMovesInterpolateBetweenSubdivisions)
 // hexes (work counted, not timed).
 TEST(HarmonicPrimalization, NestedStartKeepsTheQualityWithLessWork)
 {
-  const ChainRun r = RunDataConfiguration("cylinder-ogrid.json");
-  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
-  const dsm::PrimalizationMaps maps =
-    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
-  const std::vector<std::array<int, 2>> subdivisions(r.Sheets.size(), { 8, 8 });
   dsm::PrimalizationOptions off;
   off.Adjustment.NestedStartHexes = 0;
-  const dsm::PrimalizationResult nested = dsm::PrimalizeWithMaps(maps, subdivisions, {});
-  const dsm::PrimalizationResult plain = dsm::PrimalizeWithMaps(maps, subdivisions, off);
+  const TwoRuns runs = DefaultAndOther("cylinder-ogrid.json", 8, off);
+  const dsm::PrimalizationResult &nested = runs.Default, &plain = runs.Other;
   ASSERT_TRUE(nested.Accepted()) << nested.Refusal;
   ASSERT_TRUE(plain.Accepted()) << plain.Refusal;
   EXPECT_TRUE(nested.Adjustment.StartMovesGiven && nested.Adjustment.StartMovesTaken);
@@ -1022,8 +1031,7 @@ TEST(HarmonicPrimalization, NestedStartKeepsTheQualityWithLessWork)
 TEST(Primalization, ANewSubdivisionStartsFromTheLastRunsAdjustment)
 {
   const ChainRun r = RunConfiguration(Configuration("cylinder.off", CylinderOGridSheets()));
-  const dsm::PrimalizationMaps maps =
-    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  const dsm::PrimalizationMaps maps = MapsOf(r);
   std::vector<std::array<int, 2>> subdivisions(5, { 2, 2 });
   dsm::AdjustedLattice adjusted;
   const dsm::PrimalizationResult first = dsm::PrimalizeWithMaps(maps, subdivisions, {}, {}, nullptr, &adjusted);
@@ -1050,8 +1058,7 @@ TEST(Primalization, FandisksWarmReSubdivisionIsAsGoodAsFromTheLattice)
 {
   const ChainRun r = RunDataConfiguration("fandisk.json");
   ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
-  const dsm::PrimalizationMaps maps =
-    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  const dsm::PrimalizationMaps maps = MapsOf(r);
   std::vector<std::array<int, 2>> base(r.Sheets.size(), { 2, 2 }), next = base;
   next[0][0] = 3;
   dsm::AdjustedLattice fromBase;
@@ -1084,15 +1091,10 @@ TEST(Primalization, FandisksWarmReSubdivisionIsAsGoodAsFromTheLattice)
 // it, 0.953, 0.60 and 19 (2026-12-25). Valid, every feature, either way.
 TEST(HexSmoothing, AShapeRoundThatWentTooFarIsTriedAgainWithHalfTheIterations)
 {
-  const ChainRun r = RunDataConfiguration("fandisk.json");
-  ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
-  const dsm::PrimalizationMaps maps =
-    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
-  const std::vector<std::array<int, 2>> three(r.Sheets.size(), { 3, 3 });
   dsm::PrimalizationOptions once;
   once.Adjustment.ShapeOptimizationFewestIterations = 0;
-  const dsm::PrimalizationResult halved = dsm::PrimalizeWithMaps(maps, three, {});
-  const dsm::PrimalizationResult stopped = dsm::PrimalizeWithMaps(maps, three, once);
+  const TwoRuns runs = DefaultAndOther("fandisk.json", 3, once);
+  const dsm::PrimalizationResult &halved = runs.Default, &stopped = runs.Other;
   for (const dsm::PrimalizationResult* p : { &halved, &stopped })
   {
     ASSERT_TRUE(p->Accepted()) << p->Refusal;
@@ -1120,8 +1122,7 @@ TEST(HexSmoothing, TheShapeOptimizationRunsOnceTheOneByOneMovesMadeTheMeshValid)
 {
   const ChainRun r = RunDataConfiguration("fandisk.json");
   ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
-  dsm::PrimalizationMaps maps =
-    dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
+  dsm::PrimalizationMaps maps = MapsOf(r);
   dsm::UntanglingOptions remeshing = dsm::CellMapUntangling();
   remeshing.RemeshFoldedCells = true;
   maps.Cells = dsm::ParameterizeDualCells(maps.Refined, maps.Faces, {}, remeshing);

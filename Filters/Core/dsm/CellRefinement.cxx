@@ -2,6 +2,7 @@
 #include "dsm/CellRefinement.h"
 
 #include "dsm/TetGen.h"
+#include "dsm/Tetrahedralize.h"
 
 #include <map>
 #include <set>
@@ -109,35 +110,19 @@ namespace
 {
 using Triangle = std::array<int, 3>;
 
-// The faces that one tet uses, outward as the tet has them (the cell's boundary triangles).
-std::vector<Triangle> FacesUsedOnce(const std::vector<std::array<int, 4>>& tets)
+// The faces that one tet uses, outward (OrientAndFindBoundary).
+std::vector<Triangle> BoundaryTrianglesOf(const std::vector<Vec3>& points, const std::vector<std::array<int, 4>>& tets)
 {
-  std::map<Triangle, std::pair<Triangle, int>> uses; // sorted -> oriented, count
-  for (const auto& t : tets)
-    for (const auto& f : TetFaces)
-    {
-      const Triangle oriented{ t[f[0]], t[f[1]], t[f[2]] };
-      Triangle key = oriented;
-      std::sort(key.begin(), key.end());
-      auto& use = uses[key];
-      use.first = oriented;
-      ++use.second;
-    }
-  std::vector<Triangle> once;
-  for (const auto& [key, use] : uses)
-    if (use.second == 1)
-      once.push_back(use.first);
-  return once;
+  TetMesh mesh{ points, tets, {}, 0 };
+  OrientAndFindBoundary(mesh);
+  return std::move(mesh.BoundaryTriangles);
 }
 
-std::set<Triangle> SortedSet(const std::vector<Triangle>& triangles)
+std::set<Triangle> SortedTriangles(const std::vector<Triangle>& triangles)
 {
   std::set<Triangle> sorted;
-  for (Triangle t : triangles)
-  {
-    std::sort(t.begin(), t.end());
-    sorted.insert(t);
-  }
+  for (const Triangle& t : triangles)
+    sorted.insert(SortedFace(t));
   return sorted;
 }
 }
@@ -145,7 +130,7 @@ std::set<Triangle> SortedSet(const std::vector<Triangle>& triangles)
 RemeshedCell RemeshCellInterior(const std::vector<Vec3>& xyz, const std::vector<std::array<int, 4>>& tets,
   double minimumDihedralDegrees)
 {
-  const std::vector<Triangle> boundary = FacesUsedOnce(tets);
+  const std::vector<Triangle> boundary = BoundaryTrianglesOf(xyz, tets);
   RemeshedCell cell;
   std::vector<int> newIndex(xyz.size(), -1);
   TetGenInput in;
@@ -172,7 +157,7 @@ RemeshedCell RemeshCellInterior(const std::vector<Vec3>& xyz, const std::vector<
   std::vector<Triangle> kept;
   for (const Triangle& t : boundary)
     kept.push_back({ newIndex[t[0]], newIndex[t[1]], newIndex[t[2]] });
-  if (SortedSet(FacesUsedOnce(out.Tets)) != SortedSet(kept))
+  if (SortedTriangles(BoundaryTrianglesOf(out.Points, out.Tets)) != SortedTriangles(kept))
     throw InputError("remeshing a dual cell (TetGen) changed its boundary triangles");
   cell.XYZ = std::move(out.Points);
   cell.Tets = std::move(out.Tets);
