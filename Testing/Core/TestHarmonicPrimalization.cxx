@@ -35,6 +35,19 @@ dsm::PrimalizationMaps MapsOf(const ChainRun& r)
   return dsm::ComputePrimalizationMaps(r.Domain.Tets, r.Values, dsm::SheetIds(r.Sheets), r.Domain.Features);
 }
 
+// Floors of a mesh's scaled Jacobian: min, mean, 1st and 5th percentile.
+struct QualityFloors
+{
+  double Min, Mean, Percentile1, Percentile5;
+};
+void ExpectAbove(const dsm::HexMeshReport& report, const QualityFloors& floors)
+{
+  EXPECT_GT(report.MinScaledJacobian, floors.Min);
+  EXPECT_GT(report.MeanScaledJacobian, floors.Mean);
+  EXPECT_GT(report.Percentile1ScaledJacobian, floors.Percentile1);
+  EXPECT_GT(report.Percentile5ScaledJacobian, floors.Percentile5);
+}
+
 // One data configuration's mesh at `perSide` subdivisions on every sheet side, from one set of
 // maps, with the default options and with `other`.
 struct TwoRuns
@@ -1075,14 +1088,8 @@ TEST(Primalization, FandisksWarmReSubdivisionIsAsGoodAsFromTheLattice)
   EXPECT_LT(warm.Adjustment.ShapeIterations, cold.Adjustment.ShapeIterations / 2);
   // README: from the lattice min 0.0352, mean 0.9636, 1st percentile 0.585, 5th 0.817; warm
   // 0.0334, 0.9628, 0.619, 0.825.
-  EXPECT_GT(cold.Report.MinScaledJacobian, 0.03);
-  EXPECT_GT(cold.Report.MeanScaledJacobian, 0.962);
-  EXPECT_GT(cold.Report.Percentile1ScaledJacobian, 0.57);
-  EXPECT_GT(cold.Report.Percentile5ScaledJacobian, 0.80);
-  EXPECT_GT(warm.Report.MinScaledJacobian, 0.03);
-  EXPECT_GT(warm.Report.MeanScaledJacobian, 0.962);
-  EXPECT_GT(warm.Report.Percentile1ScaledJacobian, 0.60);
-  EXPECT_GT(warm.Report.Percentile5ScaledJacobian, 0.81);
+  ExpectAbove(cold.Report, { 0.03, 0.962, 0.57, 0.80 });
+  ExpectAbove(warm.Report, { 0.03, 0.962, 0.60, 0.81 });
 }
 
 // A shape round that uses all its iterations and lowers the mean is tried again with half of
@@ -1105,10 +1112,7 @@ TEST(HexSmoothing, AShapeRoundThatWentTooFarIsTriedAgainWithHalfTheIterations)
   EXPECT_GT(halved.Adjustment.ShapeRoundsHalved, 0);
   EXPECT_EQ(stopped.Adjustment.ShapeRoundsHalved, 0);
   // README's quality table: min 0.027, 1st percentile 0.601, 5th 0.721, mean 0.953, 19 below 0.3.
-  EXPECT_GT(halved.Report.MinScaledJacobian, 0.02);
-  EXPECT_GT(halved.Report.MeanScaledJacobian, 0.945);
-  EXPECT_GT(halved.Report.Percentile1ScaledJacobian, 0.55);
-  EXPECT_GT(halved.Report.Percentile5ScaledJacobian, 0.70);
+  ExpectAbove(halved.Report, { 0.02, 0.945, 0.55, 0.70 });
   EXPECT_LE(halved.Report.BelowQualityThreshold, 25);
   EXPECT_GT(halved.Report.MeanScaledJacobian, stopped.Report.MeanScaledJacobian + 0.01);
   EXPECT_GE(halved.Report.MinScaledJacobian, stopped.Report.MinScaledJacobian);

@@ -271,6 +271,15 @@ std::vector<Vec3> HarmonicCellMap(const DualCellMap& cell, const std::unordered_
   return system.Solve("dual cell " + cell.Code);
 }
 
+// Per point of the cell: whether it has a boundary value, i.e. lies on the cell's faces.
+std::vector<char> OnFaces(const DualCellMap& cell, const std::unordered_map<int, Vec3>& fixed)
+{
+  std::vector<char> on(cell.Points.size());
+  for (size_t i = 0; i < cell.Points.size(); ++i)
+    on[i] = fixed.count(cell.Points[i]) ? 1 : 0;
+  return on;
+}
+
 // The 3D harmonic map with cotangent weights, then the untangling where it folds. InvertedTets
 // are then the folds with a free vertex (what the untangling could move), which decide on the
 // refinement; ParameterizeDualCells counts every fold at the end.
@@ -280,10 +289,7 @@ void SolveCellMap(DualCellMap& cell, const std::unordered_map<int, Vec3>& fixed,
   cell.InvertedTets = CountInverted(cell.UVW, cell.Tets);
   if (cell.InvertedTets == 0)
     return;
-  std::vector<char> isFixed(cell.Points.size());
-  for (size_t i = 0; i < cell.Points.size(); ++i)
-    isFixed[i] = fixed.count(cell.Points[i]) ? 1 : 0;
-  cell.InvertedTets = UntangleMap<3>(cell.UVW, cell.Tets, isFixed, TetShapes(cell.XYZ, cell.Tets), untangling).Folded;
+  cell.InvertedTets = UntangleMap<3>(cell.UVW, cell.Tets, OnFaces(cell, fixed), TetShapes(cell.XYZ, cell.Tets), untangling).Folded;
 }
 
 // The tets that share a point with an inverted one.
@@ -307,9 +313,7 @@ void RefineWhereFolded(DualCellMap& cell, const std::unordered_map<int, Vec3>& f
   for (int round = 0; round < CellRefinementRounds && CountInverted(cell.UVW, cell.Tets) > 0; ++round)
   {
     DualCellMap refined = cell;
-    std::vector<char> onBoundary(refined.Points.size());
-    for (size_t i = 0; i < refined.Points.size(); ++i)
-      onBoundary[i] = fixed.count(refined.Points[i]) ? 1 : 0;
+    std::vector<char> onBoundary = OnFaces(refined, fixed);
     const int added =
       SplitInteriorEdgesBetweenBoundaryPoints(refined.XYZ, onBoundary, refined.Tets, NearInverted(cell.UVW, cell.Tets));
     if (added == 0)
@@ -372,15 +376,27 @@ void MapNewPointsOnly(DualCellMap& refined, const std::vector<Vec3>& uvw, size_t
 // can open its fold (UntangleMap moves free vertices). Its interior edges are split and only the
 // new points are mapped: the rest of the map, and so the lattice away from these tets, stays as
 // it was.
+// Per tet: folded, with its four corners on the cell's faces (`onFaces`, per point).
+std::vector<char> FoldsBetweenBoundaryPoints(const DualCellMap& cell, const std::vector<char>& onFaces)
+{
+  std::vector<char> held(cell.Tets.size(), 0);
+  for (size_t t = 0; t < cell.Tets.size(); ++t)
+    held[t] = IsInverted(cell.UVW, cell.Tets[t]) &&
+      std::all_of(cell.Tets[t].begin(), cell.Tets[t].end(), [&](int p) { return onFaces[size_t(p)]; });
+  return held;
+}
+
+int CountFoldsBetweenBoundaryPoints(const DualCellMap& cell, const std::unordered_map<int, Vec3>& fixed)
+{
+  const std::vector<char> held = FoldsBetweenBoundaryPoints(cell, OnFaces(cell, fixed));
+  return int(std::count(held.begin(), held.end(), char(1)));
+}
+
 void OpenFoldsBetweenBoundaryPoints(DualCellMap& cell, const std::unordered_map<int, Vec3>& fixed,
   const UntanglingOptions& untangling)
 {
-  std::vector<char> onBoundary(cell.Points.size()), held(cell.Tets.size(), 0);
-  for (size_t i = 0; i < cell.Points.size(); ++i)
-    onBoundary[i] = fixed.count(cell.Points[i]) ? 1 : 0;
-  for (size_t t = 0; t < cell.Tets.size(); ++t)
-    held[t] = IsInverted(cell.UVW, cell.Tets[t]) &&
-      std::all_of(cell.Tets[t].begin(), cell.Tets[t].end(), [&](int p) { return onBoundary[p]; });
+  std::vector<char> onBoundary = OnFaces(cell, fixed);
+  const std::vector<char> held = FoldsBetweenBoundaryPoints(cell, onBoundary);
   if (std::count(held.begin(), held.end(), char(1)) == 0)
     return;
   DualCellMap refined = cell;
@@ -396,12 +412,18 @@ void OpenFoldsBetweenBoundaryPoints(DualCellMap& cell, const std::unordered_map<
     cell = std::move(refined);
 }
 
-int FoldsBetweenBoundaryPoints(const DualCellMap& cell, const std::unordered_map<int, Vec3>& fixed)
+// The cell's map (SolveCellMap) and, where it folds, the refinement: RefineWhereFolded where a
+// fold has a free vertex (with `anyFold`, where any tet folds: a remeshed cell), then
+// OpenFoldsBetweenBoundaryPoints. Returns the folds before the refinement.
+int MapAndRefine(DualCellMap& cell, const std::unordered_map<int, Vec3>& fixed, const UntanglingOptions& untangling,
+  bool anyFold = false)
 {
-  return int(std::count_if(cell.Tets.begin(), cell.Tets.end(), [&](const std::array<int, 4>& t) {
-    return IsInverted(cell.UVW, t) &&
-      std::all_of(t.begin(), t.end(), [&](int p) { return fixed.count(cell.Points[size_t(p)]) > 0; });
-  }));
+  SolveCellMap(cell, fixed, untangling);
+  const int before = CountInverted(cell.UVW, cell.Tets);
+  if (cell.InvertedTets > 0 || (anyFold && before > 0))
+    RefineWhereFolded(cell, fixed, untangling);
+  OpenFoldsBetweenBoundaryPoints(cell, fixed, untangling);
+  return before;
 }
 
 // The cell remeshed inside its faces with dihedral angles of at least `degrees`
@@ -427,10 +449,7 @@ DualCellMap RemeshedAndMapped(const DualCellMap& cell, double degrees, const std
     again.Points.push_back(-1 - k);
   again.XYZ = std::move(remeshed.XYZ);
   again.Tets = std::move(remeshed.Tets);
-  SolveCellMap(again, fixed, untangling);
-  if (CountInverted(again.UVW, again.Tets) > 0)
-    RefineWhereFolded(again, fixed, untangling);
-  OpenFoldsBetweenBoundaryPoints(again, fixed, untangling);
+  MapAndRefine(again, fixed, untangling, true);
   return again;
 }
 
@@ -449,7 +468,7 @@ void RemeshWhereStillFolded(DualCellMap& cell, const std::unordered_map<int, Vec
     DualCellMap again = RemeshedAndMapped(cell, degrees, fixed, untangling);
     // Folds of four boundary corners are the ones nothing after this could open.
     if (CountInverted(again.UVW, again.Tets) < folded &&
-      FoldsBetweenBoundaryPoints(again, fixed) <= FoldsBetweenBoundaryPoints(cell, fixed))
+      CountFoldsBetweenBoundaryPoints(again, fixed) <= CountFoldsBetweenBoundaryPoints(cell, fixed))
       cell = std::move(again);
   }
 }
@@ -476,11 +495,7 @@ std::vector<DualCellMap> ParameterizeDualCells(const RefinedMesh& refined, const
     UntanglingOptions options = untangling;
     for (const auto& [f, reversed] : cellFaces[c])
       options.Feasible = options.Feasible && faces[f].FlippedTriangles == 0;
-    SolveCellMap(cell, fixed, options);
-    const int before = CountInverted(cell.UVW, cell.Tets);
-    if (cell.InvertedTets > 0)
-      RefineWhereFolded(cell, fixed, options);
-    OpenFoldsBetweenBoundaryPoints(cell, fixed, options);
+    const int before = MapAndRefine(cell, fixed, options);
     RemeshWhereStillFolded(cell, fixed, options);
     cell.InvertedTets = CountInverted(cell.UVW, cell.Tets);
     if (cell.AddedPoints > 0)
