@@ -43,6 +43,9 @@ void Usage()
                "                       adjusted lattice at half the subdivisions (default 20000; 0: off)\n"
                "  --min-scaled-jacobian F  hexes below F are degenerate: no mesh is written (default 0.001)\n"
                "  --quality-threshold Q  the report counts the hexes below Q, beside its histogram (default 0.3)\n"
+               "  --remesh-folded-cells  remesh the dual cells whose 3D maps still fold inside their faces\n"
+               "                       and map them again (off by default: injective maps, but not a better mesh\n"
+               "                       on every model; the run prints the map tets still inverted)\n"
                "  --allow-missing-features  write a mesh that misses feature nodes or arcs (with a warning)\n"
                "  --max-hexes N        refuse subdivisions that make more than N hexes (default 2e7)\n"
                "  --local-refinement R  where a dual face is not a disk after the conforming refinement,\n"
@@ -62,6 +65,7 @@ struct Options
   int Subdivisions = 0, Smoothing = 10, LocalRefinement = 3, ShapeRounds = 8;
   int NestedStartHexes = int(dsm::FinalAdjustmentOptions{}.NestedStartHexes);
   bool AllowMissingFeatures = false;
+  bool RemeshFoldedCells = false;
 };
 
 // -1 to go on, else the exit code (after the usage or the bad option's message).
@@ -75,7 +79,7 @@ int Parse(int argc, char* argv[], Options& o)
     { "--quality-threshold", &thresholdText }, { "--local-refinement", &localText },
     { "--shape-optimization", &shapeText }, { "--nested-start", &nestedText } });
   if (const int code = dsmcli::ParseArguments(argc, argv, o.Config, o.Output, options, Usage,
-        { { "--allow-missing-features", &o.AllowMissingFeatures } });
+        { { "--allow-missing-features", &o.AllowMissingFeatures }, { "--remesh-folded-cells", &o.RemeshFoldedCells } });
       code >= 0)
     return code;
   const bool ok = dsmcli::ParseLength(edgeText, "--edge-length", o.EdgeLength) &&
@@ -144,6 +148,7 @@ int Run(int argc, char* argv[])
   primalize->SetAllowMissingFeatures(o.AllowMissingFeatures);
   primalize->SetMaximumHexes(o.MaxHexes);
   primalize->SetLocalRefinementRounds(o.LocalRefinement);
+  primalize->SetRemeshFoldedCells(o.RemeshFoldedCells);
   primalize->SetQualityThreshold(o.QualityThreshold);
   vtkNew<vtkHexMeshValidator> validator;
   validator->SetMinimumScaledJacobian(o.Floor);

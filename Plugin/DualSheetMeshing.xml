@@ -651,6 +651,10 @@
         <IntRangeDomain name="range" min="0" max="8" />
         <Documentation>Where the tets cannot represent a dual face (it is not a disk after every attempt of the conforming refinement), the domain's tets around it are split and the sheets evaluated again from their definitions, at most this many times; 0 reports the error instead. Sheets without a definition the configuration file can hold (a plain implicit function) are never refined so.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RemeshFoldedCells" command="SetRemeshFoldedCells" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Where a dual cell's 3D map still folds after its refinement, the cell is remeshed inside its faces (TetGen, its faces' triangles kept, so the 2D maps and the neighbouring cells do not change) and mapped again; the maps are made again when this changes. Off by default: it makes the cylinder O-grid's maps injective (45 folded map tets to 0) but on fandisk leaves 18 of 52, with a lower worst hex and slower 3D maps. The Timings property reports the map tets still inverted.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="MaximumHexes" command="SetMaximumHexes" number_of_elements="1" default_values="2e7" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1" />
         <Documentation>Subdivisions that would make more hexes than this are refused before the lattice is made.</Documentation>

@@ -72,6 +72,12 @@ public:
   vtkSetMacro(AllowMissingFeatures, bool);
   vtkGetMacro(AllowMissingFeatures, bool);
   vtkBooleanMacro(AllowMissingFeatures, bool);
+  // Where a dual cell's 3D map still folds after its refinement, remesh the cell inside its faces
+  // and map it again (dsm::UntanglingOptions::RemeshFoldedCells; off by default). Changing it
+  // maps again.
+  vtkSetMacro(RemeshFoldedCells, bool);
+  vtkGetMacro(RemeshFoldedCells, bool);
+  vtkBooleanMacro(RemeshFoldedCells, bool);
 
   // After an update: whether the last run reused the cached maps, and its stage timings.
   vtkGetMacro(ReusedMaps, bool);
@@ -98,6 +104,7 @@ protected:
   bool WarmStart = false;
   double MinimumScaledJacobian; // dsm::DefaultScaledJacobianFloor, set in the constructor
   bool AllowMissingFeatures = false;
+  bool RemeshFoldedCells = false;
   int LocalRefinementRounds = 3; // dsm::LocalRefinementOptions::Rounds
   double MaximumHexes = 2e7; // dsm::DefaultMaximumHexes
   double QualityThreshold = 0.3; // dsm::DefaultQualityThreshold

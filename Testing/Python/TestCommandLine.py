@@ -185,6 +185,17 @@ inverted = re.search(r"inverted map tets \d+ -> (\d+)", result.stderr)
 check(inverted and report["maps"]["inverted_map_tets"] == int(inverted.group(1)),
       "dsm-mesh --json: the 3D maps' tets still inverted, as its timing lines say (%s, %s)"
       % (report.get("maps"), inverted.group(0) if inverted else "no line"))
+# --remesh-folded-cells: the O-grid's cells whose maps fold after their refinement are remeshed
+# inside their faces, and every map is injective (the default leaves tets folded there).
+result = subprocess.run([mesher, data("cylinder-ogrid.json"), "-o", temp("ogrid-remeshed.vtu"), "--subdivisions", "2",
+                         "--remesh-folded-cells", "--json"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+report = json.loads(result.stdout)
+remeshed = re.search(r"inverted map tets \d+ -> 0; (\d+) dual cells remeshed inside their faces", result.stderr)
+check(result.returncode == 0 and report["mesh"]["valid"] and report["mesh"]["hexes"] == 640
+      and report["maps"]["inverted_map_tets"] == 0 and remeshed and int(remeshed.group(1)) > 0
+      and report["mesh"]["min_scaled_jacobian"] > 0.84,
+      "dsm-mesh --remesh-folded-cells: injective 3D maps, the cells remeshed counted, 640 valid hexes (%s, %s)"
+      % (report.get("maps"), report.get("mesh", {}).get("min_scaled_jacobian")))
 code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("ogrid-mesh.exo"), "--subdivisions", "1")
 exodus = ExodusIIReader(FileName=[temp("ogrid-mesh.exo")])
 exodus.UpdatePipeline()

@@ -54,6 +54,15 @@ check(grid.GetNumberOfCells() == 10 * 6 * 6 * 6, "3 subdivisions: 2160 hexes (go
 check(field(grid, "ReusedMaps") == 1, "new subdivisions reuse the maps")
 check(validate(mesh)[0], "and the new mesh is valid")
 mesh.SubdivisionOverride = 2
+# Remesh Folded Cells changes the maps: they are made again, injective, and the same 640 hexes.
+mesh.RemeshFoldedCells = 1
+grid = fetch(mesh)
+check(field(grid, "ReusedMaps") == 0 and field(grid, "InvertedMapTets") == 0 and grid.GetNumberOfCells() == 640
+      and validate(mesh)[0], "Remesh Folded Cells maps again: no map tet inverted, 640 valid hexes (%d inverted)"
+      % field(grid, "InvertedMapTets"))
+mesh.RemeshFoldedCells = 0
+grid = fetch(mesh)
+check(field(grid, "ReusedMaps") == 0, "and turned off again, maps again")
 # Warm Start: the next subdivision starts from the last run's adjustment (its own filter, so that
 # the meshes below are the same input's alone).
 warm = HarmonicPrimalize(Input=OutputPort(reader, 0), FeatureGraph=OutputPort(reader, 1), SubdivisionOverride=2, WarmStart=1)

@@ -469,7 +469,10 @@ void RemeshWhereStillFolded(DualCellMap& cell, const std::unordered_map<int, Vec
     // Folds of four boundary corners are the ones nothing after this could open.
     if (CountInverted(again.UVW, again.Tets) < folded &&
       CountFoldsBetweenBoundaryPoints(again, fixed) <= CountFoldsBetweenBoundaryPoints(cell, fixed))
+    {
       cell = std::move(again);
+      cell.Remeshed = 1;
+    }
   }
 }
 }
@@ -537,6 +540,7 @@ void ShareFields(Archive& a, Cell& cell, Parts& p)
   a.Field(cell.InvertedTets);
   a.Field(cell.AddedPoints);
   a.Field(cell.InvertedBeforeRefinement);
+  a.Field(cell.Remeshed);
   a.Field(cell.Points);
   a.Field(cell.XYZ);
   a.Field(cell.UVW);

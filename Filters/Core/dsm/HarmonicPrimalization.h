@@ -31,6 +31,7 @@ struct DualCellMap
   int InvertedTets = 0;              // tets whose UVW image stays inverted after untangling and refinement
   int AddedPoints = 0;               // by the local refinement (CellRefinement.h), where the map folded
   int InvertedBeforeRefinement = 0;  // the inverted tets that made it refine
+  int Remeshed = 0;                  // 1: remeshed inside its faces (UntanglingOptions::RemeshFoldedCells)
   std::shared_ptr<const ParameterLocator> Locator; // UVW -> XYZ, built with the map
 };
 

@@ -149,10 +149,10 @@ int RefineLocally(TetMesh& mesh, SheetValues& values, const ResolutionError& e, 
 
 // Section 6.2-6.3's maps of every dual cell, here or shared between processes (MapSharing).
 std::vector<DualCellMap> MapDualCells(const RefinedMesh& refined, const std::vector<DualFaceMap>& faces,
-  const MapSharing& sharing, const ProgressCallback& progress, std::string& timings)
+  const MapSharing& sharing, const UntanglingOptions& untangling, const ProgressCallback& progress, std::string& timings)
 {
   if (!sharing.Active())
-    return ParameterizeDualCells(refined, faces, progress);
+    return ParameterizeDualCells(refined, faces, progress, untangling);
   std::vector<size_t> cellTets(refined.DualCellCodes.size(), 0);
   for (int c : refined.TetDualCell)
     ++cellTets[size_t(c)];
@@ -164,7 +164,7 @@ std::vector<DualCellMap> MapDualCells(const RefinedMesh& refined, const std::vec
   std::string mapped, written;
   try
   {
-    cells = ParameterizeDualCells(refined, faces, progress, CellMapUntangling(), mine);
+    cells = ParameterizeDualCells(refined, faces, progress, untangling, mine);
     mapped = SecondsSince(start);
     const auto writeStart = std::chrono::steady_clock::now();
     share = WriteCellMaps(cells, mine, refined);
@@ -187,7 +187,7 @@ std::vector<DualCellMap> MapDualCells(const RefinedMesh& refined, const std::vec
   const long long again = std::count(missing.begin(), missing.end(), char(1));
   if (again > 0)
   {
-    std::vector<DualCellMap> rest = ParameterizeDualCells(refined, faces, {}, CellMapUntangling(), missing);
+    std::vector<DualCellMap> rest = ParameterizeDualCells(refined, faces, {}, untangling, missing);
     for (size_t c = 0; c < cells.size(); ++c)
       if (missing[c])
         cells[c] = std::move(rest[c]);
@@ -210,7 +210,8 @@ int InvertedMapTets(const PrimalizationMaps& maps)
 
 PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValues& values,
   const std::vector<int>& sheetIds, const FeatureGraph& features, const ConfigurationThresholds& thresholds,
-  const ProgressCallback& progress, const LocalRefinementOptions& local, const MapSharing& sharing)
+  const ProgressCallback& progress, const LocalRefinementOptions& local, const MapSharing& sharing,
+  const UntanglingOptions& cellMaps)
 {
   PrimalizationMaps maps;
   StageClock clock(maps.Timings);
@@ -263,11 +264,12 @@ PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValue
     std::to_string(maps.Refined.Tets.Tets.size()) + " tets\n";
   clock.Add("2D parameterization (6.1)", seconds[1]);
   maps.Timings += faceSharing;
-  maps.Cells = MapDualCells(maps.Refined, maps.Faces, sharing, ProgressPart(progress, 0.72, 1), maps.Timings);
+  maps.Cells = MapDualCells(maps.Refined, maps.Faces, sharing, cellMaps, ProgressPart(progress, 0.72, 1), maps.Timings);
   clock.Lap("3D parameterization (6.2, 6.3)");
-  int refinedCells = 0, added = 0, before = 0;
+  int refinedCells = 0, added = 0, before = 0, remeshed = 0;
   for (const DualCellMap& cell : maps.Cells)
   {
+    remeshed += cell.Remeshed;
     refinedCells += cell.AddedPoints > 0;
     added += cell.AddedPoints;
     before += cell.AddedPoints > 0 ? cell.InvertedBeforeRefinement : cell.InvertedTets;
@@ -275,7 +277,8 @@ PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValue
   const int after = InvertedMapTets(maps);
   maps.Timings += "3D maps refined where they fold: " + std::to_string(refinedCells) + " of " +
     std::to_string(maps.Cells.size()) + " dual cells, " + std::to_string(added) + " points added; inverted map tets " +
-    std::to_string(before) + " -> " + std::to_string(after) + "\n";
+    std::to_string(before) + " -> " + std::to_string(after) +
+    (cellMaps.RemeshFoldedCells ? "; " + std::to_string(remeshed) + " dual cells remeshed inside their faces" : "") + "\n";
   maps.Boundary = { domain->Points, domain->BoundaryTriangles };
   maps.Features = features;
   maps.BoundaryPatches = SurfacePatches(maps.Boundary, maps.Features);

@@ -104,10 +104,12 @@ struct PrimalizationResult
 // Checks the configuration first, with the configuration's thresholds (InputError listing the
 // violations: only a valid one is primalized), then refines and maps. `progress` goes from 0 to 1.
 // A ResolutionError is met by local refinement (`local`) if it can evaluate the sheets. With
-// `sharing`, the 2D and 3D maps are spread over processes.
+// `sharing`, the 2D and 3D maps are spread over processes. `cellMaps` is how the 3D maps are
+// made injective (UntanglingOptions::RemeshFoldedCells turns on the remeshing of folded cells).
 PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValues& values,
   const std::vector<int>& sheetIds, const FeatureGraph& features, const ConfigurationThresholds& thresholds = {},
-  const ProgressCallback& progress = {}, const LocalRefinementOptions& local = {}, const MapSharing& sharing = {});
+  const ProgressCallback& progress = {}, const LocalRefinementOptions& local = {}, const MapSharing& sharing = {},
+  const UntanglingOptions& cellMaps = CellMapUntangling());
 
 // The sheets' subdivisions as `options` decide them (override, target edge length or the
 // sheets' own); throws InputError for a count past MaximumSubdivisions.
