@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Random configurations (Testing/Core/RandomConfigurations.h) until N of them pass the checks;
-// each that passes is meshed at its subdivisions and at one more. Prints one line per case that
-// passes and a table per model: valid / passing the checks. A failing case is saved as a
-// configuration file (with --save DIR) for dsm-mesh. Asserts nothing; exits 1 if one failed.
-// Usage: dsm-benchmark-random N [first-seed] [--save DIR]
+// each that passes is meshed at its subdivisions and at one more (with --more K, at each of up to
+// K more). Prints one line per case that passes and a table per model: valid / passing the
+// checks. A failing case is saved as a configuration file (with --save DIR) for dsm-mesh.
+// Asserts nothing; exits 1 if one failed.
+// Usage: dsm-benchmark-random N [first-seed] [--save DIR] [--more K]
 #include "RandomConfigurations.h"
 
 #include <algorithm>
@@ -15,15 +16,18 @@ int main(int argc, char** argv)
 {
   if (argc < 2)
   {
-    std::fprintf(stderr, "usage: %s N [first-seed] [--save DIR]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s N [first-seed] [--save DIR] [--more K]\n", argv[0]);
     return 2;
   }
   const int wanted = std::atoi(argv[1]);
   uint32_t seed = argc > 2 && argv[2][0] != '-' ? uint32_t(std::strtoul(argv[2], nullptr, 10)) : 0;
   std::string save;
+  int more = 1;
   for (int i = 2; i + 1 < argc; ++i)
     if (std::string(argv[i]) == "--save")
       save = argv[i + 1];
+    else if (std::string(argv[i]) == "--more")
+      more = std::max(1, std::atoi(argv[i + 1]));
   struct Row
   {
     int Candidates = 0, Passing = 0, Valid = 0;
@@ -36,7 +40,7 @@ int main(int argc, char** argv)
   for (; passing < wanted; ++seed)
   {
     const dsmtest::RandomCase c = dsmtest::MakeRandomCase(seed);
-    const dsmtest::RandomOutcome o = dsmtest::RunRandomCase(c);
+    const dsmtest::RandomOutcome o = dsmtest::RunRandomCase(c, more);
     Row& row = rows[c.Model->Surface];
     ++row.Candidates;
     if (!o.PassesChecks)

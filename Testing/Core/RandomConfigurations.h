@@ -212,7 +212,8 @@ inline std::vector<dsm::DualSheet> RandomCaseSheets(const RandomCase& c, const d
   return sheets;
 }
 
-inline RandomOutcome RunRandomCase(const RandomCase& c)
+// Meshed at its subdivisions and at each count up to `more` more on every side.
+inline RandomOutcome RunRandomCase(const RandomCase& c, int more = 1)
 {
   RandomOutcome out;
   const auto start = std::chrono::steady_clock::now();
@@ -235,15 +236,18 @@ inline RandomOutcome RunRandomCase(const RandomCase& c)
     const dsm::PrimalizationMaps maps = dsm::ComputePrimalizationMaps(
       domain.Tets, values, dsm::SheetIds(sheets), domain.Features, c.Configuration.Thresholds, {},
       dsm::LocalRefinementOptions{ dsm::EvaluatorOf(sheets) });
-    for (int more : { 0, 1 })
+    for (int added = 0; added <= more; ++added)
     {
       auto these = subdivisions;
       for (auto& s : these)
-        s = { s[0] + more, s[1] + more };
+        s = { s[0] + added, s[1] + added };
       const dsm::PrimalizationResult r = dsm::PrimalizeWithMaps(maps, these, {});
       if (!r.Accepted())
       {
-        out.Failure = "at " + std::string(more ? "one more subdivision" : "its subdivisions") + ": " + r.Refusal;
+        out.Failure = "at " +
+          (added == 0 ? std::string("its subdivisions")
+                      : added == 1 ? std::string("one more subdivision") : std::to_string(added) + " more subdivisions") +
+          ": " + r.Refusal;
         break;
       }
       dsm::HexMeshReport check = dsm::ValidateHexMesh(r.Mesh.Points, r.Mesh.Hexes);

@@ -750,7 +750,7 @@ TEST(HexSmoothing, UntanglesFoldedHexesAndSaysWhereTheyWere)
       x += dsm::Vec3(1.3 * edge, -0.6 * edge, 0.4 * edge);
   const dsm::HexMeshReport tangled = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
   ASSERT_GT(tangled.InvertedCells, 0);
-  const std::string where = dsm::DescribeInvertedHexes(p.Mesh, p.Cells, [](const dsm::ElementCode& code) {
+  const std::string where = dsm::DescribeDegenerateHexes(p.Mesh, p.Cells, 0, [](const dsm::ElementCode& code) {
     return dsm::SpellCode(code, { 0, 1, 2, 3, 4, 5 }, { "x-", "x+" });
   }, 2);
   std::cout << tangled.InvertedCells << " inverted hexes:\n" << where;
@@ -772,7 +772,41 @@ TEST(HexSmoothing, UntanglesFoldedHexesAndSaysWhereTheyWere)
   EXPECT_LT(after.BoundaryDistance, 1e-6);
   EXPECT_LT(after.SurfaceCoverage, 1e-6);
   EXPECT_EQ(after.FeatureNodesMissing + after.FeatureArcsMissing, 0);
-  EXPECT_TRUE(dsm::DescribeInvertedHexes(p.Mesh, p.Cells).empty());
+  EXPECT_TRUE(dsm::DescribeDegenerateHexes(p.Mesh, p.Cells, dsm::DefaultScaledJacobianFloor).empty());
+}
+
+// A hex below the floor but not inverted (random cylinder seed 6008: 1e-11) makes the mesh invalid,
+// and the refusal names it as it names an inverted one (it named none before).
+TEST(HexSmoothing, ARefusalNamesADegenerateHexThatIsNotInverted)
+{
+  const ChainRun r = RunConfiguration(Configuration("cube.off", TwoPlanesPerAxis()));
+  Primalized p = CubeLattice(r);
+  const int h = 0;
+  const int moved = p.Mesh.Hexes[h][6];
+  const dsm::Vec3 from = p.Mesh.Points[size_t(moved)], to = p.Mesh.Points[size_t(p.Mesh.Hexes[h][0])];
+  // Corner 6 moved towards corner 0 until the hex is nearly flat but not inverted.
+  double valid = 0, inverted = 1.5;
+  auto quality = [&](double t) {
+    p.Mesh.Points[size_t(moved)] = from + t * (to - from);
+    return dsm::HexScaledJacobian(p.Mesh.Points, p.Mesh.Hexes[h]);
+  };
+  ASSERT_LE(quality(inverted), 0);
+  double q = 1;
+  for (int i = 0; i < 200 && !(q > 0 && q < 1e-4); ++i)
+  {
+    const double t = 0.5 * (valid + inverted);
+    q = quality(t);
+    (q > 0 ? valid : inverted) = t;
+  }
+  ASSERT_GT(q, 0);
+  ASSERT_LT(q, 1e-4);
+  const dsm::HexMeshReport report = dsm::ValidateHexMesh(p.Mesh.Points, p.Mesh.Hexes);
+  EXPECT_FALSE(report.Valid());
+  EXPECT_EQ(report.InvertedCells, 0);
+  const std::string where = dsm::DescribeDegenerateHexes(p.Mesh, p.Cells, dsm::DefaultScaledJacobianFloor);
+  EXPECT_NE(where.find("hex " + std::to_string(h) + " (scaled Jacobian "), std::string::npos) << where;
+  EXPECT_NE(where.find(") in layout cell "), std::string::npos) << where;
+  EXPECT_TRUE(dsm::DescribeDegenerateHexes(p.Mesh, p.Cells, 0).find("hex " + std::to_string(h) + " ") == std::string::npos);
 }
 
 TEST(HexUntangling, OpensFoldsAllAtOnceWithoutSmoothing)

@@ -942,7 +942,7 @@ std::vector<Vec3> InterpolateLatticeMoves(const std::vector<LatticeBlockPoints>&
   return moves;
 }
 
-std::string DescribeInvertedHexes(const HexMesh& mesh, const std::vector<DualCellMap>& cells,
+std::string DescribeDegenerateHexes(const HexMesh& mesh, const std::vector<DualCellMap>& cells, double floor,
   const std::function<std::string(const ElementCode&)>& spell, int count)
 {
   const auto named = [&spell](const ElementCode& code) { return spell ? spell(code) : code; };
@@ -950,7 +950,7 @@ std::string DescribeInvertedHexes(const HexMesh& mesh, const std::vector<DualCel
   for (size_t h = 0; h < mesh.Hexes.size(); ++h)
   {
     const double q = HexScaledJacobian(mesh.Points, mesh.Hexes[h]);
-    if (q <= 0)
+    if (q <= 0 || q < floor)
       inverted.emplace_back(q, int(h));
   }
   std::sort(inverted.begin(), inverted.end());

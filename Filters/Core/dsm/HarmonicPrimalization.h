@@ -98,9 +98,10 @@ HexMesh GenerateHexLattice(const RefinedMesh& refined, const std::vector<DualCel
 std::vector<Vec3> InterpolateLatticeMoves(const std::vector<LatticeBlockPoints>& fromBlocks,
   const std::vector<Vec3>& fromMoves, const std::vector<LatticeBlockPoints>& blocks, size_t points);
 
-// Where a mesh is not valid: the worst `count` hexes with a scaled Jacobian <= 0, each with its
-// layout cell, dual cell, center and that dual cell's inverted map tets (empty when none).
-// `spell` writes a code in the user's terms (SpellCode); the code as it is without one.
-std::string DescribeInvertedHexes(const HexMesh& mesh, const std::vector<DualCellMap>& cells,
+// Where a mesh is not valid: the worst `count` hexes that are inverted or degenerate (a scaled
+// Jacobian <= 0 or below `floor`), each with its layout cell, dual cell, center and that dual
+// cell's inverted map tets (empty when none). `spell` writes a code in the user's terms
+// (SpellCode); the code as it is without one.
+std::string DescribeDegenerateHexes(const HexMesh& mesh, const std::vector<DualCellMap>& cells, double floor,
   const std::function<std::string(const ElementCode&)>& spell = {}, int count = 5);
 }

@@ -432,7 +432,7 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
   if (!result.Report.Valid())
   {
     result.Refusal = "the hex mesh is not valid, so it is not output:\n" + result.Report.Describe() + "\n" +
-      DescribeInvertedHexes(result.Mesh, maps.Cells, [&maps](const ElementCode& code) {
+      DescribeDegenerateHexes(result.Mesh, maps.Cells, adjustment.ScaledJacobianFloor, [&maps](const ElementCode& code) {
         return SpellCode(code, maps.SheetIds, maps.SheetNames);
       }) + "final adjustment: " + line.str();
     return result;
