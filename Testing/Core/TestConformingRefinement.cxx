@@ -3,6 +3,7 @@
 #include "TestSupport.h"
 
 #include "dsm/ConformingRefinement.h"
+#include "dsm/TetGen.h"
 
 using namespace dsmtest;
 using dsm::Vec3;
@@ -103,4 +104,30 @@ TEST(ConformingRefinement, RegionsWithoutASeedGetTheirCodeFromThePlc)
     ASSERT_LT(cell, int(refined.DualCellCodes.size()));
   }
   ExpectConforming(r, refined);
+}
+
+// Points closer than TetGen's tolerance are dropped or moved: a TetGenMovedPoints error, which the
+// refinement takes as a failed attempt and answers with its other snappings (random cube seed
+// 6472 ended at the first before).
+TEST(ConformingRefinement, PointsTetGenMovesAreAnErrorOfTheirOwn)
+{
+  dsm::TetGenInput in;
+  for (int i = 0; i < 8; ++i)
+    in.Points.push_back(dsm::Vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1));
+  in.Points.push_back(in.Points[7] + dsm::Vec3(1e-13, 0, 0)); // the same corner, as TetGen sees it
+  in.Facets = { { 0, 2, 3, 1 }, { 4, 5, 8, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+  try
+  {
+    dsm::RunTetGen(in, "pQ", "a cube with a corner twice");
+    ADD_FAILURE() << "TetGen kept both points";
+  }
+  catch (const dsm::TetGenMovedPoints& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("a cube with a corner twice: TetGen dropped 1 input points"), std::string::npos)
+      << e.what();
+  }
+  catch (const std::exception& e)
+  {
+    ADD_FAILURE() << "another error: " << e.what();
+  }
 }

@@ -558,8 +558,9 @@ RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, con
   if (snaps.empty())
     throw InputError("refining the tet mesh: no snap fraction to try");
   // What went wrong, for the error when every attempt failed: the first refined mesh `accept`
-  // refused, the last crash and the last time-out, and the attempts by name.
-  std::string refusal, crash, timeout, tried;
+  // refused, the last crash, the last PLC whose points TetGen moved and the last time-out, and the
+  // attempts by name.
+  std::string refusal, crash, moved, timeout, tried;
   std::vector<Vec3> unresolved; // where every ResolutionError refusal was
   bool refusedForResolution = false; // the first refusal was one
   const auto note = [&](const std::string& attempt) { tried += (tried.empty() ? "" : ", ") + attempt; };
@@ -581,6 +582,12 @@ RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, con
       {
         crash = e.what();
         note(name);
+        continue;
+      }
+      catch (const TetGenMovedPoints& e) // points of this PLC within TetGen's tolerance (random cube seed 6472)
+      {
+        moved = e.what();
+        note(name + " (points moved)");
         continue;
       }
       catch (const ProcessTimedOut& e)
@@ -617,13 +624,15 @@ RefinedMesh RefineConforming(const TetMesh& mesh, const SheetValues& values, con
   if (!refusal.empty())
   {
     const std::string what = refusal + " (the refinement tried with snap fractions " + tried +
-      (crash.empty() ? "" : "; the others: " + crash) + ")";
+      (crash.empty() && moved.empty() ? "" : "; the others: " + (crash.empty() ? moved : crash)) + ")";
     if (refusedForResolution)
       throw ResolutionError(what, unresolved);
     throw InputError(what);
   }
   if (!timeout.empty())
     throw InputError(timeout + "; tried snap fractions " + tried);
+  if (crash.empty())
+    throw InputError(moved + " with snap fractions " + tried);
   throw ProcessCrashed(crash + " with snap fractions " + tried);
 }
 }

@@ -56,9 +56,7 @@ std::vector<char> Tetrahedralize(const TetGenInput& input, std::string switches,
     throw InputError(what + ": TetGen failed (error " + std::to_string(code) +
       (code == 3 ? ", self-intersecting input" : "") + ")");
   }
-  if (out.numberofpoints < in.numberofpoints)
-    throw InputError(what + ": TetGen dropped " + std::to_string(in.numberofpoints - out.numberofpoints) +
-      " input points (coincident or nearly so)");
+  // Dropped input points (coincident or nearly so) are the caller's to see (RunTetGen).
   ByteWriter w;
   w.Put(std::vector<double>(out.pointlist, out.pointlist + 3 * out.numberofpoints));
   w.Put(std::vector<int>(out.tetrahedronlist, out.tetrahedronlist + 4 * out.numberoftetrahedra));
@@ -140,12 +138,15 @@ TetGenOutput RunTetGen(const TetGenInput& input, const std::string& switches, co
   out.TetAttributes = r.Get<double>();
   const auto faces = r.Get<int>();
   out.FaceMarkers = r.Get<int>();
+  if (points.size() / 3 < input.Points.size())
+    throw TetGenMovedPoints(what + ": TetGen dropped " + std::to_string(input.Points.size() - points.size() / 3) +
+      " input points (coincident or nearly so)");
   out.Points.resize(points.size() / 3);
   for (size_t i = 0; i < out.Points.size(); ++i)
     out.Points[i] = Vec3(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
   for (size_t i = 0; i < input.Points.size(); ++i)
     if (out.Points[i] != input.Points[i])
-      throw InputError(what + ": TetGen moved input point " + std::to_string(i) + " (duplicate points in the input?)");
+      throw TetGenMovedPoints(what + ": TetGen moved input point " + std::to_string(i) + " (duplicate points in the input?)");
   out.Tets.resize(tets.size() / 4);
   for (size_t t = 0; t < out.Tets.size(); ++t)
   {

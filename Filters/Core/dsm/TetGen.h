@@ -25,8 +25,16 @@ struct TetGenOutput
   std::vector<int> FaceMarkers;
 };
 
-// Throws InputError naming `what` when TetGen fails, crashes, drops an input point or runs past
-// `timeLimitSeconds` (> 0). `whileWaiting`: see RunProgram (an Aborted it throws stops TetGen).
+// TetGen dropped or moved points of the input (points closer than its tolerance): this input
+// cannot be meshed as given, another (a PLC snapped otherwise) may be.
+class TetGenMovedPoints : public InputError
+{
+public:
+  using InputError::InputError;
+};
+
+// Throws InputError naming `what` when TetGen fails, crashes, drops or moves an input point
+// (TetGenMovedPoints) or runs past `timeLimitSeconds` (> 0). `whileWaiting`: see RunProgram (an Aborted it throws stops TetGen).
 TetGenOutput RunTetGen(const TetGenInput& input, const std::string& switches, const std::string& what,
   double timeLimitSeconds = 0, const std::function<void()>& whileWaiting = {});
 
