@@ -220,9 +220,9 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
     reused->SetName("ReusedMaps");
     reused->InsertNextValue(this->ReusedMaps ? 1 : 0);
     output->GetFieldData()->AddArray(reused);
-    vtkNew<vtkIntArray> inverted; // the lattice, not the mesh: the final adjustment untangled it
+    vtkNew<vtkIntArray> inverted; // the lattice's maps, not the mesh: the final adjustment untangled it
     inverted->SetName("InvertedMapTets");
-    inverted->InsertNextValue(dsm::InvertedMapTets(cache.Maps));
+    inverted->InsertNextValue(result.InvertedMapTets);
     output->GetFieldData()->AddArray(inverted);
   }
   catch (const dsm::Aborted&)

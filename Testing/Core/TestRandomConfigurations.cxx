@@ -149,6 +149,37 @@ TEST(RandomConfigurationCases, ADualFaceTheTetsCannotRepresentIsMetByLocalRefine
   EXPECT_GT(check.MinScaledJacobian, 0.1);
 }
 
+// Sphere seed 6499 (hrbf, plane, sketch, sphere, sketch), one more subdivision than its own: the
+// lattice from the maps as they are is refused (a hex at -0.0016 in a dual cell whose map folds),
+// and the same lattice from the folded cells remeshed inside their faces is valid. The maps given
+// stay as they were.
+TEST(RandomConfigurationCases, AMeshRefusedWhereMapsFoldIsMadeAgainFromTheCellsRemeshed)
+{
+  const dsmtest::RandomCase c = dsmtest::MakeRandomCase(6499);
+  ASSERT_EQ(c.Summary, std::string("sphere.off: hrbf plane sketch sphere sketch"));
+  const dsm::Domain& domain = dsmtest::RandomModelDomain(*c.Model);
+  const std::vector<dsm::DualSheet> sheets = dsmtest::RandomCaseSheets(c, domain);
+  const dsm::SheetValues values = dsm::EvaluateSheets(sheets, domain.Tets.Points);
+  const dsm::PrimalizationMaps maps = dsm::ComputePrimalizationMaps(domain.Tets, values, dsm::SheetIds(sheets),
+    domain.Features, c.Configuration.Thresholds, {}, dsm::LocalRefinementOptions{ dsm::EvaluatorOf(sheets) });
+  std::vector<std::array<int, 2>> subdivisions;
+  for (const auto& spec : c.Configuration.Sheets)
+    subdivisions.push_back({ spec.FrontSubdivisions + 1, spec.BackSubdivisions + 1 });
+  const int folded = dsm::InvertedMapTets(maps);
+  const dsm::PrimalizationResult r = dsm::PrimalizeWithMaps(maps, subdivisions, {});
+  ASSERT_TRUE(r.Accepted()) << r.Refusal;
+  EXPECT_GT(r.MapsRepaired, 0) << "accepted at the first try: this case no longer tests the repair";
+  EXPECT_LT(r.InvertedMapTets, folded);
+  EXPECT_EQ(dsm::InvertedMapTets(maps), folded);
+  EXPECT_NE(r.Timings.find("the lattice made and adjusted again: accepted"), std::string::npos) << r.Timings;
+  dsm::HexMeshReport check = dsm::ValidateHexMesh(r.Mesh.Points, r.Mesh.Hexes);
+  dsm::CheckAgainstSurface(check, r.Mesh.Points, r.Mesh.Hexes, domain.Surface, domain.Features);
+  EXPECT_TRUE(check.Valid() && check.FeaturesKept()) << check.Describe();
+  dsm::PrimalizationOptions without;
+  without.RemeshFoldedCellsWhereRefused = false;
+  EXPECT_FALSE(dsm::PrimalizeWithMaps(maps, subdivisions, without).Accepted());
+}
+
 class RandomConfigurations : public ::testing::TestWithParam<uint32_t>
 {
 };

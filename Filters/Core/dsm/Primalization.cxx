@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <map>
 #include <sstream>
 
 namespace dsm
@@ -284,6 +285,7 @@ PrimalizationMaps ComputePrimalizationMaps(const TetMesh& mesh, const SheetValue
   maps.BoundaryPatches = SurfacePatches(maps.Boundary, maps.Features);
   maps.SheetIds = sheetIds;
   maps.SheetNames = thresholds.SheetNames;
+  maps.FoldedCellsRemeshed = cellMaps.RemeshFoldedCells;
   return maps;
 }
 
@@ -369,7 +371,9 @@ AdjustedLattice CoarseLatticeMoves(const PrimalizationMaps& maps, const Subdivis
 }
 }
 
-PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
+namespace
+{
+PrimalizationResult LatticeAndAdjustment(const PrimalizationMaps& maps,
   const std::vector<std::array<int, 2>>& sheetSubdivisions, const PrimalizationOptions& options,
   const ProgressCallback& progress, const AdjustedLattice* previous, AdjustedLattice* adjusted)
 {
@@ -455,6 +459,61 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
   if (progress)
     progress(1);
   return result;
+}
+
+// The dual cells whose maps fold and were not remeshed. Those of the refused hexes alone are not
+// enough: random sphere seed 6499's refused hex lies in a cell whose remeshed map folds as much,
+// and the mesh is valid once the folded cells around it are remeshed too.
+std::vector<char> FoldedCells(const PrimalizationMaps& maps)
+{
+  std::vector<char> folded(maps.Cells.size(), 0);
+  for (size_t c = 0; c < maps.Cells.size(); ++c)
+    folded[c] = maps.Cells[c].InvertedTets > 0 && !maps.Cells[c].Remeshed;
+  return folded;
+}
+}
+
+PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
+  const std::vector<std::array<int, 2>>& sheetSubdivisions, const PrimalizationOptions& options,
+  const ProgressCallback& progress, const AdjustedLattice* previous, AdjustedLattice* adjusted)
+{
+  PrimalizationResult result = LatticeAndAdjustment(maps, sheetSubdivisions, options, progress, previous, adjusted);
+  result.InvertedMapTets = InvertedMapTets(maps);
+  if (result.Accepted() || result.Report.Valid() || !options.RemeshFoldedCellsWhereRefused || maps.FoldedCellsRemeshed)
+    return result;
+  const std::vector<char> folded = FoldedCells(maps);
+  const long long cells = std::count(folded.begin(), folded.end(), char(1));
+  if (cells == 0)
+    return result;
+  // A copy: the maps given stay as they are, so that the mesh at any subdivisions does not
+  // depend on which were refused before.
+  PrimalizationMaps repaired = maps;
+  UntanglingOptions remeshing = CellMapUntangling();
+  remeshing.RemeshFoldedCells = true;
+  std::vector<DualCellMap> again = ParameterizeDualCells(repaired.Refined, repaired.Faces, {}, remeshing, folded);
+  int before = 0, after = 0;
+  for (size_t c = 0; c < folded.size(); ++c)
+    if (folded[c])
+    {
+      before += repaired.Cells[c].InvertedTets;
+      after += again[c].InvertedTets;
+      repaired.Cells[c] = std::move(again[c]);
+    }
+  PrimalizationResult second = LatticeAndAdjustment(repaired, sheetSubdivisions, options, ProgressPart(progress, 1, 1), previous, adjusted);
+  const std::string line = "refused with hexes below the floor: the " + std::to_string(cells) +
+    " dual cells whose maps fold remeshed inside their faces and mapped again (inverted map tets " +
+    std::to_string(before) + " -> " + std::to_string(after) + "), the lattice made and adjusted again: " +
+    (second.Accepted() ? "accepted" : "refused again") + "\n";
+  if (!second.Accepted())
+  {
+    result.Timings += line;
+    result.Refusal += "(" + line.substr(0, line.size() - 1) + ")\n";
+    return result;
+  }
+  second.Timings = result.Timings + line + second.Timings;
+  second.MapsRepaired = int(cells);
+  second.InvertedMapTets = InvertedMapTets(repaired);
+  return second;
 }
 
 PrimalizationResult Primalize(const TetMesh& mesh, const SheetValues& values, const std::vector<int>& sheetIds,

@@ -32,6 +32,11 @@ struct PrimalizationOptions
   double MaximumHexes = DefaultMaximumHexes;
   // The report counts the hexes below this scaled Jacobian (HexMeshReport::BelowQualityThreshold).
   double QualityThreshold = DefaultQualityThreshold;
+  // Where the mesh is not valid (hexes below the floor), the dual cells whose 3D maps fold are
+  // remeshed inside their faces and mapped again (UntanglingOptions::RemeshFoldedCells), and the
+  // lattice made and adjusted again; the maps given do not change, so a mesh does not depend on
+  // the runs before (ours: random sphere seed 6499 at one more subdivision, refused before).
+  bool RemeshFoldedCellsWhereRefused = true;
 };
 
 // Local refinement of the domain (ours, not the paper's) where the tets cannot represent a dual
@@ -78,6 +83,7 @@ struct PrimalizationMaps
   std::vector<std::string> SheetNames;
   std::string Timings;  // one line per stage
   int DomainPointsAdded = 0; // by local refinement
+  bool FoldedCellsRemeshed = false; // made with UntanglingOptions::RemeshFoldedCells
 };
 
 // The 3D maps' tets still inverted after their untangling, over every dual cell (the hex stage
@@ -95,6 +101,10 @@ struct PrimalizationResult
   std::string Refusal;
   // Set when missing features were let through (AllowMissingFeatures).
   std::string Warning;
+  // The dual cells remeshed after a first refusal (RemeshFoldedCellsWhereRefused) for this mesh,
+  // and the inverted tets of the 3D maps it was made from (InvertedMapTets, or fewer after that).
+  int MapsRepaired = 0;
+  int InvertedMapTets = 0;
   // Of an accepted mesh: its boundary faces on the surface patches (SurfacePatches of the domain's
   // boundary and features), for the solver formats; no groups (those are the configuration's).
   BoundaryGroups Boundary;
@@ -124,7 +134,8 @@ struct AdjustedLattice
   std::vector<Vec3> Moves;
 };
 
-// Lattice, final adjustment, validation against the floor and the input's features. With
+// Lattice, final adjustment, validation against the floor and the input's features (and where
+// that is refused, the repair of PrimalizationOptions::RemeshFoldedCellsWhereRefused). With
 // `previous` (the `adjusted` of an earlier run on the same maps, at other subdivisions), the
 // final adjustment starts from its moves, interpolated, where no nested start does (a new
 // subdivision of a sheet, section 4.3: the user's next run); `adjusted`, if given, receives this
