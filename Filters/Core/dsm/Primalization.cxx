@@ -490,7 +490,8 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
   PrimalizationMaps repaired = maps;
   UntanglingOptions remeshing = CellMapUntangling();
   remeshing.RemeshFoldedCells = true;
-  std::vector<DualCellMap> again = ParameterizeDualCells(repaired.Refined, repaired.Faces, {}, remeshing, folded);
+  const ProgressCallback stillWanted = ProgressPart(progress, 1, 1); // no new progress, but an abort stops it
+  std::vector<DualCellMap> again = ParameterizeDualCells(repaired.Refined, repaired.Faces, stillWanted, remeshing, folded);
   int before = 0, after = 0;
   for (size_t c = 0; c < folded.size(); ++c)
     if (folded[c])
@@ -499,7 +500,8 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
       after += again[c].InvertedTets;
       repaired.Cells[c] = std::move(again[c]);
     }
-  PrimalizationResult second = LatticeAndAdjustment(repaired, sheetSubdivisions, options, ProgressPart(progress, 1, 1), previous, adjusted);
+  PrimalizationResult second =
+    LatticeAndAdjustment(repaired, sheetSubdivisions, options, stillWanted, previous, adjusted);
   const std::string line = "refused with hexes below the floor: the " + std::to_string(cells) +
     " dual cells whose maps fold remeshed inside their faces and mapped again (inverted map tets " +
     std::to_string(before) + " -> " + std::to_string(after) + "), the lattice made and adjusted again: " +
