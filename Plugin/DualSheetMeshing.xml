@@ -653,7 +653,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="RemeshFoldedCells" command="SetRemeshFoldedCells" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool" />
-        <Documentation>Where a dual cell's 3D map still folds after its refinement, the cell is remeshed inside its faces (TetGen, its faces' triangles kept, so the 2D maps and the neighbouring cells do not change) and mapped again; the maps are made again when this changes. Off by default: it makes the cylinder O-grid's maps injective (45 folded map tets to 0) but on fandisk leaves 18 of 52, with a lower worst hex and slower 3D maps. The Timings property reports the map tets still inverted.</Documentation>
+        <Documentation>Where a dual cell's 3D map still folds after its refinement, the cell is remeshed inside its faces (TetGen, its faces' triangles kept, so the 2D maps and the neighbouring cells do not change) and mapped again; the maps are made again when this changes. Off by default: it makes the cylinder O-grid's maps injective (45 folded map tets to 0) but on fandisk leaves 18 of 52, with a lower worst hex and slower 3D maps. Without it, a mesh refused for a hex below the Minimum Scaled Jacobian is made again from the folded cells remeshed (the cached maps stay as they are). The Timings property reports the map tets still inverted and any such second try.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MaximumHexes" command="SetMaximumHexes" number_of_elements="1" default_values="2e7" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1" />
