@@ -175,6 +175,9 @@ TEST(RandomConfigurationCases, AMeshRefusedWhereMapsFoldIsMadeAgainFromTheCellsR
   dsm::HexMeshReport check = dsm::ValidateHexMesh(r.Mesh.Points, r.Mesh.Hexes);
   dsm::CheckAgainstSurface(check, r.Mesh.Points, r.Mesh.Hexes, domain.Surface, domain.Features);
   EXPECT_TRUE(check.Valid() && check.FeaturesKept()) << check.Describe();
+  std::cout << "repaired: min " << check.MinScaledJacobian << ", mean " << check.MeanScaledJacobian << std::endl;
+  EXPECT_GT(check.MinScaledJacobian, 0.02); // the README's 0.022 and 0.911
+  EXPECT_GT(check.MeanScaledJacobian, 0.9);
   dsm::PrimalizationOptions without;
   without.RemeshFoldedCellsWhereRefused = false;
   EXPECT_FALSE(dsm::PrimalizeWithMaps(maps, subdivisions, without).Accepted());
