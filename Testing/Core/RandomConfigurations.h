@@ -213,16 +213,29 @@ inline std::vector<dsm::DualSheet> RandomCaseSheets(const RandomCase& c, const d
 }
 
 // Meshed at its subdivisions and at each count up to `more` more on every side.
+// The case's sheets on its model's domain and their values at the domain's points.
+struct EvaluatedCase
+{
+  const dsm::Domain& Domain;
+  std::vector<dsm::DualSheet> Sheets;
+  dsm::SheetValues Values;
+};
+inline EvaluatedCase EvaluateRandomCase(const RandomCase& c)
+{
+  const dsm::Domain& domain = RandomModelDomain(*c.Model);
+  std::vector<dsm::DualSheet> sheets = RandomCaseSheets(c, domain);
+  dsm::SheetValues values = dsm::EvaluateSheets(sheets, domain.Tets.Points);
+  return { domain, std::move(sheets), std::move(values) };
+}
+
 inline RandomOutcome RunRandomCase(const RandomCase& c, int more = 1)
 {
   RandomOutcome out;
   const auto start = std::chrono::steady_clock::now();
-  const dsm::Domain& domain = RandomModelDomain(*c.Model);
-  const std::vector<dsm::DualSheet> sheets = RandomCaseSheets(c, domain);
+  const auto [domain, sheets, values] = EvaluateRandomCase(c);
   std::vector<std::array<int, 2>> subdivisions;
   for (const auto& spec : c.Configuration.Sheets)
     subdivisions.push_back({ spec.FrontSubdivisions, spec.BackSubdivisions });
-  const dsm::SheetValues values = dsm::EvaluateSheets(sheets, domain.Tets.Points);
   const auto violations = dsm::Violations(
     dsm::CheckConfiguration(domain.Tets, values, dsm::SheetIds(sheets), domain.Features, c.Configuration.Thresholds));
   for (const auto& d : violations)

@@ -97,9 +97,7 @@ TEST(RandomConfigurationCases, FoldsOnASphereOpenOnTheSphereNotInItsTangentPlane
 {
   const dsmtest::RandomCase c = dsmtest::MakeRandomCase(380);
   ASSERT_EQ(c.Model->Surface, std::string("sphere.off")) << c.Summary;
-  const dsm::Domain& domain = dsmtest::RandomModelDomain(*c.Model);
-  const std::vector<dsm::DualSheet> sheets = dsmtest::RandomCaseSheets(c, domain);
-  const dsm::SheetValues values = dsm::EvaluateSheets(sheets, domain.Tets.Points);
+  const auto [domain, sheets, values] = dsmtest::EvaluateRandomCase(c);
   const dsm::PrimalizationMaps maps = dsm::ComputePrimalizationMaps(
     domain.Tets, values, dsm::SheetIds(sheets), domain.Features, c.Configuration.Thresholds);
   const dsm::PrimalizationResult r =
@@ -121,9 +119,7 @@ TEST(RandomConfigurationCases, ADualFaceTheTetsCannotRepresentIsMetByLocalRefine
 {
   const dsmtest::RandomCase c = dsmtest::MakeRandomCase(1709);
   ASSERT_EQ(c.Summary, std::string("cylinder.off: plane plane plane"));
-  const dsm::Domain& domain = dsmtest::RandomModelDomain(*c.Model);
-  const std::vector<dsm::DualSheet> sheets = dsmtest::RandomCaseSheets(c, domain);
-  const dsm::SheetValues values = dsm::EvaluateSheets(sheets, domain.Tets.Points);
+  const auto [domain, sheets, values] = dsmtest::EvaluateRandomCase(c);
   const std::vector<int> ids = dsm::SheetIds(sheets);
   try
   {
@@ -157,9 +153,7 @@ TEST(RandomConfigurationCases, AMeshRefusedWhereMapsFoldIsMadeAgainFromTheCellsR
 {
   const dsmtest::RandomCase c = dsmtest::MakeRandomCase(6499);
   ASSERT_EQ(c.Summary, std::string("sphere.off: hrbf plane sketch sphere sketch"));
-  const dsm::Domain& domain = dsmtest::RandomModelDomain(*c.Model);
-  const std::vector<dsm::DualSheet> sheets = dsmtest::RandomCaseSheets(c, domain);
-  const dsm::SheetValues values = dsm::EvaluateSheets(sheets, domain.Tets.Points);
+  const auto [domain, sheets, values] = dsmtest::EvaluateRandomCase(c);
   const dsm::PrimalizationMaps maps = dsm::ComputePrimalizationMaps(domain.Tets, values, dsm::SheetIds(sheets),
     domain.Features, c.Configuration.Thresholds, {}, dsm::LocalRefinementOptions{ dsm::EvaluatorOf(sheets) });
   std::vector<std::array<int, 2>> subdivisions;
