@@ -35,7 +35,6 @@ struct vtkHarmonicPrimalize::Cache
   dsm::AdjustedLattice Adjusted; // the last run's, kept while WarmStart is on
   bool FeaturesKnown = true; // a feature graph was connected (the checks depend on it)
   int LocalRefinementRounds = 0; // with which the maps were made
-  bool RemeshFoldedCells = false; // likewise
   bool Valid = false;
   std::string Timings;
 };
@@ -151,7 +150,7 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
       cache.Values == sheets.Values && cache.Maps.Features.Nodes == features.Nodes &&
       cache.Maps.Features.Arcs == features.Arcs && cache.FeaturesKnown == (featureInput != nullptr) &&
       (cache.Maps.DomainPointsAdded == 0 || cache.LocalRefinementRounds == this->LocalRefinementRounds) &&
-      cache.RemeshFoldedCells == this->RemeshFoldedCells;
+      cache.Maps.FoldedCellsRemeshed == this->RemeshFoldedCells;
     // The first rank's cache decides. Before it, only what fails alike on every rank (the same
     // input); an abort may be seen by one rank only, so it is looked at after.
     this->ReusedMaps = ranks.Agree(this->ReusedMaps);
@@ -169,16 +168,14 @@ int vtkHarmonicPrimalize::RequestData(vtkInformation*, vtkInformationVector** in
       local.Rounds = this->LocalRefinementRounds;
       if (local.Rounds > 0)
         local.Evaluate = dsm::vtk::SheetEvaluatorOf(sheets, tets);
-      dsm::UntanglingOptions cellMaps = dsm::CellMapUntangling();
-      cellMaps.RemeshFoldedCells = this->RemeshFoldedCells;
       cache.Maps = dsm::ComputePrimalizationMaps(tets, sheets.Values, sheets.Ids, features, thresholds,
-        dsm::vtk::ProgressOf(this, 0, dsm::MapsShareOfProgress), local, ranks.Sharing(), cellMaps);
+        dsm::vtk::ProgressOf(this, 0, dsm::MapsShareOfProgress), local, ranks.Sharing(),
+        dsm::CellMapUntangling(this->RemeshFoldedCells));
       cache.RawPoints = std::move(rawPoints);
       cache.RawCells = std::move(rawCells);
       cache.Values = sheets.Values;
       cache.FeaturesKnown = thresholds.FeaturesKnown;
       cache.LocalRefinementRounds = this->LocalRefinementRounds;
-      cache.RemeshFoldedCells = this->RemeshFoldedCells;
       cache.Valid = true;
     }
     if (!first)

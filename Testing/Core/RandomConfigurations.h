@@ -212,7 +212,6 @@ inline std::vector<dsm::DualSheet> RandomCaseSheets(const RandomCase& c, const d
   return sheets;
 }
 
-// Meshed at its subdivisions and at each count up to `more` more on every side.
 // The case's sheets on its model's domain and their values at the domain's points.
 struct EvaluatedCase
 {
@@ -228,6 +227,7 @@ inline EvaluatedCase EvaluateRandomCase(const RandomCase& c)
   return { domain, std::move(sheets), std::move(values) };
 }
 
+// Meshed at its subdivisions and at each count up to `more` more on every side.
 inline RandomOutcome RunRandomCase(const RandomCase& c, int more = 1)
 {
   RandomOutcome out;

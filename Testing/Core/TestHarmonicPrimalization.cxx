@@ -352,8 +352,7 @@ TEST(HarmonicPrimalization, OGridMapsAreInjectiveAfterTheFoldedCellsAreRemeshed)
   ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
   dsm::PrimalizationMaps maps = MapsOf(r);
   EXPECT_GT(dsm::InvertedMapTets(maps), 0) << "the default leaves folds here (45 on 2026-12-25)";
-  dsm::UntanglingOptions remeshing = dsm::CellMapUntangling();
-  remeshing.RemeshFoldedCells = true;
+  const dsm::UntanglingOptions remeshing = dsm::CellMapUntangling(true);
   maps.Cells = dsm::ParameterizeDualCells(maps.Refined, maps.Faces, {}, remeshing);
   int folded = 0;
   for (const dsm::DualCellMap& cell : maps.Cells)
@@ -1161,8 +1160,7 @@ TEST(HexSmoothing, TheShapeOptimizationRunsOnceTheOneByOneMovesMadeTheMeshValid)
   const ChainRun r = RunDataConfiguration("fandisk.json");
   ASSERT_TRUE(r.Diagnostics.empty()) << dsm::Describe(r.Diagnostics);
   dsm::PrimalizationMaps maps = MapsOf(r);
-  dsm::UntanglingOptions remeshing = dsm::CellMapUntangling();
-  remeshing.RemeshFoldedCells = true;
+  const dsm::UntanglingOptions remeshing = dsm::CellMapUntangling(true);
   maps.Cells = dsm::ParameterizeDualCells(maps.Refined, maps.Faces, {}, remeshing);
   const dsm::PrimalizationResult p = dsm::PrimalizeWithMaps(maps, std::vector<std::array<int, 2>>(r.Sheets.size(), { 3, 3 }), {});
   ASSERT_TRUE(p.Accepted()) << p.Refusal;

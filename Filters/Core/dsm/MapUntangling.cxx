@@ -608,10 +608,11 @@ UntanglingOptions FaceMapUntangling()
   return UntanglingOptions{};
 }
 
-UntanglingOptions CellMapUntangling()
+UntanglingOptions CellMapUntangling(bool remeshFoldedCells)
 {
   UntanglingOptions options;
   options.Optimize = false;
+  options.RemeshFoldedCells = remeshFoldedCells;
   return options;
 }
 

@@ -66,7 +66,8 @@ UntanglingOptions FaceMapUntangling();
 // The optimization makes more maps injective, but measured with the hex-level untangling after
 // it (HexSmoothing.h) it does not make more meshes valid: fandisk at 3 per side ends with 7 hexes
 // below the floor instead of 1, in 220 s instead of 25 s. The hexes get the same energy.
-UntanglingOptions CellMapUntangling();
+// With `remeshFoldedCells`, RemeshFoldedCells on.
+UntanglingOptions CellMapUntangling(bool remeshFoldedCells = false);
 
 struct UntanglingResult
 {

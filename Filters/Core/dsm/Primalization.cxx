@@ -488,10 +488,8 @@ PrimalizationResult PrimalizeWithMaps(const PrimalizationMaps& maps,
   // A copy: the maps given stay as they are, so that the mesh at any subdivisions does not
   // depend on which were refused before.
   PrimalizationMaps repaired = maps;
-  UntanglingOptions remeshing = CellMapUntangling();
-  remeshing.RemeshFoldedCells = true;
   const ProgressCallback stillWanted = ProgressPart(progress, 1, 1); // no new progress, but an abort stops it
-  std::vector<DualCellMap> again = ParameterizeDualCells(repaired.Refined, repaired.Faces, stillWanted, remeshing, folded);
+  std::vector<DualCellMap> again = ParameterizeDualCells(repaired.Refined, repaired.Faces, stillWanted, CellMapUntangling(true), folded);
   int before = 0, after = 0;
   for (size_t c = 0; c < folded.size(); ++c)
     if (folded[c])

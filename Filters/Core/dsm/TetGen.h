@@ -34,7 +34,8 @@ public:
 };
 
 // Throws InputError naming `what` when TetGen fails, crashes, drops or moves an input point
-// (TetGenMovedPoints) or runs past `timeLimitSeconds` (> 0). `whileWaiting`: see RunProgram (an Aborted it throws stops TetGen).
+// (TetGenMovedPoints) or runs past `timeLimitSeconds` (> 0). `whileWaiting`: see RunProgram (an
+// Aborted it throws stops TetGen).
 TetGenOutput RunTetGen(const TetGenInput& input, const std::string& switches, const std::string& what,
   double timeLimitSeconds = 0, const std::function<void()>& whileWaiting = {});
 
