@@ -225,10 +225,12 @@ inline vtkUnstructuredGrid* RunLayout(vtkHexLayoutExtract* layout, vtkAlgorithm*
   return grid;
 }
 
-// The domain options both tools take: --tet-edge-length, --max-tets, --tetgen-time-limit.
+// The domain options the tools take: --tet-edge-length, --tets-across-walls, --max-tets,
+// --tetgen-time-limit.
 struct DomainLimits
 {
   double TetEdgeLength = 0;
+  double TetsAcrossWalls = 0;
   double MaximumTets = dsm::DefaultMaximumTets;
   double TetGenTimeLimit = 0;
 };
@@ -315,6 +317,7 @@ inline int ReadAndCheck(const std::string& config, const DomainLimits& limits, v
 {
   reader->SetFileName(config.c_str());
   reader->SetTargetEdgeLength(limits.TetEdgeLength);
+  reader->SetTetsAcrossWalls(limits.TetsAcrossWalls);
   reader->SetMaximumTets(limits.MaximumTets);
   reader->SetTetGenTimeLimit(limits.TetGenTimeLimit);
   if (!Stage("domain and sheets", reader))
@@ -422,17 +425,23 @@ inline bool ParseInteger(const std::string& text, const char* option, int& value
   return true;
 }
 
-// A length option: a positive number; empty text leaves `value` as it is.
-inline bool ParseLength(const std::string& text, const char* option, double& value)
+// A positive number (`what`: "length", "number"); empty text leaves `value` as it is.
+inline bool ParsePositive(const std::string& text, const char* option, double& value, const char* what = "number")
 {
   if (!ParseNumber(text, option, value))
     return false;
   if (!text.empty() && !(value > 0))
   {
-    Complain("%s: '%s' must be a positive length\n", option, text.c_str());
+    Complain("%s: '%s' must be a positive %s\n", option, text.c_str(), what);
     return false;
   }
   return true;
+}
+
+// A length option: a positive number; empty text leaves `value` as it is.
+inline bool ParseLength(const std::string& text, const char* option, double& value)
+{
+  return ParsePositive(text, option, value, "length");
 }
 
 // A limit option (--max-tets, --max-hexes): a number of at least 1; empty text leaves `value`.
@@ -451,10 +460,11 @@ inline bool ParseLimit(const std::string& text, const char* option, double& valu
 // The domain options' texts as ParseArguments fills them, and their parsing.
 struct DomainLimitTexts
 {
-  std::string TetEdgeLength, MaximumTets, TetGenTimeLimit;
+  std::string TetEdgeLength, TetsAcrossWalls, MaximumTets, TetGenTimeLimit;
   std::map<std::string, std::string*> Options()
   {
-    return { { "--tet-edge-length", &TetEdgeLength }, { "--max-tets", &MaximumTets },
+    return { { "--tet-edge-length", &TetEdgeLength }, { "--tets-across-walls", &TetsAcrossWalls },
+      { "--max-tets", &MaximumTets },
       { "--tetgen-time-limit", &TetGenTimeLimit } };
   }
 };
@@ -462,6 +472,7 @@ struct DomainLimitTexts
 inline bool ParseDomainLimits(const DomainLimitTexts& texts, DomainLimits& limits)
 {
   return ParseLength(texts.TetEdgeLength, "--tet-edge-length", limits.TetEdgeLength) &&
+    ParsePositive(texts.TetsAcrossWalls, "--tets-across-walls", limits.TetsAcrossWalls) &&
     ParseLimit(texts.MaximumTets, "--max-tets", limits.MaximumTets) &&
     ParseLength(texts.TetGenTimeLimit, "--tetgen-time-limit", limits.TetGenTimeLimit);
 }
@@ -469,6 +480,8 @@ inline bool ParseDomainLimits(const DomainLimitTexts& texts, DomainLimits& limit
 // The usage lines of those options.
 constexpr const char* DomainLimitUsage =
   "  --tet-edge-length T  tet edge length of the domain (default: the file's)\n"
+  "  --tets-across-walls K  where the material is thinner than K tets, smaller tets there so that\n"
+  "                       K fit across it (default: the file's tets_across_walls, else off)\n"
   "  --max-tets N         refuse a tet edge length that needs more than N tets (default 2e7)\n"
   "  --tetgen-time-limit S  stop TetGen (its own process) after S seconds (default: none)\n";
 

@@ -74,6 +74,7 @@ int Run(int argc, char* argv[])
     dsm::DomainOptions domainOptions;
     domainOptions.FeatureAngle = angle;
     domainOptions.TargetEdgeLength = limits.TetEdgeLength;
+    domainOptions.TetsAcrossWalls = limits.TetsAcrossWalls;
     domainOptions.MaximumTets = limits.MaximumTets;
     domainOptions.TetGenTimeLimit = limits.TetGenTimeLimit;
     const dsm::Domain domain =
@@ -108,6 +109,7 @@ int Run(int argc, char* argv[])
     configuration.SurfacePath = std::filesystem::absolute(surfacePath).string();
     configuration.FeatureAngle = angle;
     configuration.TargetEdgeLength = limits.TetEdgeLength;
+    configuration.TetsAcrossWalls = limits.TetsAcrossWalls;
     configuration.Sheets = result.Sheets;
     dsm::SaveSheetConfiguration(configuration, output);
     report["written"].push_back(output);

@@ -290,6 +290,10 @@
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Target tet edge length; 0 uses the file's value (or the diagonal / 25).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="TetsAcrossWalls" command="SetTetsAcrossWalls" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>If positive (it overrides the file's tets_across_walls): where the material is thinner than this many tets of the target edge length (measured straight inward from each boundary triangle), the tets there are made smaller so that this many fit across it (a TetGen sizing function); never below a tenth of the target edge. Walls and plates thinner than the tets then get sheets inside them without a finer mesh everywhere.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumTets" command="SetMaximumTets" number_of_elements="1" default_values="2e7" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1" />
         <Documentation>A tet edge length that needs more tets than this (at least volume / regular tet) is refused before TetGen runs.</Documentation>
@@ -328,6 +332,10 @@
       <DoubleVectorProperty name="TargetEdgeLength" command="SetTargetEdgeLength" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Target tet edge length; 0 uses the bounding-box diagonal / 25.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TetsAcrossWalls" command="SetTetsAcrossWalls" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>If positive: where the material is thinner than this many tets of the target edge length (measured straight inward from each boundary triangle), the tets there are made smaller so that this many fit across it (a TetGen sizing function); never below a tenth of the target edge. Walls and plates thinner than the tets then get sheets inside them without a finer mesh everywhere. 0: the same size everywhere.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumTets" command="SetMaximumTets" number_of_elements="1" default_values="2e7" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1" />

@@ -637,6 +637,7 @@ void SetDomainOutputs(const Domain& domain, const DomainOptions& options, vtkInf
   SheetConfiguration settings;
   settings.FeatureAngle = options.FeatureAngle;
   settings.TargetEdgeLength = options.TargetEdgeLength;
+  settings.TetsAcrossWalls = options.TetsAcrossWalls;
   settings.FeatureEdits = options.FeatureEdits;
   auto text = NamedArray<vtkStringArray>("DomainSettings");
   text->InsertNextValue(WriteSheetConfiguration(settings, ""));

@@ -50,7 +50,8 @@ int vtkDualSheetConfigurationReader::RequestData(vtkInformation*, vtkInformation
     const dsm::SheetConfiguration config = dsm::ReadSheetConfiguration(this->FileName);
     const dsm::DomainOptions options{ config.FeatureAngle,
       this->TargetEdgeLength > 0 ? this->TargetEdgeLength : config.TargetEdgeLength, config.FeatureEdits,
-      this->MaximumTets, this->TetGenTimeLimit };
+      this->MaximumTets, this->TetGenTimeLimit,
+      this->TetsAcrossWalls > 0 ? this->TetsAcrossWalls : config.TetsAcrossWalls };
     dsm::SurfaceMesh surface = dsm::vtk::ReadSurfaceFile(config.SurfacePath);
     if (!config.BoundaryGroups.empty()) // a wrong patch ID is found before the tets are made
     {
@@ -98,6 +99,7 @@ void vtkDualSheetConfigurationReader::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
+  os << indent << "TetsAcrossWalls: " << this->TetsAcrossWalls << "\n";
   os << indent << "MaximumTets: " << this->MaximumTets << "\n";
   os << indent << "TetGenTimeLimit: " << this->TetGenTimeLimit << "\n";
 }

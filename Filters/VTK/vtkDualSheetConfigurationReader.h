@@ -20,6 +20,10 @@ public:
   // > 0 overrides the file's target_edge_length.
   vtkSetMacro(TargetEdgeLength, double);
   vtkGetMacro(TargetEdgeLength, double);
+  // > 0 overrides the file's tets_across_walls: where the material is thinner than this many tets,
+  // smaller tets there (dsm::TetrahedralizeOptions::TetsAcrossWalls).
+  vtkSetClampMacro(TetsAcrossWalls, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TetsAcrossWalls, double);
   // The most tets the domain may need (dsm::TetrahedralizeOptions::MaximumTets).
   vtkSetClampMacro(MaximumTets, double, 1.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MaximumTets, double);
@@ -35,6 +39,7 @@ protected:
 
   char* FileName = nullptr;
   double TargetEdgeLength = 0;
+  double TetsAcrossWalls = 0;
   double MaximumTets = 2e7; // dsm::DefaultMaximumTets
   double TetGenTimeLimit = 0;
 

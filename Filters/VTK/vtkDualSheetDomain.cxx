@@ -107,7 +107,7 @@ int vtkDualSheetDomain::RequestData(vtkInformation*, vtkInformationVector** inpu
   {
     dsm::SurfaceMesh surface = dsm::vtk::ToSurface(input, "input surface");
     const dsm::DomainOptions options{ this->FeatureAngle, this->TargetEdgeLength, *this->FeatureEdits, this->MaximumTets,
-      this->TetGenTimeLimit };
+      this->TetGenTimeLimit, this->TetsAcrossWalls };
     const dsm::Domain domain = dsm::PrepareDomain(std::move(surface), "input surface", options,
       dsm::vtk::ProgressOf(this));
     dsm::vtk::SetDomainOutputs(domain, options, outputVector);
@@ -130,6 +130,7 @@ void vtkDualSheetDomain::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
+  os << indent << "TetsAcrossWalls: " << this->TetsAcrossWalls << "\n";
   os << indent << "MaximumTets: " << this->MaximumTets << "\n";
   os << indent << "TetGenTimeLimit: " << this->TetGenTimeLimit << "\n";
 }

@@ -23,6 +23,10 @@ public:
   // Target tet edge length; 0 picks the bounding-box diagonal / 25.
   vtkSetClampMacro(TargetEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(TargetEdgeLength, double);
+  // > 0: where the material is thinner than this many tets, smaller tets there
+  // (dsm::TetrahedralizeOptions::TetsAcrossWalls); 0: the same size everywhere.
+  vtkSetClampMacro(TetsAcrossWalls, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TetsAcrossWalls, double);
   // The most tets the domain may need (dsm::TetrahedralizeOptions::MaximumTets).
   vtkSetClampMacro(MaximumTets, double, 1.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MaximumTets, double);
@@ -52,6 +56,7 @@ protected:
 
   double FeatureAngle = 30;
   double TargetEdgeLength = 0;
+  double TetsAcrossWalls = 0;
   double MaximumTets = 2e7; // dsm::DefaultMaximumTets
   double TetGenTimeLimit = 0;
 

@@ -60,7 +60,7 @@ TEST(Configuration, ReadsEverySheetType)
 
 TEST(Configuration, RoundTrip)
 {
-  const std::string text = R"({"format": "dual-sheets", "version": 1, "surface": "cube.off",
+  const std::string text = R"({"format": "dual-sheets", "version": 1, "surface": "cube.off", "tets_across_walls": 3,
     "feature_edits": {"arc_edges": [[1, 2]], "nodes": [3], "removed_nodes": [], "isolated_nodes": [4]},
     "thresholds": {"min_angle": 15, "c2_distance": 0.02},
     "sheets": [{"type": "cylinder", "center": [0,0,0], "axis": [0,0,1], "radius": 0.3, "name": "core", "subdivisions": [2, 5]},
@@ -69,6 +69,8 @@ TEST(Configuration, RoundTrip)
   const auto a = dsm::ParseSheetConfiguration(text, DSM_DATA_DIR, "a.json");
   const auto b = dsm::ParseSheetConfiguration(dsm::WriteSheetConfiguration(a, DSM_DATA_DIR), DSM_DATA_DIR, "b.json");
   EXPECT_EQ(b.SurfacePath, a.SurfacePath);
+  EXPECT_EQ(a.TetsAcrossWalls, 3);
+  EXPECT_EQ(b.TetsAcrossWalls, 3);
   EXPECT_EQ(b.FeatureEdits.AddedArcEdges, a.FeatureEdits.AddedArcEdges);
   EXPECT_EQ(b.FeatureEdits.IsolatedNodes, a.FeatureEdits.IsolatedNodes);
   EXPECT_EQ(b.Thresholds.MinimumAngleDegrees, 15);
@@ -125,6 +127,7 @@ TEST(Configuration, MisspelledKeysAndBadThresholdsAreErrorsThatSayWhatWasMeant)
   // Zero or negative fell back to the default before.
   ExpectError(config(R"("target_edge_length": 0, )"), { "'target_edge_length' must be positive", "not 0" });
   ExpectError(config(R"("target_edge_length": -0.1, )"), { "'target_edge_length' must be positive", "-0.1" });
+  ExpectError(config(R"("tets_across_walls": 0, )"), { "'tets_across_walls' must be positive", "not 0" });
   ExpectError(config(R"("thresholds": {"min_angle": -5}, )"), { "'min_angle'", "[0, 90]", "-5" });
   ExpectError(config(R"("thresholds": {"c2_distance": -1}, )"), { "'c2_distance'", "0 or more", "-1" });
   EXPECT_EQ(ErrorOf(config(R"("target_edge_length": 0.05, "thresholds": {"min_angle": 15, "c2_distance": 0}, )")),

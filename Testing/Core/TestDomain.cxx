@@ -243,6 +243,76 @@ TEST(Tetrahedralize, KeepsTheSurfaceAndMeetsTheEdgeLength)
   EXPECT_NEAR(area, 6.0, 1e-9);
 }
 
+// A slab of the given thickness, [-0.5, 0.5]^2 x [-t/2, t/2], as 12 triangles (outward).
+dsm::SurfaceMesh Slab(double thickness)
+{
+  dsm::SurfaceMesh slab;
+  for (int k = 0; k < 8; ++k)
+    slab.Points.push_back(Vec3(k & 1 ? 0.5 : -0.5, k & 2 ? 0.5 : -0.5, (k & 4 ? 0.5 : -0.5) * thickness));
+  for (const auto& q : std::vector<std::array<int, 4>>{
+         { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 4, 6, 2 }, { 1, 3, 7, 5 } })
+  {
+    slab.Triangles.push_back({ q[0], q[1], q[2] });
+    slab.Triangles.push_back({ q[0], q[2], q[3] });
+  }
+  return slab;
+}
+
+TEST(SurfaceDistance, RayDistanceIsHowFarTheRayGoesInside)
+{
+  const dsm::SurfaceMesh slab = Slab(0.1);
+  const dsm::SurfaceDistance distance(slab);
+  const int top = distance.ClosestTriangle(Vec3(0.1, 0.2, 0.05));
+  EXPECT_NEAR(distance.RayDistance(Vec3(0.1, 0.2, 0.05), Vec3(0, 0, -1), top), 0.1, 1e-12);
+  EXPECT_NEAR(distance.RayDistance(Vec3(0.1, 0.2, 0.0), Vec3(1, 0, 0)), 0.4, 1e-12);
+  EXPECT_TRUE(std::isinf(distance.RayDistance(Vec3(0.1, 0.2, 0.05), Vec3(0, 0, 1), top)));
+}
+
+// TetsAcrossWalls: the sizes at the surface points follow the material's thickness, and TetGen
+// meets them: a slab 0.1 thick at tets of 0.2 gets tets of about a quarter of it instead of no
+// point inside.
+TEST(Tetrahedralize, ThinWallsGetTheTetsAcrossThemThatAreAskedFor)
+{
+  const double thickness = 0.1, edge = 0.2, across = 4;
+  const dsm::SurfaceMesh slab = Slab(thickness);
+  // On the slab's faces, thickness / across; inside its sides (1 across), the edge.
+  const std::vector<double> sizes = dsm::WallTetSizes(slab, edge, across, 0.1);
+  for (size_t i = 0; i < slab.Points.size(); ++i)
+    EXPECT_NEAR(sizes[i], std::abs(slab.Points[i].z()) == 0.5 * thickness ? thickness / across : edge, 1e-12) << i;
+  for (double size : dsm::WallTetSizes(Cube(), edge, across, 0.1)) // 1 thick: 0.25 > the edge
+    EXPECT_EQ(size, edge);
+  for (double size : dsm::WallTetSizes(slab, edge, across, 0.5)) // never below half the edge
+    EXPECT_GE(size, 0.5 * edge);
+
+  dsm::TetrahedralizeOptions uniform;
+  uniform.TargetEdgeLength = edge;
+  dsm::TetrahedralizeOptions graded = uniform;
+  graded.TetsAcrossWalls = across;
+  const dsm::TetMesh coarse = dsm::Tetrahedralize(slab, uniform), fine = dsm::Tetrahedralize(slab, graded);
+  // Points strictly inside the slab (not on its faces): the layers across it.
+  const auto inside = [&](const dsm::TetMesh& mesh) {
+    return std::count_if(mesh.Points.begin(), mesh.Points.end(),
+      [&](const Vec3& p) { return std::abs(p.z()) < 0.5 * thickness - 1e-9 && std::abs(p.x()) < 0.5 - 1e-9 && std::abs(p.y()) < 0.5 - 1e-9; });
+  };
+  // Measured: 0 and 3,277 points inside, mean edges 0.123 and 0.033.
+  EXPECT_LT(inside(coarse), 10);
+  EXPECT_GT(inside(fine), 1000);
+  EXPECT_GT(dsm::MeanEdgeLength(coarse), thickness);
+  EXPECT_LT(dsm::MeanEdgeLength(fine), 0.5 * thickness);
+  EXPECT_GT(dsm::MeanEdgeLength(fine), 0.1 * thickness);
+  for (int i = 0; i < fine.NumberOfSurfacePoints; ++i)
+    EXPECT_EQ(fine.Points[i], slab.Points[i]);
+  double volume = 0;
+  for (const auto& t : fine.Tets)
+  {
+    const Vec3& p = fine.Points[t[0]];
+    const double v = (fine.Points[t[1]] - p).cross(fine.Points[t[2]] - p).dot(fine.Points[t[3]] - p) / 6;
+    EXPECT_GT(v, 0);
+    volume += v;
+  }
+  EXPECT_NEAR(volume, thickness, 1e-9);
+}
+
 // Local refinement of the domain (dsm::RefineDomainAround): only around the place, conforming
 // (every inner triangle shared by two tets), positively oriented, the volume and the boundary as
 // they were.

@@ -196,6 +196,20 @@ check(result.returncode == 0 and report["mesh"]["valid"] and report["mesh"]["hex
       and report["mesh"]["min_scaled_jacobian"] > 0.84,
       "dsm-mesh --remesh-folded-cells: injective 3D maps, the cells remeshed counted, 640 valid hexes (%s, %s)"
       % (report.get("maps"), report.get("mesh", {}).get("min_scaled_jacobian")))
+# --tets-across-walls: the pocket plate's thin rim and floor get smaller tets (about twice as many
+# in all; measured 21,888 -> 45,703), and the mesh is the same: valid, with every feature.
+sized = {}
+for extra in ([], ["--tets-across-walls", "3"]):
+    result = subprocess.run([mesher, data("pocket-plate.json"), "-o", temp("pocket-sized.vtu"), "--json"] + extra,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    sized[len(extra)] = (result.returncode, json.loads(result.stdout))
+(plain_code, plain), (graded_code, graded) = sized[0], sized[2]
+check(plain_code == 0 and graded_code == 0 and graded["domain"]["tets"] > 1.8 * plain["domain"]["tets"]
+      and graded["mesh"]["valid"] and graded["mesh"]["hexes"] == plain["mesh"]["hexes"] == 136
+      and "feature nodes missing 0 of 16, feature arcs missing 0 of 24" in graded["mesh"]["report"]
+      and graded["mesh"]["min_scaled_jacobian"] > 0.98,
+      "dsm-mesh --tets-across-walls 3: more tets where the pocket plate is thin, the same valid 136 hexes (%s -> %s tets)"
+      % (plain["domain"]["tets"], graded["domain"]["tets"]))
 code, out = run_mesher(data("cylinder-ogrid.json"), "-o", temp("ogrid-mesh.exo"), "--subdivisions", "1")
 exodus = ExodusIIReader(FileName=[temp("ogrid-mesh.exo")])
 exodus.UpdatePipeline()
@@ -402,7 +416,8 @@ check(code == 2 and "C4" in out and not os.path.exists(temp("c4-mesh.vtu")), "ds
 for option, value in (("--subdivisions", "0"), ("--subdivisions", "-1"), ("--subdivisions", "1e12"),
                       ("--subdivisions", "nan"), ("--subdivisions", "2.5"), ("--tet-edge-length", "-1"),
                       ("--tet-edge-length", "nan"), ("--smooth", "-5"), ("--edge-length", "-1"),
-                      ("--edge-length", "inf"), ("--min-scaled-jacobian", "nan")):
+                      ("--edge-length", "inf"), ("--min-scaled-jacobian", "nan"), ("--tets-across-walls", "0"),
+                      ("--tets-across-walls", "-3")):
     code, out = run_mesher(data("cube-3-planes.json"), "-o", temp("bad-option.vtu"), option, value)
     check(code == 1 and option in out and value in out and not os.path.exists(temp("bad-option.vtu")),
           "dsm-mesh %s %s exits 1 and names the option and the value" % (option, value))

@@ -17,6 +17,7 @@ Domain PrepareDomain(SurfaceMesh surface, const std::string& name, const DomainO
   tetgen.TargetEdgeLength = options.TargetEdgeLength;
   tetgen.MaximumTets = options.MaximumTets;
   tetgen.TimeLimitSeconds = options.TetGenTimeLimit;
+  tetgen.TetsAcrossWalls = options.TetsAcrossWalls;
   if (progress)
     tetgen.WhileWaiting = [&progress] { progress(0.2); };
   d.Tets = Tetrahedralize(surface, tetgen);

@@ -18,6 +18,7 @@ struct DomainOptions
   FeatureGraphEdits FeatureEdits;
   double MaximumTets = DefaultMaximumTets; // TetrahedralizeOptions
   double TetGenTimeLimit = 0;               // TetrahedralizeOptions::TimeLimitSeconds
+  double TetsAcrossWalls = 0;               // TetrahedralizeOptions
 };
 
 struct Domain

@@ -294,8 +294,8 @@ SheetConfiguration ParseSheetConfiguration(const std::string& text, const std::s
     throw InputError(name + ": not valid JSON (" + std::string(e.what()) + ")");
   }
   Reader r(json, name);
-  r.OnlyKeys({ "format", "version", "surface", "feature_angle", "target_edge_length", "feature_edits", "thresholds",
-    "sheets", "boundary_groups" });
+  r.OnlyKeys({ "format", "version", "surface", "feature_angle", "target_edge_length", "tets_across_walls",
+    "feature_edits", "thresholds", "sheets", "boundary_groups" });
   if (r.String("format") != "dual-sheets")
     r.Fail("key 'format' must be \"dual-sheets\"");
   const double version = r.Number("version");
@@ -307,6 +307,7 @@ SheetConfiguration ParseSheetConfiguration(const std::string& text, const std::s
   c.SurfacePath = surface.is_absolute() ? surface.string() : (std::filesystem::path(baseDirectory) / surface).string();
   c.FeatureAngle = r.Number("feature_angle", c.FeatureAngle);
   c.TargetEdgeLength = r.Positive("target_edge_length", c.TargetEdgeLength);
+  c.TetsAcrossWalls = r.Positive("tets_across_walls", c.TetsAcrossWalls);
   if (!(c.FeatureAngle >= 0 && c.FeatureAngle <= 180))
     r.Fail("key 'feature_angle' must be in [0, 180] degrees");
   if (r.Has("feature_edits"))
@@ -428,6 +429,8 @@ std::string WriteSheetConfiguration(const SheetConfiguration& c, const std::stri
   json["feature_angle"] = c.FeatureAngle;
   if (c.TargetEdgeLength > 0)
     json["target_edge_length"] = c.TargetEdgeLength;
+  if (c.TetsAcrossWalls > 0)
+    json["tets_across_walls"] = c.TetsAcrossWalls;
   const auto& e = c.FeatureEdits;
   if (!e.AddedArcEdges.empty() || !e.AddedNodes.empty() || !e.RemovedNodes.empty() || !e.IsolatedNodes.empty() ||
     !e.RemovedArcs.empty() || !e.RemovedArcEdges.empty())

@@ -33,6 +33,7 @@ struct SheetConfiguration
   std::string SurfacePath; // absolute, or relative to the working directory
   double FeatureAngle = 30;
   double TargetEdgeLength = 0; // <= 0: automatic
+  double TetsAcrossWalls = 0;  // > 0: smaller tets where the material is thin (TetrahedralizeOptions)
   FeatureGraphEdits FeatureEdits;
   ConfigurationThresholds Thresholds;
   std::vector<SheetSpec> Sheets;

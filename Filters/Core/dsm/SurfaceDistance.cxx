@@ -9,6 +9,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace dsm
@@ -86,5 +87,21 @@ bool SurfaceDistance::Inside(const Vec3& p) const
   if (!Tree_->Side)
     throw std::logic_error("SurfaceDistance::Inside without Queries::DistanceAndInside");
   return (*Tree_->Side)(Tree::Kernel::Point_3(p[0], p[1], p[2])) != CGAL::ON_UNBOUNDED_SIDE;
+}
+
+double SurfaceDistance::RayDistance(const Vec3& origin, const Vec3& direction, int skip) const
+{
+  using K = Tree::Kernel;
+  const K::Point_3 from(origin[0], origin[1], origin[2]);
+  const K::Ray_3 ray(from, K::Vector_3(direction[0], direction[1], direction[2]));
+  const auto first = Tree_->Soup.cbegin();
+  const auto hit = Tree_->Aabb.first_intersection(ray, [&](Tree::Triangles::const_iterator t) { return t - first == skip; });
+  if (!hit)
+    return std::numeric_limits<double>::infinity();
+  if (const K::Point_3* at = boost::get<K::Point_3>(&hit->first))
+    return std::sqrt(CGAL::squared_distance(from, *at));
+  if (const K::Segment_3* along = boost::get<K::Segment_3>(&hit->first)) // the ray in a triangle's plane
+    return std::sqrt(std::min(CGAL::squared_distance(from, along->source()), CGAL::squared_distance(from, along->target())));
+  return std::numeric_limits<double>::infinity();
 }
 }

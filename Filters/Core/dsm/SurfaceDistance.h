@@ -28,6 +28,9 @@ public:
   // The unit normal of the triangle closest to p (its vertex order's orientation).
   Vec3 Normal(const Vec3& p) const;
   bool Inside(const Vec3& p) const; // only with Queries::DistanceAndInside
+  // How far the ray from `origin` along the unit `direction` goes before it meets a triangle
+  // other than `skip` (a triangle index: the one the ray starts on); infinity if it meets none.
+  double RayDistance(const Vec3& origin, const Vec3& direction, int skip = -1) const;
 
 private:
   struct Tree;

@@ -40,6 +40,12 @@ std::vector<char> Tetrahedralize(const TetGenInput& input, std::string switches,
     facet.polygonlist[0].vertexlist = new int[input.Facets[f].size()];
     std::copy(input.Facets[f].begin(), input.Facets[f].end(), facet.polygonlist[0].vertexlist);
   }
+  if (!input.PointSizes.empty())
+  {
+    in.numberofpointmtrs = 1;
+    in.pointmtrlist = new REAL[input.PointSizes.size()];
+    std::copy(input.PointSizes.begin(), input.PointSizes.end(), in.pointmtrlist);
+  }
   in.numberofregions = int(input.Regions.size());
   if (!input.Regions.empty())
   {
@@ -69,7 +75,7 @@ std::vector<char> Tetrahedralize(const TetGenInput& input, std::string switches,
   return w.Take();
 }
 
-// The request: switches, what, points, facet sizes, facet vertices, markers, regions.
+// The request: switches, what, points, facet sizes, facet vertices, markers, regions, point sizes.
 std::vector<char> Request(const TetGenInput& input, const std::string& switches, const std::string& what)
 {
   ByteWriter w;
@@ -92,6 +98,7 @@ std::vector<char> Request(const TetGenInput& input, const std::string& switches,
   for (const auto& r : input.Regions)
     regions.insert(regions.end(), r.begin(), r.end());
   w.Put(regions);
+  w.Put(input.PointSizes);
   return w.Take();
 }
 }
@@ -105,6 +112,9 @@ std::vector<char> RunTetGenHere(const std::vector<char>& request)
   TetGenInput input;
   input.FacetMarkers = r.Get<int>();
   const auto regions = r.Get<double>();
+  input.PointSizes = r.Get<double>();
+  if (!input.PointSizes.empty() && input.PointSizes.size() * 3 != points.size())
+    throw InputError("TetGen request: point sizes do not match the points");
   for (size_t i = 0; i + 2 < points.size(); i += 3)
     input.Points.push_back(Vec3(points[i], points[i + 1], points[i + 2]));
   size_t at = 0;

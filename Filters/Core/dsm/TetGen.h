@@ -14,6 +14,7 @@ struct TetGenInput
   std::vector<std::vector<int>> Facets; // one polygon each
   std::vector<int> FacetMarkers;        // empty, or one per facet
   std::vector<std::array<double, 5>> Regions; // seed x y z, attribute, max volume (-1: none)
+  std::vector<double> PointSizes;       // empty, or per point the tet edge wanted there (switch m)
 };
 
 struct TetGenOutput

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "dsm/Tetrahedralize.h"
 
+#include "dsm/SurfaceDistance.h"
 #include "dsm/TetGen.h"
 
 #include <algorithm>
@@ -84,6 +85,30 @@ void OrientAndFindBoundary(TetMesh& mesh)
   }
 }
 
+std::vector<double> WallTetSizes(const SurfaceMesh& surface, double edge, double tetsAcross, double smallestFraction)
+{
+  std::vector<double> sizes(surface.Points.size(), edge);
+  const SurfaceDistance distance(surface);
+  // Inward is against the normals of an outward surface (a positive enclosed volume).
+  double volume = 0;
+  for (const auto& t : surface.Triangles)
+    volume += surface.Points[t[0]].dot(surface.Points[t[1]].cross(surface.Points[t[2]]));
+  const double inward = volume > 0 ? -1 : 1;
+  for (size_t t = 0; t < surface.Triangles.size(); ++t)
+  {
+    const auto& tri = surface.Triangles[t];
+    const Vec3 &a = surface.Points[tri[0]], &b = surface.Points[tri[1]], &c = surface.Points[tri[2]];
+    const Vec3 normal = (b - a).cross(c - a);
+    if (normal.norm() == 0)
+      continue;
+    const double across = distance.RayDistance((a + b + c) / 3.0, inward * normal.normalized(), int(t));
+    const double size = std::clamp(across / tetsAcross, smallestFraction * edge, edge);
+    for (int v : tri)
+      sizes[size_t(v)] = std::min(sizes[size_t(v)], size);
+  }
+  return sizes;
+}
+
 TetMesh Tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeOptions& options)
 {
   const double edge =
@@ -108,8 +133,10 @@ TetMesh Tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeOptions& 
   in.Points = surface.Points;
   for (const auto& t : surface.Triangles)
     in.Facets.push_back({ t[0], t[1], t[2] });
+  if (options.TetsAcrossWalls > 0)
+    in.PointSizes = WallTetSizes(surface, edge, options.TetsAcrossWalls, options.SmallestWallTetFraction);
   std::ostringstream switches;
-  switches << "pq" << options.RadiusEdgeRatio << "a" << maxVolume << "zQ";
+  switches << "pq" << options.RadiusEdgeRatio << "a" << maxVolume << (in.PointSizes.empty() ? "" : "m") << "zQ";
   TetGenOutput out = RunTetGen(in, switches.str(), "tetrahedralizing the surface", options.TimeLimitSeconds, options.WhileWaiting);
 
   TetMesh mesh;

@@ -18,6 +18,13 @@ struct TetrahedralizeOptions
   double MaximumTets = DefaultMaximumTets;
   // > 0: TetGen is stopped past this many seconds (an InputError says so).
   double TimeLimitSeconds = 0;
+  // > 0: where the material is thinner than this many tets of TargetEdgeLength (measured from each
+  // boundary triangle straight inward to the surface beyond), the tets there are made smaller, so
+  // that this many fit across it (a TetGen sizing function at the surface points; section 5 asks
+  // for tets "dense enough" for the sheets, and a sheet inside a thin wall needs them there only).
+  // Never smaller than TargetEdgeLength times SmallestWallTetFraction. 0: the same size everywhere.
+  double TetsAcrossWalls = 0;
+  double SmallestWallTetFraction = 0.1;
   // Called about every 0.1 s while TetGen runs (progress, and an abort: see RunProgram).
   std::function<void()> WhileWaiting;
 };
@@ -26,6 +33,10 @@ struct TetrahedralizeOptions
 // boundary triangles (Steiner points) for quality. Throws InputError when TetGen rejects the
 // surface.
 TetMesh Tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeOptions& options = {});
+
+// Per surface point: the tet edge TetsAcrossWalls asks for there (at most `edge`), from the
+// material's thickness straight inward from each triangle around it.
+std::vector<double> WallTetSizes(const SurfaceMesh& surface, double edge, double tetsAcross, double smallestFraction);
 
 // Makes every tet positively oriented and sets the outward boundary triangles.
 void OrientAndFindBoundary(TetMesh& mesh);
