@@ -484,6 +484,42 @@ TEST(Diagnostics, C4TwoSheetsMeetingTheBoundaryTwice)
     EXPECT_EQ(d.Message.find("meet the boundary at 2 locations"), std::string::npos) << d.Message;
 }
 
+// C3 on the boundary: the sphere of C4TwoSheetsMeetingTheBoundaryTwice pokes through the face
+// x = 0.5 in a disk of radius 0.123 that no other sheet crosses (random cube seed 6472: refused
+// after 4.5 minutes of refinement, "dual face ---+ is not a disk"). The check names the sphere
+// and the curve; its suggested plane crosses the cap (what is left is the C4 of two sheets
+// meeting the boundary twice, which one more plane resolves). With two planes across the cap
+// nothing is reported.
+TEST(Diagnostics, C3ASheetMeetingTheBoundaryInACurveNoSheetCrosses)
+{
+  const std::string sphere = R"({"type": "sphere", "center": [0.13, 0.02, 0.01], "radius": 0.39})";
+  const std::string sheets = Plane(0, 0, 0, 1, 0, 0) + "," + Plane(0, -0.2, 0, 0, 1, 0) + "," +
+    Plane(0, 0, 0.2, 0, 0, 1) + "," + sphere;
+  const ChainRun r = RunConfiguration(Configuration("cube.off", sheets));
+  const auto closed = [](const ChainRun& run) {
+    std::vector<const dsm::Diagnostic*> found;
+    for (const auto& d : run.Diagnostics)
+      if (d.Type == DiagnosticType::C3 && d.Message.find("closed curve that no other sheet crosses") != std::string::npos)
+        found.push_back(&d);
+    return found;
+  };
+  const auto found = closed(r);
+  ASSERT_EQ(found.size(), 1u) << dsm::Describe(r.Diagnostics);
+  EXPECT_EQ(r.Diagnostics.size(), 1u) << dsm::Describe(r.Diagnostics);
+  const dsm::Diagnostic& d = *found[0];
+  EXPECT_EQ(d.Sheets, (std::vector<int>{ 3 }));
+  const double radius = std::sqrt(0.39 * 0.39 - 0.37 * 0.37); // of the cap's rim on x = 0.5
+  EXPECT_NEAR(d.Location.x(), 0.5, 1e-9) << d.Message;
+  EXPECT_NEAR((d.Location - Vec3(0.5, 0.02, 0.01)).norm(), radius, TetSize(r)) << d.Message;
+  ASSERT_FALSE(d.SuggestedSheet.empty()) << d.Message;
+  const ChainRun fixed = RunConfiguration(Configuration("cube.off", sheets + "," + d.SuggestedSheet));
+  EXPECT_TRUE(closed(fixed).empty()) << dsm::Describe(fixed.Diagnostics);
+  EXPECT_EQ(fixed.First(DiagnosticType::C3), nullptr) << dsm::Describe(fixed.Diagnostics);
+  const ChainRun crossed = RunConfiguration(Configuration("cube.off", Plane(0, 0, 0, 1, 0, 0) + "," +
+      Plane(0, 0.02, 0, 0, 1, 0) + "," + Plane(0, 0, 0.01, 0, 0, 1) + "," + sphere));
+  EXPECT_TRUE(crossed.Diagnostics.empty()) << dsm::Describe(crossed.Diagnostics);
+}
+
 TEST(Diagnostics, D6HexCornersWithThreeFacesOnASmoothBoundary)
 {
   // Three planes through the sphere's center: one layout hex whose eight corners each have
