@@ -311,6 +311,25 @@ TEST(Tetrahedralize, ThinWallsGetTheTetsAcrossThemThatAreAskedFor)
     volume += v;
   }
   EXPECT_NEAR(volume, thickness, 1e-9);
+
+  // Nothing thin (the cube, 1 across at tets of 0.2): the same tets as without the option.
+  dsm::TetrahedralizeOptions thick = uniform;
+  thick.TetsAcrossWalls = across;
+  EXPECT_EQ(dsm::Tetrahedralize(Cube(), thick).Tets, dsm::Tetrahedralize(Cube(), uniform).Tets);
+  // The limit on tets counts the thin walls' smaller tets (the slab's 0.1 of volume needs 106
+  // tets of 0.2, about 54,000 of 0.025): refused before TetGen runs, naming the option.
+  uniform.MaximumTets = graded.MaximumTets = 10000;
+  EXPECT_NO_THROW(dsm::Tetrahedralize(slab, uniform));
+  try
+  {
+    dsm::Tetrahedralize(slab, graded);
+    ADD_FAILURE() << "the sized slab passed a limit of 10,000 tets";
+  }
+  catch (const dsm::InputError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("with 4 tets across the thin walls needs about"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--tets-across-walls"), std::string::npos) << e.what();
+  }
 }
 
 // Local refinement of the domain (dsm::RefineDomainAround): only around the place, conforming

@@ -85,9 +85,24 @@ void OrientAndFindBoundary(TetMesh& mesh)
   }
 }
 
-std::vector<double> WallTetSizes(const SurfaceMesh& surface, double edge, double tetsAcross, double smallestFraction)
+namespace
 {
-  std::vector<double> sizes(surface.Points.size(), edge);
+double RegularTetVolume(double edge)
+{
+  return edge * edge * edge / (6.0 * std::sqrt(2.0));
+}
+
+struct WallSizing
+{
+  std::vector<double> Sizes; // per surface point
+  bool Thin = false;         // some point asks for less than the edge
+  double TetsAtLeast = 0;    // in the thin walls, beyond the uniform estimate
+};
+
+WallSizing SizeWalls(const SurfaceMesh& surface, double edge, double tetsAcross, double smallestFraction)
+{
+  WallSizing sizing;
+  sizing.Sizes.assign(surface.Points.size(), edge);
   const SurfaceDistance distance(surface);
   // Inward is against the normals of an outward surface (a positive enclosed volume).
   double volume = 0;
@@ -103,10 +118,23 @@ std::vector<double> WallTetSizes(const SurfaceMesh& surface, double edge, double
       continue;
     const double across = distance.RayDistance((a + b + c) / 3.0, inward * normal.normalized(), int(t));
     const double size = std::clamp(across / tetsAcross, smallestFraction * edge, edge);
+    if (size < edge)
+    {
+      sizing.Thin = true;
+      // Half the wall under this triangle (the other face sees the other half) in regular tets of
+      // `size`: an estimate (TetGen meets a sizing function loosely), not a bound.
+      sizing.TetsAtLeast += 0.25 * normal.norm() * across / RegularTetVolume(size);
+    }
     for (int v : tri)
-      sizes[size_t(v)] = std::min(sizes[size_t(v)], size);
+      sizing.Sizes[size_t(v)] = std::min(sizing.Sizes[size_t(v)], size);
   }
-  return sizes;
+  return sizing;
+}
+}
+
+std::vector<double> WallTetSizes(const SurfaceMesh& surface, double edge, double tetsAcross, double smallestFraction)
+{
+  return SizeWalls(surface, edge, tetsAcross, smallestFraction).Sizes;
 }
 
 TetMesh Tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeOptions& options)
@@ -114,18 +142,25 @@ TetMesh Tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeOptions& 
   const double edge =
     options.TargetEdgeLength > 0 ? options.TargetEdgeLength : BoundingBoxDiagonal(surface.Points) / 25.0;
   // Volume of the regular tetrahedron of that edge length.
-  const double maxVolume = edge * edge * edge / (6.0 * std::sqrt(2.0));
+  const double maxVolume = RegularTetVolume(edge);
   double volume = 0;
   for (const auto& t : surface.Triangles)
     volume += surface.Points[t[0]].dot(surface.Points[t[1]].cross(surface.Points[t[2]])) / 6.0;
-  const double atLeast = std::abs(volume) / maxVolume;
+  WallSizing walls;
+  if (options.TetsAcrossWalls > 0)
+    walls = SizeWalls(surface, edge, options.TetsAcrossWalls, options.SmallestWallTetFraction);
+  const double atLeast = std::abs(volume) / maxVolume + walls.TetsAtLeast;
   if (!(atLeast <= options.MaximumTets))
   {
     std::ostringstream what;
     what.precision(3);
-    what << "a tet edge length of " << edge << " needs at least " << atLeast << " tets for this volume (" << std::abs(volume)
-         << "), more than the limit of " << options.MaximumTets
-         << ": use a larger target_edge_length (--tet-edge-length), or raise the limit (--max-tets, Maximum Tets)";
+    what << "a tet edge length of " << edge;
+    if (walls.Thin)
+      what << " with " << options.TetsAcrossWalls << " tets across the thin walls";
+    what << " needs " << (walls.Thin ? "about " : "at least ") << atLeast << " tets for this volume (" << std::abs(volume) << "), more than the limit of "
+         << options.MaximumTets << ": use a larger target_edge_length (--tet-edge-length)"
+         << (walls.Thin ? ", fewer tets across walls (tets_across_walls, --tets-across-walls)" : "")
+         << ", or raise the limit (--max-tets, Maximum Tets)";
     throw InputError(what.str());
   }
 
@@ -133,8 +168,8 @@ TetMesh Tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeOptions& 
   in.Points = surface.Points;
   for (const auto& t : surface.Triangles)
     in.Facets.push_back({ t[0], t[1], t[2] });
-  if (options.TetsAcrossWalls > 0)
-    in.PointSizes = WallTetSizes(surface, edge, options.TetsAcrossWalls, options.SmallestWallTetFraction);
+  if (walls.Thin) // nothing thin: the same tets as without the option
+    in.PointSizes = std::move(walls.Sizes);
   std::ostringstream switches;
   switches << "pq" << options.RadiusEdgeRatio << "a" << maxVolume << (in.PointSizes.empty() ? "" : "m") << "zQ";
   TetGenOutput out = RunTetGen(in, switches.str(), "tetrahedralizing the surface", options.TimeLimitSeconds, options.WhileWaiting);

@@ -14,7 +14,8 @@ struct TetrahedralizeOptions
   double TargetEdgeLength = 0; // <= 0: the bounding-box diagonal / 25
   double RadiusEdgeRatio = 1.5;
   // Refused before TetGen runs when the volume needs more tets than this at that edge length
-  // (every tet is at most the regular tet of that edge: a lower bound; TetGen makes about 3x).
+  // (every tet is at most the regular tet of that edge: a lower bound; TetGen makes about 3x);
+  // with TetsAcrossWalls, plus the thin walls' volume in regular tets of their sizes (an estimate).
   double MaximumTets = DefaultMaximumTets;
   // > 0: TetGen is stopped past this many seconds (an InputError says so).
   double TimeLimitSeconds = 0;
