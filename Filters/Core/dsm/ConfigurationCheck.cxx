@@ -613,90 +613,90 @@ private:
     }
   }
 
+  // Where a sheet meets the boundary: the boundary edges its sign changes on, joined through the
+  // boundary triangles (each crossed on two edges) into closed curves.
+  struct BoundaryCurve
+  {
+    bool Crossed = false; // a triangle of it changes sign in another sheet too
+    int Triangles = 0;
+    Vec3 Center = Vec3::Zero(), Far = Vec3::Zero(), Normal = Vec3::Zero();
+  };
+  std::vector<BoundaryCurve> BoundaryCurvesOf(size_t sheet) const
+  {
+    const auto& tris = Mesh.BoundaryTriangles;
+    const auto positive = [&](size_t s, int p) { return Values[s][size_t(p)] > 0; };
+    std::map<std::pair<int, int>, int> edgeIndex;
+    std::vector<std::pair<size_t, std::array<int, 2>>> crossed; // (triangle, its two crossed edges)
+    for (size_t t = 0; t < tris.size(); ++t)
+    {
+      std::vector<int> edges;
+      for (int k = 0; k < 3; ++k)
+        if (positive(sheet, tris[t][k]) != positive(sheet, tris[t][(k + 1) % 3]))
+          edges.push_back(edgeIndex.emplace(std::minmax(tris[t][k], tris[t][(k + 1) % 3]), int(edgeIndex.size())).first->second);
+      if (edges.size() == 2)
+        crossed.push_back({ t, { edges[0], edges[1] } });
+    }
+    std::vector<int> parent(edgeIndex.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    const auto find = [&](int e) {
+      while (parent[size_t(e)] != e)
+        e = parent[size_t(e)] = parent[size_t(parent[size_t(e)])];
+      return e;
+    };
+    for (const auto& [t, pair] : crossed)
+      parent[size_t(find(pair[0]))] = find(pair[1]);
+    std::map<int, BoundaryCurve> curves;
+    std::map<int, std::vector<Vec3>> points;
+    for (const auto& [t, pair] : crossed)
+    {
+      const int root = find(pair[0]);
+      BoundaryCurve& c = curves[root];
+      const auto& tri = tris[t];
+      const Vec3 &a = Mesh.Points[size_t(tri[0])], &b = Mesh.Points[size_t(tri[1])], &d = Mesh.Points[size_t(tri[2])];
+      ++c.Triangles;
+      c.Center += (a + b + d) / 3;
+      c.Normal += (b - a).cross(d - a);
+      points[root].push_back((a + b + d) / 3);
+      for (size_t other = 0; other < Values.size() && !c.Crossed; ++other)
+        c.Crossed = other != sheet &&
+          (positive(other, tri[1]) != positive(other, tri[0]) || positive(other, tri[2]) != positive(other, tri[0]));
+    }
+    std::vector<BoundaryCurve> result;
+    for (auto& [root, c] : curves)
+    {
+      c.Center /= c.Triangles;
+      c.Far = *std::max_element(points[root].begin(), points[root].end(), [&](const Vec3& x, const Vec3& y) {
+        return (x - c.Center).squaredNorm() < (y - c.Center).squaredNorm();
+      });
+      result.push_back(c);
+    }
+    return result;
+  }
+
   // C3 on the boundary: where a sheet meets the boundary in a closed curve that no other sheet
   // crosses, no boundary layout vertex lies on it: the boundary dual face inside it has no
   // corner, the one around it is not a disk (random cube seed 6472: a sphere poking through a
-  // face with no sheet across the cap, refused after 4.5 minutes of refinement). Each curve is
-  // the boundary edges the sheet's sign changes on, joined through the boundary triangles; it is
-  // crossed where a triangle of it changes sign in another sheet too. Checked where C2-C4 hold
-  // otherwise (a region a sheet cuts off, a C3 already, makes such a curve too).
+  // face with no sheet across the cap, refused after 4.5 minutes of refinement). Checked where
+  // C2-C4 hold otherwise (a region a sheet cuts off, a C3 already, makes such a curve too). The
+  // suggested plane goes through the curve's middle along the surface's normal there.
   void CheckClosedBoundaryCurves()
   {
     if (!CodesNameOneElement())
       return;
-    const auto& tris = Mesh.BoundaryTriangles;
-    std::map<std::pair<int, int>, int> edgeIndex;
-    const auto edgeOf = [&](int a, int b) {
-      const auto key = std::minmax(a, b);
-      return edgeIndex.emplace(key, int(edgeIndex.size())).first->second;
-    };
     for (size_t sheet = 0; sheet < Values.size(); ++sheet)
-    {
-      const auto& f = Values[sheet];
-      const auto positive = [&](int p) { return f[size_t(p)] > 0; };
-      edgeIndex.clear();
-      std::vector<std::pair<size_t, std::array<int, 2>>> crossedTriangles; // (triangle, its two crossed edges)
-      for (size_t t = 0; t < tris.size(); ++t)
-      {
-        std::vector<int> crossed;
-        for (int k = 0; k < 3; ++k)
-          if (positive(tris[t][k]) != positive(tris[t][(k + 1) % 3]))
-            crossed.push_back(edgeOf(tris[t][k], tris[t][(k + 1) % 3]));
-        if (crossed.size() == 2)
-          crossedTriangles.push_back({ t, { crossed[0], crossed[1] } });
-      }
-      std::vector<int> parent(edgeIndex.size());
-      std::iota(parent.begin(), parent.end(), 0);
-      const auto find = [&](int e) {
-        while (parent[size_t(e)] != e)
-          e = parent[size_t(e)] = parent[size_t(parent[size_t(e)])];
-        return e;
-      };
-      for (const auto& [t, pair] : crossedTriangles)
-        parent[size_t(find(pair[0]))] = find(pair[1]);
-      struct Curve
-      {
-        bool Crossed = false;
-        int Triangles = 0;
-        Vec3 Sum = Vec3::Zero(), Normal = Vec3::Zero();
-        std::vector<Vec3> Points;
-      };
-      std::map<int, Curve> curves;
-      for (const auto& [t, pair] : crossedTriangles)
-      {
-        Curve& c = curves[find(pair[0])];
-        const auto& tri = tris[t];
-        const Vec3 &a = Mesh.Points[size_t(tri[0])], &b = Mesh.Points[size_t(tri[1])], &d = Mesh.Points[size_t(tri[2])];
-        const Vec3 centroid = (a + b + d) / 3;
-        ++c.Triangles;
-        c.Sum += centroid;
-        c.Normal += (b - a).cross(d - a);
-        c.Points.push_back(centroid);
-        for (size_t other = 0; other < Values.size() && !c.Crossed; ++other)
-          if (other != sheet)
-          {
-            const auto& g = Values[other];
-            const bool first = g[size_t(tri[0])] > 0;
-            c.Crossed = (g[size_t(tri[1])] > 0) != first || (g[size_t(tri[2])] > 0) != first;
-          }
-      }
-      for (const auto& [root, c] : curves)
+      for (const BoundaryCurve& c : BoundaryCurvesOf(sheet))
       {
         if (c.Crossed)
           continue;
-        const Vec3 center = c.Sum / c.Triangles;
-        const Vec3 far = *std::max_element(c.Points.begin(), c.Points.end(),
-          [&](const Vec3& x, const Vec3& y) { return (x - center).squaredNorm() < (y - center).squaredNorm(); });
         std::ostringstream what;
         what.precision(4);
         what << "a sheet meets the boundary in a closed curve that no other sheet crosses (around "
-             << FormatPoint(center) << ", across " << c.Triangles << " boundary triangles): no boundary layout vertex lies on "
-             << "it, so the boundary dual face inside it has no corner and the one around it is not a disk; add a sheet that "
-             << "crosses the curve, or move the sheet off the boundary there";
-        Add(DiagnosticType::C3, far, { int(sheet) }, {}, {}, what.str());
-        SuggestPlane(center, c.Normal.normalized().cross(far - center));
+             << FormatPoint(c.Center) << ", across " << c.Triangles << " boundary triangles): no boundary layout vertex lies "
+             << "on it, so the boundary dual face inside it has no corner and the one around it is not a disk; add a sheet "
+             << "that crosses the curve, or move the sheet off the boundary there";
+        Add(DiagnosticType::C3, c.Far, { int(sheet) }, {}, {}, what.str());
+        SuggestPlane(c.Center, c.Normal.normalized().cross(c.Far - c.Center));
       }
-    }
   }
 
   // Where sheets s and t both vanish inside the boundary triangle, with that point's code.
