@@ -624,7 +624,7 @@ private:
   std::vector<BoundaryCurve> BoundaryCurvesOf(size_t sheet) const
   {
     const auto& tris = Mesh.BoundaryTriangles;
-    const auto positive = [&](size_t s, int p) { return Values[s][size_t(p)] > 0; };
+    const auto positive = [&](size_t s, int p) { return Dual.PointCodes[size_t(p)][s] == '+'; };
     std::map<std::pair<int, int>, int> edgeIndex;
     std::vector<std::pair<size_t, std::array<int, 2>>> crossed; // (triangle, its two crossed edges)
     for (size_t t = 0; t < tris.size(); ++t)

@@ -7,6 +7,15 @@ namespace dsm
 {
 namespace
 {
+// One more than the largest point ID the hexes use: the buckets of a counting sort by point.
+int PointCount(const std::vector<std::array<int, 8>>& hexes)
+{
+  int points = 0;
+  for (const auto& hex : hexes)
+    points = std::max(points, *std::max_element(hex.begin(), hex.end()) + 1);
+  return points;
+}
+
 QuadKey KeyOfFace(const std::array<int, 8>& hex, int face)
 {
   QuadKey key;
@@ -21,9 +30,7 @@ QuadKey KeyOfFace(const std::array<int, 8>& hex, int face)
 // order as one sort of every use, in a third of the time on the O-grid at 25 per side.
 HexFaceTable::HexFaceTable(const std::vector<std::array<int, 8>>& hexes)
 {
-  int points = 0;
-  for (const auto& hex : hexes)
-    points = std::max(points, *std::max_element(hex.begin(), hex.end()) + 1);
+  const int points = PointCount(hexes);
   std::vector<size_t> bucket(size_t(points) + 1, 0);
   for (const auto& hex : hexes)
     for (const auto& face : HexFaces) // a face's smallest corner
@@ -98,9 +105,7 @@ std::vector<std::pair<EdgeKey, int>> CountHexEdges(const std::vector<std::array<
 {
   // Each edge as one 64-bit number, smaller point first: sorted as numbers, in the edges' order.
   // Bucketed by the smaller point (a counting sort), then each bucket sorted.
-  int points = 0;
-  for (const auto& hex : hexes)
-    points = std::max(points, *std::max_element(hex.begin(), hex.end()) + 1);
+  const int points = PointCount(hexes);
   std::vector<size_t> bucket(size_t(points) + 1, 0);
   for (const auto& hex : hexes)
     for (const auto& e : HexEdges)

@@ -99,16 +99,22 @@ struct WallSizing
   double TetsAtLeast = 0;    // in the thin walls, beyond the uniform estimate
 };
 
-WallSizing SizeWalls(const SurfaceMesh& surface, double edge, double tetsAcross, double smallestFraction)
+// The volume the triangles enclose, positive where they are oriented outward.
+double SignedVolume(const SurfaceMesh& surface)
+{
+  double volume = 0;
+  for (const auto& t : surface.Triangles)
+    volume += surface.Points[t[0]].dot(surface.Points[t[1]].cross(surface.Points[t[2]])) / 6.0;
+  return volume;
+}
+
+WallSizing SizeWalls(const SurfaceMesh& surface, double signedVolume, double edge, double tetsAcross, double smallestFraction)
 {
   WallSizing sizing;
   sizing.Sizes.assign(surface.Points.size(), edge);
   const SurfaceDistance distance(surface);
   // Inward is against the normals of an outward surface (a positive enclosed volume).
-  double volume = 0;
-  for (const auto& t : surface.Triangles)
-    volume += surface.Points[t[0]].dot(surface.Points[t[1]].cross(surface.Points[t[2]]));
-  const double inward = volume > 0 ? -1 : 1;
+  const double inward = signedVolume > 0 ? -1 : 1;
   for (size_t t = 0; t < surface.Triangles.size(); ++t)
   {
     const auto& tri = surface.Triangles[t];
@@ -134,7 +140,7 @@ WallSizing SizeWalls(const SurfaceMesh& surface, double edge, double tetsAcross,
 
 std::vector<double> WallTetSizes(const SurfaceMesh& surface, double edge, double tetsAcross, double smallestFraction)
 {
-  return SizeWalls(surface, edge, tetsAcross, smallestFraction).Sizes;
+  return SizeWalls(surface, SignedVolume(surface), edge, tetsAcross, smallestFraction).Sizes;
 }
 
 TetMesh Tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeOptions& options)
@@ -143,12 +149,10 @@ TetMesh Tetrahedralize(const SurfaceMesh& surface, const TetrahedralizeOptions& 
     options.TargetEdgeLength > 0 ? options.TargetEdgeLength : BoundingBoxDiagonal(surface.Points) / 25.0;
   // Volume of the regular tetrahedron of that edge length.
   const double maxVolume = RegularTetVolume(edge);
-  double volume = 0;
-  for (const auto& t : surface.Triangles)
-    volume += surface.Points[t[0]].dot(surface.Points[t[1]].cross(surface.Points[t[2]])) / 6.0;
+  const double volume = SignedVolume(surface);
   WallSizing walls;
   if (options.TetsAcrossWalls > 0)
-    walls = SizeWalls(surface, edge, options.TetsAcrossWalls, options.SmallestWallTetFraction);
+    walls = SizeWalls(surface, volume, edge, options.TetsAcrossWalls, options.SmallestWallTetFraction);
   const double atLeast = std::abs(volume) / maxVolume + walls.TetsAtLeast;
   if (!(atLeast <= options.MaximumTets))
   {
